@@ -1,0 +1,13 @@
+# Tests: doctest executables registered with CTest.
+find_package(doctest REQUIRED)
+
+add_library(tapsim_doctest_main STATIC doctest_main.cpp)
+target_link_libraries(tapsim_doctest_main PUBLIC doctest::doctest)
+
+# tapsim_add_test(NAME source... LIBS lib...): one doctest executable, one CTest test.
+function(tapsim_add_test name)
+  cmake_parse_arguments(T "" "" "LIBS" ${ARGN})
+  add_executable(${name} ${T_UNPARSED_ARGUMENTS})
+  target_link_libraries(${name} PRIVATE tapsim_doctest_main ${T_LIBS})
+  add_test(NAME ${name} COMMAND ${name})
+endfunction()
