@@ -1,7 +1,12 @@
 # The physics library: scenes, the event-driven engine, the tap cycle, run files.
 add_library(tapsim_engine STATIC
   AtomicFile.cpp
+  FlightTimes.cpp
+  Grains.cpp
   JsonReader.cpp
+  Scene.cpp
+  Settler.cpp
+  TapCycle.cpp
 )
 target_include_directories(tapsim_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(tapsim_engine PUBLIC nlohmann_json::nlohmann_json SQLite::SQLite3)

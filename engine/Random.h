@@ -1,0 +1,70 @@
+// Portable, seeded random streams.
+//
+// The standard library's distributions differ between implementations, so
+// numbers are made here from raw 64-bit output: xoshiro256** (Blackman &
+// Vigna 2018), seeded through SplitMix64. A stream is a pure function of
+// (seed, purpose, index), so the kick of tap t needs nothing but t: a run can
+// resume from its last snapshot and draw exactly the numbers it would have.
+#pragma once
+
+#include <cstdint>
+
+namespace tapsim {
+
+// SplitMix64 finaliser: a bijective 64-bit mixing function.
+constexpr std::uint64_t splitMix64(std::uint64_t x) {
+    x += 0x9E3779B97F4A7C15ull;
+    x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ull;
+    x = (x ^ (x >> 27)) * 0x94D049BB133111EBull;
+    return x ^ (x >> 31);
+}
+
+// What a stream is for; part of the stream's identity.
+enum class StreamPurpose : std::uint64_t {
+    RunSeed = 1,    // index = run index: the seed of one run from the scene's base seed
+    Insertion = 2,  // random sequential insertion of the initial packing
+    Kick = 3,       // index = tap: the random kick of that tap
+};
+
+class RandomStream {
+public:
+    RandomStream(std::uint64_t seed, StreamPurpose purpose, std::uint64_t index) {
+        std::uint64_t x = splitMix64(seed ^ splitMix64(static_cast<std::uint64_t>(purpose) ^
+                                                       splitMix64(index)));
+        for (auto& w : s_) {
+            x = splitMix64(x);
+            w = x;
+        }
+    }
+
+    std::uint64_t next() {
+        const std::uint64_t result = rotl(s_[1] * 5, 7) * 9;
+        const std::uint64_t t = s_[1] << 17;
+        s_[2] ^= s_[0];
+        s_[3] ^= s_[1];
+        s_[1] ^= s_[2];
+        s_[0] ^= s_[3];
+        s_[2] ^= t;
+        s_[3] = rotl(s_[3], 45);
+        return result;
+    }
+
+    // Uniform in [0, 1): the top 53 bits, exactly representable.
+    double uniform() { return static_cast<double>(next() >> 11) * 0x1.0p-53; }
+    // Uniform in [lo, hi).
+    double uniform(double lo, double hi) { return lo + (hi - lo) * uniform(); }
+
+private:
+    static constexpr std::uint64_t rotl(std::uint64_t x, int k) {
+        return (x << k) | (x >> (64 - k));
+    }
+    std::uint64_t s_[4];
+};
+
+// The seed of run `runIndex` of a scene with base seed `baseSeed`.
+constexpr std::uint64_t runSeed(std::uint64_t baseSeed, std::uint64_t runIndex) {
+    return splitMix64(baseSeed ^ splitMix64(static_cast<std::uint64_t>(StreamPurpose::RunSeed) ^
+                                            splitMix64(runIndex)));
+}
+
+}  // namespace tapsim

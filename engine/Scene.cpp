@@ -1,0 +1,121 @@
+#include "Scene.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "AtomicFile.h"
+#include "JsonReader.h"
+
+namespace tapsim {
+
+double Scene::xiAt(int tap) const {
+    double xi = intensity.front().xi;
+    for (const auto& s : intensity)
+        if (tap >= s.fromTap) xi = s.xi;
+    return xi;
+}
+
+bool Scene::keepsPositionsAt(int tap) const {
+    return std::binary_search(keepPositions.begin(), keepPositions.end(), tap);
+}
+
+std::string canonicalJson(const nlohmann::json& j) { return j.dump(); }
+
+namespace {
+
+constexpr int kMaxTaps = 10'000'000;
+
+void readGrains(JsonReader r, Grains& g) {
+    g.eps0 = r.number("eps0", 0.0, 1.0);
+    g.mu = r.number("mu", 0.0, 100.0);
+    g.beta0 = r.number("beta0", -1.0, 1.0);
+    g.v0 = r.number("v0", 1e-9, 10.0);
+    r.finish();
+}
+
+void readStopping(JsonReader r, StoppingRules& s) {
+    s.energyTranslational = r.number("energy_translational", 1e-15, 1.0, s.energyTranslational);
+    s.energyRotational = r.number("energy_rotational", 1e-15, 1.0, s.energyRotational);
+    s.quietCollisions = static_cast<int>(r.integer("quiet_collisions", 1, 1000, s.quietCollisions));
+    s.zenoSpan = r.number("zeno_span", 1e-12, 1.0, s.zenoSpan);
+    s.zenoCollisions = static_cast<int>(r.integer("zeno_collisions", 2, 1000, s.zenoCollisions));
+    s.detachMove = r.number("detach_move", 0.0, 0.5, s.detachMove);
+    s.maxSlowdowns = static_cast<int>(r.integer("max_slowdowns", 1, 1000, s.maxSlowdowns));
+    s.eventBudget = r.integer("event_budget", 1000, 1'000'000'000'000LL, s.eventBudget);
+    r.finish();
+}
+
+void readKeep(JsonReader& r, Scene& sc) {
+    if (!r.has("keep_positions")) return;
+    const auto& a = r.array("keep_positions");
+    for (std::size_t i = 0; i < a.size(); ++i) {
+        if (a[i].is_number_integer()) {
+            const auto t = a[i].get<std::int64_t>();
+            if (t < 0 || t > sc.taps)
+                r.fail("keep_positions[" + std::to_string(i) + "]",
+                       "expected a tap in [0, taps = " + std::to_string(sc.taps) + "], got " + a[i].dump());
+            sc.keepPositions.push_back(static_cast<int>(t));
+            continue;
+        }
+        if (!a[i].is_object())
+            r.fail("keep_positions[" + std::to_string(i) + "]",
+                   "expected a tap (integer) or {\"from\", \"to\", \"step\"}, got " + a[i].dump());
+        JsonReader e = r.element("keep_positions", i);
+        const auto from = e.integer("from", 0, sc.taps);
+        const auto to = e.integer("to", from, sc.taps);
+        const auto step = e.integer("step", 1, kMaxTaps);
+        e.finish();
+        for (auto t = from; t <= to; t += step) sc.keepPositions.push_back(static_cast<int>(t));
+    }
+    std::sort(sc.keepPositions.begin(), sc.keepPositions.end());
+    sc.keepPositions.erase(std::unique(sc.keepPositions.begin(), sc.keepPositions.end()),
+                           sc.keepPositions.end());
+}
+
+}  // namespace
+
+Scene parseScene(const std::string& text, const std::string& where) {
+    Scene sc;
+    sc.source = parseJson(text, where);
+    JsonReader r(sc.source, where);
+    sc.description = r.string("description", "");
+    readGrains(r.object("grains"), sc.grains);
+    sc.N = static_cast<int>(r.integer("N", 1, 1'000'000));
+    sc.d = r.number("d", 1e-6, 1.0);
+    {
+        JsonReader b = r.object("box");
+        sc.box.width = b.number("width", 1e-6, 1e6);
+        sc.fillHeight = b.number("fill_height", 1e-6, 1e6);
+        b.finish();
+    }
+    if (sc.d >= sc.box.width) r.fail("d", "must be smaller than box.width");
+    if (sc.d >= sc.fillHeight) r.fail("d", "must be smaller than box.fill_height");
+    const double fraction = sc.N * M_PI * sc.d * sc.d / 4 / (sc.box.width * sc.fillHeight);
+    if (fraction > 0.52)
+        r.fail("N", "N disks of diameter d fill " + std::to_string(fraction) +
+                        " of the insertion box; random insertion needs at most 0.52 "
+                        "(raise box.fill_height)");
+    const auto& steps = r.array("intensity");
+    if (steps.empty()) r.fail("intensity", "expected at least one {\"from_tap\", \"xi\"} step");
+    sc.taps = static_cast<int>(r.integer("taps", 0, kMaxTaps));
+    for (std::size_t i = 0; i < steps.size(); ++i) {
+        JsonReader s = r.element("intensity", i);
+        IntensityStep st;
+        const std::int64_t lo = i == 0 ? 0 : sc.intensity.back().fromTap + 1;
+        const std::int64_t hi = i == 0 ? 0 : kMaxTaps;
+        st.fromTap = static_cast<int>(s.integer("from_tap", lo, hi));
+        st.xi = s.number("xi", 0.0, 1.0);
+        s.finish();
+        sc.intensity.push_back(st);
+    }
+    sc.seed = static_cast<std::uint64_t>(r.integer("seed", 0, (1LL << 53)));
+    sc.runs = static_cast<int>(r.integer("runs", 1, 100000, 1));
+    readKeep(r, sc);
+    if (r.has("stopping")) readStopping(r.object("stopping"), sc.stopping);
+    r.finish();
+    return sc;
+}
+
+Scene readScene(const std::string& path) { return parseScene(readWholeFile(path), path); }
+
+}  // namespace tapsim

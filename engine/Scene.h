@@ -1,0 +1,51 @@
+// A scene: one simulation set (MODEL.md), read from a JSON file whose keys
+// and units are documented in data/README.md. Everything that determines the
+// results of a run is here; a run adds only its index.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "Grains.h"
+#include "Settler.h"
+
+namespace tapsim {
+
+// From tap `fromTap` on (until the next step), the intensity is xi.
+struct IntensityStep {
+    int fromTap = 0;
+    double xi = 0;  // dimensionless; 0.03 is "3 %"
+};
+
+struct Scene {
+    std::string description;
+    Grains grains;
+    int N = 1000;
+    double d = 0.01784;       // diameter, L
+    Container box;            // width, L
+    double fillHeight = 0.5;  // random insertion into [0, width] x [0, fillHeight], L
+    std::vector<IntensityStep> intensity;
+    int taps = 0;  // taps after the zero tap: t = 1 .. taps
+    std::uint64_t seed = 0;
+    int runs = 1;
+    std::vector<int> keepPositions;  // sorted, unique taps whose positions are kept
+    StoppingRules stopping;
+    nlohmann::json source;  // the scene as read (for the run file, canonical form)
+
+    double xiAt(int tap) const;
+    bool keepsPositionsAt(int tap) const;
+};
+
+// Parses and validates a scene; `where` names its file in messages. Throws
+// InputError naming the key, the allowed range and the value found.
+Scene parseScene(const std::string& text, const std::string& where);
+Scene readScene(const std::string& path);
+
+// The scene as canonical JSON text: keys sorted, no spaces, numbers in
+// shortest round-trip form. Equal scenes give equal bytes.
+std::string canonicalJson(const nlohmann::json& j);
+
+}  // namespace tapsim

@@ -1,0 +1,481 @@
+#include "Settler.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <sstream>
+#include <stdexcept>
+
+#include "EventTree.h"
+#include "FlightTimes.h"
+
+namespace tapsim {
+
+namespace {
+
+// What a disk's next event is. Each disk has exactly one scheduled event.
+enum class EventKind : std::uint8_t {
+    None,        // stopped: nothing scheduled
+    Disk,        // contact with disk `partner` (moving or stopped when predicted)
+    Floor,       // contact with the floor y = 0
+    LeftWall,    // contact with the wall x = 0
+    RightWall,   // contact with the wall x = width
+    CrossLeft,   // the centre leaves its cell through its left edge
+    CrossRight,  // ... right edge
+    CrossDown,   // ... lower edge
+    CrossUp,     // ... upper edge
+};
+
+// Partner codes of the bodies that are not disks (for the same-partner count).
+constexpr int kFloorId = -1, kLeftWallId = -2, kRightWallId = -3;
+
+// The state of one disk at its own local time t (Lubachevsky): position r,
+// velocity v and spin w at time t; between events it flies a parabola.
+struct Disk {
+    Vec2 r, v;
+    double w = 0, t = 0;
+    std::uint32_t count = 0;  // bumped at every change of velocity: invalidates predictions
+    int cell = 0, next = -1, prev = -1;  // cell list links
+    bool stopped = false;
+    // the scheduled event (its time lives in the EventTree)
+    EventKind kind = EventKind::None;
+    int partner = 0;
+    std::uint32_t partnerCount = 0;
+};
+
+// Bookkeeping of the stopping rules, per disk.
+struct History {
+    double lastCollision = -1.0;
+    int quiet = 0;            // consecutive collisions below both energy thresholds
+    int ringSize = 0;         // how many of the last zenoCollisions times are in the ring
+    int ringHead = 0;         // index of the oldest entry
+    int lastPartner = 0;      // partner code of the last collision
+    int samePartner = 0;      // consecutive collisions with that partner
+    int slowdowns = 0;        // Zeno triggers in the current run
+};
+
+class Settler {
+public:
+    Settler(DiskSet& set, double d, const Container& box, const Grains& grains,
+            const StoppingRules& rules, bool check)
+        : set_(set), d_(d), width_(box.width), grains_(grains), rules_(rules), check_(check),
+          n_(set.size()), disks_(n_), history_(n_), ring_(static_cast<std::size_t>(n_) * rules.zenoCollisions),
+          tree_(std::max(n_, 1)) {
+        inertia_ = kInertiaFactor * 0.25 * d * d;
+        nx_ = std::max(1, static_cast<int>(std::floor(width_ / d)));
+        if (width_ / nx_ <= d && nx_ > 1) --nx_;
+        cellSize_ = width_ / nx_;
+        double top = 0;
+        for (const auto& p : set.position) top = std::max(top, p.y);
+        ny_ = static_cast<int>(std::floor(top / cellSize_)) + 2;
+        head_.assign(static_cast<std::size_t>(nx_) * ny_, -1);
+        for (int i = 0; i < n_; ++i) {
+            Disk& a = disks_[i];
+            a.r = set.position[i];
+            a.v = set.velocity[i];
+            a.w = set.spin[i];
+            insertIntoCell(i, cellOf(a.r));
+        }
+    }
+
+    SettleStats run() {
+        for (int i = 0; i < n_; ++i) predict(i);
+        while (true) {
+            const int i = tree_.first();
+            const double t = tree_.firstTime();
+            if (t == kNever) break;
+            if (stats_.events >= rules_.eventBudget) break;
+            ++stats_.events;
+            now_ = t;
+            execute(i);
+            if (check_) checkState();
+        }
+        return finish();
+    }
+
+private:
+    // ---- kinematics -------------------------------------------------------
+    // Stopped disks are immovable (their v is zero and gravity is off).
+    Vec2 positionNow(const Disk& a) const {
+        if (a.stopped) return a.r;
+        const double dt = now_ - a.t;
+        return {a.r.x + a.v.x * dt, a.r.y + a.v.y * dt - 0.5 * dt * dt};
+    }
+    Vec2 velocityNow(const Disk& a) const {
+        return a.stopped ? Vec2{} : Vec2{a.v.x, a.v.y - (now_ - a.t)};
+    }
+    void advance(Disk& a) {
+        if (a.stopped) return;
+        a.r = positionNow(a);
+        a.v = velocityNow(a);
+        a.t = now_;
+    }
+
+    // ---- cells ------------------------------------------------------------
+    // Square cells of side >= d; the top row reaches up without bound, so a
+    // disk can fly as high as it likes.
+    int cellOf(Vec2 r) const {
+        const int cx = std::clamp(static_cast<int>(std::floor(r.x / cellSize_)), 0, nx_ - 1);
+        const int cy = std::clamp(static_cast<int>(std::floor(r.y / cellSize_)), 0, ny_ - 1);
+        return cy * nx_ + cx;
+    }
+    void insertIntoCell(int i, int c) {
+        Disk& a = disks_[i];
+        a.cell = c;
+        a.prev = -1;
+        a.next = head_[c];
+        if (a.next >= 0) disks_[a.next].prev = i;
+        head_[c] = i;
+    }
+    void removeFromCell(int i) {
+        Disk& a = disks_[i];
+        if (a.prev >= 0) disks_[a.prev].next = a.next; else head_[a.cell] = a.next;
+        if (a.next >= 0) disks_[a.next].prev = a.prev;
+    }
+    void moveToCell(int i, int c) {
+        if (c == disks_[i].cell) return;
+        removeFromCell(i);
+        insertIntoCell(i, c);
+    }
+
+    // ---- prediction -------------------------------------------------------
+    // Schedules the first event of disk i after now: the earliest of its cell
+    // crossing, its wall contacts and its contacts with the disks of the 3 x 3
+    // cells around it. The crossing bounds the horizon of the search.
+    void predict(int i) {
+        Disk& a = disks_[i];
+        if (a.stopped) {
+            a.kind = EventKind::None;
+            tree_.set(i, kNever);
+            return;
+        }
+        const Vec2 r = positionNow(a), v = velocityNow(a);
+        const int cx = a.cell % nx_, cy = a.cell / nx_;
+        double best = kNever;
+        EventKind kind = EventKind::None;
+        auto consider = [&](double tau, EventKind k) {
+            if (tau < best) { best = tau; kind = k; }
+        };
+        // cell edges (none at the outer edges of the grid)
+        if (v.x < 0 && cx > 0) consider(std::max(0.0, (cx * cellSize_ - r.x) / v.x), EventKind::CrossLeft);
+        if (v.x > 0 && cx < nx_ - 1) consider(std::max(0.0, ((cx + 1) * cellSize_ - r.x) / v.x), EventKind::CrossRight);
+        if (cy > 0) consider(fallTime(r.y - cy * cellSize_, v.y), EventKind::CrossDown);
+        if (cy < ny_ - 1) consider(riseTime((cy + 1) * cellSize_ - r.y, v.y), EventKind::CrossUp);
+        // walls
+        const double half = 0.5 * d_;
+        consider(floorContactTime(r.y - half, v.y), EventKind::Floor);
+        consider(wallContactTime(r.x - half, -v.x), EventKind::LeftWall);
+        consider(wallContactTime(width_ - half - r.x, v.x), EventKind::RightWall);
+        // disks
+        int partner = 0;
+        std::uint32_t partnerCount = 0;
+        for (int y = std::max(cy - 1, 0); y <= std::min(cy + 1, ny_ - 1); ++y) {
+            for (int x = std::max(cx - 1, 0); x <= std::min(cx + 1, nx_ - 1); ++x) {
+                for (int j = head_[y * nx_ + x]; j >= 0; j = disks_[j].next) {
+                    if (j == i) continue;
+                    const Disk& b = disks_[j];
+                    const double tau = b.stopped
+                                           ? obstacleContactTime(r - b.r, v, d_, best)
+                                           : pairContactTime(r - positionNow(b), v - velocityNow(b), d_);
+                    if (tau < best) {
+                        best = tau;
+                        kind = EventKind::Disk;
+                        partner = j;
+                        partnerCount = b.count;
+                    }
+                }
+            }
+        }
+        a.kind = kind;
+        a.partner = partner;
+        a.partnerCount = partnerCount;
+        tree_.set(i, now_ + best);
+    }
+
+    // ---- events -----------------------------------------------------------
+    void execute(int i) {
+        Disk& a = disks_[i];
+        switch (a.kind) {
+            case EventKind::Disk: {
+                const int j = a.partner;
+                if (disks_[j].count != a.partnerCount) {  // the partner changed course
+                    ++stats_.stalePredictions;
+                    predict(i);
+                    return;
+                }
+                if (disks_[j].stopped) collideWithStopped(i, j); else collidePair(i, j);
+                return;
+            }
+            case EventKind::Floor: collideWithWall(i, {0, 1}, kFloorId); return;
+            case EventKind::LeftWall: collideWithWall(i, {1, 0}, kLeftWallId); return;
+            case EventKind::RightWall: collideWithWall(i, {-1, 0}, kRightWallId); return;
+            case EventKind::CrossLeft: crossCell(i, -1); return;
+            case EventKind::CrossRight: crossCell(i, +1); return;
+            case EventKind::CrossDown: crossCell(i, -nx_); return;
+            case EventKind::CrossUp: crossCell(i, +nx_); return;
+            case EventKind::None: break;
+        }
+        throw std::logic_error("settle: a disk without an event came up");
+    }
+
+    void crossCell(int i, int step) {
+        ++stats_.cellCrossings;
+        moveToCell(i, disks_[i].cell + step);
+        predict(i);
+    }
+
+    void noteOverlap(double overlap) { stats_.maxOverlap = std::max(stats_.maxOverlap, overlap); }
+
+    void collidePair(int i, int j) {
+        Disk& a = disks_[i];
+        Disk& b = disks_[j];
+        advance(a);
+        advance(b);
+        const Vec2 dr = a.r - b.r;
+        const double dist = norm(dr);
+        noteOverlap(d_ - dist);
+        const Vec2 n = (1.0 / dist) * dr;
+        const Kick k = collideDisks(grains_, d_, n, a.v, b.v, a.w, b.w);
+        a.v += k.dv1; a.w += k.dw1; ++a.count;
+        b.v += k.dv2; b.w += k.dw2; ++b.count;
+        ++stats_.diskCollisions;
+        afterCollision(i, j, false, n);
+        afterCollision(j, i, false, -n);
+        predict(i);
+        predict(j);
+    }
+
+    void collideWithStopped(int i, int j) {
+        Disk& a = disks_[i];
+        advance(a);
+        const Vec2 dr = a.r - disks_[j].r;
+        const double dist = norm(dr);
+        noteOverlap(d_ - dist);
+        const Vec2 n = (1.0 / dist) * dr;
+        const Kick k = collideWithImmovable(grains_, d_, n, a.v, a.w);
+        a.v += k.dv1; a.w += k.dw1; ++a.count;
+        ++stats_.obstacleCollisions;
+        afterCollision(i, j, true, n);
+        predict(i);
+    }
+
+    void collideWithWall(int i, Vec2 n, int wallId) {
+        Disk& a = disks_[i];
+        advance(a);
+        const double gap = wallId == kFloorId ? a.r.y : wallId == kLeftWallId ? a.r.x : width_ - a.r.x;
+        noteOverlap(0.5 * d_ - gap);
+        const Kick k = collideWithImmovable(grains_, d_, n, a.v, a.w);
+        a.v += k.dv1; a.w += k.dw1; ++a.count;
+        ++stats_.wallCollisions;
+        afterCollision(i, wallId, true, n);
+        predict(i);
+    }
+
+    // ---- stopping rules ---------------------------------------------------
+    // Called for each moving participant just after its collision with the
+    // body `partner` (disk index or wall code); n points from that body into
+    // disk i.
+    void afterCollision(int i, int partner, bool partnerImmovable, Vec2 n) {
+        Disk& a = disks_[i];
+        History& h = history_[i];
+        if (h.lastCollision >= 0 && now_ - h.lastCollision >= rules_.zenoSpan) h.slowdowns = 0;
+        h.lastCollision = now_;
+        h.samePartner = partner == h.lastPartner ? h.samePartner + 1 : 1;
+        h.lastPartner = partner;
+
+        const double eTrans = 0.5 * norm2(a.v), eRot = 0.5 * inertia_ * a.w * a.w;
+        h.quiet = (eTrans < rules_.energyTranslational && eRot < rules_.energyRotational) ? h.quiet + 1 : 0;
+        if (h.quiet >= rules_.quietCollisions) {
+            stop(i);
+            ++stats_.stoppedByEnergy;
+            return;
+        }
+
+        // Zeno rule: the ring holds the times of the last zenoCollisions collisions.
+        const int K = rules_.zenoCollisions;
+        double* ring = &ring_[static_cast<std::size_t>(i) * K];
+        if (h.ringSize < K) {
+            ring[(h.ringHead + h.ringSize++) % K] = now_;
+        } else {
+            ring[h.ringHead] = now_;
+            h.ringHead = (h.ringHead + 1) % K;
+        }
+        if (h.ringSize < K || now_ - ring[h.ringHead] >= rules_.zenoSpan) return;
+        h.ringSize = 0;
+        h.ringHead = 0;
+        if (++h.slowdowns > rules_.maxSlowdowns) {
+            stop(i);
+            ++stats_.stoppedOutright;
+            return;
+        }
+        if (h.slowdowns == 1 && partnerImmovable && h.samePartner >= K && detach(i, partner, n)) {
+            ++stats_.detachments;
+            return;
+        }
+        a.v *= 1.0 / 3.0;
+        a.w *= 1.0 / 3.0;
+        ++a.count;
+        ++stats_.zenoSlowdowns;
+    }
+
+    // A stopped disk schedules nothing, so the moving disks around it, whose
+    // predictions assumed it flies on, must look again: it is now an obstacle.
+    void stop(int i) {
+        Disk& a = disks_[i];
+        a.v = {};
+        a.w = 0;
+        a.stopped = true;
+        ++a.count;
+        const int cx = a.cell % nx_, cy = a.cell / nx_;
+        for (int y = std::max(cy - 1, 0); y <= std::min(cy + 1, ny_ - 1); ++y)
+            for (int x = std::max(cx - 1, 0); x <= std::min(cx + 1, nx_ - 1); ++x)
+                for (int j = head_[y * nx_ + x]; j >= 0; j = disks_[j].next)
+                    if (j != i && !disks_[j].stopped) predict(j);
+    }
+
+    // Moves disk i away from the immovable body along n by the largest s in
+    // detachMove * d * {1, 1/2, 1/4, ...} (down to 1e-3 of it) such that its
+    // gap to every other disk and wall is at least s (its gap to the body);
+    // s is also limited so that the potential energy gained does not exceed
+    // the translational kinetic energy, which pays for it. Returns false when
+    // no such move exists.
+    bool detach(int i, int partner, Vec2 n) {
+        Disk& a = disks_[i];
+        const double eTrans = 0.5 * norm2(a.v);
+        double s = rules_.detachMove * d_;
+        if (n.y > 0) s = std::min(s, eTrans / n.y);
+        const double sMin = 1e-3 * rules_.detachMove * d_;
+        const double half = 0.5 * d_;
+        for (; s >= sMin; s *= 0.5) {
+            const Vec2 r = a.r + s * n;
+            bool free = true;
+            if (partner != kFloorId && r.y - half < s) free = false;
+            if (partner != kLeftWallId && r.x - half < s) free = false;
+            if (partner != kRightWallId && width_ - half - r.x < s) free = false;
+            const int c = cellOf(r), cx = c % nx_, cy = c / nx_;
+            for (int y = std::max(cy - 2, 0); free && y <= std::min(cy + 2, ny_ - 1); ++y)
+                for (int x = std::max(cx - 2, 0); free && x <= std::min(cx + 2, nx_ - 1); ++x)
+                    for (int j = head_[y * nx_ + x]; free && j >= 0; j = disks_[j].next)
+                        if (j != i && j != partner && norm(r - positionNow(disks_[j])) - d_ < s) free = false;
+            if (!free) continue;
+            if (n.y > 0 && eTrans > 0) a.v *= std::sqrt(std::max(0.0, 1.0 - s * n.y / eTrans));
+            a.r = r;
+            ++a.count;
+            moveToCell(i, cellOf(r));
+            return true;
+        }
+        return false;
+    }
+
+    // ---- end and checks ---------------------------------------------------
+    SettleStats finish() {
+        stats_.atRest = true;
+        stats_.stillMoving = 0;
+        for (int i = 0; i < n_; ++i) {
+            Disk& a = disks_[i];
+            if (!a.stopped) {
+                ++stats_.stillMoving;
+                stats_.atRest = false;
+                advance(a);
+            }
+            set_.position[i] = a.r;
+            set_.velocity[i] = a.v;
+            set_.spin[i] = a.w;
+        }
+        stats_.duration = now_;
+        return stats_;
+    }
+
+    [[noreturn]] void fail(const std::string& what) const {
+        std::ostringstream s;
+        s.precision(17);
+        s << "settle check failed after event " << stats_.events << " at t = " << now_ << ": " << what;
+        throw std::logic_error(s.str());
+    }
+
+    // Brute force over all pairs: no overlap beyond 1e-9 d, and no contact
+    // earlier than the calendar's next event.
+    void checkState() const {
+        const double tol = 1e-9 * d_;
+        const double next = tree_.firstTime();
+        const double horizon = next - now_;
+        for (int i = 0; i < n_; ++i) {
+            const Disk& a = disks_[i];
+            const Vec2 r = positionNow(a), v = velocityNow(a);
+            if (!std::isfinite(r.x) || !std::isfinite(r.y) || !std::isfinite(v.x) ||
+                !std::isfinite(v.y) || !std::isfinite(a.w))
+                fail("disk " + std::to_string(i) + " is not finite");
+            if (r.y < 0.5 * d_ - tol || r.x < 0.5 * d_ - tol || r.x > width_ - 0.5 * d_ + tol)
+                fail("disk " + std::to_string(i) + " is outside the container");
+            const int cx = a.cell % nx_, cy = a.cell / nx_;
+            if ((cx > 0 && r.x < cx * cellSize_ - tol) || (cx < nx_ - 1 && r.x > (cx + 1) * cellSize_ + tol) ||
+                (cy > 0 && r.y < cy * cellSize_ - tol) || (cy < ny_ - 1 && r.y > (cy + 1) * cellSize_ + tol))
+                fail("disk " + std::to_string(i) + " is outside its cell");
+            for (int j = i + 1; j < n_; ++j) {
+                const Disk& b = disks_[j];
+                const Vec2 rb = positionNow(b);
+                if (d_ - norm(r - rb) > tol)
+                    fail("disks " + std::to_string(i) + " and " + std::to_string(j) + " overlap by " +
+                         std::to_string((d_ - norm(r - rb)) / d_) + " d");
+                if (a.stopped && b.stopped) continue;
+                // A contact before the next event is a missed collision if
+                // the disks would then overlap by more than the tolerance
+                // (grazing contacts are ill-conditioned in time, not in space).
+                const Vec2 vb = velocityNow(b);
+                double tau;
+                if (!a.stopped && !b.stopped) tau = pairContactTime(r - rb, v - vb, d_);
+                else if (b.stopped) tau = obstacleContactTime(r - rb, v, d_, horizon);
+                else tau = obstacleContactTime(rb - r, vb, d_, horizon);
+                if (!(tau < horizon)) continue;
+                auto gravity = [](const Disk& c, double s) { return c.stopped ? 0.0 : 0.5 * s * s; };
+                double worst = 0;
+                for (int k = 0; k <= 16; ++k) {
+                    const double s = tau + (horizon - tau) * k / 16.0;
+                    const Vec2 pa = r + s * v - Vec2{0, gravity(a, s)};
+                    const Vec2 pb = rb + s * vb - Vec2{0, gravity(b, s)};
+                    worst = std::max(worst, d_ - norm(pa - pb));
+                }
+                if (worst > tol) {
+                    std::ostringstream m;
+                    m.precision(17);
+                    m << "disks " << i << " and " << j << " touch at +" << tau << " before the next event at +"
+                      << horizon << " and overlap by " << worst / d_ << " d (missed collision); stopped "
+                      << a.stopped << b.stopped << ", events " << static_cast<int>(a.kind) << " "
+                      << static_cast<int>(b.kind) << ", partners " << a.partner << " " << b.partner;
+                    fail(m.str());
+                }
+            }
+        }
+    }
+
+    DiskSet& set_;
+    const double d_, width_;
+    const Grains grains_;
+    const StoppingRules rules_;
+    const bool check_;
+    const int n_;
+    double inertia_ = 0;
+    int nx_ = 1, ny_ = 1;
+    double cellSize_ = 1;
+    std::vector<int> head_;
+    std::vector<Disk> disks_;
+    std::vector<History> history_;
+    std::vector<double> ring_;
+    EventTree tree_;
+    double now_ = 0;
+    SettleStats stats_;
+};
+
+}  // namespace
+
+SettleStats settleUntilAtRest(DiskSet& disks, double d, const Container& box, const Grains& grains,
+                              const StoppingRules& rules, bool checkEveryEvent) {
+    if (disks.size() == 0) {
+        SettleStats s;
+        s.atRest = true;
+        return s;
+    }
+    return Settler(disks, d, box, grains, rules, checkEveryEvent).run();
+}
+
+}  // namespace tapsim

@@ -1,0 +1,82 @@
+#include "TapCycle.h"
+
+#include <cmath>
+#include <string>
+
+#include "Errors.h"
+
+namespace tapsim {
+
+std::vector<Vec2> randomInsertion(const Scene& scene, RandomStream& rng) {
+    const double d = scene.d, half = 0.5 * d;
+    const double width = scene.box.width, height = scene.fillHeight;
+    const int nx = std::max(1, static_cast<int>(width / d)), ny = std::max(1, static_cast<int>(height / d));
+    const double cx = width / nx, cy = height / ny;  // cells of side >= d
+    std::vector<std::vector<int>> cells(static_cast<std::size_t>(nx) * ny);
+    std::vector<Vec2> placed;
+    placed.reserve(scene.N);
+    const std::int64_t maxAttempts = 10'000LL * scene.N;
+    std::int64_t attempts = 0;
+    while (static_cast<int>(placed.size()) < scene.N) {
+        if (++attempts > maxAttempts)
+            throw InputError("random insertion placed only " + std::to_string(placed.size()) + " of " +
+                             std::to_string(scene.N) + " disks in " + std::to_string(maxAttempts) +
+                             " attempts: lower N or raise box.fill_height");
+        const Vec2 p{rng.uniform(half, width - half), rng.uniform(half, height - half)};
+        const int ix = std::min(nx - 1, static_cast<int>(p.x / cx));
+        const int iy = std::min(ny - 1, static_cast<int>(p.y / cy));
+        bool free = true;
+        for (int y = std::max(iy - 1, 0); free && y <= std::min(iy + 1, ny - 1); ++y)
+            for (int x = std::max(ix - 1, 0); free && x <= std::min(ix + 1, nx - 1); ++x)
+                for (int j : cells[static_cast<std::size_t>(y) * nx + x])
+                    if (norm2(p - placed[j]) < d * d) { free = false; break; }
+        if (!free) continue;
+        cells[static_cast<std::size_t>(iy) * nx + ix].push_back(static_cast<int>(placed.size()));
+        placed.push_back(p);
+    }
+    return placed;
+}
+
+void dilate(DiskSet& disks, double xi) {
+    for (auto& p : disks.position) p.y *= 1.0 + xi;
+}
+
+void randomKick(DiskSet& disks, double xi, double meanHeight, double d, RandomStream& rng) {
+    const double inertia = kInertiaFactor * 0.25 * d * d;
+    const double dEp = xi * meanHeight;  // m = g = 1
+    const double vT = std::sqrt(2.0 * dEp), wT = std::sqrt(2.0 * dEp / inertia);
+    Vec2 mean{};
+    for (int i = 0; i < disks.size(); ++i) {
+        disks.velocity[i].x = rng.uniform(-2.0 * vT, 2.0 * vT);
+        disks.velocity[i].y = rng.uniform(-2.0 * vT, 2.0 * vT);
+        disks.spin[i] = rng.uniform(-2.0 * wT, 2.0 * wT);
+        mean += disks.velocity[i];
+    }
+    mean *= 1.0 / disks.size();
+    for (auto& v : disks.velocity) v -= mean;
+}
+
+double centreOfMassHeight(const std::vector<Vec2>& positions) {
+    double s = 0;
+    for (const auto& p : positions) s += p.y;
+    return positions.empty() ? 0.0 : s / static_cast<double>(positions.size());
+}
+
+SettleStats settleFromInsertion(DiskSet& disks, const Scene& scene, std::uint64_t seed,
+                                bool checkEveryEvent) {
+    RandomStream rng(seed, StreamPurpose::Insertion, 0);
+    disks = DiskSet(randomInsertion(scene, rng));
+    return settleUntilAtRest(disks, scene.d, scene.box, scene.grains, scene.stopping, checkEveryEvent);
+}
+
+SettleStats applyTap(DiskSet& disks, const Scene& scene, std::uint64_t seed, int tap,
+                     bool checkEveryEvent) {
+    const double xi = scene.xiAt(tap);
+    const double meanHeight = centreOfMassHeight(disks.position);
+    dilate(disks, xi);
+    RandomStream rng(seed, StreamPurpose::Kick, static_cast<std::uint64_t>(tap));
+    randomKick(disks, xi, meanHeight, scene.d, rng);
+    return settleUntilAtRest(disks, scene.d, scene.box, scene.grains, scene.stopping, checkEveryEvent);
+}
+
+}  // namespace tapsim
