@@ -4,8 +4,10 @@ add_library(tapsim_engine STATIC
   FlightTimes.cpp
   Grains.cpp
   JsonReader.cpp
+  RunFile.cpp
   Scene.cpp
   Settler.cpp
+  Sha256.cpp
   TapCycle.cpp
 )
 target_include_directories(tapsim_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

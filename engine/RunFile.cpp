@@ -1,0 +1,312 @@
+#include "RunFile.h"
+
+#include <bit>
+#include <cstdio>
+#include <cstring>
+#include <stdexcept>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <sqlite3.h>
+
+#include "Errors.h"
+#include "ModelVersion.h"
+#include "Sha256.h"
+
+namespace tapsim {
+
+namespace {
+
+const char* kSchema = R"sql(
+CREATE TABLE run (key TEXT PRIMARY KEY, value TEXT NOT NULL);
+CREATE TABLE taps (
+  tap INTEGER PRIMARY KEY,          -- -1 settled from rest, 0 zero tap, then 1, 2, ...
+  xi REAL NOT NULL,                 -- intensity of this tap (dimensionless)
+  events INTEGER NOT NULL,          -- events taken from the calendar, all kinds
+  disk_collisions INTEGER NOT NULL, -- moving with moving disk
+  obstacle_collisions INTEGER NOT NULL, -- moving with stopped disk
+  wall_collisions INTEGER NOT NULL, -- floor and side walls
+  cell_crossings INTEGER NOT NULL,
+  stale_predictions INTEGER NOT NULL,
+  zeno_slowdowns INTEGER NOT NULL,
+  detachments INTEGER NOT NULL,
+  stopped_by_energy INTEGER NOT NULL,
+  stopped_outright INTEGER NOT NULL,
+  max_overlap REAL NOT NULL,        -- largest overlap at a contact, in units of d
+  settle_time REAL NOT NULL,        -- simulated time to rest, sqrt(L/g)
+  com_height REAL NOT NULL          -- mean centre height, L
+);
+CREATE TABLE snapshots (tap INTEGER PRIMARY KEY, positions BLOB NOT NULL);
+CREATE TABLE state (id INTEGER PRIMARY KEY CHECK (id = 0), tap INTEGER NOT NULL, positions BLOB NOT NULL);
+CREATE TABLE timings (tap INTEGER PRIMARY KEY, cpu_seconds REAL NOT NULL, host TEXT NOT NULL);
+)sql";
+
+// One prepared statement, finalized on scope exit.
+class Statement {
+public:
+    Statement(sqlite3* db, const std::string& sql, const std::string& where) : db_(db) {
+        if (sqlite3_prepare_v2(db, sql.c_str(), -1, &s_, nullptr) != SQLITE_OK)
+            throw InputError(where + ": " + sqlite3_errmsg(db) + " (is it a tapsim run file?)");
+    }
+    ~Statement() { sqlite3_finalize(s_); }
+    Statement(const Statement&) = delete;
+    Statement& operator=(const Statement&) = delete;
+    void bind(int k, std::int64_t v) { sqlite3_bind_int64(s_, k, v); }
+    void bind(int k, double v) { sqlite3_bind_double(s_, k, v); }
+    void bind(int k, const std::string& v) {
+        sqlite3_bind_text(s_, k, v.data(), static_cast<int>(v.size()), SQLITE_TRANSIENT);
+    }
+    void bindBlob(int k, const std::string& v) {
+        sqlite3_bind_blob(s_, k, v.data(), static_cast<int>(v.size()), SQLITE_TRANSIENT);
+    }
+    bool step() {
+        const int rc = sqlite3_step(s_);
+        if (rc == SQLITE_ROW) return true;
+        if (rc == SQLITE_DONE) return false;
+        throw std::runtime_error(std::string("sqlite: ") + sqlite3_errmsg(db_));
+    }
+    sqlite3_stmt* get() { return s_; }
+    std::int64_t integer(int c) { return sqlite3_column_int64(s_, c); }
+    std::string text(int c) {
+        const auto* p = sqlite3_column_blob(s_, c);
+        return p ? std::string(static_cast<const char*>(p), sqlite3_column_bytes(s_, c)) : std::string();
+    }
+
+private:
+    sqlite3* db_;
+    sqlite3_stmt* s_ = nullptr;
+};
+
+bool fileExists(const std::string& path) {
+    struct stat st{};
+    return stat(path.c_str(), &st) == 0;
+}
+
+std::string hostName() {
+    char buf[256] = {};
+    gethostname(buf, sizeof buf - 1);
+    return buf;
+}
+
+void appendLittleEndian(std::string& out, std::uint64_t bits) {
+    for (int k = 0; k < 8; ++k) out += static_cast<char>((bits >> (8 * k)) & 0xff);
+}
+
+std::uint64_t readLittleEndian(const char* p) {
+    std::uint64_t bits = 0;
+    for (int k = 0; k < 8; ++k) bits |= std::uint64_t(static_cast<unsigned char>(p[k])) << (8 * k);
+    return bits;
+}
+
+}  // namespace
+
+std::string encodePositions(const std::vector<Vec2>& positions) {
+    std::string out;
+    out.reserve(positions.size() * 16);
+    for (const auto& p : positions) {
+        appendLittleEndian(out, std::bit_cast<std::uint64_t>(p.x));
+        appendLittleEndian(out, std::bit_cast<std::uint64_t>(p.y));
+    }
+    return out;
+}
+
+std::vector<Vec2> decodePositions(const std::string& blob, const std::string& where) {
+    if (blob.size() % 16 != 0)
+        throw InputError(where + ": positions blob of " + std::to_string(blob.size()) +
+                         " bytes is not a whole number of (x, y) doubles");
+    std::vector<Vec2> out(blob.size() / 16);
+    for (std::size_t i = 0; i < out.size(); ++i) {
+        out[i].x = std::bit_cast<double>(readLittleEndian(blob.data() + 16 * i));
+        out[i].y = std::bit_cast<double>(readLittleEndian(blob.data() + 16 * i + 8));
+    }
+    return out;
+}
+
+RunFile::RunFile(const std::string& path) : RunFile(path, path, false) {}
+
+RunFile::RunFile(const std::string& path, const std::string& openPath, bool create)
+    : path_(path), openPath_(openPath) {
+    if (!create && !fileExists(openPath))
+        throw InputError(path + ": no such run file (create it with `settle`)");
+    const int flags = SQLITE_OPEN_READWRITE | (create ? SQLITE_OPEN_CREATE : 0);
+    if (sqlite3_open_v2(openPath.c_str(), &db_, flags, nullptr) != SQLITE_OK) {
+        const std::string msg = db_ ? sqlite3_errmsg(db_) : "out of memory";
+        sqlite3_close(db_);
+        throw InputError(path + ": cannot open as SQLite: " + msg);
+    }
+    sqlite3_busy_timeout(db_, 10000);
+    if (create) return;
+    try {
+        exec("PRAGMA synchronous = NORMAL");
+        const std::string format = metaValue("format");
+        if (format != kRunFormat)
+            throw InputError(path + ": run format \"" + format + "\", this program reads \"" + kRunFormat + "\"");
+        scene_ = parseScene(metaValue("scene"), path + " (its stored scene)");
+        runIndex_ = std::stoi(metaValue("run_index"));
+        seed_ = std::stoull(metaValue("seed"));
+    } catch (...) {
+        sqlite3_close(db_);
+        throw;
+    }
+}
+
+RunFile::~RunFile() { sqlite3_close(db_); }
+
+RunFile::RunFile(RunFile&& o) noexcept
+    : path_(std::move(o.path_)), openPath_(std::move(o.openPath_)), db_(o.db_), scene_(std::move(o.scene_)),
+      runIndex_(o.runIndex_), seed_(o.seed_) {
+    o.db_ = nullptr;
+}
+
+void RunFile::exec(const std::string& sql) const {
+    char* err = nullptr;
+    if (sqlite3_exec(db_, sql.c_str(), nullptr, nullptr, &err) != SQLITE_OK) {
+        const std::string msg = err ? err : "unknown error";
+        sqlite3_free(err);
+        throw InputError(path_ + ": " + msg + " (is it a tapsim run file?)");
+    }
+}
+
+std::string RunFile::metaValue(const std::string& key) const {
+    Statement s(db_, "SELECT value FROM run WHERE key = ?", path_);
+    s.bind(1, key);
+    if (!s.step()) throw InputError(path_ + ": table run has no key \"" + key + "\" (not a complete run file)");
+    return s.text(0);
+}
+
+std::string RunFile::modelVersion() const { return metaValue("model_version"); }
+
+RunFile RunFile::create(const std::string& path, const Scene& scene, int runIndex, std::uint64_t seed) {
+    if (fileExists(path)) throw InputError(path + ": exists already; remove it or choose another name");
+    const std::string tmp = path + ".tmp";
+    std::remove(tmp.c_str());
+    std::remove((tmp + "-journal").c_str());
+    RunFile f(path, tmp, true);
+    f.scene_ = scene;
+    f.runIndex_ = runIndex;
+    f.seed_ = seed;
+    f.exec("PRAGMA synchronous = NORMAL");
+    f.exec(std::string("BEGIN; ") + kSchema);
+    Statement s(f.db_, "INSERT INTO run (key, value) VALUES (?, ?)", path);
+    const std::pair<const char*, std::string> rows[] = {
+        {"format", kRunFormat},
+        {"model_version", kModelVersion},
+        {"scene", canonicalJson(scene.source)},
+        {"run_index", std::to_string(runIndex)},
+        {"seed", std::to_string(seed)},
+    };
+    for (const auto& [k, v] : rows) {
+        sqlite3_reset(s.get());
+        s.bind(1, std::string(k));
+        s.bind(2, v);
+        s.step();
+    }
+    f.exec("COMMIT");
+    return f;
+}
+
+void RunFile::publish() {
+    if (openPath_ == path_) return;
+    sqlite3_close(db_);
+    db_ = nullptr;
+    if (std::rename(openPath_.c_str(), path_.c_str()) != 0)
+        throw std::runtime_error("cannot rename " + openPath_ + " to " + path_);
+    openPath_ = path_;
+    if (sqlite3_open_v2(path_.c_str(), &db_, SQLITE_OPEN_READWRITE, nullptr) != SQLITE_OK)
+        throw std::runtime_error(path_ + ": cannot reopen after renaming");
+}
+
+void RunFile::appendTap(const TapRecord& r, const std::vector<Vec2>& positions) {
+    const std::string blob = encodePositions(positions);
+    exec("BEGIN IMMEDIATE");
+    try {
+        Statement t(db_,
+                    "INSERT INTO taps VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)", path_);
+        const SettleStats& s = r.stats;
+        t.bind(1, std::int64_t{r.tap});
+        t.bind(2, r.xi);
+        const std::int64_t counts[] = {s.events, s.diskCollisions, s.obstacleCollisions, s.wallCollisions,
+                                       s.cellCrossings, s.stalePredictions, s.zenoSlowdowns, s.detachments,
+                                       s.stoppedByEnergy, s.stoppedOutright};
+        for (int k = 0; k < 10; ++k) t.bind(3 + k, counts[k]);
+        t.bind(13, s.maxOverlap / scene_.d);
+        t.bind(14, s.duration);
+        t.bind(15, r.comHeight);
+        t.step();
+        if (scene_.keepsPositionsAt(r.tap)) {
+            Statement k(db_, "INSERT INTO snapshots VALUES (?, ?)", path_);
+            k.bind(1, std::int64_t{r.tap});
+            k.bindBlob(2, blob);
+            k.step();
+        }
+        Statement st(db_, "INSERT OR REPLACE INTO state VALUES (0, ?, ?)", path_);
+        st.bind(1, std::int64_t{r.tap});
+        st.bindBlob(2, blob);
+        st.step();
+        Statement tm(db_, "INSERT INTO timings VALUES (?, ?, ?)", path_);
+        tm.bind(1, std::int64_t{r.tap});
+        tm.bind(2, r.cpuSeconds);
+        tm.bind(3, hostName());
+        tm.step();
+    } catch (...) {
+        exec("ROLLBACK");
+        throw;
+    }
+    exec("COMMIT");
+}
+
+int RunFile::lastTap() const {
+    Statement s(db_, "SELECT tap FROM state WHERE id = 0", path_);
+    return s.step() ? static_cast<int>(s.integer(0)) : -2;
+}
+
+std::vector<Vec2> RunFile::statePositions() const {
+    Statement s(db_, "SELECT positions FROM state WHERE id = 0", path_);
+    if (!s.step()) throw InputError(path_ + ": holds no complete tap");
+    return decodePositions(s.text(0), path_ + ": state");
+}
+
+std::vector<int> RunFile::keptTaps() const {
+    Statement s(db_, "SELECT tap FROM snapshots ORDER BY tap", path_);
+    std::vector<int> taps;
+    while (s.step()) taps.push_back(static_cast<int>(s.integer(0)));
+    return taps;
+}
+
+std::vector<Vec2> RunFile::snapshot(int tap) const {
+    Statement s(db_, "SELECT positions FROM snapshots WHERE tap = ?", path_);
+    s.bind(1, std::int64_t{tap});
+    if (!s.step())
+        throw InputError(path_ + ": no positions kept at tap " + std::to_string(tap) +
+                         " (the scene's keep_positions decides which taps are kept)");
+    return decodePositions(s.text(0), path_ + ": snapshot of tap " + std::to_string(tap));
+}
+
+std::string RunFile::resultsDigest() const {
+    Sha256 h;
+    const char* tables[][2] = {{"run", "key"}, {"taps", "tap"}, {"snapshots", "tap"}, {"state", "id"}};
+    for (const auto& [table, key] : tables) {
+        h.update(std::string(table) + '\0');
+        Statement s(db_, std::string("SELECT * FROM ") + table + " ORDER BY " + key, path_);
+        const int columns = sqlite3_column_count(s.get());
+        while (s.step()) {
+            for (int c = 0; c < columns; ++c) {
+                const int type = sqlite3_column_type(s.get(), c);
+                std::string cell(1, static_cast<char>(type));
+                if (type == SQLITE_INTEGER) {
+                    appendLittleEndian(cell, static_cast<std::uint64_t>(s.integer(c)));
+                } else if (type == SQLITE_FLOAT) {
+                    appendLittleEndian(cell, std::bit_cast<std::uint64_t>(sqlite3_column_double(s.get(), c)));
+                } else if (type != SQLITE_NULL) {
+                    const std::string v = s.text(c);
+                    appendLittleEndian(cell, v.size());
+                    cell += v;
+                }
+                h.update(cell);
+            }
+        }
+    }
+    return h.hexDigest();
+}
+
+}  // namespace tapsim

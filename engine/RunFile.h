@@ -1,0 +1,93 @@
+// A run: one SQLite file holding one compaction run of one scene (format
+// "tapsim-run/1", documented in data/README.md).
+//
+// Tables
+//   run        key/value: format, model_version, scene (canonical JSON),
+//              run_index, seed
+//   taps       one row per complete tap (tap -1: the packing settled from
+//              rest; 0: the zero tap; then 1, 2, ...): its statistics
+//   snapshots  disk positions at the taps the scene keeps
+//   state      one row: the last complete tap and its positions (what a
+//              resumed `tap` starts from)
+//   timings    CPU seconds and host of every tap: NOT part of the results
+// Positions are blobs of N (x, y) pairs of little-endian IEEE-754 doubles.
+// Every tap is written in one transaction; a new run file is written under a
+// temporary name and renamed when its first taps are in.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "Scene.h"
+#include "Settler.h"
+#include "Vec2.h"
+
+struct sqlite3;
+
+namespace tapsim {
+
+inline constexpr const char* kRunFormat = "tapsim-run/1";
+
+struct TapRecord {
+    int tap = 0;  // -1: settled from rest, 0: zero tap
+    double xi = 0;
+    SettleStats stats;
+    double comHeight = 0;   // mean centre height after settling, L
+    double cpuSeconds = 0;  // timing only: kept out of the results
+};
+
+class RunFile {
+public:
+    // Opens an existing run file. InputError if it is missing, not SQLite or
+    // not a tapsim run file.
+    explicit RunFile(const std::string& path);
+    ~RunFile();
+    RunFile(const RunFile&) = delete;
+    RunFile& operator=(const RunFile&) = delete;
+    RunFile(RunFile&& other) noexcept;
+
+    // Starts a new run at `path`: everything goes to "<path>.tmp" until
+    // publish() renames it. InputError if `path` exists already.
+    static RunFile create(const std::string& path, const Scene& scene, int runIndex, std::uint64_t seed);
+    void publish();
+
+    const std::string& path() const { return path_; }
+    const Scene& scene() const { return scene_; }
+    int runIndex() const { return runIndex_; }
+    std::uint64_t seed() const { return seed_; }
+    std::string modelVersion() const;
+
+    // Appends a complete tap in one transaction: its row, its snapshot if the
+    // scene keeps that tap, the state and the timing.
+    void appendTap(const TapRecord& record, const std::vector<Vec2>& positions);
+
+    // The last complete tap and its positions; -2 if the file holds no tap.
+    int lastTap() const;
+    std::vector<Vec2> statePositions() const;
+    std::vector<int> keptTaps() const;
+    // InputError if the tap was not kept.
+    std::vector<Vec2> snapshot(int tap) const;
+
+    // SHA-256 over the results (tables run, taps, snapshots, state, row by
+    // row in key order, every value with its type); timings are left out.
+    std::string resultsDigest() const;
+
+private:
+    RunFile(const std::string& path, const std::string& openPath, bool create);
+    void exec(const std::string& sql) const;
+    std::string metaValue(const std::string& key) const;
+
+    std::string path_;      // the name it is known by
+    std::string openPath_;  // the file open now (path_ or its .tmp)
+    sqlite3* db_ = nullptr;
+    Scene scene_;
+    int runIndex_ = 0;
+    std::uint64_t seed_ = 0;
+};
+
+// Little-endian encoding of positions, as stored.
+std::string encodePositions(const std::vector<Vec2>& positions);
+std::vector<Vec2> decodePositions(const std::string& blob, const std::string& where);
+
+}  // namespace tapsim

@@ -1,0 +1,84 @@
+// runinfo: what a run file holds; its results digest; a snapshot as JSON.
+#include <charconv>
+#include <cstdio>
+#include <iostream>
+#include <sstream>
+
+#include "AtomicFile.h"
+#include "Cli.h"
+#include "Errors.h"
+#include "RunFile.h"
+
+namespace {
+const char* kHelp = R"(usage: runinfo RUN.db [--digest | --export TAP [--out FILE]]
+
+Without options: a summary of the run (scene, run index, seed, model version,
+taps done, taps whose positions are kept).
+
+  --digest       print the SHA-256 of the run's results (every table but the
+                 timings): equal digests mean byte-identical results
+  --export TAP   write the positions kept at TAP as a JSON document
+                 (format "tapsim-packing/1", see data/README.md) to
+                 standard output or to --out FILE (written then renamed)
+
+Exit status: 0 done; 2 bad input (not a run file, tap not kept).
+)";
+
+// Shortest text that reads back as the same double.
+std::string exact(double x) {
+    char buf[32];
+    return std::string(buf, std::to_chars(buf, buf + sizeof buf, x).ptr);
+}
+
+std::string packingJson(const tapsim::RunFile& file, int tap) {
+    const auto positions = file.snapshot(tap);
+    const auto& sc = file.scene();
+    std::ostringstream s;
+    s << "{\n  \"format\": \"tapsim-packing/1\",\n"
+      << "  \"units\": \"L = m = g = 1 (container width, disk mass, gravity)\",\n"
+      << "  \"box\": {\"floor\": 0, \"left\": 0, \"right\": " << exact(sc.box.width) << ", \"top\": \"open\"},\n"
+      << "  \"d\": " << exact(sc.d) << ",\n  \"N\": " << positions.size() << ",\n  \"tap\": " << tap << ",\n"
+      << "  \"run_index\": " << file.runIndex() << ",\n  \"seed\": " << file.seed() << ",\n"
+      << "  \"model_version\": \"" << file.modelVersion() << "\",\n"
+      << "  \"static\": true,\n  \"positions\": [";
+    for (std::size_t i = 0; i < positions.size(); ++i)
+        s << (i ? ",\n    " : "\n    ") << "[" << exact(positions[i].x) << ", " << exact(positions[i].y) << "]";
+    s << "\n  ]\n}\n";
+    return s.str();
+}
+}  // namespace
+
+int main(int argc, char** argv) {
+    return tapsim::runMain("runinfo", [&] {
+        tapsim::CommandLine cl(argc, argv, kHelp, {"digest"});
+        if (cl.positional().size() != 1) throw tapsim::InputError("expected one run file (see --help)");
+        const bool digest = cl.flag("digest");
+        const auto exportTap = cl.option("export");
+        const auto out = cl.option("out");
+        cl.finish();
+        tapsim::RunFile file(cl.positional()[0]);
+        if (digest) {
+            std::cout << file.resultsDigest() << "\n";
+            return 0;
+        }
+        if (exportTap) {
+            int tap = 0;
+            try { tap = std::stoi(*exportTap); } catch (...) {
+                throw tapsim::InputError("option --export: expected a tap number, got \"" + *exportTap + "\"");
+            }
+            const std::string json = packingJson(file, tap);
+            if (out) tapsim::writeFileAtomically(*out, json); else std::cout << json;
+            return 0;
+        }
+        const auto kept = file.keptTaps();
+        std::cout << "run file      " << file.path() << "\n"
+                  << "description   " << file.scene().description << "\n"
+                  << "run index     " << file.runIndex() << " (seed " << file.seed() << ")\n"
+                  << "model version " << file.modelVersion() << "\n"
+                  << "last tap      " << file.lastTap() << " of " << file.scene().taps << "\n"
+                  << "kept taps     " << kept.size();
+        for (std::size_t i = 0; i < kept.size() && i < 20; ++i) std::cout << (i ? ", " : ": ") << kept[i];
+        std::cout << (kept.size() > 20 ? ", ..." : "") << "\n";
+        return 0;
+    });
+}

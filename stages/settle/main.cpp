@@ -1,0 +1,61 @@
+// settle: creates a run file: random insertion, settling from rest, zero tap.
+#include <cstdio>
+#include <iostream>
+
+#include "Cli.h"
+#include "Errors.h"
+#include "Random.h"
+#include "RunDriver.h"
+#include "RunFile.h"
+#include "Scene.h"
+
+namespace {
+const char* kHelp = R"(usage: settle --scene SCENE.json --run R --out RUN.db
+
+Creates one run of a scene: N disks inserted at random into the insertion
+box, settled from rest, then the zero tap (t = 0) at the scene's intensity.
+The run file holds the scene, the run index and seed, the model version, the
+statistics of the settling (tap -1) and of the zero tap, and positions where
+the scene keeps them. It is written under RUN.db.tmp and renamed when
+complete: RUN.db either exists whole or not at all. Append taps with `tap`.
+
+  --scene FILE   scene JSON (keys and units: data/README.md)
+  --run R        run index, 0 .. runs-1 of the scene; the run's seed is a
+                 pure function of the scene's seed and R
+  --out FILE     the run file to create (must not exist)
+
+Exit status: 0 done; 2 bad input (the message names the file and key);
+1 the packing did not come to rest within the event budget.
+)";
+}  // namespace
+
+int main(int argc, char** argv) {
+    return tapsim::runMain("settle", [&] {
+        tapsim::CommandLine cl(argc, argv, kHelp);
+        const std::string scenePath = cl.required("scene");
+        const std::string out = cl.required("out");
+        const auto runIndex = cl.integer("run", 0, 1'000'000, -1);
+        cl.finish();
+        if (!cl.positional().empty()) throw tapsim::InputError("unexpected argument " + cl.positional()[0]);
+        const tapsim::Scene scene = tapsim::readScene(scenePath);
+        if (runIndex < 0 || runIndex >= scene.runs)
+            throw tapsim::InputError("option --run: expected a run index in [0, " + std::to_string(scene.runs - 1) +
+                                     "] (the scene's \"runs\"), got " + std::to_string(runIndex));
+        const std::uint64_t seed = tapsim::runSeed(scene.seed, static_cast<std::uint64_t>(runIndex));
+        auto file = tapsim::RunFile::create(out, scene, static_cast<int>(runIndex), seed);
+        try {
+            tapsim::DiskSet disks;
+            tapsim::TapProgress progress(-1, 0);
+            for (int tap : {-1, 0}) {
+                const auto record = tapsim::runTap(disks, scene, seed, tap);
+                file.appendTap(record, disks.position);
+                progress.done(record);
+            }
+            file.publish();
+        } catch (...) {
+            std::remove((out + ".tmp").c_str());
+            throw;
+        }
+        return 0;
+    });
+}

@@ -1,0 +1,54 @@
+// tap: appends taps to a run file, resuming from its last complete tap.
+#include <algorithm>
+
+#include "Cli.h"
+#include "Errors.h"
+#include "ModelVersion.h"
+#include "RunDriver.h"
+#include "RunFile.h"
+
+namespace {
+const char* kHelp = R"(usage: tap RUN.db [--until T]
+
+Appends taps to a run made by `settle`, from its last complete tap up to
+tap T (default: the scene's "taps"). Each tap (dilation, random kick,
+re-settling) is written in one transaction, so a `tap` killed at any moment
+and started again continues from the last complete tap, and the finished run
+is identical to one that was never interrupted: the random stream of tap t
+depends only on the run's seed and t.
+
+On a terminal it shows progress (taps done, events per second, time left);
+otherwise it is silent but for errors.
+
+  --until T      last tap to make (default: the scene's taps)
+
+Exit status: 0 done (also when there was nothing left to do); 2 bad input
+(not a run file, a run made by another model version); 1 a tap did not come
+to rest within the event budget (nothing of that tap is written).
+)";
+}  // namespace
+
+int main(int argc, char** argv) {
+    return tapsim::runMain("tap", [&] {
+        tapsim::CommandLine cl(argc, argv, kHelp);
+        if (cl.positional().size() != 1) throw tapsim::InputError("expected one run file (see --help)");
+        tapsim::RunFile file(cl.positional()[0]);
+        const auto& scene = file.scene();
+        const int until = static_cast<int>(cl.integer("until", 0, 10'000'000, scene.taps));
+        cl.finish();
+        if (file.modelVersion() != tapsim::kModelVersion)
+            throw tapsim::InputError(file.path() + ": made by model version \"" + file.modelVersion() +
+                                     "\", this tap is \"" + tapsim::kModelVersion +
+                                     "\"; its results would not be one run: re-create it with settle");
+        const int last = file.lastTap();
+        if (last < 0) throw tapsim::InputError(file.path() + ": holds no zero tap; re-create it with settle");
+        tapsim::DiskSet disks(file.statePositions());
+        tapsim::TapProgress progress(last + 1, until);
+        for (int t = last + 1; t <= until; ++t) {
+            const auto record = tapsim::runTap(disks, scene, file.seed(), t);
+            file.appendTap(record, disks.position);
+            progress.done(record);
+        }
+        return 0;
+    });
+}
