@@ -11,3 +11,5 @@ function(tapsim_add_test name)
   target_link_libraries(${name} PRIVATE tapsim_doctest_main ${T_LIBS})
   add_test(NAME ${name} COMMAND ${name})
 endfunction()
+
+add_subdirectory(engine)

@@ -1,0 +1,207 @@
+// Settling: every event checked by brute force on small systems; stiff and
+// extreme parameters each end (at rest, or with the event budget reported),
+// with no NaN and no overlap; analytic configurations (hexagonal crystal,
+// column, a disk at rest on the floor).
+#include <doctest/doctest.h>
+
+#include <cmath>
+#include <initializer_list>
+#include <cstdio>
+#include <string>
+
+#include "TapCycle.h"
+
+using namespace tapsim;
+
+namespace {
+
+Scene standardScene(int n) {
+    Scene s;
+    s.grains = {0.6, 0.4, 0.5, 0.02};
+    s.N = n;
+    s.d = 0.01784;
+    s.box.width = 1.0;
+    s.fillHeight = 0.5;
+    s.intensity = {{0, 0.03}};
+    s.stopping.eventBudget = 3'000'000;
+    return s;
+}
+
+// A smaller box with the standard disk density, for brute-force checks.
+Scene smallScene(int n) {
+    Scene s = standardScene(n);
+    s.box.width = 0.25;
+    s.fillHeight = 0.125 * n / 62.0;
+    return s;
+}
+
+// Largest overlap (in d) of a static packing, and whether all is finite and inside.
+double worstOverlap(const DiskSet& ds, const Scene& s) {
+    double worst = 0;
+    for (int i = 0; i < ds.size(); ++i) {
+        const Vec2 p = ds.position[i];
+        REQUIRE(std::isfinite(p.x));
+        REQUIRE(std::isfinite(p.y));
+        worst = std::max({worst, 0.5 * s.d - p.y, 0.5 * s.d - p.x, p.x - (s.box.width - 0.5 * s.d)});
+        for (int j = i + 1; j < ds.size(); ++j) worst = std::max(worst, s.d - norm(p - ds.position[j]));
+    }
+    return worst / s.d;
+}
+
+void report(const std::string& name, const SettleStats& st, int n) {
+    std::printf("  %-28s events %9lld  collisions %9lld  stopped outright %5.2f %%  detached %lld  slowed %lld  %s\n",
+                name.c_str(), static_cast<long long>(st.events), static_cast<long long>(st.collisions()),
+                100.0 * st.stoppedOutright / n, static_cast<long long>(st.detachments),
+                static_cast<long long>(st.zenoSlowdowns), st.atRest ? "at rest" : "EVENT BUDGET EXHAUSTED");
+}
+
+// Insertion, settling from rest, one tap; checks that each ends and is sound.
+void settleAndTap(const std::string& name, const Scene& s, bool mayRunOutOfBudget = false) {
+    CAPTURE(name);
+    DiskSet ds;
+    const auto seed = runSeed(99, 0);
+    for (int tap : {-1, 0}) {
+        const SettleStats st = tap < 0 ? settleFromInsertion(ds, s, seed) : applyTap(ds, s, seed, tap);
+        report(name + (tap < 0 ? " (from rest)" : " (tap)"), st, s.N);
+        CHECK(st.events <= s.stopping.eventBudget);
+        CHECK(st.maxOverlap <= 1e-9 * s.d);
+        if (!mayRunOutOfBudget) REQUIRE(st.atRest);
+        if (!st.atRest) {
+            CHECK(st.events == s.stopping.eventBudget);
+            CHECK(st.stillMoving > 0);
+            return;
+        }
+        CHECK(st.stoppedByEnergy + st.stoppedOutright == s.N);
+        CHECK(worstOverlap(ds, s) <= 1e-9);
+        for (int i = 0; i < ds.size(); ++i) REQUIRE(norm(ds.velocity[i]) == 0.0);
+    }
+}
+
+}  // namespace
+
+TEST_CASE("every event checked by brute force: no overlap, no missed collision (N = 62)") {
+    for (const Grains& g : {Grains{0.6, 0.4, 0.5, 0.02}, Grains{0.9, 0.2, 0.5, 0.02}, Grains{0.01, 10, 1, 0.02},
+                            Grains{0.999, 0.0, -1, 0.02}}) {
+        Scene s = smallScene(62);
+        s.grains = g;
+        DiskSet ds;
+        const auto seed = runSeed(5, 1);
+        REQUIRE_NOTHROW(settleFromInsertion(ds, s, seed, true));
+        for (int tap = 0; tap < 3; ++tap) REQUIRE_NOTHROW(applyTap(ds, s, seed, tap, true));
+    }
+}
+
+TEST_CASE("stiff and extreme cases: one parameter at a time from grains A") {
+    std::printf("stiff and extreme cases (N = 1000 unless named; one settling from rest and one tap each)\n");
+    for (double eps0 : {0.01, 0.6, 0.9, 0.999, 1.0}) {
+        Scene s = standardScene(1000);
+        s.grains.eps0 = eps0;
+        settleAndTap("eps0 = " + std::to_string(eps0), s, eps0 == 1.0);
+    }
+    for (double mu : {0.0, 10.0}) {
+        Scene s = standardScene(1000);
+        s.grains.mu = mu;
+        settleAndTap("mu = " + std::to_string(mu), s);
+    }
+    for (double beta0 : {-1.0, 1.0}) {
+        Scene s = standardScene(1000);
+        s.grains.beta0 = beta0;
+        settleAndTap("beta0 = " + std::to_string(beta0), s);
+    }
+    for (double xi : {1e-5, 0.5}) {
+        Scene s = standardScene(1000);
+        s.intensity = {{0, xi}};
+        settleAndTap("xi = " + std::to_string(xi), s);
+    }
+    for (int n : {1, 2, 50}) settleAndTap("N = " + std::to_string(n), standardScene(n));
+}
+
+TEST_CASE("elastic smooth disks cannot come to rest: the budget ends settling, reported") {
+    Scene s = standardScene(1);
+    s.grains = {1.0, 0.0, -1.0, 0.02};
+    s.stopping.eventBudget = 10000;
+    DiskSet ds({{0.5, 0.5 * s.d + 1.5e-4}});  // impact speed 0.017: elastic, above the energy threshold
+    const SettleStats st = settleUntilAtRest(ds, s.d, s.box, s.grains, s.stopping);
+    CHECK_FALSE(st.atRest);
+    CHECK(st.events == 10000);
+    CHECK(st.stillMoving == 1);
+    CHECK(st.wallCollisions > 4000);
+}
+
+TEST_CASE("a disk at rest exactly on the floor stays there") {
+    Scene s = standardScene(1);
+    DiskSet ds({{0.5, 0.5 * s.d}});
+    const SettleStats st = settleUntilAtRest(ds, s.d, s.box, s.grains, s.stopping, true);
+    CHECK(st.atRest);
+    CHECK(st.events <= 2 * s.stopping.quietCollisions);
+    CHECK(ds.position[0].x == 0.5);
+    CHECK(ds.position[0].y == 0.5 * s.d);
+}
+
+TEST_CASE("a vertical column of touching disks comes to rest where it stands") {
+    Scene s = standardScene(20);
+    std::vector<Vec2> column;
+    for (int k = 0; k < 20; ++k) column.push_back({0.5, 0.5 * s.d + k * s.d});
+    DiskSet ds(column);
+    const SettleStats st = settleUntilAtRest(ds, s.d, s.box, s.grains, s.stopping, true);
+    CHECK(st.atRest);
+    CHECK(st.events < 100 * 20);
+    for (int k = 0; k < 20; ++k) {
+        CHECK(ds.position[k].x == 0.5);
+        CHECK(std::fabs(ds.position[k].y - column[k].y) < 1e-12);
+    }
+}
+
+TEST_CASE("a perfect hexagonal crystal on the floor, every disk in contact, tapped at xi = 1e-5") {
+    Scene s = standardScene(0);
+    s.intensity = {{0, 1e-5}};
+    std::vector<Vec2> crystal;
+    for (int row = 0; row < 8; ++row) {
+        const double y = 0.5 * s.d + row * std::sqrt(3.0) / 2 * s.d;
+        for (double x = 0.5 * s.d + (row % 2) * 0.5 * s.d; x <= s.box.width - 0.5 * s.d; x += s.d)
+            crystal.push_back({x, y});
+    }
+    s.N = static_cast<int>(crystal.size());
+    DiskSet ds(crystal);
+    const auto seed = runSeed(3, 0);
+    SettleStats st;
+    REQUIRE_NOTHROW(st = applyTap(ds, s, seed, 0, false));
+    report("hexagonal crystal, xi = 1e-5", st, s.N);
+    CHECK(st.atRest);
+    CHECK(st.maxOverlap <= 1e-9 * s.d);
+    CHECK(worstOverlap(ds, s) <= 1e-9);
+    // so gentle a tap keeps every disk at its lattice site (rows may slide
+    // sideways into the gaps at the walls) and the crystal's height
+    double moved = 0;
+    for (int i = 0; i < s.N; ++i) moved = std::max(moved, norm(ds.position[i] - crystal[i]));
+    const double rise = centreOfMassHeight(ds.position) - centreOfMassHeight(crystal);
+    std::printf("  largest displacement %.4f d, centre-of-mass rise %.2e d\n", moved / s.d, rise / s.d);
+    CHECK(moved < 0.25 * s.d);
+    CHECK(std::fabs(rise) < 0.01 * s.d);
+}
+
+TEST_CASE("the tap cycle: dilation keeps distances, the kick has zero momentum and bounded speeds") {
+    Scene s = standardScene(300);
+    RandomStream rng(1, StreamPurpose::Insertion, 0);
+    DiskSet ds(randomInsertion(s, rng));
+    CHECK(worstOverlap(ds, s) <= 0);
+    for (const auto& p : ds.position) CHECK(p.y <= s.fillHeight - 0.5 * s.d);
+    const double mean = centreOfMassHeight(ds.position);
+    const DiskSet before = ds;
+    dilate(ds, 0.05);
+    for (int i = 0; i < s.N; ++i) {
+        CHECK(ds.position[i].y == doctest::Approx(1.05 * before.position[i].y));
+        for (int j = i + 1; j < s.N; ++j)
+            REQUIRE(norm(ds.position[i] - ds.position[j]) >= norm(before.position[i] - before.position[j]));
+    }
+    RandomStream kick(1, StreamPurpose::Kick, 0);
+    randomKick(ds, 0.05, mean, s.d, kick);
+    const double vT = std::sqrt(2 * 0.05 * mean), wT = vT / std::sqrt(kInertiaFactor * 0.25 * s.d * s.d);
+    Vec2 p{};
+    for (int i = 0; i < s.N; ++i) {
+        p += ds.velocity[i];
+        CHECK(std::fabs(ds.velocity[i].x) <= 4 * vT);
+        CHECK(std::fabs(ds.spin[i]) <= 2 * wT);
+    }
+    CHECK(norm(p) < 1e-13);
+}
