@@ -1,3 +1,10 @@
 foreach(t collision flight_times event_tree random settle)
   tapsim_add_test(engine_${t} test_${t}.cpp LIBS tapsim_engine)
 endforeach()
+
+tapsim_add_test(engine_runfile test_runfile.cpp LIBS tapsim_cli)
+target_compile_definitions(engine_runfile PRIVATE TAPSIM_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/../data")
+
+add_test(NAME engine_kill_resume
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/kill_resume.sh ${CMAKE_BINARY_DIR}/bin
+                 ${CMAKE_CURRENT_SOURCE_DIR}/../data/kill_scene.json)

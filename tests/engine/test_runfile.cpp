@@ -1,0 +1,111 @@
+// Run files: determinism (same scene and seed, same bytes), resuming gives
+// the results of an uninterrupted run, the golden digest pins the physics,
+// scenes with bad keys are refused with the key named.
+#include <doctest/doctest.h>
+
+#include <cstdio>
+#include <string>
+
+#include "AtomicFile.h"
+#include "Errors.h"
+#include "ModelVersion.h"
+#include "Random.h"
+#include "RunDriver.h"
+#include "RunFile.h"
+#include "Scene.h"
+
+using namespace tapsim;
+
+namespace {
+const std::string kGolden = TAPSIM_TEST_DATA "/golden_scene.json";
+
+std::string scratch(const std::string& name) {
+    const std::string p = "runfile_test_" + name + ".db";
+    std::remove(p.c_str());
+    return p;
+}
+
+// settle (taps -1, 0) then taps 1..until, in one process.
+std::string makeRun(const std::string& path, int until, int runIndex = 0) {
+    const Scene scene = readScene(kGolden);
+    const auto seed = runSeed(scene.seed, static_cast<std::uint64_t>(runIndex));
+    auto file = RunFile::create(path, scene, runIndex, seed);
+    DiskSet disks;
+    for (int t = -1; t <= until; ++t) file.appendTap(runTap(disks, scene, seed, t), disks.position);
+    file.publish();
+    return file.resultsDigest();
+}
+
+void extendRun(const std::string& path, int until) {
+    RunFile file(path);
+    DiskSet disks(file.statePositions());
+    for (int t = file.lastTap() + 1; t <= until; ++t)
+        file.appendTap(runTap(disks, file.scene(), file.seed(), t), disks.position);
+}
+
+std::string sceneError(const std::string& text) {
+    try {
+        parseScene(text, "s.json");
+    } catch (const InputError& e) {
+        return e.what();
+    }
+    return "";
+}
+}  // namespace
+
+TEST_CASE("the golden scene's results digest is pinned (a change of physics needs a new model version)") {
+    const std::string digest = makeRun(scratch("golden"), 4);
+    std::printf("golden digest %s (model %s)\n", digest.c_str(), kModelVersion);
+    CHECK(std::string(kModelVersion) == "tapsim-model-1");
+    CHECK(digest == "3d4186d482132f6572f316f5704978da9fa4ceacb9e53662966961cf80e4c492");
+}
+
+TEST_CASE("same scene and seed give identical results; another run index gives others") {
+    const std::string a = makeRun(scratch("a"), 2), b = makeRun(scratch("b"), 2);
+    CHECK(a == b);
+    CHECK(makeRun(scratch("c"), 2, 1) != a);
+}
+
+TEST_CASE("a run resumed from its last complete tap equals one made in one go") {
+    const std::string path = scratch("resumed");
+    makeRun(path, 1);
+    extendRun(path, 3);
+    extendRun(path, 4);
+    RunFile resumed(path);
+    CHECK(resumed.lastTap() == 4);
+    CHECK(resumed.keptTaps() == std::vector<int>{0, 2, 4});
+    CHECK(resumed.resultsDigest() == makeRun(scratch("whole"), 4));
+    CHECK(resumed.snapshot(4).size() == 40);
+    CHECK_THROWS_AS(resumed.snapshot(3), InputError);
+}
+
+TEST_CASE("creating over an existing run is refused; a file that is not a run is named") {
+    const std::string path = scratch("exists");
+    makeRun(path, 0);
+    CHECK_THROWS_AS(RunFile::create(path, readScene(kGolden), 0, 1), InputError);
+    writeFileAtomically("runfile_test_garbage.db", "this is not SQLite");
+    CHECK_THROWS_AS(RunFile("runfile_test_garbage.db"), InputError);
+    CHECK_THROWS_AS(RunFile("runfile_test_missing.db"), InputError);
+}
+
+TEST_CASE("scene validation names the key, the expected range and the value") {
+    const std::string good = readWholeFile(kGolden);
+    CHECK(sceneError(good).empty());
+    auto with = [&](const std::string& from, const std::string& to) {
+        std::string s = good;
+        const auto at = s.find(from);
+        REQUIRE(at != std::string::npos);
+        return sceneError(s.replace(at, from.size(), to));
+    };
+    CHECK(with("\"eps0\": 0.6", "\"eps0\": 1.5").find("grains.eps0: expected a number in [0, 1], got 1.5") !=
+          std::string::npos);
+    CHECK(with("\"mu\": 0.4", "\"mu\": \"high\"").find("grains.mu: expected a number") != std::string::npos);
+    CHECK(with("\"taps\": 4", "\"tapz\": 4").find("taps: missing") != std::string::npos);
+    CHECK(with("\"N\": 40", "\"N\": 40, \"colour\": 1").find("colour: unknown key") != std::string::npos);
+    CHECK(with("\"from_tap\": 3", "\"from_tap\": 0").find("intensity[1].from_tap: expected an integer in [1,") !=
+          std::string::npos);
+    CHECK(with("[0, {", "[7, {").find("keep_positions[0]: expected a tap in [0, taps = 4], got 7") !=
+          std::string::npos);
+    CHECK(with("\"N\": 40", "\"N\": 4000").find("N: N disks of diameter d fill") != std::string::npos);
+    CHECK(sceneError("{ not json").find("s.json: not valid JSON") != std::string::npos);
+}
