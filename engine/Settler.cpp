@@ -166,26 +166,38 @@ private:
         consider(floorContactTime(r.y - half, v.y), EventKind::Floor);
         consider(wallContactTime(r.x - half, -v.x), EventKind::LeftWall);
         consider(wallContactTime(width_ - half - r.x, v.x), EventKind::RightWall);
-        // disks
+        // disks: the last partner first (a disk hopping on a support finds
+        // its next contact there, which shrinks the horizon for the rest)
         int partner = 0;
         std::uint32_t partnerCount = 0;
-        for (int y = std::max(cy - 1, 0); y <= std::min(cy + 1, ny_ - 1); ++y) {
-            for (int x = std::max(cx - 1, 0); x <= std::min(cx + 1, nx_ - 1); ++x) {
-                for (int j = head_[y * nx_ + x]; j >= 0; j = disks_[j].next) {
-                    if (j == i) continue;
-                    const Disk& b = disks_[j];
-                    const double tau = b.stopped
-                                           ? obstacleContactTime(r - b.r, v, d_, best)
-                                           : pairContactTime(r - positionNow(b), v - velocityNow(b), d_);
-                    if (tau < best) {
-                        best = tau;
-                        kind = EventKind::Disk;
-                        partner = j;
-                        partnerCount = b.count;
-                    }
-                }
+        const double speed = norm(v);
+        auto tryDisk = [&](int j) {
+            const Disk& b = disks_[j];
+            double tau;
+            if (b.stopped) {
+                // cheap rejection: within `best` the disk gets no nearer than
+                // |dr| - (|v| best + best^2/2)
+                const double reach = d_ + speed * best + 0.5 * best * best;
+                const Vec2 dr = r - b.r;
+                if (norm2(dr) > reach * reach) return;
+                tau = obstacleContactTime(dr, v, d_, best);
+            } else {
+                tau = pairContactTime(r - positionNow(b), v - velocityNow(b), d_);
             }
-        }
+            if (tau < best) {
+                best = tau;
+                kind = EventKind::Disk;
+                partner = j;
+                partnerCount = b.count;
+            }
+        };
+        const int last = history_[i].lastPartner;
+        const bool lastIsDisk = last >= 0 && last != i && history_[i].lastCollision >= 0;
+        if (lastIsDisk) tryDisk(last);
+        for (int y = std::max(cy - 1, 0); y <= std::min(cy + 1, ny_ - 1); ++y)
+            for (int x = std::max(cx - 1, 0); x <= std::min(cx + 1, nx_ - 1); ++x)
+                for (int j = head_[y * nx_ + x]; j >= 0; j = disks_[j].next)
+                    if (j != i && !(lastIsDisk && j == last)) tryDisk(j);
         a.kind = kind;
         a.partner = partner;
         a.partnerCount = partnerCount;

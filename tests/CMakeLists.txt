@@ -13,3 +13,7 @@ function(tapsim_add_test name)
 endfunction()
 
 add_subdirectory(engine)
+
+# Benchmarks print figures; they are not tests (`make bench` runs them).
+add_executable(engine_bench bench/engine_bench.cpp)
+target_link_libraries(engine_bench PRIVATE tapsim_engine)
