@@ -191,7 +191,7 @@ RunFile RunFile::create(const std::string& path, const Scene& scene, int runInde
     const std::pair<const char*, std::string> rows[] = {
         {"format", kRunFormat},
         {"model_version", kModelVersion},
-        {"scene", canonicalJson(scene.source)},
+        {"scene", canonicalJson(scene.simulation)},
         {"run_index", std::to_string(runIndex)},
         {"seed", std::to_string(seed)},
     };

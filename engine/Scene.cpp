@@ -76,8 +76,8 @@ void readKeep(JsonReader& r, Scene& sc) {
 
 Scene parseScene(const std::string& text, const std::string& where) {
     Scene sc;
-    sc.source = parseJson(text, where);
-    JsonReader r(sc.source, where);
+    sc.simulation = parseJson(text, where);
+    JsonReader r(sc.simulation, where);
     sc.description = r.string("description", "");
     readGrains(r.object("grains"), sc.grains);
     sc.N = static_cast<int>(r.integer("N", 1, 1'000'000));
@@ -112,7 +112,12 @@ Scene parseScene(const std::string& text, const std::string& where) {
     sc.runs = static_cast<int>(r.integer("runs", 1, 100000, 1));
     readKeep(r, sc);
     if (r.has("stopping")) readStopping(r.object("stopping"), sc.stopping);
+    if (r.has("analysis")) {
+        r.object("analysis");
+        sc.analysis = sc.simulation["analysis"];
+    }
     r.finish();
+    sc.simulation.erase("analysis");
     return sc;
 }
 

@@ -33,7 +33,13 @@ struct Scene {
     int runs = 1;
     std::vector<int> keepPositions;  // sorted, unique taps whose positions are kept
     StoppingRules stopping;
-    nlohmann::json source;  // the scene as read (for the run file, canonical form)
+    // The optional "analysis" object: settings of the `analyse` stage, read
+    // and validated there. It does not change a run, so it is not stored in
+    // the run file and not part of `simulation`.
+    nlohmann::json analysis = nlohmann::json::object();
+    // Everything of the scene but "analysis": what determines a run's results
+    // (stored in the run file in canonical form).
+    nlohmann::json simulation;
 
     double xiAt(int tap) const;
     bool keepsPositionsAt(int tap) const;
