@@ -59,13 +59,16 @@ struct Poly {
 };
 
 // Root of p in [a, b] where p(a) and p(b) differ in sign: Newton steps kept
-// inside the bracket, bisection where Newton would leave it.
+// inside the bracket (started from the secant point), bisection where Newton
+// would leave it; stops when a step no longer changes the iterate.
 template <int D>
 double refineRoot(const Poly<D>& p, double a, double b) {
     const auto dp = p.derivative();
     double fa = p(a);
-    double t = 0.5 * (a + b);
-    for (int it = 0; it < 200; ++it) {
+    const double fb = p(b);
+    double t = a - fa * (b - a) / (fb - fa);
+    if (!(t > a && t < b)) t = 0.5 * (a + b);
+    for (int it = 0; it < 100; ++it) {
         const double f = p(t);
         if (f == 0.0) return t;
         if ((f > 0.0) == (fa > 0.0)) {
@@ -77,7 +80,9 @@ double refineRoot(const Poly<D>& p, double a, double b) {
         const double slope = dp(t);
         double next = slope != 0.0 ? t - f / slope : 0.5 * (a + b);
         if (!(next > a && next < b)) next = 0.5 * (a + b);
-        if (next == t || b - a <= 4.0 * std::numeric_limits<double>::epsilon() * b) return next;
+        if (std::fabs(next - t) <= 2.0 * std::numeric_limits<double>::epsilon() * std::fabs(t) ||
+            b - a <= 4.0 * std::numeric_limits<double>::epsilon() * std::fabs(b))
+            return next;
         t = next;
     }
     return t;

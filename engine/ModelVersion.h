@@ -7,6 +7,6 @@
 
 namespace tapsim {
 
-inline constexpr const char* kModelVersion = "tapsim-model-1";
+inline constexpr const char* kModelVersion = "tapsim-model-2";
 
 }  // namespace tapsim

@@ -26,6 +26,11 @@ enum class EventKind : std::uint8_t {
     CrossUp,     // ... upper edge
 };
 
+// Stopped neighbours gathered in one prediction before their quartics are
+// solved (more are handled at once; a 3 x 3 block of cells of side >= d
+// holds far fewer disks).
+constexpr int kMaxNeighbours = 64;
+
 // Partner codes of the bodies that are not disks (for the same-partner count).
 constexpr int kFloorId = -1, kLeftWallId = -2, kRightWallId = -3;
 
@@ -137,6 +142,20 @@ private:
         removeFromCell(i);
         insertIntoCell(i, c);
     }
+    // Calls visit(j) for every disk j in the (2 reach + 1)^2 cells around
+    // cell c, in a fixed order; stops early when visit returns false.
+    template <class Visit>
+    void forEachNear(int c, int reach, Visit&& visit) const {
+        const int cx = c % nx_, cy = c / nx_;
+        const int x0 = std::max(cx - reach, 0), x1 = std::min(cx + reach, nx_ - 1);
+        const int y0 = std::max(cy - reach, 0), y1 = std::min(cy + reach, ny_ - 1);
+        for (int y = y0; y <= y1; ++y) {
+            const int* row = head_.data() + static_cast<std::ptrdiff_t>(y) * nx_;
+            for (int x = x0; x <= x1; ++x)
+                for (int j = row[x]; j >= 0; j = disks_[j].next)
+                    if (!visit(j)) return;
+        }
+    }
 
     // ---- prediction -------------------------------------------------------
     // Schedules the first event of disk i after now: the earliest of its cell
@@ -166,38 +185,44 @@ private:
         consider(floorContactTime(r.y - half, v.y), EventKind::Floor);
         consider(wallContactTime(r.x - half, -v.x), EventKind::LeftWall);
         consider(wallContactTime(width_ - half - r.x, v.x), EventKind::RightWall);
-        // disks: the last partner first (a disk hopping on a support finds
-        // its next contact there, which shrinks the horizon for the rest)
+        // disks: moving ones first (a cheap quadratic each), which shrinks
+        // the horizon; then the stopped ones (a quartic each, most of them
+        // rejected by distance within that horizon), the last partner first:
+        // a disk hopping on a support finds its next contact there.
         int partner = 0;
         std::uint32_t partnerCount = 0;
-        const double speed = norm(v);
-        auto tryDisk = [&](int j) {
-            const Disk& b = disks_[j];
-            double tau;
-            if (b.stopped) {
-                // cheap rejection: within `best` the disk gets no nearer than
-                // |dr| - (|v| best + best^2/2)
-                const double reach = d_ + speed * best + 0.5 * best * best;
-                const Vec2 dr = r - b.r;
-                if (norm2(dr) > reach * reach) return;
-                tau = obstacleContactTime(dr, v, d_, best);
-            } else {
-                tau = pairContactTime(r - positionNow(b), v - velocityNow(b), d_);
-            }
+        auto take = [&](double tau, int j) {
             if (tau < best) {
                 best = tau;
                 kind = EventKind::Disk;
                 partner = j;
-                partnerCount = b.count;
+                partnerCount = disks_[j].count;
             }
         };
+        int stopped[kMaxNeighbours];
+        int nStopped = 0;
         const int last = history_[i].lastPartner;
-        const bool lastIsDisk = last >= 0 && last != i && history_[i].lastCollision >= 0;
-        if (lastIsDisk) tryDisk(last);
-        for (int y = std::max(cy - 1, 0); y <= std::min(cy + 1, ny_ - 1); ++y)
-            for (int x = std::max(cx - 1, 0); x <= std::min(cx + 1, nx_ - 1); ++x)
-                for (int j = head_[y * nx_ + x]; j >= 0; j = disks_[j].next)
-                    if (j != i && !(lastIsDisk && j == last)) tryDisk(j);
+        forEachNear(a.cell, 1, [&](int j) {
+            const Disk& b = disks_[j];
+            if (j == i) return true;
+            if (!b.stopped) {
+                take(pairContactTime(r - positionNow(b), v - velocityNow(b), d_), j);
+            } else if (nStopped < kMaxNeighbours) {
+                stopped[nStopped++] = j;
+                if (j == last) std::swap(stopped[0], stopped[nStopped - 1]);
+            } else {
+                take(obstacleContactTime(r - b.r, v, d_, best), j);
+            }
+            return true;
+        });
+        const double speed = norm(v);
+        for (int k = 0; k < nStopped; ++k) {
+            const int j = stopped[k];
+            // within `best` the disk gets no nearer than |dr| - (|v| best + best^2/2)
+            const double reach = d_ + speed * best + 0.5 * best * best;
+            const Vec2 dr = r - disks_[j].r;
+            if (norm2(dr) <= reach * reach) take(obstacleContactTime(dr, v, d_, best), j);
+        }
         a.kind = kind;
         a.partner = partner;
         a.partnerCount = partnerCount;
@@ -338,11 +363,10 @@ private:
         a.w = 0;
         a.stopped = true;
         ++a.count;
-        const int cx = a.cell % nx_, cy = a.cell / nx_;
-        for (int y = std::max(cy - 1, 0); y <= std::min(cy + 1, ny_ - 1); ++y)
-            for (int x = std::max(cx - 1, 0); x <= std::min(cx + 1, nx_ - 1); ++x)
-                for (int j = head_[y * nx_ + x]; j >= 0; j = disks_[j].next)
-                    if (j != i && !disks_[j].stopped) predict(j);
+        forEachNear(a.cell, 1, [&](int j) {
+            if (j != i && !disks_[j].stopped) predict(j);
+            return true;
+        });
     }
 
     // Moves disk i away from the immovable body along n by the largest s in
@@ -364,11 +388,12 @@ private:
             if (partner != kFloorId && r.y - half < s) free = false;
             if (partner != kLeftWallId && r.x - half < s) free = false;
             if (partner != kRightWallId && width_ - half - r.x < s) free = false;
-            const int c = cellOf(r), cx = c % nx_, cy = c / nx_;
-            for (int y = std::max(cy - 2, 0); free && y <= std::min(cy + 2, ny_ - 1); ++y)
-                for (int x = std::max(cx - 2, 0); free && x <= std::min(cx + 2, nx_ - 1); ++x)
-                    for (int j = head_[y * nx_ + x]; free && j >= 0; j = disks_[j].next)
-                        if (j != i && j != partner && norm(r - positionNow(disks_[j])) - d_ < s) free = false;
+            if (free) {
+                forEachNear(cellOf(r), 2, [&](int j) {
+                    if (j != i && j != partner && norm(r - positionNow(disks_[j])) - d_ < s) free = false;
+                    return free;
+                });
+            }
             if (!free) continue;
             if (n.y > 0 && eTrans > 0) a.v *= std::sqrt(std::max(0.0, 1.0 - s * n.y / eTrans));
             a.r = r;

@@ -56,8 +56,8 @@ std::string sceneError(const std::string& text) {
 TEST_CASE("the golden scene's results digest is pinned (a change of physics needs a new model version)") {
     const std::string digest = makeRun(scratch("golden"), 4);
     std::printf("golden digest %s (model %s)\n", digest.c_str(), kModelVersion);
-    CHECK(std::string(kModelVersion) == "tapsim-model-1");
-    CHECK(digest == "3d4186d482132f6572f316f5704978da9fa4ceacb9e53662966961cf80e4c492");
+    CHECK(std::string(kModelVersion) == "tapsim-model-2");
+    CHECK(digest == "14fc3338f662c501a87f1e05323c784ff5500c4362c33e888930751630621436");
 }
 
 TEST_CASE("same scene and seed give identical results; another run index gives others") {
