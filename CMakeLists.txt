@@ -18,5 +18,6 @@ find_package(nlohmann_json 3 REQUIRED)
 
 enable_testing()
 add_subdirectory(engine)
+add_subdirectory(fit)
 add_subdirectory(stages)
 add_subdirectory(tests)

@@ -13,6 +13,7 @@ function(tapsim_add_test name)
 endfunction()
 
 add_subdirectory(engine)
+add_subdirectory(fit)
 
 # Benchmarks print figures; they are not tests (`make bench` runs them).
 add_executable(engine_bench bench/engine_bench.cpp)

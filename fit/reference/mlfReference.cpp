@@ -66,10 +66,11 @@ void seriesSum(mpfr_t out, double a, double b, double x, mpfr_prec_t prec) {
             const double l2 = static_cast<double>(mpfr_get_exp(term.v));
             if (l2 > maxLog2) maxLog2 = l2;
             // Stop once terms are far below both the largest term and the
-            // working precision, and past the peak (n a > x^(1/a) guarantees decay).
+            // working precision, and past the peak: the ratio of consecutive terms is
+            // about x / (a n + b)^a, below 1 once a log(a n + b) > log x.
             const double na = static_cast<double>(n) * a + b;
             if (l2 < maxLog2 - static_cast<double>(prec) - 10 && na > 2 &&
-                std::log(x > 0 ? x : 1e-300) < a * std::log(na) - 1)
+                std::log(x > 0 ? x : 1e-300) < a * std::log(na) - 0.01)
                 break;
         }
         if (x == 0 && n > 0) break;
@@ -156,6 +157,9 @@ int main() {
             const double b = betas[ib];
             if (ib == 2 && a == 1.0) continue;  // beta = alpha = 1 is beta = 1
             for (double x : xs) {
+                // At alpha = 1 no asymptotic bound holds (the pole at s = -x) and
+                // the series would need ~4 x bits: stop where e^-x leaves the double range.
+                if (a == 1.0 && x > 700) continue;
                 Big result(200);
                 const char* method = "asymptotic";
                 if (!asymptoticSum(result.v, a, b, x)) {

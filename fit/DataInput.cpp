@@ -1,0 +1,146 @@
+#include "DataInput.h"
+
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+#include <memory>
+#include <sstream>
+
+#include <sqlite3.h>
+
+#include "AtomicFile.h"
+#include "Errors.h"
+
+namespace tapsim {
+
+namespace {
+
+std::vector<std::string> splitTabs(const std::string& line) {
+    std::vector<std::string> cells;
+    std::string cell;
+    std::istringstream s(line);
+    while (std::getline(s, cell, '\t')) cells.push_back(cell);
+    if (!line.empty() && line.back() == '\t') cells.emplace_back();
+    return cells;
+}
+
+// A finite number, or InputError naming where it was read.
+double finiteNumber(const std::string& text, const std::string& where) {
+    char* end = nullptr;
+    errno = 0;
+    const double v = std::strtod(text.c_str(), &end);
+    if (text.empty() || end == text.c_str() || *end != '\0' || errno == ERANGE || !std::isfinite(v))
+        throw InputError(where + ": expected a finite number, got \"" + text + "\"");
+    return v;
+}
+
+std::size_t columnIndex(const std::vector<std::string>& header, const std::string& name,
+                        const std::string& path) {
+    for (std::size_t i = 0; i < header.size(); ++i)
+        if (header[i] == name) return i;
+    std::string known;
+    for (const auto& h : header) known += (known.empty() ? "" : ", ") + h;
+    throw InputError(path + ": no column \"" + name + "\" (the header has: " + known + ")");
+}
+
+}  // namespace
+
+std::vector<DataPoint> readTsvPoints(const std::string& path, const ColumnChoice& columns) {
+    std::istringstream in(readWholeFile(path));
+    std::string line;
+    std::vector<std::string> header;
+    int lineNo = 0;
+    while (std::getline(in, line)) {
+        ++lineNo;
+        if (!line.empty() && line.back() == '\r') line.pop_back();
+        if (line.empty() || line[0] == '#') continue;
+        header = splitTabs(line);
+        break;
+    }
+    if (header.empty()) throw InputError(path + ": no header line (tab-separated column names)");
+    const std::size_t ix = columnIndex(header, columns.x, path), iy = columnIndex(header, columns.y, path);
+    constexpr std::size_t none = std::string::npos;  // column not asked for
+    const std::size_t irun = columns.run ? columnIndex(header, *columns.run, path) : none;
+    const std::size_t isig = columns.sigma ? columnIndex(header, *columns.sigma, path) : none;
+    std::vector<DataPoint> points;
+    while (std::getline(in, line)) {
+        ++lineNo;
+        if (!line.empty() && line.back() == '\r') line.pop_back();
+        if (line.empty() || line[0] == '#') continue;
+        const auto cells = splitTabs(line);
+        const std::string at = path + ": line " + std::to_string(lineNo);
+        if (cells.size() != header.size())
+            throw InputError(at + ": expected " + std::to_string(header.size()) + " tab-separated cells, got " +
+                             std::to_string(cells.size()));
+        DataPoint p;
+        p.x = finiteNumber(cells[ix], at + ", column " + columns.x);
+        p.y = finiteNumber(cells[iy], at + ", column " + columns.y);
+        if (irun != none) p.run = cells[irun];
+        if (isig != none) {
+            p.sigma = finiteNumber(cells[isig], at + ", column " + *columns.sigma);
+            if (!(*p.sigma > 0.0)) throw InputError(at + ", column " + *columns.sigma + ": sigma must be > 0");
+        }
+        points.push_back(p);
+    }
+    if (points.empty()) throw InputError(path + ": no data rows after the header");
+    return points;
+}
+
+std::vector<DataPoint> readSqlitePoints(const std::string& path, const std::string& table,
+                                        const ColumnChoice& columns) {
+    sqlite3* raw = nullptr;
+    if (sqlite3_open_v2(path.c_str(), &raw, SQLITE_OPEN_READONLY, nullptr) != SQLITE_OK) {
+        const std::string why = raw ? sqlite3_errmsg(raw) : "out of memory";
+        sqlite3_close(raw);
+        throw InputError(path + ": cannot open as SQLite: " + why);
+    }
+    std::unique_ptr<sqlite3, decltype(&sqlite3_close)> db(raw, sqlite3_close);
+    auto quote = [](const std::string& name) {
+        std::string q = "\"";
+        for (char ch : name) q += ch == '"' ? std::string("\"\"") : std::string(1, ch);
+        return q + "\"";
+    };
+    std::string sql = "SELECT " + quote(columns.x) + ", " + quote(columns.y);
+    if (columns.run) sql += ", " + quote(*columns.run);
+    if (columns.sigma) sql += ", " + quote(*columns.sigma);
+    sql += " FROM " + quote(table);
+    sqlite3_stmt* rawStmt = nullptr;
+    if (sqlite3_prepare_v2(db.get(), sql.c_str(), -1, &rawStmt, nullptr) != SQLITE_OK)
+        throw InputError(path + ": table " + table + ": " + sqlite3_errmsg(db.get()) +
+                         " (check --table and the column options)");
+    std::unique_ptr<sqlite3_stmt, decltype(&sqlite3_finalize)> stmt(rawStmt, sqlite3_finalize);
+    std::vector<DataPoint> points;
+    int row = 0, rc;
+    auto number = [&](int col, const std::string& name) {
+        const std::string at = path + ": table " + table + ", row " + std::to_string(row) + ", column " + name;
+        const int type = sqlite3_column_type(stmt.get(), col);
+        if (type != SQLITE_INTEGER && type != SQLITE_FLOAT)
+            throw InputError(at + ": expected a number, got " + (type == SQLITE_NULL ? "NULL" : "text"));
+        const double v = sqlite3_column_double(stmt.get(), col);
+        if (!std::isfinite(v)) throw InputError(at + ": expected a finite number");
+        return v;
+    };
+    while ((rc = sqlite3_step(stmt.get())) == SQLITE_ROW) {
+        ++row;
+        DataPoint p;
+        p.x = number(0, columns.x);
+        p.y = number(1, columns.y);
+        int next = 2;
+        if (columns.run) {
+            const unsigned char* t = sqlite3_column_text(stmt.get(), next++);
+            p.run = t ? reinterpret_cast<const char*>(t) : "";
+        }
+        if (columns.sigma) {
+            p.sigma = number(next, *columns.sigma);
+            if (!(*p.sigma > 0.0))
+                throw InputError(path + ": table " + table + ", row " + std::to_string(row) + ", column " +
+                                 *columns.sigma + ": sigma must be > 0");
+        }
+        points.push_back(p);
+    }
+    if (rc != SQLITE_DONE) throw InputError(path + ": table " + table + ": " + sqlite3_errmsg(db.get()));
+    if (points.empty()) throw InputError(path + ": table " + table + " has no rows");
+    return points;
+}
+
+}  // namespace tapsim

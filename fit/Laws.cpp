@@ -1,0 +1,512 @@
+#include "Laws.h"
+
+#include <algorithm>
+#include <cmath>
+#include <ctime>
+#include <map>
+#include <memory>
+#include <stdexcept>
+
+#include <gsl/gsl_rng.h>
+
+#include "LeastSquares.h"
+#include "MittagLeffler.h"
+
+namespace tapsim {
+
+namespace {
+
+// The mean curve that is fitted: one point per distinct x.
+struct Curve {
+    std::vector<double> x, y, sigma;
+    std::string weights;
+    int runs = 0;
+};
+
+Curve meanCurve(const std::vector<DataPoint>& points) {
+    Curve c;
+    std::map<std::string, int> runs;
+    std::map<double, std::vector<const DataPoint*>> byX;
+    for (const auto& p : points) {
+        runs[p.run] = 1;
+        byX[p.x].push_back(&p);
+    }
+    c.runs = static_cast<int>(runs.size());
+    const bool severalRuns = c.runs >= 2;
+    bool sigmaColumn = !points.empty() && points.front().sigma.has_value();
+    bool semUsable = severalRuns;
+    for (const auto& [x, group] : byX) {
+        double sum = 0.0;
+        for (const auto* p : group) sum += p->y;
+        const double mean = sum / static_cast<double>(group.size());
+        c.x.push_back(x);
+        c.y.push_back(mean);
+        if (severalRuns) {
+            double ss = 0.0;
+            for (const auto* p : group) ss += (p->y - mean) * (p->y - mean);
+            const double n = static_cast<double>(group.size());
+            const double sem = group.size() >= 2 ? std::sqrt(ss / (n - 1.0) / n) : 0.0;
+            if (!(sem > 0.0)) semUsable = false;
+            c.sigma.push_back(sem);
+        } else if (sigmaColumn) {
+            c.sigma.push_back(group.size() == 1 ? *group.front()->sigma : 0.0);
+            if (group.size() != 1 || !(*group.front()->sigma > 0.0)) sigmaColumn = false;
+        }
+    }
+    if (severalRuns && semUsable) {
+        c.weights = "standard error of the mean over runs";
+    } else if (!severalRuns && sigmaColumn) {
+        c.weights = "sigma column";
+    } else {
+        c.weights = severalRuns ? "none (some x has fewer than 2 runs or zero scatter)" : "none";
+        c.sigma.assign(c.x.size(), 1.0);
+    }
+    return c;
+}
+
+double cpuNow() { return static_cast<double>(std::clock()) / CLOCKS_PER_SEC; }
+
+FitReport failed(FitReport r, const std::string& why) {
+    r.converged = false;
+    r.message = why;
+    return r;
+}
+
+void copyStatistics(const LeastSquaresResult& ls, FitReport& r) {
+    r.chi2 = ls.chi2;
+    r.dof = ls.dof;
+    r.chi2PerDof = ls.dof > 0 ? ls.chi2 / ls.dof : 0.0;
+    r.iterations = ls.iterations;
+    r.converged = ls.converged;
+    r.message = ls.message;
+}
+
+// Physical parameters p = g(q) of internal ones q, with dg/dq diagonal:
+// cov_p = D cov_q D.
+void setParameters(FitReport& r, const std::vector<std::string>& names,
+                   const std::vector<std::string>& units, const std::vector<double>& values,
+                   const std::vector<double>& jacobianDiagonal, const LeastSquaresResult& ls) {
+    const std::size_t n = names.size();
+    r.covarianceOrder = names;
+    r.covariance.assign(n, std::vector<double>(n, 0.0));
+    for (std::size_t i = 0; i < n; ++i) {
+        FittedParameter p;
+        p.name = names[i];
+        p.unit = units[i];
+        p.value = values[i];
+        if (!ls.covariance.empty()) {
+            for (std::size_t j = 0; j < n; ++j)
+                r.covariance[i][j] = jacobianDiagonal[i] * ls.covariance[i][j] * jacobianDiagonal[j];
+            p.error = std::sqrt(r.covariance[i][i]);
+        }
+        r.parameters.push_back(p);
+    }
+}
+
+// ---- rho(t) = rho_inf - (rho_inf - rho_0) K(t; tau, shape) ----------------
+
+// The relaxation kernels: Mittag-Leffler E_alpha[-(t/tau)^alpha] and the
+// stretched exponential exp[-(t/tau)^beta]. Internal shape parameter theta:
+// alpha = alphaMin + (1 - alphaMin) / (1 + e^-theta) (so 0.02 < alpha < 1),
+// beta = e^theta.
+constexpr double alphaMin = 0.02;
+constexpr double alphaAtOne = 0.9995;  // above: refit with alpha = 1 (exponential law)
+
+struct Kernel {
+    double value, dLogTau, dShape;  // K, dK/dlog(tau), dK/dshape
+};
+
+double shapeOf(bool mittagLeffler, double theta) {
+    return mittagLeffler ? alphaMin + (1.0 - alphaMin) / (1.0 + std::exp(-theta)) : std::exp(theta);
+}
+double shapeDerivative(bool mittagLeffler, double theta) {
+    if (!mittagLeffler) return std::exp(theta);
+    const double s = 1.0 / (1.0 + std::exp(-theta));
+    return (1.0 - alphaMin) * s * (1.0 - s);
+}
+double thetaOf(bool mittagLeffler, double shape) {
+    if (!mittagLeffler) return std::log(shape);
+    const double s = (shape - alphaMin) / (1.0 - alphaMin);
+    return std::log(s / (1.0 - s));
+}
+
+Kernel kernel(const MittagLeffler* ml, double shape, double t, double logTau) {
+    if (t <= 0.0) return {1.0, 0.0, 0.0};
+    const double logRatio = std::log(t) - logTau;
+    const double u = std::exp(shape * logRatio);  // (t/tau)^shape
+    if (ml) {
+        const MittagLefflerDerivatives d = ml->withDerivatives(-u);
+        return {d.value, d.dz * shape * u, d.dalpha - d.dz * u * logRatio};
+    }
+    const double e = std::exp(-u);
+    return {e, e * shape * u, -e * u * logRatio};
+}
+
+FitReport fitRelaxation(bool mittagLeffler, const Curve& c, std::optional<double> fixedShape,
+                        const std::vector<double>* start) {
+    FitReport r;
+    const std::string shapeName = mittagLeffler ? "alpha" : "beta";
+    const std::size_t m = c.x.size();
+    const bool free = !fixedShape.has_value();
+    NonlinearProblem prob;
+    prob.points = m;
+    prob.residuals = [&](const std::vector<double>& q, std::vector<double>& res, std::vector<double>* jac) {
+        const double rhoInf = q[0], rho0 = q[1], logTau = q[2];
+        const double shape = free ? shapeOf(mittagLeffler, q[3]) : *fixedShape;
+        if (!std::isfinite(shape) || !std::isfinite(logTau)) return false;
+        std::unique_ptr<MittagLeffler> ml;
+        if (mittagLeffler) ml = std::make_unique<MittagLeffler>(shape, 1.0, 1e-13);
+        const double dShape = free ? shapeDerivative(mittagLeffler, q[3]) : 0.0;
+        const double amplitude = rhoInf - rho0;
+        const std::size_t n = q.size();
+        for (std::size_t i = 0; i < m; ++i) {
+            const Kernel k = kernel(ml.get(), shape, c.x[i], logTau);
+            res[i] = (rhoInf - amplitude * k.value - c.y[i]) / c.sigma[i];
+            if (!jac) continue;
+            double* row = jac->data() + i * n;
+            row[0] = (1.0 - k.value) / c.sigma[i];
+            row[1] = k.value / c.sigma[i];
+            row[2] = -amplitude * k.dLogTau / c.sigma[i];
+            if (free) row[3] = -amplitude * k.dShape * dShape / c.sigma[i];
+        }
+        return true;
+    };
+    // Starting points: the ends of the curve, tau where it has come half way,
+    // and a few shapes and tau multiples (the best converged fit is kept).
+    std::vector<std::vector<double>> starts;
+    if (start) {
+        starts.push_back(*start);
+    } else {
+        const double y0 = c.y.front(), y1 = c.y.back();
+        double tauHalf = std::sqrt(std::max(c.x.front(), 1e-3) * c.x.back());
+        for (std::size_t i = 0; i < m; ++i)
+            if ((c.y[i] - y0) * (y1 - y0) >= 0.5 * (y1 - y0) * (y1 - y0)) {
+                tauHalf = std::max(c.x[i], 1e-3);
+                break;
+            }
+        for (double shape : free ? std::vector<double>{0.3, 0.6, 0.9} : std::vector<double>{*fixedShape})
+            for (double f : {0.3, 1.0, 3.0}) {
+                std::vector<double> s = {y1, y0, std::log(tauHalf * f)};
+                if (free) s.push_back(thetaOf(mittagLeffler, shape));
+                starts.push_back(s);
+            }
+    }
+    LeastSquaresResult best;
+    bool haveBest = false;
+    for (const auto& s : starts) {
+        prob.start = s;
+        const LeastSquaresResult ls = nonlinearLeastSquares(prob);
+        if (!haveBest || (ls.converged && (!best.converged || ls.chi2 < best.chi2)) ||
+            (!best.converged && !ls.converged && ls.chi2 < best.chi2)) {
+            best = ls;
+            haveBest = true;
+        }
+    }
+    copyStatistics(best, r);
+    const auto& q = best.parameters;
+    std::vector<std::string> names = {"rho_inf", "rho_0", "tau"}, units = {"1", "1", "taps"};
+    std::vector<double> values = {q[0], q[1], std::exp(q[2])}, diag = {1.0, 1.0, std::exp(q[2])};
+    if (free) {
+        names.push_back(shapeName);
+        units.push_back("1");
+        values.push_back(shapeOf(mittagLeffler, q[3]));
+        diag.push_back(shapeDerivative(mittagLeffler, q[3]));
+    }
+    setParameters(r, names, units, values, diag, best);
+    if (!free) {
+        FittedParameter p;
+        p.name = shapeName;
+        p.unit = "1";
+        p.value = *fixedShape;
+        p.fixed = true;
+        r.parameters.push_back(p);
+    }
+    return r;
+}
+
+// The Mittag-Leffler or stretched-exponential fit with its checks of degenerate data.
+FitReport fitRelaxationChecked(bool mittagLeffler, const Curve& c, const std::vector<double>* start) {
+    FitReport r = fitRelaxation(mittagLeffler, c, std::nullopt, start);
+    if (!r.converged) return r;
+    const auto& inf = r.parameter("rho_inf");
+    const auto& zero = r.parameter("rho_0");
+    const double amplitude = inf.value - zero.value;
+    const std::size_t iInf = 0, i0 = 1;
+    const double varAmplitude =
+        r.covariance[iInf][iInf] + r.covariance[i0][i0] - 2.0 * r.covariance[iInf][i0];
+    if (!(std::fabs(amplitude) > 2.0 * std::sqrt(std::max(varAmplitude, 0.0))))
+        return failed(r, "no significant relaxation in the fit range: rho_inf - rho_0 = " +
+                             std::to_string(amplitude) + " +- " +
+                             std::to_string(std::sqrt(std::max(varAmplitude, 0.0))) +
+                             "; tau and the shape are undetermined (data at steady state?)");
+    if (mittagLeffler) {
+        const double alpha = r.parameter("alpha").value;
+        if (alpha < alphaMin + 1e-3)
+            return failed(r, "alpha ran to its lower bound " + std::to_string(alphaMin) +
+                                 ": the data do not follow a Mittag-Leffler law");
+        if (alpha > alphaAtOne) {
+            FitReport e = fitRelaxation(true, c, 1.0, nullptr);
+            e.notes.push_back("alpha reached its upper bound 1 (" + std::to_string(alpha) +
+                              "): refitted with alpha = 1, the exponential law");
+            return e;
+        }
+    }
+    return r;
+}
+
+// ---- laws that are linear after a transformation ---------------------------
+
+struct LinearData {
+    std::vector<double> design, y, sigma;
+    int excluded = 0;
+};
+
+FitReport fitPower(const Curve& c) {
+    FitReport r;
+    LinearData d;
+    for (std::size_t i = 0; i < c.x.size(); ++i) {
+        if (!(c.x[i] > 0.0 && c.y[i] > 0.0)) {
+            ++d.excluded;
+            continue;
+        }
+        d.design.insert(d.design.end(), {1.0, std::log(c.x[i])});
+        d.y.push_back(std::log(c.y[i]));
+        d.sigma.push_back(c.weights.rfind("none", 0) == 0 ? 1.0 : c.sigma[i] / c.y[i]);
+    }
+    if (d.excluded) r.notes.push_back(std::to_string(d.excluded) + " points with x <= 0 or y <= 0 left out (log)");
+    const LeastSquaresResult ls = linearLeastSquares(d.design, d.y, d.sigma, 2);
+    copyStatistics(ls, r);
+    const double k = std::exp(ls.parameters[0]), gamma = -2.0 * ls.parameters[1];
+    setParameters(r, {"K", "gamma"}, {"taps", "1"}, {k, gamma}, {k, -2.0}, ls);
+    return r;
+}
+
+FitReport fitMobility(const Curve& c, double tau, double alpha) {
+    FitReport r;
+    const MittagLeffler e(alpha, 0.0);
+    LinearData d;
+    for (std::size_t i = 0; i < c.x.size(); ++i) {
+        if (!(c.x[i] > 0.0)) {
+            ++d.excluded;
+            continue;
+        }
+        d.design.push_back(-e(-std::pow(c.x[i] / tau, alpha)) / c.x[i]);
+        d.y.push_back(c.y[i]);
+        d.sigma.push_back(c.sigma[i]);
+    }
+    if (d.excluded) r.notes.push_back(std::to_string(d.excluded) + " points with t <= 0 left out");
+    const LeastSquaresResult ls = linearLeastSquares(d.design, d.y, d.sigma, 1);
+    copyStatistics(ls, r);
+    const double inverseK = ls.parameters[0];
+    setParameters(r, {"k"}, {"1/(diameters)"}, {1.0 / inverseK}, {-1.0 / (inverseK * inverseK)}, ls);
+    for (auto [name, value] : {std::pair{"tau", tau}, std::pair{"alpha", alpha}}) {
+        FittedParameter p;
+        p.name = name;
+        p.unit = std::string(name) == "tau" ? "taps" : "1";
+        p.value = value;
+        p.fixed = true;
+        r.parameters.push_back(p);
+    }
+    if (r.converged && !(inverseK > 2.0 * r.parameters[0].error * inverseK * inverseK))
+        return failed(r, "1/k = " + std::to_string(inverseK) +
+                             " is not significantly positive: the mobility does not follow Eq. 13");
+    return r;
+}
+
+FitReport fitMobilityDensity(const Curve& c) {
+    FitReport r;
+    LinearData d;
+    for (std::size_t i = 0; i < c.x.size(); ++i) {
+        if (!(c.y[i] > 0.0 && c.x[i] < 1.0)) {
+            ++d.excluded;
+            continue;
+        }
+        d.design.insert(d.design.end(), {1.0, std::log(1.0 - c.x[i])});
+        d.y.push_back(std::log(c.y[i]));
+        d.sigma.push_back(c.weights.rfind("none", 0) == 0 ? 1.0 : c.sigma[i] / c.y[i]);
+    }
+    if (d.excluded)
+        r.notes.push_back(std::to_string(d.excluded) + " points with mu <= 0 or rho~ >= 1 left out (log)");
+    const LeastSquaresResult ls = linearLeastSquares(d.design, d.y, d.sigma, 2);
+    copyStatistics(ls, r);
+    const double cc = std::exp(ls.parameters[0]), m = ls.parameters[1];
+    setParameters(r, {"c", "m"}, {"diameters/tap", "1"}, {cc, m}, {cc, 1.0}, ls);
+    FittedParameter a;
+    a.name = "alpha_eff";
+    a.unit = "1";
+    a.value = 1.0 / (m - 1.0);
+    a.error = r.parameters[1].error / ((m - 1.0) * (m - 1.0));
+    r.parameters.push_back(a);
+    r.notes.push_back("alpha_eff = 1/(m - 1) is derived from m (Eq. 18: m = 1 + 1/alpha), not fitted");
+    return r;
+}
+
+FitReport fitTail(const Curve& c) {
+    FitReport r;
+    LinearData d;
+    for (std::size_t i = 0; i < c.x.size(); ++i) {
+        if (!(c.y[i] > 0.0)) {
+            ++d.excluded;
+            continue;
+        }
+        d.design.insert(d.design.end(), {1.0, c.x[i]});
+        d.y.push_back(std::log(c.y[i]));
+        d.sigma.push_back(c.weights.rfind("none", 0) == 0 ? 1.0 : c.sigma[i] / c.y[i]);
+    }
+    if (d.excluded) r.notes.push_back(std::to_string(d.excluded) + " points with P <= 0 left out (log)");
+    const LeastSquaresResult ls = linearLeastSquares(d.design, d.y, d.sigma, 2);
+    copyStatistics(ls, r);
+    const double amp = std::exp(ls.parameters[0]), slope = ls.parameters[1];
+    setParameters(r, {"A", "v0"}, {"1", "1"}, {amp, -1.0 / slope}, {amp, 1.0 / (slope * slope)}, ls);
+    if (r.converged && !(slope < -2.0 * ls.errors[1]))
+        return failed(r, "the tail does not decay significantly (slope of log P = " + std::to_string(slope) +
+                             " +- " + std::to_string(ls.errors[1]) + ")");
+    return r;
+}
+
+struct LawInfo {
+    std::string name, equation, method;
+};
+const std::vector<LawInfo>& laws() {
+    static const std::vector<LawInfo> l = {
+        {"mittag-leffler", "rho(t) = rho_inf - (rho_inf - rho_0) E_alpha[-(t/tau)^alpha] (Eq. 6)",
+         "nonlinear least squares (GSL multifit_nlinear, trust region LM, analytic Jacobian)"},
+        {"stretched", "rho(t) = rho_inf - (rho_inf - rho_0) exp[-(t/tau)^beta]",
+         "nonlinear least squares (GSL multifit_nlinear, trust region LM, analytic Jacobian)"},
+        {"power", "tau = K xi^(-gamma/2) (Eq. 9)", "weighted linear least squares of log tau on log xi"},
+        {"mobility", "mu(t) = -(1/k) (1/t) E_{alpha,0}[-(t/tau)^alpha] (Eq. 13), tau and alpha given",
+         "weighted linear least squares in 1/k"},
+        {"mobility-density", "mu = c (1 - rho~)^m, Eq. 18: m = 1 + 1/alpha",
+         "weighted linear least squares of log mu on log(1 - rho~)"},
+        {"tail", "P(v) = A exp(-v/v0) for v in the tail", "weighted linear least squares of log P on v"},
+    };
+    return l;
+}
+
+// Default range of the tail fit: from where P has fallen to half its maximum,
+// right of the maximum, to the end.
+double tailStart(const Curve& c) {
+    const auto peak = std::max_element(c.y.begin(), c.y.end());
+    for (auto it = peak; it != c.y.end(); ++it)
+        if (*it <= 0.5 * *peak) return c.x[static_cast<std::size_t>(it - c.y.begin())];
+    return c.x.back();
+}
+
+}  // namespace
+
+const FittedParameter& FitReport::parameter(const std::string& name) const {
+    for (const auto& p : parameters)
+        if (p.name == name) return p;
+    throw std::invalid_argument("fit report has no parameter " + name);
+}
+
+const std::vector<std::string>& lawNames() {
+    static const std::vector<std::string> names = [] {
+        std::vector<std::string> n;
+        for (const auto& l : laws()) n.push_back(l.name);
+        return n;
+    }();
+    return names;
+}
+
+FitReport fitLaw(const std::string& model, const std::vector<DataPoint>& allPoints,
+                 const FitOptions& options) {
+    const double cpuStart = cpuNow();
+    const auto info = std::find_if(laws().begin(), laws().end(), [&](const LawInfo& l) { return l.name == model; });
+    if (info == laws().end()) throw std::invalid_argument("unknown model " + model);
+    if (model == "mobility" && !(options.tau && options.alpha))
+        throw std::invalid_argument("the mobility model needs tau and alpha");
+
+    double xMin = options.xMin;
+    if (model == "tail" && xMin == FitOptions{}.xMin && !allPoints.empty()) xMin = tailStart(meanCurve(allPoints));
+    std::vector<DataPoint> points;
+    for (const auto& p : allPoints)
+        if (p.x >= xMin && p.x <= options.xMax) points.push_back(p);
+
+    // One fit of a set of points (the data, or a bootstrap replica of it).
+    auto fitOnce = [&](const std::vector<DataPoint>& pts, const FitReport* reference) {
+        const Curve c = meanCurve(pts);
+        FitReport r;
+        if (c.x.empty()) {
+            r.message = "no points in the fit range";
+        } else if (model == "mittag-leffler" || model == "stretched") {
+            std::vector<double> start;
+            if (reference) {
+                // Start a replica from the fit to all data (internal parameters).
+                const bool ml = model == "mittag-leffler";
+                start = {reference->parameter("rho_inf").value, reference->parameter("rho_0").value,
+                         std::log(reference->parameter("tau").value)};
+                const auto& s = reference->parameter(ml ? "alpha" : "beta");
+                if (!s.fixed) start.push_back(thetaOf(ml, s.value));
+            }
+            r = fitRelaxationChecked(model == "mittag-leffler", c, reference ? &start : nullptr);
+        } else if (model == "power") {
+            r = fitPower(c);
+        } else if (model == "mobility") {
+            r = fitMobility(c, *options.tau, *options.alpha);
+        } else if (model == "mobility-density") {
+            r = fitMobilityDensity(c);
+        } else {
+            r = fitTail(c);
+        }
+        r.weights = c.weights;
+        r.runs = c.runs;
+        r.points = static_cast<int>(c.x.size());
+        if (!c.x.empty()) {
+            r.xMin = c.x.front();
+            r.xMax = c.x.back();
+        }
+        return r;
+    };
+
+    FitReport report = fitOnce(points, nullptr);
+    report.model = info->name;
+    report.equation = info->equation;
+    report.method = info->method;
+
+    // Bootstrap over runs: draw as many runs as there are, with replacement.
+    std::map<std::string, std::vector<const DataPoint*>> byRun;
+    for (const auto& p : points) byRun[p.run].push_back(&p);
+    if (report.converged && byRun.size() >= 2 && options.bootstrapReplicas > 0) {
+        std::vector<const std::vector<const DataPoint*>*> runs;
+        for (const auto& [name, pts] : byRun) runs.push_back(&pts);
+        std::unique_ptr<gsl_rng, decltype(&gsl_rng_free)> rng(gsl_rng_alloc(gsl_rng_mt19937), gsl_rng_free);
+        gsl_rng_set(rng.get(), static_cast<unsigned long>(options.seed));
+        std::map<std::string, std::vector<double>> samples;
+        for (int b = 0; b < options.bootstrapReplicas; ++b) {
+            std::vector<DataPoint> replica;
+            for (std::size_t k = 0; k < runs.size(); ++k) {
+                const auto& chosen = *runs[gsl_rng_uniform_int(rng.get(), runs.size())];
+                for (const auto* p : chosen) {
+                    DataPoint q = *p;
+                    q.run = std::to_string(k);  // a run drawn twice counts twice
+                    replica.push_back(q);
+                }
+            }
+            const FitReport r = fitOnce(replica, &report);
+            if (!r.converged) continue;
+            ++report.bootstrapConverged;
+            for (const auto& p : r.parameters)
+                if (!p.fixed) samples[p.name].push_back(p.value);
+        }
+        report.bootstrapReplicas = options.bootstrapReplicas;
+        for (auto& p : report.parameters) {
+            const auto it = samples.find(p.name);
+            if (p.fixed || it == samples.end() || it->second.size() < 2) continue;
+            double mean = 0.0;
+            for (double v : it->second) mean += v;
+            mean /= static_cast<double>(it->second.size());
+            double ss = 0.0;
+            for (double v : it->second) ss += (v - mean) * (v - mean);
+            p.bootstrapError = std::sqrt(ss / static_cast<double>(it->second.size() - 1));
+        }
+        if (report.bootstrapConverged < report.bootstrapReplicas / 2)
+            report.notes.push_back("only " + std::to_string(report.bootstrapConverged) + " of " +
+                                   std::to_string(report.bootstrapReplicas) +
+                                   " bootstrap replicas converged: the bootstrap errors are unreliable");
+    }
+    report.cpuSeconds = cpuNow() - cpuStart;
+    return report;
+}
+
+}  // namespace tapsim

@@ -1,0 +1,6 @@
+# Tests of the fit library (tiers: unit tests of the special functions and of
+# the fits on synthetic data; all run in seconds).
+tapsim_add_test(fit_mittag_leffler test_mittag_leffler.cpp LIBS tapsim_fit)
+target_compile_definitions(fit_mittag_leffler PRIVATE
+  TAPSIM_MLF_REFERENCE="${PROJECT_SOURCE_DIR}/fit/reference/mlf_reference.tsv")
+tapsim_add_test(fit_laws test_laws.cpp LIBS tapsim_fit)
