@@ -12,3 +12,4 @@ add_library(tapsim_engine STATIC
 )
 target_include_directories(tapsim_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(tapsim_engine PUBLIC nlohmann_json::nlohmann_json SQLite::SQLite3)
+add_subdirectory(analysis)

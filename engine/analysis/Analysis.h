@@ -1,0 +1,45 @@
+// The observables of one static packing, computed only where asked
+// (AnalysisSettings::wants): the bulk window and rho, the contact statistics,
+// the Delaunay free volumes, the arches. A packing whose settings do not ask
+// for pores never builds a triangulation.
+#pragma once
+
+#include <optional>
+#include <vector>
+
+#include "AnalysisSettings.h"
+#include "Arches.h"
+#include "Contacts.h"
+#include "FreeVolumes.h"
+#include "Window.h"
+
+namespace tapsim {
+
+struct Box {
+    double d = 0;      // disk diameter, L
+    double width = 0;  // floor at y = 0, walls at x = 0 and x = width, L
+    double friction = 0;  // Coulomb mu of the grains (the arches' support rule)
+};
+
+struct PoreStatistics {
+    int triangles = 0;      // finite Delaunay triangles
+    int bulkTriangles = 0;  // all three corners in the bulk window
+    double bulkArea = 0;    // sum of the bulk triangles' areas, L^2
+    double poreArea = 0;    // sum of their pores v v_d, L^2
+    FreeVolumeHistogram histogram;
+    ExponentialTail tail;
+};
+
+struct PackingAnalysis {
+    BulkWindow window;  // set when rho, contacts or pores are asked for
+    std::optional<PackingFraction> rho;
+    std::vector<ContactStatistics> contacts;  // one per cutoff
+    std::optional<PoreStatistics> pores;
+    std::optional<ArchAnalysis> arches;
+};
+
+// InputError if a window-based observable is asked for and the bulk window
+// is empty or holds no disk centre.
+PackingAnalysis analysePacking(const std::vector<Vec2>& positions, const Box& box, const AnalysisSettings& settings);
+
+}  // namespace tapsim

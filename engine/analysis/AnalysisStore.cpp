@@ -1,0 +1,300 @@
+#include "AnalysisStore.h"
+
+#include <algorithm>
+#include <bit>
+#include <cstdint>
+#include <map>
+#include <optional>
+#include <stdexcept>
+
+#include <sqlite3.h>
+
+#include "Errors.h"
+#include "Mobility.h"
+#include "Sha256.h"
+
+namespace tapsim {
+
+namespace {
+
+// Each observable's tables, with their units (data/README.md).
+const std::map<std::string, std::vector<std::pair<std::string, std::string>>>& tableSchemas() {
+    static const std::map<std::string, std::vector<std::pair<std::string, std::string>>> schemas = {
+        {"rho", {{"analysis_rho", R"sql(CREATE TABLE analysis_rho (
+  tap INTEGER PRIMARY KEY,
+  rho REAL NOT NULL,                -- disk area inside the window / window area
+  disk_area REAL NOT NULL,          -- exact disk area inside the window, L^2
+  disks_in_window INTEGER NOT NULL, -- disks whose centre lies in the window
+  x_lo REAL NOT NULL, x_hi REAL NOT NULL, y_lo REAL NOT NULL, y_hi REAL NOT NULL, -- the window, L
+  packing_height REAL NOT NULL      -- free surface h_s (lowest column top), L
+))sql"}}},
+        {"mobility", {{"analysis_mobility", R"sql(CREATE TABLE analysis_mobility (
+  tap INTEGER PRIMARY KEY,          -- t >= 0; mu(t) uses taps t and t + 1
+  mobility REAL NOT NULL            -- -(com_height(t+1) - com_height(t)) / d, d per tap
+))sql"}}},
+        {"contacts", {{"analysis_contacts", R"sql(CREATE TABLE analysis_contacts (
+  tap INTEGER NOT NULL,
+  cutoff REAL NOT NULL,             -- d_c, in d
+  bulk_disks INTEGER NOT NULL,      -- disks with centre in the bulk window
+  mean_coordination REAL NOT NULL,  -- <N_c> over the bulk disks
+  n0 REAL NOT NULL, n1 REAL NOT NULL, n2 REAL NOT NULL, n3 REAL NOT NULL,
+  n4 REAL NOT NULL, n5 REAL NOT NULL, n6 REAL NOT NULL, -- N_c^(p): fraction of bulk disks with p contacts
+  PRIMARY KEY (tap, cutoff)
+))sql"}}},
+        {"pores",
+         {{"analysis_pores", R"sql(CREATE TABLE analysis_pores (
+  tap INTEGER PRIMARY KEY,
+  triangles INTEGER NOT NULL,       -- finite Delaunay triangles
+  bulk_triangles INTEGER NOT NULL,  -- all three corners in the bulk window
+  bulk_area REAL NOT NULL,          -- their total area, L^2
+  pore_area REAL NOT NULL,          -- their total pore area, L^2
+  below_range INTEGER NOT NULL,     -- bulk triangles with v < 0
+  above_range INTEGER NOT NULL,     -- bulk triangles with v >= 2
+  tail_from REAL NOT NULL,          -- v0_pore is fitted to v >= tail_from
+  tail_count INTEGER NOT NULL,      -- bulk triangles with v >= tail_from
+  v0_pore REAL,                     -- P(v) ~ exp(-v / v0_pore), maximum likelihood; NULL if too few
+  v0_pore_error REAL                -- its standard error
+))sql"},
+          {"analysis_pore_histogram", R"sql(CREATE TABLE analysis_pore_histogram (
+  tap INTEGER NOT NULL,
+  bin INTEGER NOT NULL,             -- 0 .. 399
+  v_lo REAL NOT NULL,               -- v_lo <= v < v_hi, v = A_triangle / v_d - 1/2
+  v_hi REAL NOT NULL,
+  count INTEGER NOT NULL,           -- bulk triangles
+  PRIMARY KEY (tap, bin)
+))sql"}}},
+        {"arches",
+         {{"analysis_arches", R"sql(CREATE TABLE analysis_arches (
+  tap INTEGER PRIMARY KEY,
+  arches INTEGER NOT NULL,          -- groups of >= 2 mutually stable disks
+  disks_in_arches INTEGER NOT NULL,
+  share REAL NOT NULL,              -- disks_in_arches / N
+  mean_size REAL,                   -- disks per arch; NULL without arches
+  largest INTEGER NOT NULL,         -- disks in the largest arch (0 without arches)
+  unsupported INTEGER NOT NULL      -- disks without a support on both sides
+))sql"},
+          {"analysis_arch_members", R"sql(CREATE TABLE analysis_arch_members (
+  tap INTEGER NOT NULL,
+  disk INTEGER NOT NULL,            -- disk index (the same disk in every snapshot)
+  arch INTEGER NOT NULL,            -- arch number within the tap, ordered by lowest disk index
+  size INTEGER NOT NULL,            -- disks in this arch
+  support_left INTEGER NOT NULL,    -- disk index, or -2 floor, -3 left wall, -4 right wall
+  support_right INTEGER NOT NULL,
+  PRIMARY KEY (tap, disk)
+))sql"}}},
+    };
+    return schemas;
+}
+
+const char* kSettingsSchema = R"sql(CREATE TABLE IF NOT EXISTS analysis_settings (
+  observable TEXT PRIMARY KEY,      -- rho, mobility, contacts, pores, arches
+  settings TEXT NOT NULL            -- canonical JSON of the settings its tables were made with
+))sql";
+
+class Database {
+public:
+    explicit Database(const std::string& path) : path_(path) {
+        if (sqlite3_open_v2(path.c_str(), &db_, SQLITE_OPEN_READWRITE, nullptr) != SQLITE_OK) {
+            const std::string msg = db_ ? sqlite3_errmsg(db_) : "out of memory";
+            sqlite3_close(db_);
+            throw InputError(path + ": cannot open as SQLite: " + msg);
+        }
+        sqlite3_busy_timeout(db_, 10000);
+    }
+    ~Database() { sqlite3_close(db_); }
+    Database(const Database&) = delete;
+    Database& operator=(const Database&) = delete;
+    void exec(const std::string& sql) {
+        char* err = nullptr;
+        if (sqlite3_exec(db_, sql.c_str(), nullptr, nullptr, &err) != SQLITE_OK) {
+            const std::string msg = err ? err : "unknown error";
+            sqlite3_free(err);
+            throw InputError(path_ + ": " + msg);
+        }
+    }
+    sqlite3* get() { return db_; }
+    const std::string& path() const { return path_; }
+
+private:
+    std::string path_;
+    sqlite3* db_ = nullptr;
+};
+
+class Statement {
+public:
+    Statement(Database& db, const std::string& sql) : db_(db) {
+        if (sqlite3_prepare_v2(db.get(), sql.c_str(), -1, &s_, nullptr) != SQLITE_OK)
+            throw InputError(db.path() + ": " + sqlite3_errmsg(db.get()) + " (is it a tapsim run file?)");
+    }
+    ~Statement() { sqlite3_finalize(s_); }
+    Statement(const Statement&) = delete;
+    Statement& operator=(const Statement&) = delete;
+    // Binds the values to ?1, ?2, ... in order, steps once and resets.
+    template <typename... Values>
+    void insert(const Values&... values) {
+        int k = 0;
+        (bindOne(++k, values), ...);
+        step();
+        sqlite3_reset(s_);
+    }
+    bool step() {
+        const int rc = sqlite3_step(s_);
+        if (rc == SQLITE_ROW) return true;
+        if (rc == SQLITE_DONE) return false;
+        throw std::runtime_error(db_.path() + ": sqlite: " + sqlite3_errmsg(db_.get()));
+    }
+    sqlite3_stmt* get() { return s_; }
+
+private:
+    void bindOne(int k, int v) { sqlite3_bind_int64(s_, k, v); }
+    void bindOne(int k, double v) { sqlite3_bind_double(s_, k, v); }
+    void bindOne(int k, const std::string& v) {
+        sqlite3_bind_text(s_, k, v.data(), static_cast<int>(v.size()), SQLITE_TRANSIENT);
+    }
+    void bindOne(int k, const std::optional<double>& v) {
+        if (v) bindOne(k, *v); else sqlite3_bind_null(s_, k);
+    }
+    Database& db_;
+    sqlite3_stmt* s_ = nullptr;
+};
+
+void insertRho(Database& db, const std::vector<TapAnalysis>& taps) {
+    Statement s(db, "INSERT INTO analysis_rho VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?)");
+    for (const auto& t : taps) {
+        const auto& w = t.packing.window;
+        const auto& f = *t.packing.rho;
+        s.insert(t.tap, f.rho, f.diskArea, f.disksInWindow, w.rect.xLo, w.rect.xHi, w.rect.yLo, w.rect.yHi,
+                 w.surfaceHeight);
+    }
+}
+
+void insertContacts(Database& db, const std::vector<TapAnalysis>& taps) {
+    Statement s(db, "INSERT INTO analysis_contacts VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
+    for (const auto& t : taps)
+        for (const auto& c : t.packing.contacts) {
+            const auto& f = c.fraction;
+            s.insert(t.tap, c.cutoff, c.bulkDisks, c.meanCoordination, f[0], f[1], f[2], f[3], f[4], f[5], f[6]);
+        }
+}
+
+void insertPores(Database& db, const std::vector<TapAnalysis>& taps, double tailFrom) {
+    Statement s(db, "INSERT INTO analysis_pores VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
+    Statement h(db, "INSERT INTO analysis_pore_histogram VALUES (?, ?, ?, ?, ?)");
+    for (const auto& t : taps) {
+        const PoreStatistics& p = *t.packing.pores;
+        s.insert(t.tap, p.triangles, p.bulkTriangles, p.bulkArea, p.poreArea, p.histogram.below,
+                 p.histogram.above, tailFrom, p.tail.count, p.tail.v0, p.tail.error);
+        for (int k = 0; k < kFreeVolumeBins; ++k)
+            h.insert(t.tap, k, k * kFreeVolumeBinWidth, (k + 1) * kFreeVolumeBinWidth, p.histogram.count[k]);
+    }
+}
+
+void insertArches(Database& db, const std::vector<TapAnalysis>& taps, int diskCount) {
+    Statement s(db, "INSERT INTO analysis_arches VALUES (?, ?, ?, ?, ?, ?, ?)");
+    Statement m(db, "INSERT INTO analysis_arch_members VALUES (?, ?, ?, ?, ?, ?)");
+    for (const auto& t : taps) {
+        const ArchAnalysis& a = *t.packing.arches;
+        int members = 0, largest = 0;
+        for (const auto& arch : a.arches) {
+            members += static_cast<int>(arch.size());
+            largest = std::max(largest, static_cast<int>(arch.size()));
+        }
+        const int count = static_cast<int>(a.arches.size());
+        s.insert(t.tap, count, members, static_cast<double>(members) / diskCount,
+                 count ? std::optional<double>(static_cast<double>(members) / count) : std::nullopt, largest,
+                 a.unsupported);
+        for (int k = 0; k < count; ++k)
+            for (int disk : a.arches[k])
+                m.insert(t.tap, disk, k, static_cast<int>(a.arches[k].size()), a.supports[disk].left,
+                         a.supports[disk].right);
+    }
+}
+
+void appendLittleEndian(std::string& out, std::uint64_t bits) {
+    for (int k = 0; k < 8; ++k) out += static_cast<char>((bits >> (8 * k)) & 0xff);
+}
+
+}  // namespace
+
+std::vector<std::pair<int, double>> readComHeights(const std::string& runPath) {
+    Database db(runPath);
+    Statement s(db, "SELECT tap, com_height FROM taps WHERE tap >= 0 ORDER BY tap");
+    std::vector<std::pair<int, double>> rows;
+    while (s.step())
+        rows.emplace_back(sqlite3_column_int(s.get(), 0), sqlite3_column_double(s.get(), 1));
+    return rows;
+}
+
+std::vector<MobilityRow> mobilitySeries(const std::vector<std::pair<int, double>>& comHeights, double d) {
+    std::vector<MobilityRow> rows;
+    for (std::size_t k = 0; k + 1 < comHeights.size(); ++k)
+        if (comHeights[k + 1].first == comHeights[k].first + 1)
+            rows.push_back({comHeights[k].first, mobility(comHeights[k].second, comHeights[k + 1].second, d)});
+    return rows;
+}
+
+void writeAnalysisTables(const std::string& runPath, const AnalysisSettings& settings,
+                         const std::vector<TapAnalysis>& taps, const std::vector<MobilityRow>& mobility,
+                         int diskCount) {
+    Database db(runPath);
+    db.exec("BEGIN IMMEDIATE");
+    try {
+        db.exec(kSettingsSchema);
+        Statement setting(db, "INSERT OR REPLACE INTO analysis_settings VALUES (?, ?)");
+        for (const auto& observable : settings.observables) {
+            for (const auto& [table, schema] : tableSchemas().at(observable)) {
+                db.exec("DROP TABLE IF EXISTS " + table);
+                db.exec(schema);
+            }
+            setting.insert(observable, settings.settingsOf(observable));
+            if (observable == "rho") insertRho(db, taps);
+            if (observable == "contacts") insertContacts(db, taps);
+            if (observable == "pores") insertPores(db, taps, settings.tailFrom);
+            if (observable == "arches") insertArches(db, taps, diskCount);
+            if (observable == "mobility") {
+                Statement s(db, "INSERT INTO analysis_mobility VALUES (?, ?)");
+                for (const auto& row : mobility) s.insert(row.tap, row.mobility);
+            }
+        }
+    } catch (...) {
+        db.exec("ROLLBACK");
+        throw;
+    }
+    db.exec("COMMIT");
+}
+
+std::string analysisDigest(const std::string& runPath) {
+    Database db(runPath);
+    Sha256 h;
+    Statement tables(db, "SELECT name, sql FROM sqlite_master WHERE type = 'table' AND name LIKE 'analysis\\_%' "
+                         "ESCAPE '\\' ORDER BY name");
+    while (tables.step()) {
+        const std::string name = reinterpret_cast<const char*>(sqlite3_column_text(tables.get(), 0));
+        h.update(name + '\0' + reinterpret_cast<const char*>(sqlite3_column_text(tables.get(), 1)) + '\0');
+        Statement count(db, "SELECT * FROM " + name + " LIMIT 0");
+        const int columns = sqlite3_column_count(count.get());
+        std::string order;
+        for (int c = 1; c <= columns; ++c) order += (c > 1 ? ", " : "") + std::to_string(c);
+        Statement rows(db, "SELECT * FROM " + name + " ORDER BY " + order);
+        while (rows.step()) {
+            for (int c = 0; c < columns; ++c) {
+                const int type = sqlite3_column_type(rows.get(), c);
+                std::string cell(1, static_cast<char>(type));
+                if (type == SQLITE_INTEGER) {
+                    appendLittleEndian(cell, static_cast<std::uint64_t>(sqlite3_column_int64(rows.get(), c)));
+                } else if (type == SQLITE_FLOAT) {
+                    appendLittleEndian(cell, std::bit_cast<std::uint64_t>(sqlite3_column_double(rows.get(), c)));
+                } else if (type != SQLITE_NULL) {
+                    const auto* p = static_cast<const char*>(sqlite3_column_blob(rows.get(), c));
+                    const auto n = static_cast<std::size_t>(sqlite3_column_bytes(rows.get(), c));
+                    appendLittleEndian(cell, n);
+                    cell.append(p ? p : "", n);
+                }
+                h.update(cell);
+            }
+        }
+    }
+    return h.hexDigest();
+}
+
+}  // namespace tapsim

@@ -1,0 +1,49 @@
+// The analysis tables in a run file (data/README.md, "Observables
+// (analyse)"). This opens its own SQLite connection to the run file; the
+// engine's tables are only read.
+//
+// Every write replaces exactly the tables of the observables it was given,
+// with their analysis_settings rows, in ONE transaction (BEGIN IMMEDIATE:
+// DROP, CREATE, INSERT, COMMIT): a process killed mid-way leaves the old
+// tables, and a failed write leaves the file as it was.
+#pragma once
+
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "Analysis.h"
+#include "AnalysisSettings.h"
+
+namespace tapsim {
+
+struct TapAnalysis {
+    int tap = 0;
+    PackingAnalysis packing;
+};
+
+// mu(t) for t = 0 .. last - 1 (Mobility.h), from taps.com_height.
+struct MobilityRow {
+    int tap = 0;
+    double mobility = 0;  // d per tap
+};
+
+// taps.com_height of the taps t >= 0 in order, as (tap, L).
+std::vector<std::pair<int, double>> readComHeights(const std::string& runPath);
+
+// mu(t) for every t whose next tap t + 1 is in comHeights.
+std::vector<MobilityRow> mobilitySeries(const std::vector<std::pair<int, double>>& comHeights, double d);
+
+// Writes the tables of settings.observables: `taps` for the position-based
+// ones, `mobility` for "mobility". diskCount is N (share of disks in arches).
+void writeAnalysisTables(const std::string& runPath, const AnalysisSettings& settings,
+                         const std::vector<TapAnalysis>& taps, const std::vector<MobilityRow>& mobility,
+                         int diskCount);
+
+// SHA-256 over every analysis_* table in name order: its CREATE statement,
+// then its rows ordered by all columns, each value encoded as in
+// RunFile::resultsDigest (type byte, then 8 little-endian bytes or an 8-byte
+// length and the bytes). Equal digests mean identical analysis tables.
+std::string analysisDigest(const std::string& runPath);
+
+}  // namespace tapsim

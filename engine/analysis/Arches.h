@@ -1,0 +1,60 @@
+// Arches (bridges) in a static packing of disks under gravity (MODEL.md,
+// "Arches"; after Pugnaloni & Barker, Physica A 337, 428 (2004)).
+//
+// Support rule (ours; the study leaves it open). A contact of disk i is a
+// disk j with |p_j - p_i| < cutoff d, the floor if y_i - d/2 < (cutoff - 1) d,
+// or a side wall within the same gap. Let n be the unit vector from i's
+// centre to the contact point. A contact can carry part of i's weight only if
+// its elevation above the horizontal through i's centre is at most the
+// friction angle, n_y <= sin(atan mu): a contact above the equator pushes i
+// down and only friction (force within atan mu of the normal) can hold it up.
+// These candidates lie left (n_x < 0) or right (n_x > 0) of the vertical
+// through i's centre; one exactly on it (n_x = 0: the floor, a disk exactly
+// beneath) counts on both sides. On each side the support is the candidate
+// most nearly beneath the centre (smallest n_y; ties to the floor, then the
+// walls, then the lower disk index): the one that carries the load most
+// directly, so a disk leans on a neighbour only if nothing lower holds it.
+// A disk is supported when it has a support on both sides; a disk on the
+// floor is supported by the floor alone (left = right = floor).
+//
+// Two supported disks are mutually stable when each is a support of the
+// other; arches are the connected groups of mutually stable disks, size >= 2.
+#pragma once
+
+#include <vector>
+
+#include "Contacts.h"
+#include "Vec2.h"
+
+namespace tapsim {
+
+// Support codes besides disk indices.
+inline constexpr int kNoSupport = -1;
+inline constexpr int kFloor = -2;
+inline constexpr int kLeftWall = -3;
+inline constexpr int kRightWall = -4;
+
+struct Supports {
+    int left = kNoSupport, right = kNoSupport;  // a disk index or one of the codes above
+    bool supported() const { return left != kNoSupport && right != kNoSupport; }
+    bool has(int j) const { return left == j || right == j; }
+};
+
+struct ArchRule {
+    double contactCutoff = 1.02;  // centre distance below which disks touch, in d
+    double friction = 0.4;        // Coulomb mu: largest support elevation atan(mu)
+};
+
+struct ArchAnalysis {
+    std::vector<Supports> supports;          // one per disk
+    std::vector<std::vector<int>> arches;    // each sorted; arches ordered by their first disk
+    std::vector<int> archOf;                 // arch index of each disk, -1 if in none
+    int unsupported = 0;                     // disks without a support on both sides
+};
+
+// `pairs` must hold every pair closer than contactCutoff * d. Box: floor at
+// y = 0, walls at x = 0 and x = width (L).
+ArchAnalysis findArches(const std::vector<Vec2>& positions, double d, double width,
+                        const std::vector<NeighbourPair>& pairs, const ArchRule& rule);
+
+}  // namespace tapsim

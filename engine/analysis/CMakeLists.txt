@@ -1,0 +1,17 @@
+# The analysis library: observables of static packings (bulk window and rho,
+# contacts, Delaunay free volumes, arches, mobility) and their tables in the
+# run file. CGAL is used in Delaunay.cpp only.
+find_package(CGAL REQUIRED)
+
+add_library(tapsim_analysis STATIC
+  Analysis.cpp
+  AnalysisSettings.cpp
+  AnalysisStore.cpp
+  Arches.cpp
+  Contacts.cpp
+  Delaunay.cpp
+  FreeVolumes.cpp
+  Window.cpp
+)
+target_include_directories(tapsim_analysis PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(tapsim_analysis PUBLIC tapsim_engine PRIVATE CGAL::CGAL)

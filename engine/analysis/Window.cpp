@@ -1,0 +1,74 @@
+#include "Window.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <numbers>
+
+namespace tapsim {
+
+namespace {
+// Integral of sqrt(r^2 - s^2) from 0 to s, for |s| <= r.
+double chordIntegral(double s, double r) {
+    const double q = std::clamp(s / r, -1.0, 1.0);
+    return 0.5 * (s * std::sqrt(std::max(0.0, r * r - s * s)) + r * r * std::asin(q));
+}
+}  // namespace
+
+double diskRectangleArea(Vec2 c, double r, const Rect& w) {
+    const double uLo = std::max(w.xLo - c.x, -r), uHi = std::min(w.xHi - c.x, r);
+    const double a = w.yLo - c.y, b = w.yHi - c.y;  // the horizontal edges, relative to the centre
+    if (uLo >= uHi || a >= r || b <= -r || a >= b) return 0.0;  // no overlap
+    if (uLo == -r && uHi == r && a <= -r && b >= r) return std::numbers::pi * r * r;  // wholly inside
+    std::array<double, 6> cuts{uLo, uHi};
+    std::size_t n = 2;
+    for (double t : {a, b}) {
+        if (std::abs(t) >= r) continue;  // this edge misses the circle
+        const double s = std::sqrt(r * r - t * t);
+        for (double u : {-s, s})
+            if (u > uLo && u < uHi) cuts[n++] = u;
+    }
+    for (std::size_t k = 1; k < n; ++k)  // insertion sort of at most six cuts
+        for (std::size_t m = k; m > 0 && cuts[m] < cuts[m - 1]; --m) std::swap(cuts[m], cuts[m - 1]);
+    double area = 0.0;
+    for (std::size_t k = 0; k + 1 < n; ++k) {
+        const double p = cuts[k], q = cuts[k + 1];
+        if (q <= p) continue;
+        const double m = 0.5 * (p + q), h = std::sqrt(r * r - m * m);
+        const bool topIsEdge = b < h, bottomIsEdge = a > -h;
+        if ((topIsEdge ? b : h) <= (bottomIsEdge ? a : -h)) continue;  // the chord misses [a, b] here
+        const double ofH = chordIntegral(q, r) - chordIntegral(p, r);
+        area += (topIsEdge ? b * (q - p) : ofH) - (bottomIsEdge ? a * (q - p) : -ofH);
+    }
+    return area;
+}
+
+double freeSurfaceHeight(const std::vector<Vec2>& positions, double d, double width, double columnWidth) {
+    const int columns = std::max(1, static_cast<int>(std::floor(width / columnWidth)));
+    std::vector<double> top(columns, 0.0);
+    for (const Vec2& p : positions) {
+        const int k = std::clamp(static_cast<int>(p.x / width * columns), 0, columns - 1);
+        top[k] = std::max(top[k], p.y + 0.5 * d);
+    }
+    return *std::min_element(top.begin(), top.end());
+}
+
+BulkWindow bulkWindow(const std::vector<Vec2>& positions, double d, double width, const WindowRule& rule) {
+    BulkWindow w;
+    w.surfaceHeight = freeSurfaceHeight(positions, d, width, rule.columnWidth * d);
+    w.rect = {rule.wallMargin * d, width - rule.wallMargin * d, rule.floorMargin * d,
+              w.surfaceHeight - rule.surfaceMargin * d};
+    return w;
+}
+
+PackingFraction packingFraction(const std::vector<Vec2>& positions, double d, const Rect& window) {
+    PackingFraction f;
+    for (const Vec2& p : positions) {
+        f.diskArea += diskRectangleArea(p, 0.5 * d, window);
+        f.disksInWindow += window.contains(p) ? 1 : 0;
+    }
+    f.rho = f.diskArea / window.area();
+    return f;
+}
+
+}  // namespace tapsim

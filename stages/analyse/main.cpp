@@ -1,0 +1,93 @@
+// analyse: per-tap observables of a run, written back into its run file.
+#include <iostream>
+
+#include "AnalysisSettings.h"
+#include "AnalysisStore.h"
+#include "Cli.h"
+#include "Errors.h"
+#include "RunFile.h"
+#include "Scene.h"
+
+namespace {
+const char* kHelp = R"help(usage: analyse RUN.db [--scene SCENE.json] [--observables LIST] | RUN.db --digest
+
+Computes observables of a run and stores them in the run file as tables
+analysis_* (columns and units: data/README.md, "Observables (analyse)"):
+
+  rho       packing fraction in the bulk window (exact disk areas), the
+            window, the free surface, the disks in the window
+  mobility  mu(t) = -(com_height(t+1) - com_height(t)) / d for every tap
+  contacts  <N_c> and N_c^(p), p = 0..6, of the bulk disks, per cutoff
+  pores     Delaunay free volumes of the bulk triangles: histogram, v0_pore
+  arches    supports, mutually stable disks, arches and their members
+
+Position-based observables are computed at the taps whose positions the run
+keeps. Each invocation replaces exactly the tables of the observables it
+computes, in one transaction: the file holds either the old or the new
+tables. The same run and settings give identical tables (see --digest).
+
+  --scene FILE        the scene whose "analysis" object gives the settings
+                      (defaults without it); its simulation part must be the
+                      run's stored scene
+  --observables LIST  comma-separated, overrides the scene's list
+                      (default: rho,mobility,contacts,pores,arches)
+  --digest            print the SHA-256 of the analysis tables and exit
+
+Exit status: 0 done; 2 bad input (the message names the file, key or option),
+and then the run file is left as it was.
+)help";
+}  // namespace
+
+int main(int argc, char** argv) {
+    return tapsim::runMain("analyse", [&] {
+        tapsim::CommandLine cl(argc, argv, kHelp, {"digest"});
+        if (cl.positional().size() != 1) throw tapsim::InputError("expected one run file (see --help)");
+        const std::string runPath = cl.positional()[0];
+        const bool digest = cl.flag("digest");
+        const auto scenePath = cl.option("scene");
+        const auto observables = cl.option("observables");
+        cl.finish();
+        const tapsim::RunFile run(runPath);
+        if (digest) {
+            std::cout << tapsim::analysisDigest(runPath) << "\n";
+            return 0;
+        }
+        tapsim::AnalysisSettings settings = tapsim::readAnalysisSettings(nlohmann::json::object(), "defaults");
+        if (scenePath) {
+            const tapsim::Scene scene = tapsim::readScene(*scenePath);
+            if (tapsim::canonicalJson(scene.simulation) != tapsim::canonicalJson(run.scene().simulation))
+                throw tapsim::InputError("option --scene: " + *scenePath + " is not the scene of " + runPath +
+                                         " (its simulation keys differ from the stored scene; see runinfo)");
+            settings = tapsim::readAnalysisSettings(scene.analysis, *scenePath);
+        }
+        if (observables) settings.observables = tapsim::parseObservableList(*observables, "option --observables");
+
+        const tapsim::Scene& scene = run.scene();
+        const tapsim::Box box{scene.d, scene.box.width, scene.grains.mu};
+        std::vector<tapsim::TapAnalysis> taps;
+        const bool positional = settings.wants("rho") || settings.wants("contacts") || settings.wants("pores") ||
+                                settings.wants("arches");
+        if (positional) {
+            const auto kept = run.keptTaps();
+            if (kept.empty())
+                throw tapsim::InputError(runPath + ": keeps no positions (snapshots), which rho, contacts, pores "
+                                         "and arches need; the scene's keep_positions decides which taps are kept");
+            for (int tap : kept) {
+                try {
+                    taps.push_back({tap, tapsim::analysePacking(run.snapshot(tap), box, settings)});
+                } catch (const tapsim::InputError& e) {
+                    throw tapsim::InputError(runPath + ": tap " + std::to_string(tap) + ": " + e.what());
+                }
+            }
+        }
+        std::vector<tapsim::MobilityRow> mobility;
+        if (settings.wants("mobility")) {
+            mobility = tapsim::mobilitySeries(tapsim::readComHeights(runPath), scene.d);
+            if (mobility.empty())
+                throw tapsim::InputError(runPath + ": mobility needs two consecutive taps t >= 0; the run has " +
+                                         std::to_string(run.lastTap() + 1) + " (append taps with `tap`)");
+        }
+        tapsim::writeAnalysisTables(runPath, settings, taps, mobility, scene.N);
+        return 0;
+    });
+}
