@@ -117,7 +117,7 @@ Scene parseScene(const std::string& text, const std::string& where) {
         sc.analysis = sc.simulation["analysis"];
     }
     r.finish();
-    sc.simulation.erase("analysis");
+    for (const char* key : {"analysis", "runs", "description"}) sc.simulation.erase(key);
     return sc;
 }
 

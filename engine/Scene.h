@@ -37,8 +37,9 @@ struct Scene {
     // and validated there. It does not change a run, so it is not stored in
     // the run file and not part of `simulation`.
     nlohmann::json analysis = nlohmann::json::object();
-    // Everything of the scene but "analysis": what determines a run's results
-    // (stored in the run file in canonical form).
+    // Everything of the scene but "analysis", "runs" and "description": what
+    // determines the results of each of its runs (stored in the run file in
+    // canonical form; the pipeline names run files by its hash).
     nlohmann::json simulation;
 
     double xiAt(int tap) const;

@@ -72,7 +72,6 @@ int main(int argc, char** argv) {
         }
         const auto kept = file.keptTaps();
         std::cout << "run file      " << file.path() << "\n"
-                  << "description   " << file.scene().description << "\n"
                   << "run index     " << file.runIndex() << " (seed " << file.seed() << ")\n"
                   << "model version " << file.modelVersion() << "\n"
                   << "last tap      " << file.lastTap() << " of " << file.scene().taps << "\n"

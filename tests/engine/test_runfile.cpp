@@ -57,7 +57,7 @@ TEST_CASE("the golden scene's results digest is pinned (a change of physics need
     const std::string digest = makeRun(scratch("golden"), 4);
     std::printf("golden digest %s (model %s)\n", digest.c_str(), kModelVersion);
     CHECK(std::string(kModelVersion) == "tapsim-model-2");
-    CHECK(digest == "14fc3338f662c501a87f1e05323c784ff5500c4362c33e888930751630621436");
+    CHECK(digest == "55a30e056a63c52c5be1d1585e3c8c81050bf26b0fcd1c196ac8f40008ca0060");
 }
 
 TEST_CASE("same scene and seed give identical results; another run index gives others") {
