@@ -1,0 +1,150 @@
+// fit: least-squares fits of the study's laws, and the Mittag-Leffler function.
+#include <cstdio>
+#include <iostream>
+#include <sstream>
+#include <string>
+
+#include "AtomicFile.h"
+#include "Cli.h"
+#include "DataInput.h"
+#include "Errors.h"
+#include "FitJson.h"
+#include "Laws.h"
+#include "MittagLeffler.h"
+
+namespace {
+
+const char* help = R"(fit: fit a law of the study to data, or print Mittag-Leffler values.
+
+Usage:
+  fit --model MODEL --in FILE --out FILE.json --x COLUMN --y COLUMN [options]
+  fit mlf --alpha A [--beta B] Z...      (or Z values one per line on standard input)
+
+Models (fit/README.md gives the formulas, units and the JSON output):
+  mittag-leffler    rho(t) = rho_inf - (rho_inf - rho_0) E_alpha[-(t/tau)^alpha]  (Eq. 6)
+  stretched         rho(t) = rho_inf - (rho_inf - rho_0) exp[-(t/tau)^beta]
+  power             tau = K xi^(-gamma/2), a line in log-log space              (Eq. 9)
+  mobility          mu(t) = -(1/k)(1/t) E_{alpha,0}[-(t/tau)^alpha], fits k;
+                    needs --tau and --alpha (from the mittag-leffler fit)        (Eq. 13)
+  mobility-density  mu = c (1 - rho~)^m, a line in log-log space; reports
+                    alpha_eff = 1/(m - 1) (Eq. 18: m = 1 + 1/alpha)
+  tail              P(v) = A exp(-v/v0) over the tail of P(v)
+
+Input (--in):
+  FILE.tsv or any text file: tab-separated, a header line naming the columns.
+  FILE.db / .sqlite / .sqlite3: an SQLite file; --table NAME names the table.
+  --x COLUMN        abscissa (t in taps, xi, rho~ or v, by model)
+  --y COLUMN        ordinate (rho, tau, mu or P)
+  --run COLUMN      run identifier: the fit is made to the mean over runs,
+                    weighted by its standard error, plus a bootstrap over runs
+  --sigma COLUMN    standard error of each y (used only without --run)
+
+Options:
+  --out FILE.json   the result (written whole or not at all)
+  --x-min X         lower end of the fit range (default 5 for mittag-leffler,
+                    stretched and mobility: skips the transient; for tail: where
+                    P has fallen to half its maximum right of the peak)
+  --x-max X         upper end of the fit range (default: no limit)
+  --tau T --alpha A the Mittag-Leffler tau (taps) and alpha, for --model mobility
+  --bootstrap N     bootstrap replicas over runs (default 200; 0 = none)
+  --seed S          seed of the bootstrap's random stream (default 1)
+
+fit mlf prints E_{alpha,beta}(Z) for each Z <= 0 with 17 significant digits
+(0 < alpha <= 1, 0 <= beta <= 2, default beta = 1).
+
+Exit status: 0 success (also when the fit did not converge: see "converged"
+and "message" in the output); 2 bad input, with a message naming it; 1 other.
+)";
+
+bool endsWith(const std::string& s, const std::string& tail) {
+    return s.size() >= tail.size() && s.compare(s.size() - tail.size(), tail.size(), tail) == 0;
+}
+
+double parseZ(const std::string& text) {
+    std::size_t used = 0;
+    double z = 0.0;
+    try {
+        z = std::stod(text, &used);
+    } catch (const std::exception&) {
+        used = 0;
+    }
+    if (used == 0 || used != text.size() || !(z <= 0.0))
+        throw tapsim::InputError("mlf: expected a number Z <= 0, got \"" + text + "\"");
+    return z;
+}
+
+int runMlf(tapsim::CommandLine& cli) {
+    const double alpha = cli.number("alpha", 1e-300, 1.0, -1.0);
+    if (alpha <= 0.0) throw tapsim::InputError("mlf: option --alpha is required, in (0, 1]");
+    const double beta = cli.number("beta", 0.0, 2.0, 1.0);
+    cli.finish();
+    const tapsim::MittagLeffler e(alpha, beta);
+    auto print = [&](const std::string& text) {
+        std::printf("%.17g\n", e(parseZ(text)));
+    };
+    const auto& args = cli.positional();
+    if (args.size() > 1) {
+        for (std::size_t i = 1; i < args.size(); ++i)
+            if (args[i] != "--") print(args[i]);
+    } else {
+        std::string line;
+        while (std::getline(std::cin, line))
+            if (!line.empty()) print(line);
+    }
+    return 0;
+}
+
+int runFit(tapsim::CommandLine& cli) {
+    const std::string model = cli.required("model");
+    bool known = false;
+    for (const auto& n : tapsim::lawNames()) known = known || n == model;
+    if (!known) throw tapsim::InputError("option --model: unknown model \"" + model + "\" (see --help)");
+    const std::string in = cli.required("in"), out = cli.required("out");
+    tapsim::ColumnChoice columns{cli.required("x"), cli.required("y"), cli.option("run"), cli.option("sigma")};
+    const auto table = cli.option("table");
+    tapsim::FitOptions o;
+    const bool transient = model == "mittag-leffler" || model == "stretched" || model == "mobility";
+    o.xMin = cli.number("x-min", -1e300, 1e300, transient ? 5.0 : o.xMin);
+    o.xMax = cli.number("x-max", -1e300, 1e300, o.xMax);
+    if (o.xMax < o.xMin) throw tapsim::InputError("options --x-min and --x-max: empty range");
+    const double tau = cli.number("tau", 1e-300, 1e300, -1.0);
+    const double alpha = cli.number("alpha", 1e-300, 1.0, -1.0);
+    if (model == "mobility") {
+        if (tau < 0 || alpha < 0) throw tapsim::InputError("--model mobility needs --tau T and --alpha A");
+        o.tau = tau;
+        o.alpha = alpha;
+    } else if (tau >= 0 || alpha >= 0) {
+        throw tapsim::InputError("options --tau and --alpha apply to --model mobility only");
+    }
+    o.bootstrapReplicas = static_cast<int>(cli.integer("bootstrap", 0, 100000, 200));
+    o.seed = static_cast<std::uint64_t>(cli.integer("seed", 0, 1LL << 62, 1));
+    cli.finish();
+
+    const bool sqlite = endsWith(in, ".db") || endsWith(in, ".sqlite") || endsWith(in, ".sqlite3");
+    if (sqlite && !table) throw tapsim::InputError(in + ": an SQLite input needs --table NAME");
+    if (!sqlite && table) throw tapsim::InputError("option --table applies to SQLite inputs (.db, .sqlite, .sqlite3)");
+    const auto points = sqlite ? tapsim::readSqlitePoints(in, *table, columns) : tapsim::readTsvPoints(in, columns);
+
+    const tapsim::FitReport report = tapsim::fitLaw(model, points, o);
+    nlohmann::json j = tapsim::fitReportJson(report);
+    j["input"] = {{"file", in}, {"x", columns.x}, {"y", columns.y}};
+    if (table) j["input"]["table"] = *table;
+    if (columns.run) j["input"]["run"] = *columns.run;
+    if (columns.sigma) j["input"]["sigma"] = *columns.sigma;
+    tapsim::writeFileAtomically(out, j.dump(2) + "\n");
+    std::cerr << "fit: " << model << (report.converged ? " converged" : " did not converge: " + report.message)
+              << " (" << report.points << " points, chi2/dof " << report.chi2PerDof << ") -> " << out << "\n";
+    return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    return tapsim::runMain("fit", [&] {
+        tapsim::CommandLine cli(argc, argv, help);
+        if (!cli.positional().empty() && cli.positional().front() == "mlf") return runMlf(cli);
+        if (!cli.positional().empty())
+            throw tapsim::InputError("unexpected argument \"" + cli.positional().front() + "\" (see --help)");
+        return runFit(cli);
+    });
+}
