@@ -4,6 +4,7 @@
 #include <doctest/doctest.h>
 
 #include <cstdio>
+#include <filesystem>
 #include <string>
 
 #include "AtomicFile.h"
@@ -19,8 +20,11 @@ using namespace tapsim;
 namespace {
 const std::string kGolden = TAPSIM_TEST_DATA "/golden_scene.json";
 
+// A fresh path in the system's temporary folder (tests never write into the tree).
 std::string scratch(const std::string& name) {
-    const std::string p = "runfile_test_" + name + ".db";
+    const auto dir = std::filesystem::temp_directory_path() / "tapsim-runfile-test";
+    std::filesystem::create_directories(dir);
+    const std::string p = (dir / (name + ".db")).string();
     std::remove(p.c_str());
     return p;
 }
@@ -83,9 +87,10 @@ TEST_CASE("creating over an existing run is refused; a file that is not a run is
     const std::string path = scratch("exists");
     makeRun(path, 0);
     CHECK_THROWS_AS(RunFile::create(path, readScene(kGolden), 0, 1), InputError);
-    writeFileAtomically("runfile_test_garbage.db", "this is not SQLite");
-    CHECK_THROWS_AS(RunFile("runfile_test_garbage.db"), InputError);
-    CHECK_THROWS_AS(RunFile("runfile_test_missing.db"), InputError);
+    const std::string garbage = scratch("garbage");
+    writeFileAtomically(garbage, "this is not SQLite");
+    CHECK_THROWS_AS(RunFile(garbage), InputError);
+    CHECK_THROWS_AS(RunFile(scratch("missing")), InputError);
 }
 
 TEST_CASE("scene validation names the key, the expected range and the value") {
