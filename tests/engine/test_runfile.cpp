@@ -89,8 +89,8 @@ TEST_CASE("creating over an existing run is refused; a file that is not a run is
     CHECK_THROWS_AS(RunFile::create(path, readScene(kGolden), 0, 1), InputError);
     const std::string garbage = scratch("garbage");
     writeFileAtomically(garbage, "this is not SQLite");
-    CHECK_THROWS_AS(RunFile(garbage), InputError);
-    CHECK_THROWS_AS(RunFile(scratch("missing")), InputError);
+    CHECK_THROWS_AS(RunFile{garbage}, InputError);
+    CHECK_THROWS_AS(RunFile{scratch("missing")}, InputError);
 }
 
 TEST_CASE("scene validation names the key, the expected range and the value") {
