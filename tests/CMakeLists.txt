@@ -14,6 +14,7 @@ endfunction()
 
 add_subdirectory(engine)
 add_subdirectory(fit)
+add_subdirectory(analysis)
 
 # Benchmarks print figures; they are not tests (`make bench` runs them).
 add_executable(engine_bench bench/engine_bench.cpp)

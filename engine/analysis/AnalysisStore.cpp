@@ -162,7 +162,7 @@ void insertRho(Database& db, const std::vector<TapAnalysis>& taps) {
     Statement s(db, "INSERT INTO analysis_rho VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?)");
     for (const auto& t : taps) {
         const auto& w = t.packing.window;
-        const auto& f = *t.packing.rho;
+        const auto& f = t.packing.rho.value();
         s.insert(t.tap, f.rho, f.diskArea, f.disksInWindow, w.rect.xLo, w.rect.xHi, w.rect.yLo, w.rect.yHi,
                  w.surfaceHeight);
     }
@@ -181,7 +181,7 @@ void insertPores(Database& db, const std::vector<TapAnalysis>& taps, double tail
     Statement s(db, "INSERT INTO analysis_pores VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
     Statement h(db, "INSERT INTO analysis_pore_histogram VALUES (?, ?, ?, ?, ?)");
     for (const auto& t : taps) {
-        const PoreStatistics& p = *t.packing.pores;
+        const PoreStatistics& p = t.packing.pores.value();
         s.insert(t.tap, p.triangles, p.bulkTriangles, p.bulkArea, p.poreArea, p.histogram.below,
                  p.histogram.above, tailFrom, p.tail.count, p.tail.v0, p.tail.error);
         for (int k = 0; k < kFreeVolumeBins; ++k)
@@ -193,7 +193,7 @@ void insertArches(Database& db, const std::vector<TapAnalysis>& taps, int diskCo
     Statement s(db, "INSERT INTO analysis_arches VALUES (?, ?, ?, ?, ?, ?, ?)");
     Statement m(db, "INSERT INTO analysis_arch_members VALUES (?, ?, ?, ?, ?, ?)");
     for (const auto& t : taps) {
-        const ArchAnalysis& a = *t.packing.arches;
+        const ArchAnalysis& a = t.packing.arches.value();
         int members = 0, largest = 0;
         for (const auto& arch : a.arches) {
             members += static_cast<int>(arch.size());

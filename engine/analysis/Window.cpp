@@ -8,10 +8,15 @@
 namespace tapsim {
 
 namespace {
-// Integral of sqrt(r^2 - s^2) from 0 to s, for |s| <= r.
+// sqrt(r^2 - s^2) as sqrt((r - s)(r + s)): accurate near |s| = r (tangency).
+double halfChord(double s, double r) { return std::sqrt(std::max(0.0, (r - s) * (r + s))); }
+
+// Integral of sqrt(r^2 - u^2) from 0 to s, for |s| <= r. asin(s/r) is taken
+// as atan2(s, halfChord): near |s| = r, asin of a rounded s/r would lose half
+// the digits, and the two terms cancel there.
 double chordIntegral(double s, double r) {
-    const double q = std::clamp(s / r, -1.0, 1.0);
-    return 0.5 * (s * std::sqrt(std::max(0.0, r * r - s * s)) + r * r * std::asin(q));
+    const double h = halfChord(s, r);
+    return 0.5 * (s * h + r * r * std::atan2(s, h));
 }
 }  // namespace
 
@@ -24,7 +29,7 @@ double diskRectangleArea(Vec2 c, double r, const Rect& w) {
     std::size_t n = 2;
     for (double t : {a, b}) {
         if (std::abs(t) >= r) continue;  // this edge misses the circle
-        const double s = std::sqrt(r * r - t * t);
+        const double s = halfChord(t, r);
         for (double u : {-s, s})
             if (u > uLo && u < uHi) cuts[n++] = u;
     }
@@ -34,7 +39,7 @@ double diskRectangleArea(Vec2 c, double r, const Rect& w) {
     for (std::size_t k = 0; k + 1 < n; ++k) {
         const double p = cuts[k], q = cuts[k + 1];
         if (q <= p) continue;
-        const double m = 0.5 * (p + q), h = std::sqrt(r * r - m * m);
+        const double m = 0.5 * (p + q), h = halfChord(m, r);
         const bool topIsEdge = b < h, bottomIsEdge = a > -h;
         if ((topIsEdge ? b : h) <= (bottomIsEdge ? a : -h)) continue;  // the chord misses [a, b] here
         const double ofH = chordIntegral(q, r) - chordIntegral(p, r);

@@ -1,0 +1,9 @@
+# Tests of the analysis library and the analyse stage (tiers: unit tests on
+# exact geometry in a fraction of a second; integration tests on a settled
+# 1000-disk packing and on run files in about a second).
+tapsim_add_test(analysis_geometry test_geometry.cpp LIBS tapsim_analysis)
+tapsim_add_test(analysis_arches test_arches.cpp LIBS tapsim_analysis)
+
+# Benchmark (not a test): every observable of one settled 1000-disk packing.
+add_executable(analysis_bench analysis_bench.cpp)
+target_link_libraries(analysis_bench PRIVATE tapsim_analysis)

@@ -1,0 +1,68 @@
+// Analysis benchmark (not a test): every observable of one settled packing
+// of the standard scene (N = 1000, grains A, zero tap at xi = 3 %). Prints
+// the median ms per packing of each step and of analysePacking as a whole.
+#include <algorithm>
+#include <cstdio>
+#include <ctime>
+#include <functional>
+#include <vector>
+
+#include "Analysis.h"
+#include "Delaunay.h"
+#include "Random.h"
+#include "TapCycle.h"
+
+using namespace tapsim;
+
+namespace {
+double cpuSeconds() {
+    timespec ts{};
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+    return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
+// Median CPU milliseconds of `repeats` calls.
+double medianMs(const std::function<void()>& f, int repeats = 200) {
+    std::vector<double> ms;
+    for (int k = 0; k < repeats; ++k) {
+        const double start = cpuSeconds();
+        f();
+        ms.push_back(1e3 * (cpuSeconds() - start));
+    }
+    std::sort(ms.begin(), ms.end());
+    return ms[ms.size() / 2];
+}
+}  // namespace
+
+int main() {
+    Scene scene;
+    scene.intensity = {{0, 0.03}};
+    DiskSet disks;
+    const auto seed = runSeed(1, 0);
+    settleFromInsertion(disks, scene, seed);
+    applyTap(disks, scene, seed, 0);
+    const auto& p = disks.position;
+    const Box box{scene.d, scene.box.width, scene.grains.mu};
+    AnalysisSettings all = readAnalysisSettings(nlohmann::json::object(), "defaults");
+    auto only = [&](const char* name) {
+        AnalysisSettings s = all;
+        s.observables = {name};
+        return s;
+    };
+    const auto rho = only("rho"), contacts = only("contacts"), pores = only("pores"), arches = only("arches");
+    volatile double sink = 0;
+    std::printf("analysis benchmark: one settled packing, N = %d, median CPU ms per packing\n", scene.N);
+    std::printf("  rho (window, exact areas)      %7.3f ms\n",
+                medianMs([&] { sink = sink + analysePacking(p, box, rho).rho->rho; }));
+    std::printf("  contacts (3 cutoffs)           %7.3f ms\n",
+                medianMs([&] { sink = sink + analysePacking(p, box, contacts).contacts[0].meanCoordination; }));
+    std::printf("  Delaunay triangulation alone   %7.3f ms\n",
+                medianMs([&] { sink = sink + static_cast<double>(delaunayTriangles(p).size()); }));
+    std::printf("  pores (triangulation, v, fit)  %7.3f ms\n",
+                medianMs([&] { sink = sink + analysePacking(p, box, pores).pores->bulkArea; }));
+    std::printf("  arches                         %7.3f ms\n",
+                medianMs([&] { sink = sink + static_cast<double>(analysePacking(p, box, arches).arches->unsupported); }));
+    std::printf("  all observables                %7.3f ms   (goal: under 5 ms)\n",
+                medianMs([&] { sink = sink + analysePacking(p, box, all).rho->rho; }));
+    return 0;
+}
