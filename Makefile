@@ -1,8 +1,9 @@
 # tapsim: the user's entry point.
-#   make test      install missing Debian packages, build, run the test suite
-#   make figures   the figure pipeline (not built yet: see below)
-#   make bench     engine benchmark (events per second, seconds per tap)
-# Everything is built by CMake into $(BUILD); nothing is written elsewhere.
+#   make test                 install missing Debian packages, build, run the test suite
+#   make runs [SCALE=smoke]   every simulation of the scale (data/scenes), content-addressed
+#   make figures              the figure pipeline (not complete yet: see below)
+#   make bench                engine benchmark (events per second, seconds per tap)
+# Binaries are built by CMake into $(BUILD); run files go to $(RUNS_DIR).
 
 BUILD ?= build
 JOBS  ?= 2
@@ -10,7 +11,15 @@ DEBIAN_PACKAGES := cmake g++ make libeigen3-dev libcgal-dev libgsl-dev \
                    nlohmann-json3-dev libsqlite3-dev doctest-dev gnuplot-nox \
                    libmpfr-dev sqlite3
 
-.PHONY: all deps build test bench figures clean
+.PHONY: all deps build test bench figures runs clean
+
+SCALE      ?= smoke
+SCENES_DIR ?= data/scenes
+RUNS_DIR   ?= data/runs
+LAUNCH     ?=
+BIN        := $(BUILD)/bin
+PLAN_DIR   := $(BUILD)/plan/$(SCALE)
+PLAN       := $(PLAN_DIR)/plan.mk
 
 all: build
 
@@ -39,8 +48,40 @@ bench: build
 
 figures: build
 	@echo "make figures: the figure pipeline (issue 5) is not built yet." >&2
-	@echo "  What exists: the engine (settle, tap, runinfo); see README 'A first run'." >&2
+	@echo "  What exists: the engine (settle, tap, runinfo) and make runs; see README." >&2
 	@exit 1
+
+# ---- the simulation DAG ----------------------------------------------------
+# plan (stages/plan) writes one rule per run file, named by the hash of what
+# determines the run; an existing run file is up to date by its name, so
+# reruns follow content, never timestamps. Binaries are order-only
+# prerequisites: rebuilding them reruns nothing unless the model version
+# (part of every name) changes.
+ifneq ($(filter runs fig% figures,$(MAKECMDGOALS)),)
+include $(PLAN)
+endif
+
+SIMULATION_TOOLS := $(BIN)/settle $(BIN)/tap
+
+$(BIN)/%: | build ;
+$(BIN)/plan: build
+
+$(PLAN): $(wildcard $(SCENES_DIR)/*.json) | $(BIN)/plan
+	@$(BIN)/plan --scale $(SCALE) --scenes $(SCENES_DIR) --out-dir $(PLAN_DIR) --runs-dir $(RUNS_DIR)
+
+# simulate(scene file, run index, run file, label): settle once, tap to the
+# end (resuming a killed run from its last complete tap), then publish the
+# run file under its final name; a half-done run stays RUN.db.part.
+define simulate
+	@mkdir -p $(dir $(3))
+	@echo "run  $(4)  -> $(3)"
+	@test -f $(3).part || $(LAUNCH) $(BIN)/settle --scene $(1) --run $(2) --out $(3).part
+	@$(LAUNCH) $(BIN)/tap $(3).part
+	@mv $(3).part $(3)
+endef
+
+runs: $(PLANNED_RUNS)
+	@echo "runs: all $(words $(PLANNED_RUNS)) runs of SCALE=$(SCALE) are complete"
 
 clean:
 	rm -rf $(BUILD)

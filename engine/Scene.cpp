@@ -62,7 +62,7 @@ void readKeep(JsonReader& r, Scene& sc) {
                    "expected a tap (integer) or {\"from\", \"to\", \"step\"}, got " + a[i].dump());
         JsonReader e = r.element("keep_positions", i);
         const auto from = e.integer("from", 0, sc.taps);
-        const auto to = e.integer("to", from, sc.taps);
+        const auto to = e.integer("to", from, sc.taps, sc.taps);  // default: the last tap
         const auto step = e.integer("step", 1, kMaxTaps);
         e.finish();
         for (auto t = from; t <= to; t += step) sc.keepPositions.push_back(static_cast<int>(t));
