@@ -1,0 +1,156 @@
+// collect: one column pair (or several) of a table, from many run files, as
+// the TSV data file of a figure: per run (for fits with a bootstrap over
+// runs) or as the mean over runs with its standard error (for plotting).
+#include <cmath>
+#include <map>
+#include <sstream>
+#include <vector>
+
+#include <sqlite3.h>
+
+#include "AtomicFile.h"
+#include "Cli.h"
+#include "Errors.h"
+#include "RunFile.h"
+
+namespace {
+const char* kHelp = R"(usage: collect --table T --x COL --y COL[,COL...] [--where COL=VALUE]
+               [--x-min X] [--x-max X] [--mean] --out FILE.tsv RUN.db...
+
+Reads table T of every run file and writes FILE.tsv (written whole, then
+renamed), a header line naming the columns, then one line per row:
+
+  without --mean   run  X  Y1 Y2 ...     (run = the run file's run index)
+  with --mean      X  Y1 Y1_sem ...  runs (mean over the runs that have X,
+                                           standard error of that mean)
+
+  --table T        e.g. analysis_rho, analysis_contacts, taps
+  --x COL          the abscissa column (e.g. tap)
+  --y COLS         comma-separated ordinate columns
+  --where COL=V    keep the rows whose COL equals the number V (e.g. cutoff=1.04)
+  --x-min, --x-max keep X in this range
+
+Exit status: 0 done; 2 bad input (a missing table or column, no rows).
+)";
+
+std::vector<std::string> split(const std::string& s) {
+    std::vector<std::string> out;
+    std::stringstream in(s);
+    for (std::string item; std::getline(in, item, ',');)
+        if (!item.empty()) out.push_back(item);
+    return out;
+}
+
+bool isIdentifier(const std::string& s) {
+    if (s.empty()) return false;
+    for (char c : s)
+        if (!std::isalnum(static_cast<unsigned char>(c)) && c != '_') return false;
+    return true;
+}
+
+std::string number(double x) {
+    std::ostringstream s;
+    s.precision(12);
+    s << x;
+    return s.str();
+}
+}  // namespace
+
+int main(int argc, char** argv) {
+    return tapsim::runMain("collect", [&] {
+        tapsim::CommandLine cl(argc, argv, kHelp, {"mean"});
+        const std::string table = cl.required("table"), x = cl.required("x"), out = cl.required("out");
+        const auto ys = split(cl.required("y"));
+        const auto where = cl.option("where");
+        const double xMin = cl.number("x-min", -1e300, 1e300, -1e300);
+        const double xMax = cl.number("x-max", -1e300, 1e300, 1e300);
+        const bool mean = cl.flag("mean");
+        cl.finish();
+        const auto& runs = cl.positional();
+        if (runs.empty()) throw tapsim::InputError("no run files given (see --help)");
+        if (ys.empty()) throw tapsim::InputError("option --y: expected one or more column names");
+        std::string sql = "SELECT " + x;
+        for (const auto& y : ys) sql += ", " + y;
+        sql += " FROM " + table;
+        double whereValue = 0;
+        for (const auto& name : std::vector<std::string>{table, x})
+            if (!isIdentifier(name)) throw tapsim::InputError("\"" + name + "\" is not a table or column name");
+        for (const auto& y : ys)
+            if (!isIdentifier(y)) throw tapsim::InputError("option --y: \"" + y + "\" is not a column name");
+        if (where) {
+            const auto eq = where->find('=');
+            const std::string col = where->substr(0, eq);
+            if (eq == std::string::npos || !isIdentifier(col))
+                throw tapsim::InputError("option --where: expected COLUMN=NUMBER, got \"" + *where + "\"");
+            try { whereValue = std::stod(where->substr(eq + 1)); } catch (...) {
+                throw tapsim::InputError("option --where: expected COLUMN=NUMBER, got \"" + *where + "\"");
+            }
+            sql += " WHERE abs(" + col + " - ?1) < 1e-9";
+        }
+        sql += " ORDER BY " + x;
+
+        std::ostringstream tsv;
+        // per x: the values of each y over the runs
+        std::map<double, std::vector<std::vector<double>>> byX;
+        if (!mean) {
+            tsv << "run\t" << x;
+            for (const auto& y : ys) tsv << "\t" << y;
+            tsv << "\n";
+        }
+        for (const auto& path : runs) {
+            const tapsim::RunFile file(path);  // checks that it is a run file
+            sqlite3* db = nullptr;
+            sqlite3_open_v2(path.c_str(), &db, SQLITE_OPEN_READONLY, nullptr);
+            sqlite3_stmt* st = nullptr;
+            if (sqlite3_prepare_v2(db, sql.c_str(), -1, &st, nullptr) != SQLITE_OK) {
+                const std::string msg = sqlite3_errmsg(db);
+                sqlite3_close(db);
+                throw tapsim::InputError(path + ": " + msg + " (has `analyse` made table " + table + "?)");
+            }
+            if (where) sqlite3_bind_double(st, 1, whereValue);
+            int rows = 0;
+            while (sqlite3_step(st) == SQLITE_ROW) {
+                const double xv = sqlite3_column_double(st, 0);
+                if (xv < xMin || xv > xMax) continue;
+                std::vector<double> v;
+                bool complete = true;
+                for (std::size_t k = 0; k < ys.size(); ++k) {
+                    complete = complete && sqlite3_column_type(st, static_cast<int>(k) + 1) != SQLITE_NULL;
+                    v.push_back(sqlite3_column_double(st, static_cast<int>(k) + 1));
+                }
+                if (!complete) continue;  // e.g. v0_pore where too few pores
+                ++rows;
+                if (mean) {
+                    byX[xv].push_back(v);
+                } else {
+                    tsv << file.runIndex() << "\t" << number(xv);
+                    for (double y : v) tsv << "\t" << number(y);
+                    tsv << "\n";
+                }
+            }
+            sqlite3_finalize(st);
+            sqlite3_close(db);
+            if (rows == 0) throw tapsim::InputError(path + ": table " + table + " has no rows in the range asked for");
+        }
+        if (mean) {
+            tsv << x;
+            for (const auto& y : ys) tsv << "\t" << y << "\t" << y << "_sem";
+            tsv << "\truns\n";
+            for (const auto& [xv, samples] : byX) {
+                tsv << number(xv);
+                const double n = static_cast<double>(samples.size());
+                for (std::size_t k = 0; k < ys.size(); ++k) {
+                    double s = 0, s2 = 0;
+                    for (const auto& v : samples) s += v[k];
+                    const double m = s / n;
+                    for (const auto& v : samples) s2 += (v[k] - m) * (v[k] - m);
+                    const double sem = samples.size() > 1 ? std::sqrt(s2 / (n - 1) / n) : 0.0;
+                    tsv << "\t" << number(m) << "\t" << number(sem);
+                }
+                tsv << "\t" << samples.size() << "\n";
+            }
+        }
+        tapsim::writeFileAtomically(out, tsv.str());
+        return 0;
+    });
+}
