@@ -46,6 +46,10 @@ test: build
 bench: build
 	@$(BUILD)/tests/engine_bench
 
+.PHONY: bench-analyse
+bench-analyse: build
+	@$(BUILD)/tests/analysis/analysis_bench
+
 figures: build
 	@echo "make figures: the figure pipeline (issue 5) is not built yet." >&2
 	@echo "  What exists: the engine (settle, tap, runinfo) and make runs; see README." >&2
