@@ -21,13 +21,15 @@ Reads table T of every run file and writes FILE.tsv (written whole, then
 renamed), a header line naming the columns, then one line per row:
 
   without --mean   run  X  Y1 Y2 ...     (run = the run file's run index)
-  with --mean      X  Y1 Y1_sem ...  runs (mean over the runs that have X,
+  with --mean      X  Y1 Y1_sem ...  rows (mean over the rows that have X,
                                            standard error of that mean)
 
   --table T        e.g. analysis_rho, analysis_contacts, taps
   --x COL          the abscissa column (e.g. tap)
   --y COLS         comma-separated ordinate columns
   --where COL=V    keep the rows whose COL equals the number V (e.g. cutoff=1.04)
+  --where COL=A:B  ... or lies in [A, B] (e.g. tap=80:100: with --mean the
+                   average then runs over those rows of every run)
   --x-min, --x-max keep X in this range
 
 Exit status: 0 done; 2 bad input (a missing table or column, no rows).
@@ -72,7 +74,7 @@ int main(int argc, char** argv) {
         std::string sql = "SELECT " + x;
         for (const auto& y : ys) sql += ", " + y;
         sql += " FROM " + table;
-        double whereValue = 0;
+        double whereLo = 0, whereHi = 0;
         for (const auto& name : std::vector<std::string>{table, x})
             if (!isIdentifier(name)) throw tapsim::InputError("\"" + name + "\" is not a table or column name");
         for (const auto& y : ys)
@@ -82,10 +84,16 @@ int main(int argc, char** argv) {
             const std::string col = where->substr(0, eq);
             if (eq == std::string::npos || !isIdentifier(col))
                 throw tapsim::InputError("option --where: expected COLUMN=NUMBER, got \"" + *where + "\"");
-            try { whereValue = std::stod(where->substr(eq + 1)); } catch (...) {
-                throw tapsim::InputError("option --where: expected COLUMN=NUMBER, got \"" + *where + "\"");
+            const std::string value = where->substr(eq + 1);
+            const auto colon = value.find(':');
+            try {
+                whereLo = std::stod(value.substr(0, colon));
+                whereHi = colon == std::string::npos ? whereLo : std::stod(value.substr(colon + 1));
+            } catch (...) {
+                throw tapsim::InputError("option --where: expected COLUMN=NUMBER or COLUMN=LOW:HIGH, got \"" +
+                                         *where + "\"");
             }
-            sql += " WHERE abs(" + col + " - ?1) < 1e-9";
+            sql += " WHERE " + col + " >= ?1 - 1e-9 AND " + col + " <= ?2 + 1e-9";
         }
         sql += " ORDER BY " + x;
 
@@ -107,7 +115,10 @@ int main(int argc, char** argv) {
                 sqlite3_close(db);
                 throw tapsim::InputError(path + ": " + msg + " (has `analyse` made table " + table + "?)");
             }
-            if (where) sqlite3_bind_double(st, 1, whereValue);
+            if (where) {
+                sqlite3_bind_double(st, 1, whereLo);
+                sqlite3_bind_double(st, 2, whereHi);
+            }
             int rows = 0;
             while (sqlite3_step(st) == SQLITE_ROW) {
                 const double xv = sqlite3_column_double(st, 0);
@@ -135,7 +146,7 @@ int main(int argc, char** argv) {
         if (mean) {
             tsv << x;
             for (const auto& y : ys) tsv << "\t" << y << "\t" << y << "_sem";
-            tsv << "\truns\n";
+            tsv << "\trows\n";
             for (const auto& [xv, samples] : byX) {
                 tsv << number(xv);
                 const double n = static_cast<double>(samples.size());
