@@ -46,6 +46,10 @@ test: build
 bench: build
 	@$(BUILD)/tests/engine_bench
 
+.PHONY: bench-fit
+bench-fit: build
+	@$(BUILD)/tests/fit/fit_bench figures/mlf_work_precision.tsv && gnuplot -e "out='figures/mlf_work_precision.png'" figures/mlf_work_precision.gp
+
 .PHONY: bench-analyse
 bench-analyse: build
 	@$(BUILD)/tests/analysis/analysis_bench

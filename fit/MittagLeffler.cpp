@@ -209,7 +209,7 @@ MittagLeffler::MittagLeffler(double alpha, double beta, double tolerance)
     // e^(-2 pi N / 3) for mu ~ N, h ~ 1/N (Weideman & Trefethen 2007); the
     // constants below were tuned against the MPFR table (smaller mu than theirs,
     // which keeps the e^mu rounding amplification low).
-    const int n = static_cast<int>(std::ceil(std::log(1.0 / tolerance) / 2.0)) + 3;
+    const int n = static_cast<int>(std::ceil(std::log(1.0 / tolerance) / 2.0)) + 5;
     const double mu = 0.225 * n, h = 3.2 / n;
     for (int k = 0; k <= n; ++k) {
         const Complex w(1.0, k * h);
@@ -302,7 +302,7 @@ MittagLeffler::ContourValue MittagLeffler::contourValue(double x) const {
     const double value = otherCond < plainCond ? otherValue : plain;
     const double cond = std::min(otherCond, plainCond);
     // NaN-safe: a zero result gives cond = inf, which is not well conditioned.
-    return {value, contourErrorPerCondition * cond <= 20.0 * tolerance_};
+    return {value, contourErrorPerCondition * cond <= tolerance_};
 }
 
 // d/dx [s^(a-b)/(s^a + x)] = -s^(a-b)/(s^a + x)^2,

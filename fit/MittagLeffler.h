@@ -30,11 +30,13 @@
 //
 // Accuracy (measured against fit/reference/mlf_reference.tsv, see the tests):
 // relative error below 1e-13 for beta in {0, 1, alpha} over alpha in
-// [0.02, 1], -z in [0, 1e8] at the default tolerance. Other beta in [0, 2]
+// [0.02, 1], -z in [0, 1e8] at the default tolerance 1e-13 (3.3e-15 at 1e-15,
+// slower: more arguments go to the real integral). Other beta in [0, 2]
 // work but E_{a,b} may change sign (b < a or b > 1), and near a zero only the
 // absolute error is small; at alpha = 1 with beta not in {0, 1, 2} only the
 // contour applies (about 5e-13). Derivatives serve Jacobians: dz and dalpha
-// agree with finite differences to 1e-7 relative to max(|E|, |derivative|);
+// agree with finite differences to 3e-7 relative to max(|E|, |derivative|)
+// (the adaptive real integral controls the error of the value only);
 // dbeta only to 1e-4 at small alpha (the contour's log(s) factor converges
 // slowly there; no fit uses dbeta).
 #pragma once
@@ -56,7 +58,7 @@ public:
     // Throws std::domain_error unless 0 < alpha <= 1, 0 <= beta <= 2 and
     // 1e-16 <= tolerance <= 1e-2. `tolerance` is the target relative error
     // of the contour and of the adaptive real integral.
-    explicit MittagLeffler(double alpha, double beta = 1.0, double tolerance = 1e-15);
+    explicit MittagLeffler(double alpha, double beta = 1.0, double tolerance = 1e-13);
 
     // E_{alpha,beta}(z); throws std::domain_error for z > 0 or NaN.
     double operator()(double z) const;

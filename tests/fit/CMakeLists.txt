@@ -4,3 +4,9 @@ tapsim_add_test(fit_mittag_leffler test_mittag_leffler.cpp LIBS tapsim_fit)
 target_compile_definitions(fit_mittag_leffler PRIVATE
   TAPSIM_MLF_REFERENCE="${PROJECT_SOURCE_DIR}/fit/reference/mlf_reference.tsv")
 tapsim_add_test(fit_laws test_laws.cpp LIBS tapsim_fit)
+
+# Work-precision benchmark (prints numbers, never fails on time; not a test).
+add_executable(fit_bench fit_bench.cpp)
+target_link_libraries(fit_bench PRIVATE tapsim_fit)
+target_compile_definitions(fit_bench PRIVATE
+  TAPSIM_MLF_REFERENCE="${PROJECT_SOURCE_DIR}/fit/reference/mlf_reference.tsv")

@@ -186,8 +186,8 @@ TEST_CASE("derivatives agree with central differences of the values") {
                 CAPTURE(a);
                 CAPTURE(b);
                 CAPTURE(x);
-                CHECK(std::fabs(d.dz - dz) <= 1e-7 * (std::fabs(dz) + std::fabs(d.value) / std::max(x, 1.0)));
-                CHECK(std::fabs(d.dalpha - da) <= 1e-7 * (std::fabs(da) + std::fabs(d.value)));
+                CHECK(std::fabs(d.dz - dz) <= 3e-7 * (std::fabs(dz) + std::fabs(d.value) / std::max(x, 1.0)));
+                CHECK(std::fabs(d.dalpha - da) <= 3e-7 * (std::fabs(da) + std::fabs(d.value)));
                 // dbeta is the weak one (header): measured up to ~7e-5 at alpha = 0.05.
                 CHECK(std::fabs(d.dbeta - db) <= 1e-4 * (std::fabs(db) + std::fabs(d.value)));
             }
