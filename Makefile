@@ -11,7 +11,7 @@ DEBIAN_PACKAGES := cmake g++ make libeigen3-dev libcgal-dev libgsl-dev \
                    nlohmann-json3-dev libsqlite3-dev doctest-dev gnuplot-nox \
                    libmpfr-dev sqlite3
 
-.PHONY: all deps build test bench figures runs clean
+.PHONY: all deps build test bench figures runs analyses clean
 
 SCALE      ?= smoke
 SCENES_DIR ?= data/scenes
@@ -65,11 +65,12 @@ figures: build
 # reruns follow content, never timestamps. Binaries are order-only
 # prerequisites: rebuilding them reruns nothing unless the model version
 # (part of every name) changes.
-ifneq ($(filter runs fig% figures,$(MAKECMDGOALS)),)
+ifneq ($(filter runs analyses fig% figures,$(MAKECMDGOALS)),)
 include $(PLAN)
 endif
 
 SIMULATION_TOOLS := $(BIN)/settle $(BIN)/tap
+ANALYSIS_TOOLS   := $(BIN)/analyse
 
 $(BIN)/%: | build ;
 $(BIN)/plan: build
@@ -88,8 +89,20 @@ define simulate
 	@mv $(3).part $(3)
 endef
 
+# analyse_run(scene file, run file, stamp, label): the observables the
+# scene's analysis settings ask for, into the run file's analysis tables; the
+# stamp holds the digest of those tables.
+define analyse_run
+	@echo "analyse  $(4)"
+	@$(BIN)/analyse $(2) --scene $(1)
+	@$(BIN)/analyse $(2) --digest > $(3).tmp && mv $(3).tmp $(3)
+endef
+
 runs: $(PLANNED_RUNS)
 	@echo "runs: all $(words $(PLANNED_RUNS)) runs of SCALE=$(SCALE) are complete"
+
+analyses: $(PLANNED_ANALYSES)
+	@echo "analyses: all $(words $(PLANNED_ANALYSES)) runs of SCALE=$(SCALE) are analysed"
 
 clean:
 	rm -rf $(BUILD)

@@ -9,4 +9,10 @@ namespace tapsim {
 
 inline constexpr const char* kModelVersion = "tapsim-model-2";
 
+// The analysis version: names the definitions of the observables that
+// `analyse` computes (engine/analysis). It changes whenever analysis tables
+// could change for the same run and settings; the pipeline names its
+// analysis stamps by it, so a change reanalyses every run (and simulates none).
+inline constexpr const char* kAnalysisVersion = "tapsim-analysis-1";
+
 }  // namespace tapsim

@@ -8,5 +8,6 @@ foreach(stage settle tap runinfo plan collect)
   target_link_libraries(${stage} PRIVATE tapsim_cli)
   set_target_properties(${stage} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 endforeach()
+target_link_libraries(plan PRIVATE tapsim_analysis)  # checks the scenes' analysis settings
 add_subdirectory(analyse)
 add_subdirectory(fit)
