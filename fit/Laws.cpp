@@ -430,16 +430,23 @@ FitReport fitLaw(const std::string& model, const std::vector<DataPoint>& allPoin
         if (c.x.empty()) {
             r.message = "no points in the fit range";
         } else if (model == "mittag-leffler" || model == "stretched") {
-            std::vector<double> start;
-            if (reference) {
-                // Start a replica from the fit to all data (internal parameters).
-                const bool ml = model == "mittag-leffler";
-                start = {reference->parameter("rho_inf").value, reference->parameter("rho_0").value,
-                         std::log(reference->parameter("tau").value)};
-                const auto& s = reference->parameter(ml ? "alpha" : "beta");
-                if (!s.fixed) start.push_back(thetaOf(ml, s.value));
+            const bool ml = model == "mittag-leffler";
+            if (!reference) {
+                r = fitRelaxationChecked(ml, c, nullptr);
+            } else {
+                // Start a replica from the fit to all data (internal parameters);
+                // where that fit fixed the shape (alpha = 1), the replica fixes it too.
+                std::vector<double> start = {reference->parameter("rho_inf").value,
+                                             reference->parameter("rho_0").value,
+                                             std::log(reference->parameter("tau").value)};
+                const auto& shape = reference->parameter(ml ? "alpha" : "beta");
+                if (shape.fixed) {
+                    r = fitRelaxation(ml, c, shape.value, &start);
+                } else {
+                    start.push_back(thetaOf(ml, shape.value));
+                    r = fitRelaxationChecked(ml, c, &start);
+                }
             }
-            r = fitRelaxationChecked(model == "mittag-leffler", c, reference ? &start : nullptr);
         } else if (model == "power") {
             r = fitPower(c);
         } else if (model == "mobility") {

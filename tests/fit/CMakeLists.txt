@@ -10,3 +10,6 @@ add_executable(fit_bench fit_bench.cpp)
 target_link_libraries(fit_bench PRIVATE tapsim_fit)
 target_compile_definitions(fit_bench PRIVATE
   TAPSIM_MLF_REFERENCE="${PROJECT_SOURCE_DIR}/fit/reference/mlf_reference.tsv")
+
+# The executable: values, a recovered law, bad input (exit 2, nothing written).
+add_test(NAME fit_cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/fit_cli.sh ${CMAKE_BINARY_DIR}/bin)

@@ -1,0 +1,36 @@
+#!/usr/bin/env bash
+# The fit executable: values to 17 digits, a law recovered from a TSV, and
+# bad input refused with exit status 2, naming what is wrong, writing nothing.
+set -uo pipefail
+fit=$1/fit work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+fail() { echo "FAIL: $*"; exit 1; }
+
+# E_1(-1) = exp(-1); E_{1/2}(-1) = e erfc(1) = 0.42758357615580700441...
+[ "$("$fit" mlf --alpha 1 -1)" = "0.36787944117144233" ] || fail "E_1(-1)"
+awk -v v="$("$fit" mlf --alpha 0.5 -1)" 'BEGIN { d = v - 0.42758357615580700441; exit !(d < 2e-16 && d > -2e-16) }' ||
+  fail "E_1/2(-1)"
+[ "$(printf -- '-1\n-2\n' | "$fit" mlf --alpha 1 | wc -l)" = 2 ] || fail "Z values from standard input"
+
+# rho(t) = 0.84 - 0.04 exp(-t/20) (alpha = 1), three runs with tiny offsets
+awk 'BEGIN { print "t\trho\trun"; for (r = 0; r < 3; ++r) for (t = 0; t <= 200; ++t)
+             printf "%d\t%.12f\t%d\n", t, 0.84 - 0.04 * exp(-t / 20) + 1e-5 * (r - 1) * ((t % 3) - 1), r }' > "$work/rho.tsv"
+"$fit" --model mittag-leffler --in "$work/rho.tsv" --x t --y rho --run run --out "$work/ml.json" || fail "fit exit status"
+grep -q '"converged": true' "$work/ml.json" || fail "not converged: $(cat "$work/ml.json")"
+tau=$(sed -n '/"tau"/,/}/s/.*"value": \([0-9.e+-]*\).*/\1/p' "$work/ml.json" | head -1)
+awk -v t="$tau" 'BEGIN { exit !(t > 19.9 && t < 20.1) }' || fail "tau = $tau, expected 20"
+
+# bad input: exit 2, a message naming the problem, no output file
+expect2() {
+  local what=$1; shift
+  out=$("$fit" "$@" 2>&1); status=$?
+  [ "$status" = 2 ] || fail "$what: exit status $status, expected 2"
+  echo "$out" | grep -q "$what" || fail "message does not name '$what': $out"
+  [ ! -e "$work/bad.json" ] || fail "$what: an output file was written"
+}
+expect2 'unknown model' --model nope --in "$work/rho.tsv" --x t --y rho --out "$work/bad.json"
+expect2 'no column "zz"' --model power --in "$work/rho.tsv" --x t --y zz --out "$work/bad.json"
+printf 't\trho\n1\t0.8\n2\tnan\n' > "$work/nan.tsv"
+expect2 'nan.tsv' --model power --in "$work/nan.tsv" --x t --y rho --out "$work/bad.json"
+expect2 'missing.tsv' --model power --in "$work/missing.tsv" --x t --y rho --out "$work/bad.json"
+echo "fit executable: values, recovery and bad input as expected"
