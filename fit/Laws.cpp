@@ -516,4 +516,21 @@ FitReport fitLaw(const std::string& model, const std::vector<DataPoint>& allPoin
     return report;
 }
 
+double evaluateLaw(const FitReport& r, double x) {
+    auto v = [&](const char* name) { return r.parameter(name).value; };
+    const std::string& m = r.model;
+    if (m == "mittag-leffler" || m == "stretched") {
+        const bool ml = m == "mittag-leffler";
+        const double shape = v(ml ? "alpha" : "beta"), u = std::pow(x / v("tau"), shape);
+        const double k = ml ? MittagLeffler(shape, 1.0)(-u) : std::exp(-u);
+        return v("rho_inf") - (v("rho_inf") - v("rho_0")) * k;
+    }
+    if (m == "power") return v("K") * std::pow(x, -0.5 * v("gamma"));
+    if (m == "mobility")
+        return -MittagLeffler(v("alpha"), 0.0)(-std::pow(x / v("tau"), v("alpha"))) / (v("k") * x);
+    if (m == "mobility-density") return v("c") * std::pow(x, v("m"));
+    if (m == "tail") return v("A") * std::exp(-x / v("v0"));
+    throw std::invalid_argument("evaluateLaw: unknown model \"" + m + "\"");
+}
+
 }  // namespace tapsim

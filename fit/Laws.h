@@ -74,4 +74,8 @@ const std::vector<std::string>& lawNames();
 FitReport fitLaw(const std::string& model, const std::vector<DataPoint>& points,
                  const FitOptions& options);
 
+// The fitted law of a converged report at x (the formulas of the table above,
+// with the report's parameter values; mobility-density gives c x^m).
+double evaluateLaw(const FitReport& report, double x);
+
 }  // namespace tapsim

@@ -1,4 +1,5 @@
 // fit: least-squares fits of the study's laws, and the Mittag-Leffler function.
+#include <algorithm>
 #include <cstdio>
 #include <iostream>
 #include <sstream>
@@ -9,6 +10,7 @@
 #include "DataInput.h"
 #include "Errors.h"
 #include "FitJson.h"
+#include "JsonReader.h"
 #include "Laws.h"
 #include "MittagLeffler.h"
 
@@ -19,6 +21,7 @@ const char* help = R"(fit: fit a law of the study to data, or print Mittag-Leffl
 Usage:
   fit --model MODEL --in FILE --out FILE.json --x COLUMN --y COLUMN [options]
   fit mlf --alpha A [--beta B] Z...      (or Z values one per line on standard input)
+  fit param FILE.json NAME [--error]     one fitted value (or its error), 17 digits
 
 Models (fit/README.md gives the formulas, units and the JSON output):
   mittag-leffler    rho(t) = rho_inf - (rho_inf - rho_0) E_alpha[-(t/tau)^alpha]  (Eq. 6)
@@ -41,6 +44,8 @@ Input (--in):
 
 Options:
   --out FILE.json   the result (written whole or not at all)
+  --curve FILE.tsv  also the fitted law at every x of the fit range, as
+                    columns x and the y column's name (for plotting)
   --x-min X         lower end of the fit range (default 5 for mittag-leffler,
                     stretched and mobility: skips the transient; for tail: where
                     P has fallen to half its maximum right of the peak)
@@ -94,6 +99,22 @@ int runMlf(tapsim::CommandLine& cli) {
     return 0;
 }
 
+int runParam(tapsim::CommandLine& cli) {
+    const bool error = cli.flag("error");
+    cli.finish();
+    const auto& args = cli.positional();
+    if (args.size() != 3) throw tapsim::InputError("param: expected FILE.json NAME (see --help)");
+    const auto j = tapsim::parseJson(tapsim::readWholeFile(args[1]), args[1]);
+    if (!j.contains("converged") || !j["converged"].is_boolean() || !j.contains("parameters"))
+        throw tapsim::InputError(args[1] + ": not a fit result (no converged/parameters)");
+    if (!j["converged"].get<bool>())
+        throw tapsim::InputError(args[1] + ": the fit did not converge: " + j.value("message", std::string()));
+    const auto& p = j["parameters"];
+    if (!p.contains(args[2])) throw tapsim::InputError(args[1] + ": no parameter \"" + args[2] + "\"");
+    std::printf("%.17g\n", p[args[2]][error ? "error" : "value"].get<double>());
+    return 0;
+}
+
 int runFit(tapsim::CommandLine& cli) {
     const std::string model = cli.required("model");
     bool known = false;
@@ -118,6 +139,7 @@ int runFit(tapsim::CommandLine& cli) {
     }
     o.bootstrapReplicas = static_cast<int>(cli.integer("bootstrap", 0, 100000, 200));
     o.seed = static_cast<std::uint64_t>(cli.integer("seed", 0, 1LL << 62, 1));
+    const auto curve = cli.option("curve");
     cli.finish();
 
     const bool sqlite = endsWith(in, ".db") || endsWith(in, ".sqlite") || endsWith(in, ".sqlite3");
@@ -131,6 +153,19 @@ int runFit(tapsim::CommandLine& cli) {
     if (table) j["input"]["table"] = *table;
     if (columns.run) j["input"]["run"] = *columns.run;
     if (columns.sigma) j["input"]["sigma"] = *columns.sigma;
+    if (curve) {
+        std::ostringstream tsv;
+        tsv.precision(12);
+        tsv << columns.x << "\t" << columns.y << "\n";
+        std::vector<double> xs;
+        for (const auto& p : points)
+            if (p.x >= report.xMin && p.x <= report.xMax) xs.push_back(p.x);
+        std::sort(xs.begin(), xs.end());
+        xs.erase(std::unique(xs.begin(), xs.end()), xs.end());
+        if (report.converged)
+            for (double x : xs) tsv << x << "\t" << tapsim::evaluateLaw(report, x) << "\n";
+        tapsim::writeFileAtomically(*curve, tsv.str());
+    }
     tapsim::writeFileAtomically(out, j.dump(2) + "\n");
     std::cerr << "fit: " << model << (report.converged ? " converged" : " did not converge: " + report.message)
               << " (" << report.points << " points, chi2/dof " << report.chi2PerDof << ") -> " << out << "\n";
@@ -141,8 +176,9 @@ int runFit(tapsim::CommandLine& cli) {
 
 int main(int argc, char** argv) {
     return tapsim::runMain("fit", [&] {
-        tapsim::CommandLine cli(argc, argv, help);
+        tapsim::CommandLine cli(argc, argv, help, {"error"});
         if (!cli.positional().empty() && cli.positional().front() == "mlf") return runMlf(cli);
+        if (!cli.positional().empty() && cli.positional().front() == "param") return runParam(cli);
         if (!cli.positional().empty())
             throw tapsim::InputError("unexpected argument \"" + cli.positional().front() + "\" (see --help)");
         return runFit(cli);

@@ -15,10 +15,16 @@ awk -v v="$("$fit" mlf --alpha 0.5 -1)" 'BEGIN { d = v - 0.42758357615580700441;
 # rho(t) = 0.84 - 0.04 exp(-t/20) (alpha = 1), three runs with tiny offsets
 awk 'BEGIN { print "t\trho\trun"; for (r = 0; r < 3; ++r) for (t = 0; t <= 200; ++t)
              printf "%d\t%.12f\t%d\n", t, 0.84 - 0.04 * exp(-t / 20) + 1e-5 * (r - 1) * ((t % 3) - 1), r }' > "$work/rho.tsv"
-"$fit" --model mittag-leffler --in "$work/rho.tsv" --x t --y rho --run run --out "$work/ml.json" || fail "fit exit status"
+"$fit" --model mittag-leffler --in "$work/rho.tsv" --x t --y rho --run run --out "$work/ml.json" \
+  --curve "$work/curve.tsv" 2>/dev/null || fail "fit exit status"
 grep -q '"converged": true' "$work/ml.json" || fail "not converged: $(cat "$work/ml.json")"
 tau=$(sed -n '/"tau"/,/}/s/.*"value": \([0-9.e+-]*\).*/\1/p' "$work/ml.json" | head -1)
 awk -v t="$tau" 'BEGIN { exit !(t > 19.9 && t < 20.1) }' || fail "tau = $tau, expected 20"
+[ "$("$fit" param "$work/ml.json" tau)" = "$(printf '%.17g' "$tau")" ] || fail "fit param tau"
+# the curve: the fitted law on the fit range t = 5 .. 200, equal to the data's law
+[ "$(head -1 "$work/curve.tsv")" = "$(printf 't\trho')" ] || fail "curve header"
+awk 'NR > 1 { d = $2 - (0.84 - 0.04 * exp(-$1 / 20)); if (d > 1e-9 || d < -1e-9) bad = 1; n++ }
+     END { exit !(n == 196 && !bad) }' "$work/curve.tsv" || fail "curve values"
 
 # bad input: exit 2, a message naming the problem, no output file
 expect2() {
@@ -33,4 +39,5 @@ expect2 'no column "zz"' --model power --in "$work/rho.tsv" --x t --y zz --out "
 printf 't\trho\n1\t0.8\n2\tnan\n' > "$work/nan.tsv"
 expect2 'nan.tsv' --model power --in "$work/nan.tsv" --x t --y rho --out "$work/bad.json"
 expect2 'missing.tsv' --model power --in "$work/missing.tsv" --x t --y rho --out "$work/bad.json"
+expect2 'no parameter "nope"' param "$work/ml.json" nope
 echo "fit executable: values, recovery and bad input as expected"
