@@ -54,10 +54,6 @@ bench-fit: build
 bench-analyse: build
 	@$(BUILD)/tests/analysis/analysis_bench
 
-figures: build
-	@echo "make figures: the figure pipeline (issue 5) is not built yet." >&2
-	@echo "  What exists: the engine (settle, tap, runinfo) and make runs; see README." >&2
-	@exit 1
 
 # ---- the simulation DAG ----------------------------------------------------
 # plan (stages/plan) writes one rule per run file, named by the hash of what
@@ -65,17 +61,21 @@ figures: build
 # reruns follow content, never timestamps. Binaries are order-only
 # prerequisites: rebuilding them reruns nothing unless the model version
 # (part of every name) changes.
-ifneq ($(filter runs analyses fig% figures,$(MAKECMDGOALS)),)
+ifneq ($(filter runs analyses fig% figures clean-figures,$(MAKECMDGOALS)),)
 include $(PLAN)
+include figures/figures.mk
 endif
 
 SIMULATION_TOOLS := $(BIN)/settle $(BIN)/tap
 ANALYSIS_TOOLS   := $(BIN)/analyse
 
-$(BIN)/%: | build ;
-$(BIN)/plan: build
+# Tools are built (by the phony `build`) before any rule uses them; rules
+# name them as order-only prerequisites.
+$(BIN)/%: build ;
 
-$(PLAN): $(wildcard $(SCENES_DIR)/*.json) | $(BIN)/plan
+# The plan is remade when a scene or what names the files changes.
+$(PLAN): $(wildcard $(SCENES_DIR)/*.json) stages/plan/main.cpp engine/ModelVersion.h
+	@$(MAKE) --no-print-directory build
 	@$(BIN)/plan --scale $(SCALE) --scenes $(SCENES_DIR) --out-dir $(PLAN_DIR) --runs-dir $(RUNS_DIR)
 
 # simulate(scene file, run index, run file, label): settle once, tap to the

@@ -119,10 +119,11 @@ int main(int argc, char** argv) {
                 sqlite3_bind_double(st, 1, whereLo);
                 sqlite3_bind_double(st, 2, whereHi);
             }
-            int rows = 0;
+            int matched = 0;  // rows in range (those with a NULL value are left out)
             while (sqlite3_step(st) == SQLITE_ROW) {
                 const double xv = sqlite3_column_double(st, 0);
                 if (xv < xMin || xv > xMax) continue;
+                ++matched;
                 std::vector<double> v;
                 bool complete = true;
                 for (std::size_t k = 0; k < ys.size(); ++k) {
@@ -130,7 +131,6 @@ int main(int argc, char** argv) {
                     v.push_back(sqlite3_column_double(st, static_cast<int>(k) + 1));
                 }
                 if (!complete) continue;  // e.g. v0_pore where too few pores
-                ++rows;
                 if (mean) {
                     byX[xv].push_back(v);
                 } else {
@@ -141,7 +141,8 @@ int main(int argc, char** argv) {
             }
             sqlite3_finalize(st);
             sqlite3_close(db);
-            if (rows == 0) throw tapsim::InputError(path + ": table " + table + " has no rows in the range asked for");
+            if (matched == 0)
+                throw tapsim::InputError(path + ": table " + table + " has no rows in the range asked for");
         }
         if (mean) {
             tsv << x;

@@ -1,5 +1,6 @@
 // fit: least-squares fits of the study's laws, and the Mittag-Leffler function.
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <iostream>
 #include <sstream>
@@ -21,7 +22,8 @@ const char* help = R"(fit: fit a law of the study to data, or print Mittag-Leffl
 Usage:
   fit --model MODEL --in FILE --out FILE.json --x COLUMN --y COLUMN [options]
   fit mlf --alpha A [--beta B] Z...      (or Z values one per line on standard input)
-  fit param FILE.json NAME [--error]     one fitted value (or its error), 17 digits
+  fit param FILE.json NAME [--error]     one fitted value (or its error; NaN for a
+                                         fixed parameter), 17 digits
 
 Models (fit/README.md gives the formulas, units and the JSON output):
   mittag-leffler    rho(t) = rho_inf - (rho_inf - rho_0) E_alpha[-(t/tau)^alpha]  (Eq. 6)
@@ -111,7 +113,9 @@ int runParam(tapsim::CommandLine& cli) {
         throw tapsim::InputError(args[1] + ": the fit did not converge: " + j.value("message", std::string()));
     const auto& p = j["parameters"];
     if (!p.contains(args[2])) throw tapsim::InputError(args[1] + ": no parameter \"" + args[2] + "\"");
-    std::printf("%.17g\n", p[args[2]][error ? "error" : "value"].get<double>());
+    // A parameter held fixed (given, or at a bound) has no error: NaN.
+    const auto& q = p[args[2]];
+    std::printf("%.17g\n", error ? q.value("error", std::nan("")) : q.at("value").get<double>());
     return 0;
 }
 

@@ -109,7 +109,7 @@ int main(int argc, char** argv) {
             if (!std::filesystem::exists(sceneFile) || tapsim::readWholeFile(sceneFile.string()) != text)
                 tapsim::writeFileAtomically(sceneFile.string(), text);
             mk << "# " << name << ": " << scene.description << "\n" << "SCENE_" << var << " := " << sceneFile.string()
-               << "\n";
+               << "\nTAPS_" << var << " := " << scene.taps << "\n";
             std::ostringstream runList, stampList, rules;
             for (int r = 0; r < scene.runs; ++r) {
                 const std::string hash = runHash(scene, r);

@@ -1,0 +1,188 @@
+# The figure layer of the DAG (included by the Makefile). Each figure reads the
+# analysed runs of the scenes it names (data/scenes, via plan.mk), fits with
+# `fit`, writes its data file figures/$(SCALE)/figN.tsv (gnuplot index
+# blocks, each headed by a comment naming it) and draws figN.png and figN.pdf
+# with figures/figN.gp.
+
+FIG_OUT  := figures/$(SCALE)
+FIG_WORK := $(BUILD)/figures/$(SCALE)
+COLLECT  := $(BIN)/collect
+FIT      := $(BIN)/fit
+FIGURE_TOOLS := $(COLLECT) $(FIT) $(BIN)/archtrack
+FIGURE_SOURCES := figures/style.gp figures/render.gp figures/figures.mk
+
+# Make variable name of a scene (plan.mk): A-xi0.1 -> A_xi0_1
+var = $(subst .,_,$(subst -,_,$(1)))
+runs_of = $(RUNS_$(call var,$(1)))
+analysed = $(foreach s,$(1),$(ANALYSED_$(call var,$(s))))
+# A fitted value for gnuplot, NaN where the fit did not converge.
+param = $$($(FIT) param $(1) $(2) 2>/dev/null || echo NaN)
+# blocks(out, files): the files as gnuplot index blocks, each headed by its name.
+blocks = for f in $(2); do echo "\# $$f"; cat $$f; printf '\n\n'; done > $(1).tmp && mv $(1).tmp $(1)
+# figure(N, title): the progress line of a figure
+announce = echo "figure $(1): $(2)"
+
+# rho_series(scene, prefix): per-run and mean rho(t), the Mittag-Leffler fit
+# (t >= 5) and its curve.
+rho_series = $(COLLECT) --table analysis_rho --x tap --y rho --out $(2).runs.tsv $(call runs_of,$(1)) && \
+  $(COLLECT) --table analysis_rho --x tap --y rho --mean --out $(2).mean.tsv $(call runs_of,$(1)) && \
+  $(FIT) --model mittag-leffler --in $(2).runs.tsv --x tap --y rho --run run --out $(2).ml.json \
+         --curve $(2).ml.tsv 2>/dev/null
+
+FIGURES := $(foreach n,1 2 3 4 5 6 7 8 9 10 11,$(FIG_OUT)/fig$(n).png)
+.PHONY: $(foreach n,1 2 3 4 5 6 7 8 9 10 11,fig$(n)) clean-figures
+$(foreach n,1 2 3 4 5 6 7 8 9 10 11,$(eval fig$(n): $(FIG_OUT)/fig$(n).png))
+
+figures: $(FIGURES)
+	@echo "figures: $(words $(FIGURES)) figures of SCALE=$(SCALE) in $(FIG_OUT)"
+
+clean-figures:
+	rm -rf $(FIG_OUT) $(FIG_WORK)
+
+# ---- Figure 1 ---------------------------------------------------------------
+FIG1_A := 0.1 0.7 2 3 5
+FIG1_SCENES := $(foreach x,$(FIG1_A),A-xi$(x)) B-xi3
+$(FIG_OUT)/fig1.png: $(call analysed,$(FIG1_SCENES)) figures/fig1.gp $(FIGURE_SOURCES) | $(FIGURE_TOOLS)
+	@$(call announce,1,rho(t) of grains A at $(FIG1_A) %; inset rho~ for A and B at 3 %)
+	@mkdir -p $(FIG_WORK)/fig1 $(FIG_OUT)
+	@$(foreach s,$(FIG1_SCENES),$(call rho_series,$(s),$(FIG_WORK)/fig1/$(s)) && ) true
+	@$(call blocks,$(FIG_OUT)/fig1.tsv,$(foreach x,$(FIG1_A),$(FIG_WORK)/fig1/A-xi$(x).mean.tsv) \
+	   $(foreach x,$(FIG1_A),$(FIG_WORK)/fig1/A-xi$(x).ml.tsv) $(FIG_WORK)/fig1/B-xi3.mean.tsv)
+	@gnuplot -e "data='$(FIG_OUT)/fig1.tsv'; out='$(FIG_OUT)/fig1'; labels='$(FIG1_A)'; \
+	   rinfA=$(call param,$(FIG_WORK)/fig1/A-xi3.ml.json,rho_inf); r0A=$(call param,$(FIG_WORK)/fig1/A-xi3.ml.json,rho_0); \
+	   rinfB=$(call param,$(FIG_WORK)/fig1/B-xi3.ml.json,rho_inf); r0B=$(call param,$(FIG_WORK)/fig1/B-xi3.ml.json,rho_0)" \
+	   figures/fig1.gp
+
+# ---- Figure 2 ---------------------------------------------------------------
+# tau and alpha of Eq. 6 against xi^(1/2) for A and B; power law tau = K xi^(-gamma/2).
+FIG2_A := 0.1 0.5 0.7 1 2 3 5
+FIG2_B := 0.1 0.5 1 2 3 5
+FIG2_SCENES := $(foreach x,$(FIG2_A),A-xi$(x)) $(foreach x,$(FIG2_B),B-xi$(x))
+# fit_table(grains, xi list, dir): xi, tau, alpha and their errors of the converged fits
+fit_table = { printf 'xi\ttau\ttau_error\talpha\talpha_error\n'; for x in $(2); do j=$(3)/$(1)-xi$$x.ml.json; \
+  t=$$($(FIT) param $$j tau 2>/dev/null) || continue; printf '%s\t%s\t%s\t%s\t%s\n' \
+  $$(awk "BEGIN{print $$x/100}") $$t $$($(FIT) param $$j tau --error) $$($(FIT) param $$j alpha) \
+  $$($(FIT) param $$j alpha --error); done; } > $(3)/$(1).tsv
+$(FIG_OUT)/fig2.png: $(call analysed,$(FIG2_SCENES)) figures/fig2.gp $(FIGURE_SOURCES) | $(FIGURE_TOOLS)
+	@$(call announce,2,tau and alpha against xi^(1/2) for grains A and B)
+	@mkdir -p $(FIG_WORK)/fig2 $(FIG_OUT)
+	@$(foreach s,$(FIG2_SCENES),$(call rho_series,$(s),$(FIG_WORK)/fig2/$(s)) && ) true
+	@$(call fit_table,A,$(FIG2_A),$(FIG_WORK)/fig2) && $(call fit_table,B,$(FIG2_B),$(FIG_WORK)/fig2)
+	@for g in A B; do $(FIT) --model power --in $(FIG_WORK)/fig2/$$g.tsv --x xi --y tau --sigma tau_error \
+	   --out $(FIG_WORK)/fig2/$$g.power.json --curve $(FIG_WORK)/fig2/$$g.power.tsv 2>/dev/null \
+	   || printf 'xi\ttau\n' > $(FIG_WORK)/fig2/$$g.power.tsv; done
+	@$(call blocks,$(FIG_OUT)/fig2.tsv,$(foreach f,A B A.power B.power,$(FIG_WORK)/fig2/$(f).tsv))
+	@gnuplot -e "data='$(FIG_OUT)/fig2.tsv'; out='$(FIG_OUT)/fig2'; \
+	   gA=$(call param,$(FIG_WORK)/fig2/A.power.json,gamma); gB=$(call param,$(FIG_WORK)/fig2/B.power.json,gamma)" \
+	   figures/fig2.gp
+
+# ---- Figure 3 ---------------------------------------------------------------
+# mu(t) and rho(t) for A at 0.5 % and 3 %, Eq. 6 fit of rho, Eq. 13 fit of mu.
+FIG3_SCENES := A-xi0.5 A-xi3
+# mobility_series(scene, prefix): per-run and mean mu(t), Eq. 13 with the
+# tau and alpha of the Mittag-Leffler fit (an empty curve where that failed)
+mobility_series = $(COLLECT) --table analysis_mobility --x tap --y mobility --out $(2).mu.runs.tsv $(call runs_of,$(1)) && \
+  $(COLLECT) --table analysis_mobility --x tap --y mobility --mean --out $(2).mu.mean.tsv $(call runs_of,$(1)) && \
+  { tau=$$($(FIT) param $(2).ml.json tau 2>/dev/null) && alpha=$$($(FIT) param $(2).ml.json alpha 2>/dev/null) && \
+    $(FIT) --model mobility --tau $$tau --alpha $$alpha --in $(2).mu.runs.tsv --x tap --y mobility --run run \
+      --out $(2).mu.json --curve $(2).mu.fit.tsv 2>/dev/null || printf 'tap\tmobility\n' > $(2).mu.fit.tsv; }
+$(FIG_OUT)/fig3.png: $(call analysed,$(FIG3_SCENES)) figures/fig3.gp $(FIGURE_SOURCES) | $(FIGURE_TOOLS)
+	@$(call announce,3,mobility and packing fraction of grains A at 0.5 % and 3 %)
+	@mkdir -p $(FIG_WORK)/fig3 $(FIG_OUT)
+	@$(foreach s,$(FIG3_SCENES),$(call rho_series,$(s),$(FIG_WORK)/fig3/$(s)) && \
+	   $(call mobility_series,$(s),$(FIG_WORK)/fig3/$(s)) && ) true
+	@$(call blocks,$(FIG_OUT)/fig3.tsv,$(foreach s,$(FIG3_SCENES),$(foreach k,mean ml mu.mean mu.fit,$(FIG_WORK)/fig3/$(s).$(k).tsv)))
+	@gnuplot -e "data='$(FIG_OUT)/fig3.tsv'; out='$(FIG_OUT)/fig3'" figures/fig3.gp
+
+# ---- Figures 4 and 5 --------------------------------------------------------
+FIG4_CUTOFFS := 1.02 1.04 1.06
+$(FIG_OUT)/fig4.png: $(call analysed,A-xi3) figures/fig4.gp $(FIGURE_SOURCES) | $(FIGURE_TOOLS)
+	@$(call announce,4,mean coordination number of grains A at 3 % for three contact cut-offs)
+	@mkdir -p $(FIG_WORK)/fig4 $(FIG_OUT)
+	@for c in $(FIG4_CUTOFFS); do $(COLLECT) --table analysis_contacts --x tap --y mean_coordination \
+	   --where cutoff=$$c --mean --out $(FIG_WORK)/fig4/$$c.tsv $(call runs_of,A-xi3) || exit 1; done
+	@$(call blocks,$(FIG_OUT)/fig4.tsv,$(foreach c,$(FIG4_CUTOFFS),$(FIG_WORK)/fig4/$(c).tsv))
+	@gnuplot -e "data='$(FIG_OUT)/fig4.tsv'; out='$(FIG_OUT)/fig4'; labels='$(FIG4_CUTOFFS)'" figures/fig4.gp
+
+$(FIG_OUT)/fig5.png: $(call analysed,A-xi3) figures/fig5.gp $(FIGURE_SOURCES) | $(FIGURE_TOOLS)
+	@$(call announce,5,connectivity numbers of grains A at 3 %; d_c = 1.04 d)
+	@mkdir -p $(FIG_OUT)
+	@$(COLLECT) --table analysis_contacts --x tap --y n1,n2,n3,n4,n5,n6 --where cutoff=1.04 --mean \
+	   --out $(FIG_OUT)/fig5.tsv $(call runs_of,A-xi3)
+	@gnuplot -e "data='$(FIG_OUT)/fig5.tsv'; out='$(FIG_OUT)/fig5'; title='grains A, {/Symbol x} = 3 %, d_c = 1.04 d'" \
+	   figures/fig5.gp
+
+# ---- Figure 6 ---------------------------------------------------------------
+FIG6_TAPS := 48 58 68 78
+$(FIG_OUT)/fig6.png: $(call analysed,A-xi0.1) figures/fig6.gp $(FIGURE_SOURCES) | $(FIGURE_TOOLS)
+	@$(call announce,6,one arch of grains A at 0.1 % followed through taps $(FIG6_TAPS))
+	@mkdir -p $(FIG_OUT)
+	@$(BIN)/archtrack --taps $(shell echo $(FIG6_TAPS) | tr ' ' ,) --out $(FIG_OUT)/fig6.tsv $(firstword $(call runs_of,A-xi0.1))
+	@gnuplot -e "data='$(FIG_OUT)/fig6.tsv'; out='$(FIG_OUT)/fig6'; taps='$(FIG6_TAPS)'" figures/fig6.gp
+
+# ---- Figures 7 and 8 --------------------------------------------------------
+# The steady state of a scene: its last fifth of taps.
+steady = $$(( $(TAPS_$(call var,$(1))) * 4 / 5 )):$(TAPS_$(call var,$(1)))
+# pore_histogram(runs, taps, out): the mean bulk-triangle count per bin of v over runs and taps
+pore_histogram = $(COLLECT) --table analysis_pore_histogram --x v_lo --y count --where tap=$(2) --mean --out $(3) $(1)
+FIG7_A := 1 2 3 5
+$(FIG_OUT)/fig7.png: $(call analysed,$(foreach x,$(FIG7_A),A-xi$(x))) figures/fig7.gp $(FIGURE_SOURCES) | $(FIGURE_TOOLS)
+	@$(call announce,7,steady-state P(v) of grains A at $(FIG7_A) %; inset v0_pore)
+	@mkdir -p $(FIG_WORK)/fig7 $(FIG_OUT)
+	@$(foreach x,$(FIG7_A),$(call pore_histogram,$(call runs_of,A-xi$(x)),$(call steady,A-xi$(x)),$(FIG_WORK)/fig7/$(x).tsv) && ) true
+	@{ printf 'xi\tv0_pore\tv0_pore_sem\trows\n'; $(foreach x,$(FIG7_A),$(COLLECT) --table analysis_pores --x tail_from \
+	   --y v0_pore --where tap=$(call steady,A-xi$(x)) --mean --out $(FIG_WORK)/fig7/v0-$(x).tsv $(call runs_of,A-xi$(x)) && \
+	   awk -v xi=$(x) 'NR == 2 { $$1 = xi / 100; print }' OFS='\t' $(FIG_WORK)/fig7/v0-$(x).tsv && ) true; } \
+	   > $(FIG_WORK)/fig7/v0.tsv
+	@$(call blocks,$(FIG_OUT)/fig7.tsv,$(foreach x,$(FIG7_A),$(FIG_WORK)/fig7/$(x).tsv) $(FIG_WORK)/fig7/v0.tsv)
+	@gnuplot -e "data='$(FIG_OUT)/fig7.tsv'; out='$(FIG_OUT)/fig7'; labels='$(FIG7_A)'" figures/fig7.gp
+
+FIG8_TAPS := 5 10 20 30 40 100
+fig8_taps = $(foreach t,$(FIG8_TAPS),$(if $(shell [ $(t) -le $(TAPS_A_xi3) ] && echo y),$(t)))
+$(FIG_OUT)/fig8.png: $(call analysed,A-xi3) figures/fig8.gp $(FIGURE_SOURCES) | $(FIGURE_TOOLS)
+	@$(call announce,8,P(v) of grains A at 3 % at taps $(fig8_taps); inset v0_pore(t))
+	@mkdir -p $(FIG_WORK)/fig8 $(FIG_OUT)
+	@$(foreach t,$(fig8_taps),$(call pore_histogram,$(call runs_of,A-xi3),$(t),$(FIG_WORK)/fig8/$(t).tsv) && ) true
+	@$(COLLECT) --table analysis_pores --x tap --y v0_pore --mean --out $(FIG_WORK)/fig8/v0.tsv $(call runs_of,A-xi3)
+	@$(call blocks,$(FIG_OUT)/fig8.tsv,$(foreach t,$(fig8_taps),$(FIG_WORK)/fig8/$(t).tsv) $(FIG_WORK)/fig8/v0.tsv)
+	@gnuplot -e "data='$(FIG_OUT)/fig8.tsv'; out='$(FIG_OUT)/fig8'; labels='$(fig8_taps)'" figures/fig8.gp
+
+# ---- Figures 9, 10, 11: the memory effect -----------------------------------
+# For each switch the equal-density states: A1, the switched runs at t_w = 30;
+# A2, the constant-xi_2 runs at the first tap whose mean rho reaches rho(A1).
+MEMORY := $(FIG_WORK)/memory
+# states(switched mean, constant mean, out): "state tap rho" lines for A1 and A2
+states = awk -F'\t' 'FNR == 1 { next } NR == FNR { if ($$1 == 30) a1 = $$2; next } \
+  !done && $$2 >= a1 && a1 != "" { a2 = $$1; r2 = $$2; done = 1 } \
+  END { printf "state\ttap\trho\nA1\t30\t%s\nA2\t%s\t%s\n", a1, done ? a2 : "NaN", done ? r2 : "NaN" }' $(1) $(2) > $(3)
+$(MEMORY)/states.stamp: $(call analysed,A-switch-3-to-0.5 A-switch-0.5-to-3 A-xi3 A-xi0.5) $(FIGURE_SOURCES) | $(FIGURE_TOOLS)
+	@mkdir -p $(MEMORY)
+	@$(foreach s,A-switch-3-to-0.5 A-switch-0.5-to-3 A-xi3 A-xi0.5,$(COLLECT) --table analysis_rho --x tap --y rho --mean \
+	   --out $(MEMORY)/$(s).tsv $(call runs_of,$(s)) && ) true
+	@$(call states,$(MEMORY)/A-switch-3-to-0.5.tsv,$(MEMORY)/A-xi0.5.tsv,$(MEMORY)/a.states.tsv)
+	@$(call states,$(MEMORY)/A-switch-0.5-to-3.tsv,$(MEMORY)/A-xi3.tsv,$(MEMORY)/b.states.tsv)
+	@touch $@
+A2_TAP = $$(awk '$$1 == "A2" { print $$2 }' $(MEMORY)/b.states.tsv)
+
+$(FIG_OUT)/fig9.png: $(MEMORY)/states.stamp figures/fig9.gp $(FIGURE_SOURCES)
+	@$(call announce,9,rho(t) when xi switches at t_w = 30; the equal-density states A1 and A2)
+	@mkdir -p $(FIG_OUT)
+	@$(call blocks,$(FIG_OUT)/fig9.tsv,$(foreach f,A-switch-3-to-0.5 A-xi3 A-xi0.5 a.states A-switch-0.5-to-3 b.states,$(MEMORY)/$(f).tsv))
+	@gnuplot -e "data='$(FIG_OUT)/fig9.tsv'; out='$(FIG_OUT)/fig9'" figures/fig9.gp
+
+$(FIG_OUT)/fig10.png: $(MEMORY)/states.stamp figures/fig10.gp figures/fig5.gp $(FIGURE_SOURCES)
+	@$(call announce,10,connectivity numbers for the switch 0.5 % -> 3 %; d_c = 1.02 d)
+	@mkdir -p $(FIG_OUT)
+	@$(COLLECT) --table analysis_contacts --x tap --y n1,n2,n3,n4,n5,n6 --where cutoff=1.02 --mean \
+	   --out $(FIG_OUT)/fig10.tsv $(call runs_of,A-switch-0.5-to-3)
+	@gnuplot -e "data='$(FIG_OUT)/fig10.tsv'; out='$(FIG_OUT)/fig10'; a2=$(A2_TAP); \
+	   title='grains A, {/Symbol x}: 0.5 % {/Symbol \256} 3 % at t_w = 30, d_c = 1.02 d'" figures/fig10.gp
+
+$(FIG_OUT)/fig11.png: $(MEMORY)/states.stamp figures/fig11.gp $(FIGURE_SOURCES)
+	@$(call announce,11,P(v) of the equal-density states A1 and A2)
+	@mkdir -p $(FIG_WORK)/fig11 $(FIG_OUT)
+	@$(call pore_histogram,$(call runs_of,A-switch-0.5-to-3),30,$(FIG_WORK)/fig11/A1.tsv)
+	@a2=$(A2_TAP); if [ "$$a2" = NaN ]; then printf 'v_lo\tcount\n' > $(FIG_WORK)/fig11/A2.tsv; \
+	   else $(call pore_histogram,$(call runs_of,A-xi3),$$a2,$(FIG_WORK)/fig11/A2.tsv); fi
+	@$(call blocks,$(FIG_OUT)/fig11.tsv,$(FIG_WORK)/fig11/A1.tsv $(FIG_WORK)/fig11/A2.tsv)
+	@gnuplot -e "data='$(FIG_OUT)/fig11.tsv'; out='$(FIG_OUT)/fig11'; a2='$(A2_TAP)'" figures/fig11.gp
