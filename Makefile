@@ -18,7 +18,7 @@ SCENES_DIR ?= data/scenes
 RUNS_DIR   ?= data/runs
 LAUNCH     ?=
 BIN        := $(BUILD)/bin
-PLAN_DIR   := $(BUILD)/plan/$(SCALE)
+PLAN_DIR   ?= $(BUILD)/plan/$(SCALE)
 PLAN       := $(PLAN_DIR)/plan.mk
 
 all: build
