@@ -22,12 +22,30 @@ blocks = for f in $(2); do echo "\# $$f"; cat $$f; printf '\n\n'; done > $(1).tm
 # figure(N, title): the progress line of a figure
 announce = echo "figure $(1): $(2)"
 
+# Replicas of the bootstrap over runs in every fit: its error estimate needs
+# many runs and replicas; smoke and quick keep the figure stage short.
+BOOTSTRAP_smoke := 0
+BOOTSTRAP_quick := 20
+BOOTSTRAP_paper := 200
+BOOTSTRAP ?= $(BOOTSTRAP_$(SCALE))
+
 # rho_series(scene, prefix): per-run and mean rho(t), the Mittag-Leffler fit
 # (t >= 5) and its curve.
 rho_series = $(COLLECT) --table analysis_rho --x tap --y rho --out $(2).runs.tsv $(call runs_of,$(1)) && \
   $(COLLECT) --table analysis_rho --x tap --y rho --mean --out $(2).mean.tsv $(call runs_of,$(1)) && \
   $(FIT) --model mittag-leffler --in $(2).runs.tsv --x tap --y rho --run run --out $(2).ml.json \
-         --curve $(2).ml.tsv 2>/dev/null
+         --curve $(2).ml.tsv --bootstrap $(BOOTSTRAP) 2>/dev/null
+
+# The rho(t) series and Mittag-Leffler fit of each scene, shared by the
+# figures that use it: $(SERIES)/<scene>.{runs,mean,ml}.tsv and .ml.json.
+SERIES := $(FIG_WORK)/series
+series = $(foreach s,$(1),$(SERIES)/$(s).ml.json)
+define series_rule
+$(SERIES)/$(1).ml.json: $(call analysed,$(1)) | $(FIGURE_TOOLS)
+	@echo "fit      $(1): the Mittag-Leffler law of rho(t)"
+	@mkdir -p $(SERIES)
+	@$(call rho_series,$(1),$(SERIES)/$(1))
+endef
 
 FIGURES := $(foreach n,1 2 3 4 5 6 7 8 9 10 11,$(FIG_OUT)/fig$(n).png)
 .PHONY: $(foreach n,1 2 3 4 5 6 7 8 9 10 11,fig$(n)) clean-figures
@@ -42,15 +60,14 @@ clean-figures:
 # ---- Figure 1 ---------------------------------------------------------------
 FIG1_A := 0.1 0.7 2 3 5
 FIG1_SCENES := $(foreach x,$(FIG1_A),A-xi$(x)) B-xi3
-$(FIG_OUT)/fig1.png: $(call analysed,$(FIG1_SCENES)) figures/fig1.gp $(FIGURE_SOURCES) | $(FIGURE_TOOLS)
+$(FIG_OUT)/fig1.png: $(call series,$(FIG1_SCENES)) figures/fig1.gp $(FIGURE_SOURCES)
 	@$(call announce,1,rho(t) of grains A at $(FIG1_A) %; inset rho~ for A and B at 3 %)
-	@mkdir -p $(FIG_WORK)/fig1 $(FIG_OUT)
-	@$(foreach s,$(FIG1_SCENES),$(call rho_series,$(s),$(FIG_WORK)/fig1/$(s)) && ) true
-	@$(call blocks,$(FIG_OUT)/fig1.tsv,$(foreach x,$(FIG1_A),$(FIG_WORK)/fig1/A-xi$(x).mean.tsv) \
-	   $(foreach x,$(FIG1_A),$(FIG_WORK)/fig1/A-xi$(x).ml.tsv) $(FIG_WORK)/fig1/B-xi3.mean.tsv)
+	@mkdir -p $(FIG_OUT)
+	@$(call blocks,$(FIG_OUT)/fig1.tsv,$(foreach x,$(FIG1_A),$(SERIES)/A-xi$(x).mean.tsv) \
+	   $(foreach x,$(FIG1_A),$(SERIES)/A-xi$(x).ml.tsv) $(SERIES)/B-xi3.mean.tsv)
 	@gnuplot -e "data='$(FIG_OUT)/fig1.tsv'; out='$(FIG_OUT)/fig1'; labels='$(FIG1_A)'; \
-	   rinfA=$(call param,$(FIG_WORK)/fig1/A-xi3.ml.json,rho_inf); r0A=$(call param,$(FIG_WORK)/fig1/A-xi3.ml.json,rho_0); \
-	   rinfB=$(call param,$(FIG_WORK)/fig1/B-xi3.ml.json,rho_inf); r0B=$(call param,$(FIG_WORK)/fig1/B-xi3.ml.json,rho_0)" \
+	   rinfA=$(call param,$(SERIES)/A-xi3.ml.json,rho_inf); r0A=$(call param,$(SERIES)/A-xi3.ml.json,rho_0); \
+	   rinfB=$(call param,$(SERIES)/B-xi3.ml.json,rho_inf); r0B=$(call param,$(SERIES)/B-xi3.ml.json,rho_0)" \
 	   figures/fig1.gp
 
 # ---- Figure 2 ---------------------------------------------------------------
@@ -58,16 +75,15 @@ $(FIG_OUT)/fig1.png: $(call analysed,$(FIG1_SCENES)) figures/fig1.gp $(FIGURE_SO
 FIG2_A := 0.1 0.5 0.7 1 2 3 5
 FIG2_B := 0.1 0.5 1 2 3 5
 FIG2_SCENES := $(foreach x,$(FIG2_A),A-xi$(x)) $(foreach x,$(FIG2_B),B-xi$(x))
-# fit_table(grains, xi list, dir): xi, tau, alpha and their errors of the converged fits
+# fit_table(grains, xi list, series dir, out dir): xi, tau, alpha and their errors of the converged fits
 fit_table = { printf 'xi\ttau\ttau_error\talpha\talpha_error\n'; for x in $(2); do j=$(3)/$(1)-xi$$x.ml.json; \
   t=$$($(FIT) param $$j tau 2>/dev/null) || continue; printf '%s\t%s\t%s\t%s\t%s\n' \
   $$(awk "BEGIN{print $$x/100}") $$t $$($(FIT) param $$j tau --error) $$($(FIT) param $$j alpha) \
-  $$($(FIT) param $$j alpha --error); done; } > $(3)/$(1).tsv
-$(FIG_OUT)/fig2.png: $(call analysed,$(FIG2_SCENES)) figures/fig2.gp $(FIGURE_SOURCES) | $(FIGURE_TOOLS)
+  $$($(FIT) param $$j alpha --error); done; } > $(4)/$(1).tsv
+$(FIG_OUT)/fig2.png: $(call series,$(FIG2_SCENES)) figures/fig2.gp $(FIGURE_SOURCES) | $(FIGURE_TOOLS)
 	@$(call announce,2,tau and alpha against xi^(1/2) for grains A and B)
 	@mkdir -p $(FIG_WORK)/fig2 $(FIG_OUT)
-	@$(foreach s,$(FIG2_SCENES),$(call rho_series,$(s),$(FIG_WORK)/fig2/$(s)) && ) true
-	@$(call fit_table,A,$(FIG2_A),$(FIG_WORK)/fig2) && $(call fit_table,B,$(FIG2_B),$(FIG_WORK)/fig2)
+	@$(call fit_table,A,$(FIG2_A),$(SERIES),$(FIG_WORK)/fig2) && $(call fit_table,B,$(FIG2_B),$(SERIES),$(FIG_WORK)/fig2)
 	@for g in A B; do $(FIT) --model power --in $(FIG_WORK)/fig2/$$g.tsv --x xi --y tau --sigma tau_error \
 	   --out $(FIG_WORK)/fig2/$$g.power.json --curve $(FIG_WORK)/fig2/$$g.power.tsv 2>/dev/null \
 	   || printf 'xi\ttau\n' > $(FIG_WORK)/fig2/$$g.power.tsv; done
@@ -85,13 +101,13 @@ mobility_series = $(COLLECT) --table analysis_mobility --x tap --y mobility --ou
   $(COLLECT) --table analysis_mobility --x tap --y mobility --mean --out $(2).mu.mean.tsv $(call runs_of,$(1)) && \
   { tau=$$($(FIT) param $(2).ml.json tau 2>/dev/null) && alpha=$$($(FIT) param $(2).ml.json alpha 2>/dev/null) && \
     $(FIT) --model mobility --tau $$tau --alpha $$alpha --in $(2).mu.runs.tsv --x tap --y mobility --run run \
-      --out $(2).mu.json --curve $(2).mu.fit.tsv 2>/dev/null || printf 'tap\tmobility\n' > $(2).mu.fit.tsv; }
-$(FIG_OUT)/fig3.png: $(call analysed,$(FIG3_SCENES)) figures/fig3.gp $(FIGURE_SOURCES) | $(FIGURE_TOOLS)
+      --out $(2).mu.json --curve $(2).mu.fit.tsv --bootstrap $(BOOTSTRAP) 2>/dev/null || \
+    printf 'tap\tmobility\n' > $(2).mu.fit.tsv; }
+$(FIG_OUT)/fig3.png: $(call series,$(FIG3_SCENES)) figures/fig3.gp $(FIGURE_SOURCES) | $(FIGURE_TOOLS)
 	@$(call announce,3,mobility and packing fraction of grains A at 0.5 % and 3 %)
 	@mkdir -p $(FIG_WORK)/fig3 $(FIG_OUT)
-	@$(foreach s,$(FIG3_SCENES),$(call rho_series,$(s),$(FIG_WORK)/fig3/$(s)) && \
-	   $(call mobility_series,$(s),$(FIG_WORK)/fig3/$(s)) && ) true
-	@$(call blocks,$(FIG_OUT)/fig3.tsv,$(foreach s,$(FIG3_SCENES),$(foreach k,mean ml mu.mean mu.fit,$(FIG_WORK)/fig3/$(s).$(k).tsv)))
+	@$(foreach s,$(FIG3_SCENES),$(call mobility_series,$(s),$(SERIES)/$(s)) && ) true
+	@$(call blocks,$(FIG_OUT)/fig3.tsv,$(foreach s,$(FIG3_SCENES),$(foreach k,mean ml mu.mean mu.fit,$(SERIES)/$(s).$(k).tsv)))
 	@gnuplot -e "data='$(FIG_OUT)/fig3.tsv'; out='$(FIG_OUT)/fig3'" figures/fig3.gp
 
 # ---- Figures 4 and 5 --------------------------------------------------------
@@ -186,3 +202,6 @@ $(FIG_OUT)/fig11.png: $(MEMORY)/states.stamp figures/fig11.gp $(FIGURE_SOURCES)
 	   else $(call pore_histogram,$(call runs_of,A-xi3),$$a2,$(FIG_WORK)/fig11/A2.tsv); fi
 	@$(call blocks,$(FIG_OUT)/fig11.tsv,$(FIG_WORK)/fig11/A1.tsv $(FIG_WORK)/fig11/A2.tsv)
 	@gnuplot -e "data='$(FIG_OUT)/fig11.tsv'; out='$(FIG_OUT)/fig11'; a2='$(A2_TAP)'" figures/fig11.gp
+
+# ---- the shared rho(t) fits -------------------------------------------------
+$(foreach s,$(sort $(FIG1_SCENES) $(FIG2_SCENES) $(FIG3_SCENES)),$(eval $(call series_rule,$(s))))

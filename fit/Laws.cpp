@@ -107,26 +107,31 @@ void setParameters(FitReport& r, const std::vector<std::string>& names,
 
 // The relaxation kernels: Mittag-Leffler E_alpha[-(t/tau)^alpha] and the
 // stretched exponential exp[-(t/tau)^beta]. Internal shape parameter theta:
-// alpha = alphaMin + (1 - alphaMin) / (1 + e^-theta) (so 0.02 < alpha < 1),
-// beta = e^theta.
+// alpha = alphaMin + (alphaMax - alphaMin) / (1 + e^-theta), beta = e^theta.
+// alphaMax < 1: a fit running to the exponential law stops at alphaMax
+// (beyond alphaAtOne it is then refitted with alpha = 1) instead of walking
+// into alpha -> 1, where E_alpha is costly to evaluate and its alpha column
+// of the Jacobian vanishes.
 constexpr double alphaMin = 0.02;
+constexpr double alphaMax = 0.9999;
 constexpr double alphaAtOne = 0.9995;  // above: refit with alpha = 1 (exponential law)
+constexpr double kFitTolerance = 1e-10;  // of the Mittag-Leffler evaluations inside fits
 
 struct Kernel {
     double value, dLogTau, dShape;  // K, dK/dlog(tau), dK/dshape
 };
 
 double shapeOf(bool mittagLeffler, double theta) {
-    return mittagLeffler ? alphaMin + (1.0 - alphaMin) / (1.0 + std::exp(-theta)) : std::exp(theta);
+    return mittagLeffler ? alphaMin + (alphaMax - alphaMin) / (1.0 + std::exp(-theta)) : std::exp(theta);
 }
 double shapeDerivative(bool mittagLeffler, double theta) {
     if (!mittagLeffler) return std::exp(theta);
     const double s = 1.0 / (1.0 + std::exp(-theta));
-    return (1.0 - alphaMin) * s * (1.0 - s);
+    return (alphaMax - alphaMin) * s * (1.0 - s);
 }
 double thetaOf(bool mittagLeffler, double shape) {
     if (!mittagLeffler) return std::log(shape);
-    const double s = (shape - alphaMin) / (1.0 - alphaMin);
+    const double s = (std::min(shape, 0.5 * (alphaAtOne + alphaMax)) - alphaMin) / (alphaMax - alphaMin);
     return std::log(s / (1.0 - s));
 }
 
@@ -155,7 +160,9 @@ FitReport fitRelaxation(bool mittagLeffler, const Curve& c, std::optional<double
         const double shape = free ? shapeOf(mittagLeffler, q[3]) : *fixedShape;
         if (!std::isfinite(shape) || !std::isfinite(logTau)) return false;
         std::unique_ptr<MittagLeffler> ml;
-        if (mittagLeffler) ml = std::make_unique<MittagLeffler>(shape, 1.0, 1e-13);
+        // 1e-10 relative: far below any density's noise (~1e-4), and it keeps
+        // the evaluations on the fast contour near alpha = 1.
+        if (mittagLeffler) ml = std::make_unique<MittagLeffler>(shape, 1.0, kFitTolerance);
         const double dShape = free ? shapeDerivative(mittagLeffler, q[3]) : 0.0;
         const double amplitude = rhoInf - rho0;
         const std::size_t n = q.size();
@@ -227,6 +234,16 @@ FitReport fitRelaxation(bool mittagLeffler, const Curve& c, std::optional<double
 // The Mittag-Leffler or stretched-exponential fit with its checks of degenerate data.
 FitReport fitRelaxationChecked(bool mittagLeffler, const Curve& c, const std::vector<double>* start) {
     FitReport r = fitRelaxation(mittagLeffler, c, std::nullopt, start);
+    // alpha running to 1 makes its column of the Jacobian vanish, so such a
+    // fit may end "singular": whether or not it converged, it is refitted as
+    // the exponential law.
+    if (mittagLeffler && !r.parameters.empty() && r.parameter("alpha").value > alphaAtOne) {
+        const double alpha = r.parameter("alpha").value;
+        FitReport e = fitRelaxation(true, c, 1.0, nullptr);
+        e.notes.push_back("alpha reached its upper bound 1 (" + std::to_string(alpha) +
+                          "): refitted with alpha = 1, the exponential law");
+        return e;
+    }
     if (!r.converged) return r;
     const auto& inf = r.parameter("rho_inf");
     const auto& zero = r.parameter("rho_0");
@@ -244,12 +261,6 @@ FitReport fitRelaxationChecked(bool mittagLeffler, const Curve& c, const std::ve
         if (alpha < alphaMin + 1e-3)
             return failed(r, "alpha ran to its lower bound " + std::to_string(alphaMin) +
                                  ": the data do not follow a Mittag-Leffler law");
-        if (alpha > alphaAtOne) {
-            FitReport e = fitRelaxation(true, c, 1.0, nullptr);
-            e.notes.push_back("alpha reached its upper bound 1 (" + std::to_string(alpha) +
-                              "): refitted with alpha = 1, the exponential law");
-            return e;
-        }
     }
     return r;
 }

@@ -23,7 +23,8 @@ constexpr double pi = std::numbers::pi;
 // Above this alpha the contour integral cancels like e^x (1 - alpha)^-1
 // against its result (a near-pole behind the branch cut), which its
 // conditioning estimate does not see; there the real integral is used for
-// x >= realIntegralNearOneFrom.
+// x >= realIntegralNearOneFrom where contourErrorPerCondition e^x/(1 - alpha)
+// exceeds the tolerance.
 constexpr double realIntegralAlpha = 0.9;
 constexpr double realIntegralNearOneFrom = 0.5;
 
@@ -226,7 +227,10 @@ MittagLeffler::MittagLeffler(double alpha, double beta, double tolerance)
 MittagLeffler::Method MittagLeffler::methodFor(double x) const {
     if (alpha_ == 1.0 && (beta_ == 0.0 || beta_ == 1.0 || beta_ == 2.0)) return Method::closedForm;
     if (x <= seriesUpTo) return Method::series;
-    if (realIntegralValid_ && alpha_ > realIntegralAlpha && x >= realIntegralNearOneFrom)
+    // Near alpha = 1 the contour's hidden cancellation grows like e^x/(1 - alpha):
+    // the (much slower) real integral only where that would miss the tolerance.
+    if (realIntegralValid_ && alpha_ > realIntegralAlpha && x >= realIntegralNearOneFrom &&
+        (alpha_ >= 1.0 || contourErrorPerCondition * std::exp(x) / (1.0 - alpha_) > tolerance_))
         return Method::realIntegral;
     return Method::contour;
 }
