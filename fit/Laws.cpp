@@ -239,10 +239,9 @@ FitReport fitRelaxationChecked(bool mittagLeffler, const Curve& c, const std::ve
     // the exponential law.
     if (mittagLeffler && !r.parameters.empty() && r.parameter("alpha").value > alphaAtOne) {
         const double alpha = r.parameter("alpha").value;
-        FitReport e = fitRelaxation(true, c, 1.0, nullptr);
-        e.notes.push_back("alpha reached its upper bound 1 (" + std::to_string(alpha) +
+        r = fitRelaxation(true, c, 1.0, nullptr);
+        r.notes.push_back("alpha reached its upper bound 1 (" + std::to_string(alpha) +
                           "): refitted with alpha = 1, the exponential law");
-        return e;
     }
     if (!r.converged) return r;
     const auto& inf = r.parameter("rho_inf");
