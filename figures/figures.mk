@@ -48,11 +48,12 @@ $(SERIES)/$(1).ml.json: $(call analysed,$(1)) | $(FIGURE_TOOLS)
 endef
 
 FIGURES := $(foreach n,1 2 3 4 5 6 7 8 9 10 11,$(FIG_OUT)/fig$(n).png)
+REPORT := paper/$(SCALE).md
 .PHONY: $(foreach n,1 2 3 4 5 6 7 8 9 10 11,fig$(n)) clean-figures
 $(foreach n,1 2 3 4 5 6 7 8 9 10 11,$(eval fig$(n): $(FIG_OUT)/fig$(n).png))
 
-figures: $(FIGURES)
-	@echo "figures: $(words $(FIGURES)) figures of SCALE=$(SCALE) in $(FIG_OUT)"
+figures: $(FIGURES) $(REPORT)
+	@echo "figures: $(words $(FIGURES)) figures of SCALE=$(SCALE) in $(FIG_OUT), report $(REPORT)"
 
 clean-figures:
 	rm -rf $(FIG_OUT) $(FIG_WORK)
@@ -205,3 +206,14 @@ $(FIG_OUT)/fig11.png: $(MEMORY)/states.stamp figures/fig11.gp $(FIGURE_SOURCES)
 
 # ---- the shared rho(t) fits -------------------------------------------------
 $(foreach s,$(sort $(FIG1_SCENES) $(FIG2_SCENES) $(FIG3_SCENES)),$(eval $(call series_rule,$(s))))
+
+# ---- the report -------------------------------------------------------------
+REPORT_SCENES := $(sort $(FIG1_SCENES) $(FIG2_SCENES) $(FIG3_SCENES))
+.PHONY: report
+report: $(REPORT)
+$(REPORT): $(FIGURES) | $(BIN)/report
+	@echo "report: $@"
+	@mkdir -p $(dir $@)
+	@$(BIN)/report --scale $(SCALE) --out $@ --figures $(FIG_OUT) --fits $(SERIES) \
+	   $(foreach f,$(wildcard $(FIG_WORK)/fig2/*.power.json $(SERIES)/*.mu.json),--extra $(f)) \
+	   $(foreach s,$(REPORT_SCENES),--scene $(s) $(call runs_of,$(s)))

@@ -3,7 +3,7 @@ add_library(tapsim_cli STATIC common/Cli.cpp common/RunDriver.cpp)
 target_include_directories(tapsim_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/common)
 target_link_libraries(tapsim_cli PUBLIC tapsim_engine)
 
-foreach(stage settle tap runinfo plan collect archtrack)
+foreach(stage settle tap runinfo plan collect archtrack report)
   add_executable(${stage} ${stage}/main.cpp)
   target_link_libraries(${stage} PRIVATE tapsim_cli)
   set_target_properties(${stage} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
