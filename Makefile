@@ -13,7 +13,7 @@ DEBIAN_PACKAGES := cmake g++ make libeigen3-dev libcgal-dev libgsl-dev \
 
 .PHONY: all deps build test bench figures runs analyses clean
 
-SCALE      ?= smoke
+SCALE      ?= quick
 SCENES_DIR ?= data/scenes
 RUNS_DIR   ?= data/runs
 LAUNCH     ?=

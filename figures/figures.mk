@@ -4,8 +4,8 @@
 # blocks, each headed by a comment naming it) and draws figN.png and figN.pdf
 # with figures/figN.gp.
 
-FIG_OUT  := figures/$(SCALE)
-FIG_WORK := $(BUILD)/figures/$(SCALE)
+FIG_OUT  ?= figures/$(SCALE)
+FIG_WORK ?= $(BUILD)/figures/$(SCALE)
 COLLECT  := $(BIN)/collect
 FIT      := $(BIN)/fit
 FIGURE_TOOLS := $(COLLECT) $(FIT) $(BIN)/archtrack
@@ -48,7 +48,7 @@ $(SERIES)/$(1).ml.json: $(call analysed,$(1)) | $(FIGURE_TOOLS)
 endef
 
 FIGURES := $(foreach n,1 2 3 4 5 6 7 8 9 10 11,$(FIG_OUT)/fig$(n).png)
-REPORT := paper/$(SCALE).md
+REPORT ?= paper/$(SCALE).md
 .PHONY: $(foreach n,1 2 3 4 5 6 7 8 9 10 11,fig$(n)) clean-figures
 $(foreach n,1 2 3 4 5 6 7 8 9 10 11,$(eval fig$(n): $(FIG_OUT)/fig$(n).png))
 

@@ -22,3 +22,5 @@ target_link_libraries(engine_bench PRIVATE tapsim_engine)
 
 # The pipeline's DAG: reruns decided by content (tests/pipeline/dag_test.sh).
 add_test(NAME pipeline_dag COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/pipeline/dag_test.sh ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR})
+add_test(NAME pipeline_smoke_figures
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/pipeline/smoke_figures.sh ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR})
