@@ -61,7 +61,7 @@ bench-analyse: build
 # reruns follow content, never timestamps. Binaries are order-only
 # prerequisites: rebuilding them reruns nothing unless the model version
 # (part of every name) changes.
-ifneq ($(filter runs analyses fig% figures clean-figures,$(MAKECMDGOALS)),)
+ifneq ($(filter runs analyses fig% figures clean-figures report,$(MAKECMDGOALS)),)
 include $(PLAN)
 include figures/figures.mk
 endif

@@ -207,13 +207,60 @@ $(FIG_OUT)/fig11.png: $(MEMORY)/states.stamp figures/fig11.gp $(FIGURE_SOURCES)
 # ---- the shared rho(t) fits -------------------------------------------------
 $(foreach s,$(sort $(FIG1_SCENES) $(FIG2_SCENES) $(FIG3_SCENES)),$(eval $(call series_rule,$(s))))
 
+# ---- error against run time ------------------------------------------------
+ERRORS := $(FIG_WORK)/errors
+# How the errors of tau and rho_inf (scene ERR_SCENE) fall with the number of
+# runs fitted (its first n runs), against the CPU time those runs cost.
+ERR_SCENE := A-xi3
+$(ERRORS)/runs.tsv: $(call analysed,$(ERR_SCENE)) | $(FIGURE_TOOLS)
+	@echo "errors   tau and rho_inf of $(ERR_SCENE) against the number of runs and their CPU time"
+	@mkdir -p $(ERRORS)
+	@runs="$(call runs_of,$(ERR_SCENE))"; total=$$(echo $$runs | wc -w); \
+	 printf 'runs\tcpu_seconds\ttau\ttau_error\trho_inf\trho_inf_error\n' > $@.tmp; \
+	 for n in 1 2 4 8 16 32 64 80; do [ $$n -le $$total ] || break; sub=$$(echo $$runs | cut -d' ' -f1-$$n); \
+	   $(COLLECT) --table analysis_rho --x tap --y rho --out $(ERRORS)/sub.tsv $$sub && \
+	   $(COLLECT) --table timings --x tap --y cpu_seconds --out $(ERRORS)/cpu.tsv $$sub && \
+	   $(FIT) --model mittag-leffler --in $(ERRORS)/sub.tsv --x tap --y rho --run run --bootstrap 0 \
+	          --out $(ERRORS)/sub.json 2>/dev/null; \
+	   printf '%s\t%s\t%s\t%s\t%s\t%s\n' $$n $$(awk 'NR > 1 { s += $$3 } END { print s }' $(ERRORS)/cpu.tsv) \
+	     $(call param,$(ERRORS)/sub.json,tau) $$($(FIT) param $(ERRORS)/sub.json tau --error 2>/dev/null || echo NaN) \
+	     $(call param,$(ERRORS)/sub.json,rho_inf) $$($(FIT) param $(ERRORS)/sub.json rho_inf --error 2>/dev/null || echo NaN) \
+	     >> $@.tmp; done; mv $@.tmp $@
+$(FIG_OUT)/errors.png: $(ERRORS)/runs.tsv figures/errors.gp $(FIGURE_SOURCES)
+	@mkdir -p $(FIG_OUT)
+	@gnuplot -e "data='$<'; out='$(FIG_OUT)/errors'; scene='$(ERR_SCENE)'" figures/errors.gp
+
+# The engine's own trade: rho after a fixed number of taps and the cost per
+# tap when the stopping thresholds E_tr are divided or multiplied by 10 (the
+# scenes share A-xi3's seed, so the kicks are the same).
+ETR_SCENES := A-xi3-Etr-low A-xi3 A-xi3-Etr-high
+ETR_TAPS = $(TAPS_A_xi3_Etr_low)
+ETR_RUNS = $(words $(call runs_of,A-xi3-Etr-low))
+etr_runs = $(wordlist 1,$(ETR_RUNS),$(call runs_of,$(1)))
+$(ERRORS)/thresholds.tsv: $(call analysed,$(ETR_SCENES)) | $(FIGURE_TOOLS)
+	@echo "errors   rho and cost per tap against the stopping thresholds"
+	@mkdir -p $(ERRORS)
+	@printf 'E_tr factor\truns\trho at tap %s\tsem\tCPU ms per tap\tevents per tap\n' $(ETR_TAPS) > $@.tmp
+	@$(foreach s,$(ETR_SCENES),$(COLLECT) --table analysis_rho --x tap --y rho --where tap=$(ETR_TAPS) --mean \
+	   --out $(ERRORS)/$(s).rho.tsv $(call etr_runs,$(s)) && \
+	 $(COLLECT) --table timings --x tap --y cpu_seconds --where tap=1:$(ETR_TAPS) --out $(ERRORS)/$(s).cpu.tsv $(call etr_runs,$(s)) && \
+	 $(COLLECT) --table taps --x tap --y events --where tap=1:$(ETR_TAPS) --out $(ERRORS)/$(s).events.tsv $(call etr_runs,$(s)) && \
+	 printf '%s\t%s\t%s\t%s\t%s\t%s\n' $(if $(findstring low,$(s)),0.1,$(if $(findstring high,$(s)),10,1)) $(ETR_RUNS) \
+	   $$(awk 'NR == 2 { print $$2, $$3 }' $(ERRORS)/$(s).rho.tsv) \
+	   $$(awk 'NR > 1 { s += $$3; n++ } END { printf "%.1f", 1000 * s / n }' $(ERRORS)/$(s).cpu.tsv) \
+	   $$(awk 'NR > 1 { s += $$3; n++ } END { printf "%.0f", s / n }' $(ERRORS)/$(s).events.tsv) >> $@.tmp && ) true
+	@mv $@.tmp $@
+
 # ---- the report -------------------------------------------------------------
 REPORT_SCENES := $(sort $(FIG1_SCENES) $(FIG2_SCENES) $(FIG3_SCENES))
 .PHONY: report
 report: $(REPORT)
-$(REPORT): $(FIGURES) | $(BIN)/report
+$(REPORT): $(FIGURES) $(ERRORS)/runs.tsv $(FIG_OUT)/errors.png $(ERRORS)/thresholds.tsv | $(BIN)/report
 	@echo "report: $@"
 	@mkdir -p $(dir $@)
 	@$(BIN)/report --scale $(SCALE) --out $@ --figures $(FIG_OUT) --fits $(SERIES) \
+	   --tsv "Error of tau and rho_inf against the runs fitted and their CPU time ($(ERR_SCENE))=$(ERRORS)/runs.tsv" \
+	   --image "Relative errors against CPU time ($(ERR_SCENE))=$(FIG_OUT)/errors.png" \
+	   --tsv "The engine's trade: stopping thresholds E_tr against rho and cost (grains A, 3 %)=$(ERRORS)/thresholds.tsv" \
 	   $(foreach f,$(wildcard $(FIG_WORK)/fig2/*.power.json $(SERIES)/*.mu.json),--extra $(f)) \
 	   $(foreach s,$(REPORT_SCENES),--scene $(s) $(call runs_of,$(s)))

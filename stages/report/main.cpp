@@ -1,6 +1,7 @@
 // report: the Markdown page of one scale's reproduction, generated from the
 // fit results and the run files, never typed: every figure, the fitted
 // quantities with their errors and the CPU time of the runs behind them.
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -19,6 +20,7 @@
 
 namespace {
 const char* kHelp = R"(usage: report --scale S --out FILE.md --figures DIR --fits DIR [--extra FIT.json...]
+              [--tsv 'TITLE=FILE.tsv'...] [--image 'TITLE=FILE.png'...]
               --scene NAME RUN.db... [--scene NAME RUN.db...]
 
 Writes FILE.md (whole, then renamed): the figures DIR/figN.png embedded, and
@@ -26,7 +28,8 @@ a table of every fitted quantity: for each --scene the Mittag-Leffler fit
 DIR/NAME.ml.json (rho_inf, rho_0, tau, alpha with standard errors and
 bootstrap errors), the number of runs, their taps and the CPU time the runs
 cost (sum of the run files' timings); then each --extra fit (power laws, the
-mobility fits: every parameter with its error).
+mobility fits: every parameter with its error); then each --tsv as a
+Markdown table and each --image embedded, under its title.
 
 Exit status: 0 done; 2 bad input.
 )";
@@ -72,12 +75,23 @@ int main(int argc, char** argv) {
         // --scene and --extra repeat, so they are read here, not by CommandLine
         std::vector<SceneRuns> scenes;
         std::vector<std::string> extras, rest{argv[0]};
+        std::vector<std::pair<std::string, std::string>> tables, images;  // title, file
+        auto titled = [](const std::string& arg, const char* option) {
+            const auto eq = arg.find('=');
+            if (eq == std::string::npos)
+                throw tapsim::InputError(std::string("option ") + option + ": expected 'TITLE=FILE', got \"" + arg + "\"");
+            return std::pair{arg.substr(0, eq), arg.substr(eq + 1)};
+        };
         for (int i = 1; i < argc; ++i) {
             const std::string a = argv[i];
             if (a == "--scene" && i + 1 < argc) {
                 scenes.push_back({argv[++i], {}});
             } else if (a == "--extra" && i + 1 < argc) {
                 extras.push_back(argv[++i]);
+            } else if (a == "--tsv" && i + 1 < argc) {
+                tables.push_back(titled(argv[++i], "--tsv"));
+            } else if (a == "--image" && i + 1 < argc) {
+                images.push_back(titled(argv[++i], "--image"));
             } else if (a.rfind("--", 0) == 0) {
                 rest.push_back(a);  // an option of CommandLine, with its value
                 if (a.find('=') == std::string::npos && a != "--help" && i + 1 < argc) rest.push_back(argv[++i]);
@@ -148,6 +162,29 @@ int main(int argc, char** argv) {
             }
             md << "\n";
         }
+        for (const auto& [title, file] : tables) {
+            md << "## " << title << "\n\n";
+            std::istringstream in(tapsim::readWholeFile(file));
+            bool header = true;
+            for (std::string line; std::getline(in, line);) {
+                if (line.empty() || line[0] == '#') continue;
+                std::string row = "| ";
+                for (char ch : line) row += ch == '\t' ? std::string(" | ") : std::string(1, ch);
+                md << row << " |\n";
+                if (header) {
+                    const auto columns = std::count(line.begin(), line.end(), '\t') + 1;
+                    md << "|";
+                    for (long k = 0; k < columns; ++k) md << "---|";
+                    md << "\n";
+                    header = false;
+                }
+            }
+            md << "\n";
+        }
+        const auto dir = std::filesystem::path(out).parent_path();
+        for (const auto& [title, file] : images)
+            md << "## " << title << "\n\n![" << title << "](" << std::filesystem::relative(file, dir).string()
+               << ")\n\n";
         md << "## Figures\n\n";
         for (int n = 1; n <= 11; ++n) {
             const auto png = figures / ("fig" + std::to_string(n) + ".png");
