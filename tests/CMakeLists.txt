@@ -18,7 +18,7 @@ add_subdirectory(analysis)
 
 # Benchmarks print figures; they are not tests (`make bench` runs them).
 add_executable(engine_bench bench/engine_bench.cpp)
-target_link_libraries(engine_bench PRIVATE tapsim_engine)
+target_link_libraries(engine_bench PRIVATE tapsim_cli)
 
 # The pipeline's DAG: reruns decided by content (tests/pipeline/dag_test.sh).
 add_test(NAME pipeline_dag COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/pipeline/dag_test.sh ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR})

@@ -6,7 +6,7 @@ tapsim_add_test(analysis_arches test_arches.cpp LIBS tapsim_analysis)
 
 # Benchmark (not a test): every observable of one settled 1000-disk packing.
 add_executable(analysis_bench analysis_bench.cpp)
-target_link_libraries(analysis_bench PRIVATE tapsim_analysis)
+target_link_libraries(analysis_bench PRIVATE tapsim_analysis tapsim_cli)
 tapsim_add_test(analysis_packing test_packing.cpp LIBS tapsim_analysis)
 tapsim_add_test(analysis_stage test_stage.cpp LIBS tapsim_analysis tapsim_cli)
 target_compile_definitions(analysis_stage PRIVATE TAPSIM_BIN="${CMAKE_BINARY_DIR}/bin")

@@ -3,31 +3,26 @@
 // the median ms per packing of each step and of analysePacking as a whole.
 #include <algorithm>
 #include <cstdio>
-#include <ctime>
 #include <functional>
 #include <vector>
 
 #include "Analysis.h"
 #include "Delaunay.h"
+#include "Cli.h"
 #include "Random.h"
 #include "TapCycle.h"
 
 using namespace tapsim;
 
 namespace {
-double cpuSeconds() {
-    timespec ts{};
-    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
-    return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
-}
 
 // Median CPU milliseconds of `repeats` calls.
 double medianMs(const std::function<void()>& f, int repeats = 200) {
     std::vector<double> ms;
     for (int k = 0; k < repeats; ++k) {
-        const double start = cpuSeconds();
+        const double start = processCpuSeconds();
         f();
-        ms.push_back(1e3 * (cpuSeconds() - start));
+        ms.push_back(1e3 * (processCpuSeconds() - start));
     }
     std::sort(ms.begin(), ms.end());
     return ms[ms.size() / 2];

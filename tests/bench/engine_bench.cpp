@@ -3,20 +3,15 @@
 // events per tap, events per second and the median CPU seconds per tap.
 #include <algorithm>
 #include <cstdio>
-#include <ctime>
 #include <vector>
 
+#include "Cli.h"
 #include "Random.h"
 #include "TapCycle.h"
 
 using namespace tapsim;
 
 namespace {
-double cpuSeconds() {
-    timespec ts{};
-    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
-    return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
-}
 
 double median(std::vector<double> v) {
     std::sort(v.begin(), v.end());
@@ -34,9 +29,9 @@ void bench(const char* name, const Grains& grains, double xi, int taps) {
     std::vector<double> seconds, events;
     double totalEvents = 0, totalSeconds = 0, outright = 0, collisions = 0;
     for (int t = 0; t <= taps; ++t) {
-        const double start = cpuSeconds();
+        const double start = processCpuSeconds();
         const SettleStats st = applyTap(disks, s, seed, t);
-        const double sec = cpuSeconds() - start;
+        const double sec = processCpuSeconds() - start;
         if (t == 0) continue;  // the zero tap starts from the loose settled packing
         seconds.push_back(sec);
         events.push_back(static_cast<double>(st.events));
