@@ -262,5 +262,6 @@ $(REPORT): $(FIGURES) $(ERRORS)/runs.tsv $(FIG_OUT)/errors.png $(ERRORS)/thresho
 	   --tsv "Error of tau and rho_inf against the runs fitted and their CPU time ($(ERR_SCENE))=$(ERRORS)/runs.tsv" \
 	   --image "Relative errors against CPU time ($(ERR_SCENE))=$(FIG_OUT)/errors.png" \
 	   --tsv "The engine's trade: stopping thresholds E_tr against rho and cost (grains A, 3 %)=$(ERRORS)/thresholds.tsv" \
+	   --tsv "Steady-state tail constant v0_pore of P(v) (grains A, Fig. 7; mean over runs and the last fifth of taps of the per-tap maximum-likelihood fits to v >= 0.25)=$(FIG_WORK)/fig7/v0.tsv" \
 	   $(foreach f,$(wildcard $(FIG_WORK)/fig2/*.power.json $(SERIES)/*.mu.json),--extra $(f)) \
 	   $(foreach s,$(REPORT_SCENES),--scene $(s) $(call runs_of,$(s)))

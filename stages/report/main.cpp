@@ -77,7 +77,7 @@ int main(int argc, char** argv) {
         std::vector<std::string> extras, rest{argv[0]};
         std::vector<std::pair<std::string, std::string>> tables, images;  // title, file
         auto titled = [](const std::string& arg, const char* option) {
-            const auto eq = arg.find('=');
+            const auto eq = arg.rfind('=');  // the title may hold '=', the file name does not
             if (eq == std::string::npos)
                 throw tapsim::InputError(std::string("option ") + option + ": expected 'TITLE=FILE', got \"" + arg + "\"");
             return std::pair{arg.substr(0, eq), arg.substr(eq + 1)};
