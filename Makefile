@@ -1,9 +1,10 @@
 # tapsim: the user's entry point.
-#   make test                 install missing Debian packages, build, run the test suite
-#   make runs [SCALE=smoke]   every simulation of the scale (data/scenes), content-addressed
-#   make figures              the figure pipeline (not complete yet: see below)
-#   make bench                engine benchmark (events per second, seconds per tap)
-# Binaries are built by CMake into $(BUILD); run files go to $(RUNS_DIR).
+#   make figures [SCALE=quick]  runs, analyses, fits, Figures 1-11 and the report (README: scales)
+#   make test                   install missing Debian packages, build, run the test suite
+#   make runs | analyses | report | figN | clean-figures   parts of the figure pipeline
+#   make bench | bench-analyse | bench-fit                 benchmarks (they print figures)
+# Binaries are built by CMake into $(BUILD); run files go to $(RUNS_DIR);
+# the figure layer is figures/figures.mk.
 
 BUILD ?= build
 JOBS  ?= 2
