@@ -142,14 +142,22 @@ $(FIG_OUT)/fig6.png: $(call analysed,A-xi0.1) figures/fig6.gp $(FIGURE_SOURCES) 
 steady = $$(( $(TAPS_$(call var,$(1))) * 4 / 5 )):$(TAPS_$(call var,$(1)))
 # pore_histogram(runs, taps, out): the mean bulk-triangle count per bin of v over runs and taps
 pore_histogram = $(COLLECT) --table analysis_pore_histogram --x v_lo --y count --where tap=$(2) --mean --out $(3) $(1)
+# pooled_v0(mean histogram, label): the maximum-likelihood tail constant of
+# P(v) ~ exp(-v/v0) from every bulk triangle with v >= TAIL_FROM pooled over
+# the rows (runs x taps) of a mean histogram (v_lo count count_sem rows; bins
+# 0.005 wide, taken at their centres): v0 = mean of v - TAIL_FROM, error
+# v0/sqrt(n). Pooling matters: a dense packing holds only a few tail triangles.
+TAIL_FROM := 0.25
+pooled_v0 = awk -F'\t' -v from=$(TAIL_FROM) -v label=$(2) 'NR > 1 && $$1 >= from - 1e-9 { w = $$2 * $$4; n += w; \
+  s += w * ($$1 + 0.0025 - from) } END { if (n > 0) printf "%s\t%.6g\t%.3g\t%d\n", label, s / n, s / n / sqrt(n), n; \
+  else printf "%s\tNaN\tNaN\t0\n", label }' $(1)
 FIG7_A := 1 2 3 5
 $(FIG_OUT)/fig7.png: $(call analysed,$(foreach x,$(FIG7_A),A-xi$(x))) figures/fig7.gp $(FIGURE_SOURCES) | $(FIGURE_TOOLS)
 	@$(call announce,7,steady-state P(v) of grains A at $(FIG7_A) %; inset v0_pore)
 	@mkdir -p $(FIG_WORK)/fig7 $(FIG_OUT)
 	@$(foreach x,$(FIG7_A),$(call pore_histogram,$(call runs_of,A-xi$(x)),$(call steady,A-xi$(x)),$(FIG_WORK)/fig7/$(x).tsv) && ) true
-	@{ printf 'xi\tv0_pore\tv0_pore_sem\trows\n'; $(foreach x,$(FIG7_A),$(COLLECT) --table analysis_pores --x tail_from \
-	   --y v0_pore --where tap=$(call steady,A-xi$(x)) --mean --out $(FIG_WORK)/fig7/v0-$(x).tsv $(call runs_of,A-xi$(x)) && \
-	   awk -v xi=$(x) 'NR == 2 { $$1 = xi / 100; print }' OFS='\t' $(FIG_WORK)/fig7/v0-$(x).tsv && ) true; } \
+	@{ printf 'xi\tv0_pore\tv0_pore_error\ttriangles\n'; \
+	   $(foreach x,$(FIG7_A),$(call pooled_v0,$(FIG_WORK)/fig7/$(x).tsv,$$(awk 'BEGIN { print $(x) / 100 }')) && ) true; } \
 	   > $(FIG_WORK)/fig7/v0.tsv
 	@$(call blocks,$(FIG_OUT)/fig7.tsv,$(foreach x,$(FIG7_A),$(FIG_WORK)/fig7/$(x).tsv) $(FIG_WORK)/fig7/v0.tsv)
 	@gnuplot -e "data='$(FIG_OUT)/fig7.tsv'; out='$(FIG_OUT)/fig7'; labels='$(FIG7_A)'" figures/fig7.gp
@@ -160,7 +168,9 @@ $(FIG_OUT)/fig8.png: $(call analysed,A-xi3) figures/fig8.gp $(FIGURE_SOURCES) | 
 	@$(call announce,8,P(v) of grains A at 3 % at taps $(fig8_taps); inset v0_pore(t))
 	@mkdir -p $(FIG_WORK)/fig8 $(FIG_OUT)
 	@$(foreach t,$(fig8_taps),$(call pore_histogram,$(call runs_of,A-xi3),$(t),$(FIG_WORK)/fig8/$(t).tsv) && ) true
-	@$(COLLECT) --table analysis_pores --x tap --y v0_pore --mean --out $(FIG_WORK)/fig8/v0.tsv $(call runs_of,A-xi3)
+	@{ printf 'tap\tv0_pore\tv0_pore_error\ttriangles\n'; for t in $$(seq 0 5 $(TAPS_A_xi3)); do \
+	   $(call pore_histogram,$(call runs_of,A-xi3),$$t,$(FIG_WORK)/fig8/h.tsv) && $(call pooled_v0,$(FIG_WORK)/fig8/h.tsv,$$t); \
+	   done; } > $(FIG_WORK)/fig8/v0.tsv
 	@$(call blocks,$(FIG_OUT)/fig8.tsv,$(foreach t,$(fig8_taps),$(FIG_WORK)/fig8/$(t).tsv) $(FIG_WORK)/fig8/v0.tsv)
 	@gnuplot -e "data='$(FIG_OUT)/fig8.tsv'; out='$(FIG_OUT)/fig8'; labels='$(fig8_taps)'" figures/fig8.gp
 
@@ -262,6 +272,6 @@ $(REPORT): $(FIGURES) $(ERRORS)/runs.tsv $(FIG_OUT)/errors.png $(ERRORS)/thresho
 	   --tsv "Error of tau and rho_inf against the runs fitted and their CPU time ($(ERR_SCENE))=$(ERRORS)/runs.tsv" \
 	   --image "Relative errors against CPU time ($(ERR_SCENE))=$(FIG_OUT)/errors.png" \
 	   --tsv "The engine's trade: stopping thresholds E_tr against rho and cost (grains A, 3 %)=$(ERRORS)/thresholds.tsv" \
-	   --tsv "Steady-state tail constant v0_pore of P(v) (grains A, Fig. 7; mean over runs and the last fifth of taps of the per-tap maximum-likelihood fits to v >= 0.25)=$(FIG_WORK)/fig7/v0.tsv" \
+	   --tsv "Steady-state tail constant v0_pore of P(v) (grains A, Fig. 7; maximum likelihood over the bulk triangles with v >= $(TAIL_FROM) of the runs and the last fifth of taps)=$(FIG_WORK)/fig7/v0.tsv" \
 	   $(foreach f,$(wildcard $(FIG_WORK)/fig2/*.power.json $(SERIES)/*.mu.json),--extra $(f)) \
 	   $(foreach s,$(REPORT_SCENES),--scene $(s) $(call runs_of,$(s)))
