@@ -45,7 +45,7 @@ test: build
 	@ctest --test-dir $(BUILD) --output-on-failure -j $(JOBS)
 
 bench: build
-	@$(BUILD)/tests/engine_bench
+	@$(BUILD)/tests/engine_bench && tests/bench/compare_lammps.sh $(BUILD)
 
 .PHONY: bench-fit
 bench-fit: build
