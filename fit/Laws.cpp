@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <ctime>
 #include <map>
 #include <memory>
@@ -243,7 +244,19 @@ FitReport fitRelaxationChecked(bool mittagLeffler, const Curve& c, const std::ve
         r.notes.push_back("alpha reached its upper bound 1 (" + std::to_string(alpha) +
                           "): refitted with alpha = 1, the exponential law");
     }
-    if (!r.converged) return r;
+    if (!r.converged) {
+        // A curve still far from its plateau lets tau run away (only
+        // (rho_inf - rho_0) tau^-alpha is determined): say so plainly.
+        if (!r.parameters.empty() && r.parameter("tau").value > 100.0 * c.x.back()) {
+            char why[256];
+            std::snprintf(why, sizeof why,
+                          "tau ran to %.3g taps, far beyond the data (t <= %g): the curve does not approach "
+                          "a steady state in the fit range; run more taps",
+                          r.parameter("tau").value, c.x.back());
+            return failed(r, why);
+        }
+        return r;
+    }
     const auto& inf = r.parameter("rho_inf");
     const auto& zero = r.parameter("rho_0");
     const double amplitude = inf.value - zero.value;

@@ -26,6 +26,12 @@ awk -v t="$tau" 'BEGIN { exit !(t > 19.9 && t < 20.1) }' || fail "tau = $tau, ex
 awk 'NR > 1 { d = $2 - (0.84 - 0.04 * exp(-$1 / 20)); if (d > 1e-9 || d < -1e-9) bad = 1; n++ }
      END { exit !(n == 196 && !bad) }' "$work/curve.tsv" || fail "curve values"
 
+# a curve without a plateau (rho = 0.75 + 0.002 t^1/2): no fit, and the message says why
+awk 'BEGIN { print "t\trho"; for (t = 0; t <= 300; ++t) printf "%d\t%.10f\n", t, 0.75 + 0.002 * sqrt(t) }' > "$work/slow.tsv"
+"$fit" --model mittag-leffler --in "$work/slow.tsv" --x t --y rho --out "$work/slow.json" 2>/dev/null || fail "slow: exit status"
+grep -q '"converged": false' "$work/slow.json" && grep -q 'does not approach a steady state' "$work/slow.json" ||
+  fail "a curve without plateau: $(grep message "$work/slow.json")"
+
 # bad input: exit 2, a message naming the problem, no output file
 expect2() {
   local what=$1; shift
