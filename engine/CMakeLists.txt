@@ -8,6 +8,7 @@ add_library(tapsim_engine STATIC
   Scene.cpp
   Settler.cpp
   Sha256.cpp
+  Sqlite.cpp
   TapCycle.cpp
 )
 target_include_directories(tapsim_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -12,6 +12,7 @@
 #include "Errors.h"
 #include "ModelVersion.h"
 #include "Sha256.h"
+#include "Sqlite.h"
 
 namespace tapsim {
 
@@ -41,41 +42,6 @@ CREATE TABLE state (id INTEGER PRIMARY KEY CHECK (id = 0), tap INTEGER NOT NULL,
 CREATE TABLE timings (tap INTEGER PRIMARY KEY, cpu_seconds REAL NOT NULL, host TEXT NOT NULL);
 )sql";
 
-// One prepared statement, finalized on scope exit.
-class Statement {
-public:
-    Statement(sqlite3* db, const std::string& sql, const std::string& where) : db_(db) {
-        if (sqlite3_prepare_v2(db, sql.c_str(), -1, &s_, nullptr) != SQLITE_OK)
-            throw InputError(where + ": " + sqlite3_errmsg(db) + " (is it a tapsim run file?)");
-    }
-    ~Statement() { sqlite3_finalize(s_); }
-    Statement(const Statement&) = delete;
-    Statement& operator=(const Statement&) = delete;
-    void bind(int k, std::int64_t v) { sqlite3_bind_int64(s_, k, v); }
-    void bind(int k, double v) { sqlite3_bind_double(s_, k, v); }
-    void bind(int k, const std::string& v) {
-        sqlite3_bind_text(s_, k, v.data(), static_cast<int>(v.size()), SQLITE_TRANSIENT);
-    }
-    void bindBlob(int k, const std::string& v) {
-        sqlite3_bind_blob(s_, k, v.data(), static_cast<int>(v.size()), SQLITE_TRANSIENT);
-    }
-    bool step() {
-        const int rc = sqlite3_step(s_);
-        if (rc == SQLITE_ROW) return true;
-        if (rc == SQLITE_DONE) return false;
-        throw std::runtime_error(std::string("sqlite: ") + sqlite3_errmsg(db_));
-    }
-    sqlite3_stmt* get() { return s_; }
-    std::int64_t integer(int c) { return sqlite3_column_int64(s_, c); }
-    std::string text(int c) {
-        const auto* p = sqlite3_column_blob(s_, c);
-        return p ? std::string(static_cast<const char*>(p), sqlite3_column_bytes(s_, c)) : std::string();
-    }
-
-private:
-    sqlite3* db_;
-    sqlite3_stmt* s_ = nullptr;
-};
 
 bool fileExists(const std::string& path) {
     struct stat st{};
@@ -288,23 +254,7 @@ std::string RunFile::resultsDigest() const {
     for (const auto& [table, key] : tables) {
         h.update(std::string(table) + '\0');
         Statement s(db_, std::string("SELECT * FROM ") + table + " ORDER BY " + key, path_);
-        const int columns = sqlite3_column_count(s.get());
-        while (s.step()) {
-            for (int c = 0; c < columns; ++c) {
-                const int type = sqlite3_column_type(s.get(), c);
-                std::string cell(1, static_cast<char>(type));
-                if (type == SQLITE_INTEGER) {
-                    appendLittleEndian(cell, static_cast<std::uint64_t>(s.integer(c)));
-                } else if (type == SQLITE_FLOAT) {
-                    appendLittleEndian(cell, std::bit_cast<std::uint64_t>(sqlite3_column_double(s.get(), c)));
-                } else if (type != SQLITE_NULL) {
-                    const std::string v = s.text(c);
-                    appendLittleEndian(cell, v.size());
-                    cell += v;
-                }
-                h.update(cell);
-            }
-        }
+        hashRows(h, s.get());
     }
     return h.hexDigest();
 }

@@ -12,6 +12,7 @@
 #include "Errors.h"
 #include "Mobility.h"
 #include "Sha256.h"
+#include "Sqlite.h"
 
 namespace tapsim {
 
@@ -91,73 +92,6 @@ const char* kSettingsSchema = R"sql(CREATE TABLE IF NOT EXISTS analysis_settings
   settings TEXT NOT NULL            -- canonical JSON of the settings its tables were made with
 ))sql";
 
-class Database {
-public:
-    explicit Database(const std::string& path) : path_(path) {
-        if (sqlite3_open_v2(path.c_str(), &db_, SQLITE_OPEN_READWRITE, nullptr) != SQLITE_OK) {
-            const std::string msg = db_ ? sqlite3_errmsg(db_) : "out of memory";
-            sqlite3_close(db_);
-            throw InputError(path + ": cannot open as SQLite: " + msg);
-        }
-        sqlite3_busy_timeout(db_, 10000);
-    }
-    ~Database() { sqlite3_close(db_); }
-    Database(const Database&) = delete;
-    Database& operator=(const Database&) = delete;
-    void exec(const std::string& sql) {
-        char* err = nullptr;
-        if (sqlite3_exec(db_, sql.c_str(), nullptr, nullptr, &err) != SQLITE_OK) {
-            const std::string msg = err ? err : "unknown error";
-            sqlite3_free(err);
-            throw InputError(path_ + ": " + msg);
-        }
-    }
-    sqlite3* get() { return db_; }
-    const std::string& path() const { return path_; }
-
-private:
-    std::string path_;
-    sqlite3* db_ = nullptr;
-};
-
-class Statement {
-public:
-    Statement(Database& db, const std::string& sql) : db_(db) {
-        if (sqlite3_prepare_v2(db.get(), sql.c_str(), -1, &s_, nullptr) != SQLITE_OK)
-            throw InputError(db.path() + ": " + sqlite3_errmsg(db.get()) + " (is it a tapsim run file?)");
-    }
-    ~Statement() { sqlite3_finalize(s_); }
-    Statement(const Statement&) = delete;
-    Statement& operator=(const Statement&) = delete;
-    // Binds the values to ?1, ?2, ... in order, steps once and resets.
-    template <typename... Values>
-    void insert(const Values&... values) {
-        int k = 0;
-        (bindOne(++k, values), ...);
-        step();
-        sqlite3_reset(s_);
-    }
-    bool step() {
-        const int rc = sqlite3_step(s_);
-        if (rc == SQLITE_ROW) return true;
-        if (rc == SQLITE_DONE) return false;
-        throw std::runtime_error(db_.path() + ": sqlite: " + sqlite3_errmsg(db_.get()));
-    }
-    sqlite3_stmt* get() { return s_; }
-
-private:
-    void bindOne(int k, int v) { sqlite3_bind_int64(s_, k, v); }
-    void bindOne(int k, double v) { sqlite3_bind_double(s_, k, v); }
-    void bindOne(int k, const std::string& v) {
-        sqlite3_bind_text(s_, k, v.data(), static_cast<int>(v.size()), SQLITE_TRANSIENT);
-    }
-    void bindOne(int k, const std::optional<double>& v) {
-        if (v) bindOne(k, *v); else sqlite3_bind_null(s_, k);
-    }
-    Database& db_;
-    sqlite3_stmt* s_ = nullptr;
-};
-
 void insertRho(Database& db, const std::vector<TapAnalysis>& taps) {
     Statement s(db, "INSERT INTO analysis_rho VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?)");
     for (const auto& t : taps) {
@@ -210,14 +144,10 @@ void insertArches(Database& db, const std::vector<TapAnalysis>& taps, int diskCo
     }
 }
 
-void appendLittleEndian(std::string& out, std::uint64_t bits) {
-    for (int k = 0; k < 8; ++k) out += static_cast<char>((bits >> (8 * k)) & 0xff);
-}
-
 }  // namespace
 
 std::vector<std::pair<int, double>> readComHeights(const std::string& runPath) {
-    Database db(runPath);
+    Database db(runPath, Database::Mode::ReadWrite);
     Statement s(db, "SELECT tap, com_height FROM taps WHERE tap >= 0 ORDER BY tap");
     std::vector<std::pair<int, double>> rows;
     while (s.step())
@@ -236,7 +166,7 @@ std::vector<MobilityRow> mobilitySeries(const std::vector<std::pair<int, double>
 void writeAnalysisTables(const std::string& runPath, const AnalysisSettings& settings,
                          const std::vector<TapAnalysis>& taps, const std::vector<MobilityRow>& mobility,
                          int diskCount) {
-    Database db(runPath);
+    Database db(runPath, Database::Mode::ReadWrite);
     db.exec("BEGIN IMMEDIATE");
     try {
         db.exec(kSettingsSchema);
@@ -264,7 +194,7 @@ void writeAnalysisTables(const std::string& runPath, const AnalysisSettings& set
 }
 
 std::string analysisDigest(const std::string& runPath) {
-    Database db(runPath);
+    Database db(runPath, Database::Mode::ReadWrite);
     Sha256 h;
     Statement tables(db, "SELECT name, sql FROM sqlite_master WHERE type = 'table' AND name LIKE 'analysis\\_%' "
                          "ESCAPE '\\' ORDER BY name");
@@ -276,23 +206,7 @@ std::string analysisDigest(const std::string& runPath) {
         std::string order;
         for (int c = 1; c <= columns; ++c) order += (c > 1 ? ", " : "") + std::to_string(c);
         Statement rows(db, "SELECT * FROM " + name + " ORDER BY " + order);
-        while (rows.step()) {
-            for (int c = 0; c < columns; ++c) {
-                const int type = sqlite3_column_type(rows.get(), c);
-                std::string cell(1, static_cast<char>(type));
-                if (type == SQLITE_INTEGER) {
-                    appendLittleEndian(cell, static_cast<std::uint64_t>(sqlite3_column_int64(rows.get(), c)));
-                } else if (type == SQLITE_FLOAT) {
-                    appendLittleEndian(cell, std::bit_cast<std::uint64_t>(sqlite3_column_double(rows.get(), c)));
-                } else if (type != SQLITE_NULL) {
-                    const auto* p = static_cast<const char*>(sqlite3_column_blob(rows.get(), c));
-                    const auto n = static_cast<std::size_t>(sqlite3_column_bytes(rows.get(), c));
-                    appendLittleEndian(cell, n);
-                    cell.append(p ? p : "", n);
-                }
-                h.update(cell);
-            }
-        }
+        hashRows(h, rows.get());
     }
     return h.hexDigest();
 }
