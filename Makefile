@@ -81,13 +81,18 @@ $(PLAN): $(wildcard $(SCENES_DIR)/*.json) stages/plan/main.cpp engine/ModelVersi
 
 # simulate(scene file, run index, run file, label): settle once, tap to the
 # end (resuming a killed run from its last complete tap), then publish the
-# run file under its final name; a half-done run stays RUN.db.part.
+# run file under its final name; a half-done run stays RUN.db.part. Each
+# attempt appends to RUN.db.log: when, the messages of settle, tap and
+# LAUNCH (without LAUNCH on a terminal they stay there, with tap's progress),
+# how it ended. A failure prints one line naming the run and its log.
 define simulate
 	@mkdir -p $(dir $(3))
 	@echo "run  $(4)  -> $(3)"
-	@test -f $(3).part || $(LAUNCH) $(BIN)/settle --scene $(1) --run $(2) --out $(3).part
-	@$(LAUNCH) $(BIN)/tap $(3).part
-	@mv $(3).part $(3)
+	@log=$(3).log; exec 3>&2; echo "== $$(date -u +%FT%TZ) $(4), make on $$(hostname)" >> $$log; \
+	 $(if $(LAUNCH),,[ -t 2 ] && echo "(its messages went to the terminal)" >> $$log ||) exec 2>> $$log; \
+	 { test -f $(3).part || $(LAUNCH) $(BIN)/settle --scene $(1) --run $(2) --out $(3).part >> $$log; } && \
+	 $(LAUNCH) $(BIN)/tap $(3).part >> $$log && mv $(3).part $(3) && echo "== done" >> $$log || \
+	 { echo "== failed (exit status $$?)" >> $$log; echo "run  $(4)  FAILED, its log: $$log" >&3; exit 1; }
 endef
 
 # analyse_run(scene file, run file, stamp, label): the observables the
