@@ -193,19 +193,36 @@ void writeAnalysisTables(const std::string& runPath, const AnalysisSettings& set
     db.exec("COMMIT");
 }
 
-std::string analysisDigest(const std::string& runPath) {
+std::vector<std::string> analysisTablesOf(const std::string& observable) {
+    std::vector<std::string> names;
+    const auto it = tableSchemas().find(observable);
+    if (it != tableSchemas().end())
+        for (const auto& t : it->second) names.push_back(t.first);
+    return names;
+}
+
+std::string analysisDigest(const std::string& runPath, const std::vector<std::string>& observables) {
+    std::vector<std::string> wanted;
+    for (const auto& o : observables)
+        for (const auto& t : analysisTablesOf(o)) wanted.push_back(t);
     Database db(runPath, Database::Mode::ReadWrite);
     Sha256 h;
     Statement tables(db, "SELECT name, sql FROM sqlite_master WHERE type = 'table' AND name LIKE 'analysis\\_%' "
                          "ESCAPE '\\' ORDER BY name");
     while (tables.step()) {
         const std::string name = reinterpret_cast<const char*>(sqlite3_column_text(tables.get(), 0));
+        if (!observables.empty() && name != "analysis_settings" &&
+            std::find(wanted.begin(), wanted.end(), name) == wanted.end())
+            continue;
         h.update(name + '\0' + reinterpret_cast<const char*>(sqlite3_column_text(tables.get(), 1)) + '\0');
         Statement count(db, "SELECT * FROM " + name + " LIMIT 0");
         const int columns = sqlite3_column_count(count.get());
         std::string order;
         for (int c = 1; c <= columns; ++c) order += (c > 1 ? ", " : "") + std::to_string(c);
-        Statement rows(db, "SELECT * FROM " + name + " ORDER BY " + order);
+        std::string only;  // analysis_settings: the rows of the observables asked for
+        if (!observables.empty() && name == "analysis_settings")
+            for (const auto& o : observables) only += (only.empty() ? " WHERE observable IN ('" : ", '") + o + "'";
+        Statement rows(db, "SELECT * FROM " + name + (only.empty() ? "" : only + ")") + " ORDER BY " + order);
         hashRows(h, rows.get());
     }
     return h.hexDigest();

@@ -43,7 +43,12 @@ void writeAnalysisTables(const std::string& runPath, const AnalysisSettings& set
 // SHA-256 over every analysis_* table in name order: its CREATE statement,
 // then its rows ordered by all columns, each value encoded as in
 // RunFile::resultsDigest (type byte, then 8 little-endian bytes or an 8-byte
-// length and the bytes). Equal digests mean identical analysis tables.
-std::string analysisDigest(const std::string& runPath);
+// length and the bytes). Equal digests mean identical analysis tables. With
+// `observables`, only their tables and analysis_settings rows count: tables a
+// run holds from an earlier analysis with other observables are left out.
+std::string analysisDigest(const std::string& runPath, const std::vector<std::string>& observables = {});
+
+// The tables an observable writes (empty for an unknown name).
+std::vector<std::string> analysisTablesOf(const std::string& observable);
 
 }  // namespace tapsim
