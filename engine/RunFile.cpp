@@ -110,6 +110,8 @@ RunFile::RunFile(const std::string& path, const std::string& openPath, bool crea
         scene_ = parseScene(metaValue("scene"), path + " (its stored scene)");
         runIndex_ = std::stoi(metaValue("run_index"));
         seed_ = std::stoull(metaValue("seed"));
+        Statement a(db_, "SELECT value FROM run WHERE key = 'archive'", path_);
+        if (a.step()) archive_ = a.text(0);
     } catch (...) {
         sqlite3_close(db_);
         throw;

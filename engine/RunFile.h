@@ -57,6 +57,11 @@ public:
     int runIndex() const { return runIndex_; }
     std::uint64_t seed() const { return seed_; }
     std::string modelVersion() const;
+    // An archive entry (`archive pack`: per-tap observables, positions only
+    // at some taps) holds its packing record, JSON, under run key "archive";
+    // empty for a complete run file. Such a file is read, never continued or
+    // analysed.
+    const std::string& archiveRecord() const { return archive_; }
 
     // Appends a complete tap in one transaction: its row, its snapshot if the
     // scene keeps that tap, the state and the timing.
@@ -84,6 +89,7 @@ private:
     Scene scene_;
     int runIndex_ = 0;
     std::uint64_t seed_ = 0;
+    std::string archive_;
 };
 
 // Little-endian encoding of positions, as stored.

@@ -48,6 +48,9 @@ int main(int argc, char** argv) {
         const auto observables = cl.option("observables");
         cl.finish();
         const tapsim::RunFile run(runPath);
+        if (!run.archiveRecord().empty())
+            throw tapsim::InputError(runPath + ": is an archive entry, already analysed, with positions only at "
+                                     "the taps figures draw; `make analyses` re-simulates and analyses it");
         if (digest) {
             std::cout << tapsim::analysisDigest(runPath) << "\n";
             return 0;

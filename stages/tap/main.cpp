@@ -40,6 +40,9 @@ int main(int argc, char** argv) {
             throw tapsim::InputError(file.path() + ": made by model version \"" + file.modelVersion() +
                                      "\", this tap is \"" + tapsim::kModelVersion +
                                      "\"; its results would not be one run: re-create it with settle");
+        if (!file.archiveRecord().empty())
+            throw tapsim::InputError(file.path() + ": is an archive entry (positions only at the taps figures "
+                                     "draw), not a run to continue; `make runs` re-simulates it");
         const int last = file.lastTap();
         if (last < 0) throw tapsim::InputError(file.path() + ": holds no zero tap; re-create it with settle");
         tapsim::DiskSet disks(file.statePositions());
