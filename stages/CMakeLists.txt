@@ -11,3 +11,4 @@ endforeach()
 target_link_libraries(plan PRIVATE tapsim_analysis)  # checks the scenes' analysis settings
 add_subdirectory(analyse)
 add_subdirectory(fit)
+add_subdirectory(archive)

@@ -1,0 +1,187 @@
+#include "Metadata.h"
+
+#include <cmath>
+#include <filesystem>
+#include <map>
+#include <set>
+
+#include <nlohmann/json.hpp>
+
+#include "AtomicFile.h"
+#include "Errors.h"
+#include "ModelVersion.h"
+#include "Sha256.h"
+
+namespace tapsim {
+namespace {
+
+using nlohmann::json;
+
+const char* kTitle = "tapsim reproduction of a simulation study of granular compaction under vertical tapping: "
+                     "archived runs at the study's scale";
+const char* kStudyDoi = "10.1103/PhysRevE.74.061302";
+
+struct Totals {
+    std::size_t runs = 0;
+    long taps = 0;
+    double cpuSeconds = 0;
+    std::set<std::string> models;
+    std::map<std::string, std::size_t> runsPerScene;
+};
+
+Totals totalsOf(const std::vector<EntrySummary>& entries) {
+    Totals t;
+    for (const auto& e : entries) {
+        ++t.runs;
+        t.taps += e.lastTap;
+        t.cpuSeconds += e.cpuSeconds;
+        t.models.insert(e.modelVersion);
+        ++t.runsPerScene[e.sceneName];
+    }
+    return t;
+}
+
+std::string modelList(const Totals& t) {
+    std::string s;
+    for (const auto& m : t.models) s += (s.empty() ? "" : ", ") + m;
+    return s;
+}
+
+std::string summary(const Totals& t, const std::string& commit) {
+    return std::to_string(t.runs) + " runs of " + std::to_string(t.runsPerScene.size()) + " scenes, " +
+           std::to_string(t.taps) + " taps in all, " + std::to_string(std::lround(t.cpuSeconds)) +
+           " CPU seconds; model version " + modelList(t) + "; made by tapsim at commit " + commit + ".";
+}
+
+void writeJson(const std::filesystem::path& path, const json& j) {
+    writeFileAtomically(path.string(), j.dump(2) + "\n");
+}
+
+json dataCite(const Totals& t, const std::string& commit, std::uintmax_t bytes, std::size_t files) {
+    return {
+        {"types", {{"resourceTypeGeneral", "Dataset"}, {"resourceType", "Simulation output"}}},
+        {"titles", json::array({{{"title", kTitle}}})},
+        {"creators", json::array({{{"name", "The tapsim authors"}, {"nameType", "Organizational"}}})},
+        {"publisher", "The tapsim authors"},
+        {"publicationYear", "2026"},
+        {"version", commit},
+        {"language", "en"},
+        {"subjects", json::array({{{"subject", "granular compaction"}},
+                                  {{"subject", "event-driven molecular dynamics"}},
+                                  {{"subject", "hard disks"}},
+                                  {{"subject", "Mittag-Leffler relaxation"}}})},
+        {"rightsList", json::array({{{"rights", "MIT License"}, {"rightsIdentifier", "MIT"},
+                                     {"rightsIdentifierScheme", "SPDX"}}})},
+        {"sizes", json::array({std::to_string(files) + " files", std::to_string(bytes) + " bytes"})},
+        {"formats", json::array({"application/x-xz (SQLite 3 database, format tapsim-archive/1)",
+                                 "application/json"})},
+        {"descriptions",
+         json::array({{{"descriptionType", "Abstract"},
+                       {"description",
+                        "Per-tap observables (packing fraction, mobility, coordination and connectivity numbers, "
+                        "Delaunay free-volume statistics, arches), pore histograms and positions at the taps the "
+                        "figures draw, for every run behind Figures 1-11 of the reproduction. " +
+                            summary(t, commit)}},
+                      {{"descriptionType", "Methods"},
+                       {"description",
+                        "Each run is a deterministic function of its scene file (scenes/, with its seed) and "
+                        "run index under the stated model version; `make verify` re-simulates archived runs and "
+                        "checks them bit for bit. Run files are named by the SHA-256 of what determines them."}},
+                      {{"descriptionType", "TechnicalInfo"},
+                       {"description", "Schema: data/archive/README.md of the tapsim repository. Checksums: "
+                                       "SHA256SUMS (sha256sum -c)."}}})},
+        {"relatedIdentifiers", json::array({{{"relatedIdentifier", kStudyDoi},
+                                             {"relatedIdentifierType", "DOI"},
+                                             {"relationType", "IsSupplementTo"}}})},
+    };
+}
+
+json roCrate(const std::vector<EntrySummary>& entries, const Totals& t, const std::string& commit,
+             const std::filesystem::path& dir) {
+    json graph = json::array();
+    json parts = json::array(), scenes = json::array(), results = json::array();
+    for (const auto& [scene, runs] : t.runsPerScene) {
+        const std::string id = "scenes/" + scene + ".json";
+        if (!std::filesystem::exists(dir / id))
+            throw InputError((dir / id).string() + ": missing (the archive holds the scene of every run)");
+        scenes.push_back({{"@id", id}});
+        parts.push_back({{"@id", id}});
+        graph.push_back({{"@id", id},
+                         {"@type", "File"},
+                         {"name", "scene " + scene},
+                         {"description", "Scene file at the paper scale (grains, box, intensity protocol, seed, "
+                                         "taps); input of its " + std::to_string(runs) + " runs"},
+                         {"encodingFormat", "application/json"}});
+    }
+    for (const auto& e : entries) {
+        const std::string id = "runs/" + e.name;
+        const std::string bytes = readWholeFile(e.compressedPath);
+        Sha256 h;
+        h.update(bytes);
+        parts.push_back({{"@id", id}});
+        results.push_back({{"@id", id}});
+        graph.push_back({{"@id", id},
+                         {"@type", "File"},
+                         {"name", e.sceneName + " run " + std::to_string(e.runIndex)},
+                         {"description", "taps 0.." + std::to_string(e.lastTap) + ", run seed " +
+                                             std::to_string(e.seed) + " (scene seed " + std::to_string(e.sceneSeed) +
+                                             ", run index " + std::to_string(e.runIndex) + "), model " +
+                                             e.modelVersion + ", results digest " + e.resultsDigest},
+                         {"encodingFormat", "application/x-xz"},
+                         {"contentSize", std::to_string(bytes.size())},
+                         {"sha256", h.hexDigest()},
+                         {"isBasedOn", {{"@id", "scenes/" + e.sceneName + ".json"}}}});
+    }
+    graph.push_back({{"@id", "ro-crate-metadata.json"},
+                     {"@type", "CreativeWork"},
+                     {"conformsTo", {{"@id", "https://w3id.org/ro/crate/1.1"}}},
+                     {"about", {{"@id", "./"}}}});
+    graph.push_back({{"@id", "./"},
+                     {"@type", "Dataset"},
+                     {"name", kTitle},
+                     {"description", summary(t, commit)},
+                     {"datePublished", "2026"},
+                     {"license", {{"@id", "https://spdx.org/licenses/MIT"}}},
+                     {"citation", {{"@id", std::string("https://doi.org/") + kStudyDoi}}},
+                     {"hasPart", parts},
+                     {"mentions", {{"@id", "#reproduction"}}}});
+    graph.push_back({{"@id", "https://spdx.org/licenses/MIT"}, {"@type", "CreativeWork"}, {"name", "MIT License"}});
+    graph.push_back({{"@id", std::string("https://doi.org/") + kStudyDoi},
+                     {"@type", "ScholarlyArticle"},
+                     {"name", "Simulation study of granular compaction dynamics under vertical tapping"}});
+    graph.push_back({{"@id", "#tapsim"},
+                     {"@type", "SoftwareApplication"},
+                     {"name", "tapsim"},
+                     {"version", commit},
+                     {"description", std::string("event-driven simulation of tapped frictional inelastic disks; model "
+                                                 "version ") + modelList(t) + ", analysis version " +
+                                         kAnalysisVersion}});
+    graph.push_back({{"@id", "#cpu-time"},
+                     {"@type", "PropertyValue"},
+                     {"name", "CPU time of the runs"},
+                     {"value", std::lround(t.cpuSeconds)},
+                     {"unitText", "s"}});
+    graph.push_back({{"@id", "#reproduction"},
+                     {"@type", "CreateAction"},
+                     {"name", "Simulation and analysis of every run (settle, tap, analyse, archive pack)"},
+                     {"instrument", {{"@id", "#tapsim"}}},
+                     {"object", scenes},
+                     {"result", results},
+                     {"resultComment", summary(t, commit)},
+                     {"additionalProperty", {{"@id", "#cpu-time"}}}});
+    return {{"@context", "https://w3id.org/ro/crate/1.1/context"}, {"@graph", graph}};
+}
+
+}  // namespace
+
+void writeDatasetMetadata(const std::string& outDir, const std::string& commit,
+                          const std::vector<EntrySummary>& entries) {
+    const std::filesystem::path dir(outDir);
+    const Totals t = totalsOf(entries);
+    std::uintmax_t bytes = 0;
+    for (const auto& e : entries) bytes += std::filesystem::file_size(e.compressedPath);
+    writeJson(dir / "ro-crate-metadata.json", roCrate(entries, t, commit, dir));
+    writeJson(dir / "datacite.json", dataCite(t, commit, bytes, entries.size()));
+}
+
+}  // namespace tapsim

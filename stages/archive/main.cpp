@@ -1,0 +1,404 @@
+// archive: the compact, citable form of analysed runs (data/archive).
+#include <algorithm>
+#include <charconv>
+#include <filesystem>
+#include <iostream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+#include <sqlite3.h>
+
+#include "AnalysisSettings.h"
+#include "AnalysisStore.h"
+#include "AtomicFile.h"
+#include "Cli.h"
+#include "Errors.h"
+#include "RunFile.h"
+#include "Scene.h"
+#include "Sha256.h"
+#include "Sqlite.h"
+
+#include "Metadata.h"
+
+namespace {
+const char* kHelp = R"(usage: archive pack RUN.db --scene SCENE.json --out ENTRY.db
+                    [--histogram-taps LIST] [--position-taps LIST]
+       archive scene ENTRY.db --out SCENE.json
+       archive compare ENTRY.db RUN.db
+       archive metadata --out-dir DIR --commit ID --entries DIR ENTRY.db...
+
+An archive entry (format tapsim-archive/1, data/archive/README.md) is an
+analysed run reduced to what the figures and a reader of the dataset need:
+the per-tap observables of every tap (table columns listed in the README),
+pore histograms only at the taps in --histogram-taps, positions and arch
+members only at the taps in --position-taps; the full run's results digest
+and analysis digest are recorded in run key "archive". The entry is itself
+an SQLite file with the run file's table and column names, so the pipeline's
+tools (collect, archtrack, report) read it like a run file.
+
+  pack      writes ENTRY.db (whole, then renamed) from an analysed RUN.db
+            whose analysis matches SCENE.json (the planned scene)
+  scene     writes the scene an entry was simulated and analysed with, to
+            re-simulate it (settle, tap --until, analyse)
+  compare   compares a re-simulated, analysed RUN.db (it may stop early:
+            tap --until) with ENTRY.db, bit for bit, at every archived row
+            up to RUN.db's last tap; a run of full length is also compared by
+            its results and analysis digests
+  metadata  writes DIR/datacite.json and DIR/ro-crate-metadata.json for the
+            entries (compressed copies in --entries DIR, named ENTRY.db.xz)
+
+LIST: comma-separated taps T, ranges A:B or strided ranges A:B:S (inclusive).
+
+Exit status: 0 done (compare: identical); 1 compare found a difference;
+2 bad input (the message names the file, key or option).
+)";
+
+constexpr const char* kArchiveFormat = "tapsim-archive/1";
+
+// Which rows of a table an entry keeps.
+enum class Rows { All, HistogramTaps, PositionTaps };
+
+// The archived tables and columns: the one definition of the dataset's
+// schema (data/archive/README.md). "*" keeps every column. Tables a run
+// does not have (observables its scene does not ask for) are skipped.
+struct Archived {
+    const char* table;
+    const char* columns;
+    Rows rows;
+};
+const Archived kArchived[] = {
+    {"taps", "tap, xi, events, zeno_slowdowns, detachments, stopped_outright, max_overlap", Rows::All},
+    {"timings", "*", Rows::All},
+    {"analysis_settings", "*", Rows::All},
+    {"analysis_rho", "tap, rho, disks_in_window, packing_height", Rows::All},
+    {"analysis_mobility", "*", Rows::All},
+    {"analysis_contacts", "tap, cutoff, bulk_disks, mean_coordination, n0, n1, n2, n3, n4, n5, n6", Rows::All},
+    {"analysis_pores", "tap, bulk_triangles, tail_count", Rows::All},
+    {"analysis_pore_histogram", "*", Rows::HistogramTaps},
+    {"analysis_arches", "*", Rows::All},
+    {"analysis_arch_members", "*", Rows::PositionTaps},
+    {"snapshots", "*", Rows::PositionTaps},
+};
+
+// A tap list as an SQL condition on column `tap` (only integers go in).
+std::string tapCondition(const std::string& list, const std::string& where) {
+    if (list.empty()) return "0";
+    std::string sql;
+    std::stringstream in(list);
+    for (std::string item; std::getline(in, item, ',');) {
+        std::vector<long> v;
+        std::stringstream parts(item);
+        for (std::string p; std::getline(parts, p, ':');) {
+            long x = 0;
+            const auto [end, ec] = std::from_chars(p.data(), p.data() + p.size(), x);
+            if (ec != std::errc() || end != p.data() + p.size() || p.empty() || x < -1)
+                throw tapsim::InputError(where + ": expected taps T, A:B or A:B:S (integers >= -1), got \"" +
+                                         item + "\"");
+            v.push_back(x);
+        }
+        if (v.size() > 3 || (v.size() == 3 && v[2] < 1) || (v.size() >= 2 && v[1] < v[0]))
+            throw tapsim::InputError(where + ": expected taps T, A:B or A:B:S with A <= B and S >= 1, got \"" +
+                                     item + "\"");
+        const std::string a = std::to_string(v[0]);
+        std::string c = v.size() == 1 ? "tap = " + a : "tap BETWEEN " + a + " AND " + std::to_string(v[1]);
+        if (v.size() == 3) c += " AND (tap - " + a + ") % " + std::to_string(v[2]) + " = 0";
+        sql += (sql.empty() ? "(" : " OR (") + c + ")";
+    }
+    return sql;
+}
+
+struct Column {
+    std::string name, type;
+    bool notNull = false;
+    int pk = 0;  // position in the primary key, 0 if not in it
+};
+
+std::vector<Column> tableColumns(tapsim::Database& db, const std::string& schema, const std::string& table) {
+    std::vector<Column> cols;
+    tapsim::Statement s(db, "PRAGMA " + schema + ".table_info(" + table + ")");
+    while (s.step()) cols.push_back({s.text(1), s.text(2), s.integer(3) != 0, static_cast<int>(s.integer(5))});
+    return cols;
+}
+
+bool hasTable(tapsim::Database& db, const std::string& schema, const std::string& table) {
+    tapsim::Statement s(db, "SELECT 1 FROM " + schema + ".sqlite_master WHERE type = 'table' AND name = ?");
+    s.bind(1, table);
+    return s.step();
+}
+
+// The archived columns of a table as they are in `schema`.
+std::vector<Column> archivedColumns(tapsim::Database& db, const std::string& schema, const Archived& a) {
+    const auto all = tableColumns(db, schema, a.table);
+    if (std::string(a.columns) == "*") return all;
+    std::vector<Column> cols;
+    std::stringstream in(a.columns);
+    for (std::string name; std::getline(in, name, ',');) {
+        name.erase(0, name.find_first_not_of(' '));
+        auto it = std::find_if(all.begin(), all.end(), [&](const Column& c) { return c.name == name; });
+        if (it == all.end())
+            throw tapsim::InputError(db.path() + ": table " + a.table + " has no column " + name +
+                                     " (a run file of an older format?)");
+        cols.push_back(*it);
+    }
+    return cols;
+}
+
+std::string columnList(const std::vector<Column>& cols) {
+    std::string s;
+    for (const auto& c : cols) s += (s.empty() ? "" : ", ") + c.name;
+    return s;
+}
+
+// Primary-key columns among `cols`, in key order.
+std::string keyList(const std::vector<Column>& cols) {
+    std::vector<const Column*> key;
+    for (const auto& c : cols)
+        if (c.pk > 0) key.push_back(&c);
+    std::sort(key.begin(), key.end(), [](const Column* a, const Column* b) { return a->pk < b->pk; });
+    std::string s;
+    for (const auto* c : key) s += (s.empty() ? "" : ", ") + c->name;
+    return s;
+}
+
+std::string createStatement(const std::string& table, const std::vector<Column>& cols) {
+    std::string sql = "CREATE TABLE main." + table + " (";
+    for (const auto& c : cols) sql += c.name + " " + c.type + (c.notNull ? " NOT NULL" : "") + ", ";
+    const std::string key = keyList(cols);
+    const bool rowid = key.find(',') == std::string::npos &&
+                       std::find_if(cols.begin(), cols.end(), [&](const Column& c) {
+                           return c.name == key && c.type == "INTEGER";
+                       }) != cols.end();
+    return sql + "PRIMARY KEY (" + key + "))" + (rowid ? "" : " WITHOUT ROWID");
+}
+
+// The SELECT of the archived rows of `a` from `schema`, in key order.
+std::string selectRows(const Archived& a, const std::vector<Column>& cols, const std::string& schema,
+                       const std::string& histogramTaps, const std::string& positionTaps, const std::string& extra) {
+    std::string where = a.rows == Rows::HistogramTaps ? histogramTaps
+                        : a.rows == Rows::PositionTaps ? positionTaps
+                                                       : "1";
+    if (!extra.empty()) where = "(" + where + ") AND " + extra;
+    return "SELECT " + columnList(cols) + " FROM " + schema + "." + a.table + " WHERE " + where + " ORDER BY " +
+           keyList(cols);
+}
+
+bool hasTapColumn(const std::vector<Column>& cols) {
+    return std::any_of(cols.begin(), cols.end(), [](const Column& c) { return c.name == "tap"; });
+}
+
+// Analysis tables are archived only for the observables the scene asks for
+// (a run file may hold tables of an earlier analysis).
+bool asked(const std::string& table, const std::vector<std::string>& observables) {
+    if (table.rfind("analysis_", 0) != 0 || table == "analysis_settings") return true;
+    for (const auto& o : observables) {
+        const auto tables = tapsim::analysisTablesOf(o);
+        if (std::find(tables.begin(), tables.end(), table) != tables.end()) return true;
+    }
+    return false;
+}
+
+std::string observableCondition(const std::vector<std::string>& observables) {
+    std::string sql = "observable IN (";
+    for (std::size_t k = 0; k < observables.size(); ++k) sql += (k ? ", '" : "'") + observables[k] + "'";
+    return sql + ")";
+}
+
+double totalCpuSeconds(tapsim::Database& db, const std::string& schema) {
+    tapsim::Statement s(db, "SELECT total(cpu_seconds) FROM " + schema + ".timings");
+    s.step();
+    return sqlite3_column_double(s.get(), 0);
+}
+
+int pack(tapsim::CommandLine& cl) {
+    if (cl.positional().size() != 2) throw tapsim::InputError("archive pack: expected one run file (see --help)");
+    const std::string runPath = cl.positional()[1], scenePath = cl.required("scene"), out = cl.required("out");
+    const std::string histogramList = cl.option("histogram-taps", ""), positionList = cl.option("position-taps", "");
+    cl.finish();
+    const std::string histogramTaps = tapCondition(histogramList, "option --histogram-taps");
+    const std::string positionTaps = tapCondition(positionList, "option --position-taps");
+
+    const tapsim::RunFile run(runPath);
+    if (!run.archiveRecord().empty()) throw tapsim::InputError(runPath + ": is an archive entry already");
+    const tapsim::Scene scene = tapsim::readScene(scenePath);
+    if (tapsim::canonicalJson(scene.simulation) != tapsim::canonicalJson(run.scene().simulation))
+        throw tapsim::InputError("option --scene: " + scenePath + " is not the scene of " + runPath);
+    if (run.lastTap() != scene.taps)
+        throw tapsim::InputError(runPath + ": holds taps up to " + std::to_string(run.lastTap()) + " of " +
+                                 std::to_string(scene.taps) + "; finish it with `tap` first");
+    const auto settings = tapsim::readAnalysisSettings(scene.analysis, scenePath);
+    {
+        tapsim::Database db(runPath, tapsim::Database::Mode::ReadOnly);
+        for (const auto& o : settings.observables) {
+            tapsim::Statement s(db, "SELECT settings FROM analysis_settings WHERE observable = ?");
+            s.bind(1, o);
+            if (!s.step() || s.text(0) != settings.settingsOf(o))
+                throw tapsim::InputError(runPath + ": observable " + o + " is not analysed with the settings of " +
+                                         scenePath + "; run `analyse` (make analyses) first");
+        }
+    }
+
+    nlohmann::json record = {{"format", kArchiveFormat},
+                             {"scene_name", std::filesystem::path(scenePath).stem().string()},
+                             {"source", std::filesystem::path(runPath).filename().string()},
+                             {"last_tap", run.lastTap()},
+                             {"results_digest", run.resultsDigest()},
+                             {"analysis_digest", tapsim::analysisDigest(runPath, settings.observables)},
+                             {"analysis", scene.analysis},
+                             {"histogram_taps", histogramList},
+                             {"position_taps", positionList}};
+
+    const std::string tmp = out + ".tmp";
+    std::filesystem::remove(tmp);
+    {
+        tapsim::Database db(tmp, tapsim::Database::Mode::Create);
+        tapsim::Statement attach(db, "ATTACH DATABASE ? AS src");
+        attach.bind(1, runPath);
+        attach.step();
+        record["cpu_seconds"] = totalCpuSeconds(db, "src");
+        db.exec("BEGIN");
+        db.exec("CREATE TABLE main.run (key TEXT PRIMARY KEY, value TEXT NOT NULL) WITHOUT ROWID");
+        db.exec("INSERT INTO main.run SELECT key, value FROM src.run ORDER BY key");
+        tapsim::Statement r(db, "INSERT INTO main.run VALUES ('archive', ?)");
+        r.bind(1, tapsim::canonicalJson(record));
+        r.step();
+        for (const auto& a : kArchived) {
+            if (!hasTable(db, "src", a.table) || !asked(a.table, settings.observables)) continue;
+            const auto cols = archivedColumns(db, "src", a);
+            db.exec(createStatement(a.table, cols));
+            const bool settingsTable = std::string(a.table) == "analysis_settings";
+            db.exec("INSERT INTO main." + std::string(a.table) + " " +
+                    selectRows(a, cols, "src", histogramTaps, positionTaps,
+                               settingsTable ? observableCondition(settings.observables) : ""));
+        }
+        db.exec("COMMIT");
+        db.exec("DETACH DATABASE src");
+    }
+    std::filesystem::rename(tmp, out);
+    return 0;
+}
+
+nlohmann::json recordOf(const std::string& entryPath) {
+    const tapsim::RunFile entry(entryPath);
+    if (entry.archiveRecord().empty())
+        throw tapsim::InputError(entryPath + ": is a run file, not an archive entry (run key \"archive\" missing)");
+    return nlohmann::json::parse(entry.archiveRecord());
+}
+
+int scene(tapsim::CommandLine& cl) {
+    if (cl.positional().size() != 2) throw tapsim::InputError("archive scene: expected one entry (see --help)");
+    const std::string entryPath = cl.positional()[1], out = cl.required("out");
+    cl.finish();
+    const auto record = recordOf(entryPath);
+    const tapsim::RunFile entry(entryPath);
+    nlohmann::json s = entry.scene().simulation;
+    s["analysis"] = record.at("analysis");
+    tapsim::writeFileAtomically(out, s.dump(2) + "\n");
+    return 0;
+}
+
+// SHA-256 of the archived rows of every table (timings excepted: they are
+// not results) with tap <= lastTap, plus the run table without the record.
+std::string rowsDigest(tapsim::Database& db, const std::string& schema, const std::string& reference,
+                       const nlohmann::json& record, int lastTap, std::string& tables) {
+    const std::string histogramTaps = tapCondition(record.at("histogram_taps"), "histogram_taps");
+    const std::string positionTaps = tapCondition(record.at("position_taps"), "position_taps");
+    tapsim::Sha256 h;
+    {
+        tapsim::Statement s(db, "SELECT key, value FROM " + schema + ".run WHERE key <> 'archive' ORDER BY key");
+        tapsim::hashRows(h, s.get());
+    }
+    for (const auto& a : kArchived) {
+        if (std::string(a.table) == "timings" || !hasTable(db, reference, a.table)) continue;
+        const auto cols = archivedColumns(db, reference, a);
+        // Up to the run's last tap, and for tables that end before it (mobility
+        // at t needs t + 1) up to the last row the run has.
+        const std::string upTo = hasTapColumn(cols) ? "tap <= " + std::to_string(lastTap) +
+                                                          " AND tap <= (SELECT max(tap) FROM run." + a.table + ")"
+                                                    : "";
+        h.update(std::string(a.table) + '\0');
+        tapsim::Statement s(db, selectRows(a, cols, schema, histogramTaps, positionTaps, upTo));
+        tapsim::hashRows(h, s.get());
+        tables += (tables.empty() ? "" : ", ") + std::string(a.table);
+    }
+    return h.hexDigest();
+}
+
+int compare(tapsim::CommandLine& cl) {
+    if (cl.positional().size() != 3)
+        throw tapsim::InputError("archive compare: expected an entry and a run file (see --help)");
+    const std::string entryPath = cl.positional()[1], runPath = cl.positional()[2];
+    cl.finish();
+    const auto record = recordOf(entryPath);
+    const tapsim::RunFile run(runPath);
+    if (!run.archiveRecord().empty()) throw tapsim::InputError(runPath + ": is an archive entry, not a run");
+    const int lastTap = run.lastTap();
+    if (lastTap > record.at("last_tap").get<int>())
+        throw tapsim::InputError(runPath + ": has more taps than " + entryPath);
+
+    tapsim::Database db(entryPath, tapsim::Database::Mode::ReadOnly);
+    tapsim::Statement attach(db, "ATTACH DATABASE ? AS run");
+    attach.bind(1, runPath);
+    attach.step();
+    for (const auto& a : kArchived)
+        if (hasTable(db, "main", a.table) && !hasTable(db, "run", a.table))
+            throw tapsim::InputError(runPath + ": has no table " + a.table + " (analyse it with the entry's scene)");
+    std::string tables, ignored;
+    const bool rowsEqual =
+        rowsDigest(db, "main", "main", record, lastTap, tables) == rowsDigest(db, "run", "main", record, lastTap, ignored);
+    std::cout << entryPath << " vs " << runPath << " (taps -1.." << lastTap << "; " << tables << "): "
+              << (rowsEqual ? "every archived value identical" : "archived values DIFFER");
+    bool equal = rowsEqual;
+    if (lastTap == record.at("last_tap").get<int>()) {
+        const bool results = run.resultsDigest() == record.at("results_digest").get<std::string>();
+        const auto observables = tapsim::readAnalysisSettings(record.at("analysis"), entryPath).observables;
+        const bool analysis =
+            tapsim::analysisDigest(runPath, observables) == record.at("analysis_digest").get<std::string>();
+        std::cout << "; results digest " << (results ? "identical" : "DIFFERS") << "; analysis digest "
+                  << (analysis ? "identical" : "DIFFERS");
+        equal = equal && results && analysis;
+    }
+    std::cout << "\n";
+    return equal ? 0 : 1;
+}
+
+int metadata(tapsim::CommandLine& cl) {
+    const std::string outDir = cl.required("out-dir"), commit = cl.required("commit"),
+                      entriesDir = cl.required("entries");
+    cl.finish();
+    std::vector<tapsim::EntrySummary> entries;
+    for (std::size_t k = 1; k < cl.positional().size(); ++k) {
+        const std::string path = cl.positional()[k];
+        const auto record = recordOf(path);
+        const tapsim::RunFile entry(path);
+        tapsim::EntrySummary e;
+        e.name = std::filesystem::path(path).filename().string() + ".xz";
+        e.compressedPath = (std::filesystem::path(entriesDir) / e.name).string();
+        e.sceneName = record.at("scene_name");
+        e.runIndex = entry.runIndex();
+        e.seed = entry.seed();
+        e.sceneSeed = entry.scene().seed;
+        e.lastTap = record.at("last_tap");
+        e.cpuSeconds = record.at("cpu_seconds");
+        e.resultsDigest = record.at("results_digest");
+        e.modelVersion = entry.modelVersion();
+        entries.push_back(e);
+    }
+    if (entries.empty()) throw tapsim::InputError("archive metadata: expected entries (see --help)");
+    tapsim::writeDatasetMetadata(outDir, commit, entries);
+    return 0;
+}
+}  // namespace
+
+int main(int argc, char** argv) {
+    return tapsim::runMain("archive", [&] {
+        tapsim::CommandLine cl(argc, argv, kHelp);
+        const std::string verb = cl.positional().empty() ? "" : cl.positional()[0];
+        if (verb == "pack") return pack(cl);
+        if (verb == "scene") return scene(cl);
+        if (verb == "compare") return compare(cl);
+        if (verb == "metadata") return metadata(cl);
+        throw tapsim::InputError("expected pack, scene, compare or metadata (see --help), got \"" + verb + "\"");
+    });
+}
