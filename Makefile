@@ -10,7 +10,7 @@ BUILD ?= build
 JOBS  ?= 2
 DEBIAN_PACKAGES := cmake g++ make libeigen3-dev libcgal-dev libgsl-dev \
                    nlohmann-json3-dev libsqlite3-dev doctest-dev gnuplot-nox \
-                   libmpfr-dev sqlite3
+                   libmpfr-dev sqlite3 xz-utils
 
 .PHONY: all deps build test bench figures runs analyses clean
 
@@ -21,6 +21,12 @@ LAUNCH     ?=
 BIN        := $(BUILD)/bin
 PLAN_DIR   ?= $(BUILD)/plan/$(SCALE)
 PLAN       := $(PLAN_DIR)/plan.mk
+# The archive (data/archive/README.md) holds the paper scale; runs it holds
+# are read from it, the others are simulated.
+ARCHIVE_DIR_paper := data/archive
+ARCHIVE_DIR       ?= $(ARCHIVE_DIR_$(SCALE))
+ARCHIVE_UNPACKED  ?= $(BUILD)/archive/$(SCALE)
+ARCHIVE_WORK      ?= $(BUILD)/archive-work/$(SCALE)
 
 all: build
 
@@ -62,22 +68,25 @@ bench-analyse: build
 # reruns follow content, never timestamps. Binaries are order-only
 # prerequisites: rebuilding them reruns nothing unless the model version
 # (part of every name) changes.
-ifneq ($(filter runs analyses fig% figures clean-figures report,$(MAKECMDGOALS)),)
+ifneq ($(filter runs analyses fig% figures clean-figures report archive archive-entries verify verify-%,$(MAKECMDGOALS)),)
 include $(PLAN)
 include figures/figures.mk
 endif
 
 SIMULATION_TOOLS := $(BIN)/settle $(BIN)/tap
 ANALYSIS_TOOLS   := $(BIN)/analyse
+ARCHIVE_TOOLS    := $(BIN)/archive
 
 # Tools are built (by the phony `build`) before any rule uses them; rules
 # name them as order-only prerequisites.
 $(BIN)/%: build ;
 
-# The plan is remade when a scene or what names the files changes.
-$(PLAN): $(wildcard $(SCENES_DIR)/*.json) stages/plan/main.cpp engine/ModelVersion.h
+# The plan is remade when a scene, what names the files or the archive changes.
+$(PLAN): $(wildcard $(SCENES_DIR)/*.json) stages/plan/main.cpp engine/ModelVersion.h \
+         $(if $(ARCHIVE_DIR),$(wildcard $(ARCHIVE_DIR)/SHA256SUMS))
 	@$(MAKE) --no-print-directory build
-	@$(BIN)/plan --scale $(SCALE) --scenes $(SCENES_DIR) --out-dir $(PLAN_DIR) --runs-dir $(RUNS_DIR)
+	@$(BIN)/plan --scale $(SCALE) --scenes $(SCENES_DIR) --out-dir $(PLAN_DIR) --runs-dir $(RUNS_DIR) \
+	   $(if $(ARCHIVE_DIR),--archive-dir $(ARCHIVE_DIR))
 
 # simulate(scene file, run index, run file, label): settle once, tap to the
 # end (resuming a killed run from its last complete tap), then publish the
@@ -109,6 +118,61 @@ runs: $(PLANNED_RUNS)
 
 analyses: $(PLANNED_ANALYSES)
 	@echo "analyses: all $(words $(PLANNED_ANALYSES)) runs of SCALE=$(SCALE) are analysed"
+
+# ---- the archive (data/archive/README.md) ------------------------------------
+comma := ,
+space := $(subst ,, )
+tap_list = $(subst $(space),$(comma),$(strip $(1)))
+
+# unpack(entry.db.xz, file): an archive entry, ready for the figure tools.
+define unpack
+	@mkdir -p $(dir $(2))
+	@xz -dc $(1) > $(2).tmp && mv $(2).tmp $(2)
+endef
+
+# pack_run(scene file, run file, entry, scene variable, run index, label): the
+# archive entry of an analysed run, with the pore histograms and positions at
+# the taps the figures read (figures/figures.mk, ARCHIVE_HISTOGRAMS_<scene>,
+# ARCHIVE_POSITIONS_<scene>_<run>), compressed into the archive.
+define pack_run
+	@mkdir -p $(dir $(3)) $(ARCHIVE_DIR)/runs
+	@echo "archive  $(6)"
+	@$(BIN)/archive pack $(2) --scene $(1) --out $(3) --histogram-taps '$(call tap_list,$(ARCHIVE_HISTOGRAMS_$(4)))' \
+	   --position-taps '$(call tap_list,$(ARCHIVE_POSITIONS_$(4)_$(5)))'
+	@xz -9e -T1 -c $(3) > $(ARCHIVE_DIR)/runs/$(notdir $(3)).xz.tmp && mv $(ARCHIVE_DIR)/runs/$(notdir $(3)).xz.tmp $(ARCHIVE_DIR)/runs/$(notdir $(3)).xz
+endef
+
+# verify_run(entry.db.xz, run index, taps, label): re-simulate a run from its
+# archived scene and seed up to `taps`, analyse it, compare bit for bit.
+define verify_run
+	@d=$(BUILD)/verify/$(notdir $(1)); rm -rf $$d && mkdir -p $$d && xz -dc $(1) > $$d/entry.db && \
+	 $(BIN)/archive scene $$d/entry.db --out $$d/scene.json && \
+	 $(BIN)/settle --scene $$d/scene.json --run $(2) --out $$d/run.db && $(BIN)/tap $$d/run.db --until $(3) && \
+	 $(BIN)/analyse $$d/run.db --scene $$d/scene.json && \
+	 if r=$$($(BIN)/archive compare $$d/entry.db $$d/run.db); then echo "verify   $(4), taps 0..$(3): $${r#*): }"; \
+	 rm -rf $$d; else echo "verify   $(4), taps 0..$(3): $$r" >&2; exit 1; fi
+endef
+
+.PHONY: archive archive-entries verify
+archive:
+	@test -n "$(ARCHIVE_DIR)" || { echo "make archive: SCALE=$(SCALE) has no archive; the archive ($(ARCHIVE_DIR_paper)) holds SCALE=paper" >&2; exit 2; }
+	@rm -rf $(ARCHIVE_WORK)
+	@$(MAKE) --no-print-directory archive-entries
+	@for f in $(ARCHIVE_DIR)/runs/*.db.xz; do [ -e "$$f" ] || continue; case " $(notdir $(PLANNED_ENTRIES)) " in \
+	   *" $$(basename $$f .xz) "*) ;; *) echo "archive  removing $$f (no longer planned)"; rm -f $$f;; esac; done
+	@rm -rf $(ARCHIVE_DIR)/scenes && mkdir -p $(ARCHIVE_DIR)/scenes && \
+	 for s in $(PLANNED_SCENES); do cp $(PLAN_DIR)/$$s.json $(ARCHIVE_DIR)/scenes/; done
+	@$(BIN)/archive metadata --out-dir $(ARCHIVE_DIR) --entries $(ARCHIVE_DIR)/runs \
+	   --commit "$$(git describe --always --dirty 2>/dev/null || echo unknown)" $(PLANNED_ENTRIES)
+	@cd $(ARCHIVE_DIR) && find . -type f ! -name SHA256SUMS ! -name '*.tmp' | sed 's|^\./||' | LC_ALL=C sort | \
+	   xargs sha256sum > SHA256SUMS.tmp && mv SHA256SUMS.tmp SHA256SUMS
+	@echo "archive: $(words $(PLANNED_ENTRIES)) runs in $(ARCHIVE_DIR), $$(du -sb $(ARCHIVE_DIR) | cut -f1) bytes; largest file $$(find $(ARCHIVE_DIR) -type f -printf '%s\n' | sort -n | tail -1) bytes"
+archive-entries: $(PLANNED_ENTRIES)
+
+verify: $(if $(filter all,$(VERIFY)),$(VERIFY_ALL),$(VERIFY_SAMPLE))
+	@test "$(ARCHIVED_RUNS)" -gt 0 || { echo "make verify: no archived runs for SCALE=$(SCALE) in '$(ARCHIVE_DIR)'" >&2; exit 2; }
+	@cd $(ARCHIVE_DIR) && sha256sum -c --quiet SHA256SUMS && echo "verify: SHA256SUMS of $(ARCHIVE_DIR) match"
+	@echo "verify: $(words $^) archived runs re-simulated from their seeds, every archived value identical"
 
 clean:
 	rm -rf $(BUILD)

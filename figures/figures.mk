@@ -17,8 +17,9 @@ runs_of = $(RUNS_$(call var,$(1)))
 analysed = $(foreach s,$(1),$(ANALYSED_$(call var,$(s))))
 # A fitted value for gnuplot, NaN where the fit did not converge.
 param = $$($(FIT) param $(1) $(2) 2>/dev/null || echo NaN)
-# blocks(out, files): the files as gnuplot index blocks, each headed by its name.
-blocks = for f in $(2); do echo "\# $$f"; cat $$f; printf '\n\n'; done > $(1).tmp && mv $(1).tmp $(1)
+# blocks(out, files): the files as gnuplot index blocks, each headed by its name
+# (relative to FIG_WORK, so that the data file does not depend on where it was made).
+blocks = for f in $(2); do echo "\# $${f\#$(FIG_WORK)/}"; cat $$f; printf '\n\n'; done > $(1).tmp && mv $(1).tmp $(1)
 # figure(N, title): the progress line of a figure
 announce = echo "figure $(1): $(2)"
 
@@ -136,10 +137,13 @@ $(FIG_OUT)/fig6.png: $(call analysed,A-xi0.1) figures/fig6.gp $(FIGURE_SOURCES) 
 	@mkdir -p $(FIG_OUT)
 	@$(BIN)/archtrack --taps $(shell echo $(FIG6_TAPS) | tr ' ' ,) --out $(FIG_OUT)/fig6.tsv $(firstword $(call runs_of,A-xi0.1))
 	@gnuplot -e "data='$(FIG_OUT)/fig6.tsv'; out='$(FIG_OUT)/fig6'; taps='$(FIG6_TAPS)'" figures/fig6.gp
+# What the archive keeps for each figure (the Makefile's pack_run): here the
+# positions and arches of the first run at the drawn taps.
+ARCHIVE_POSITIONS_A_xi0_1_0 := $(FIG6_TAPS)
 
 # ---- Figures 7 and 8 --------------------------------------------------------
 # The steady state of a scene: its last fifth of taps.
-steady = $$(( $(TAPS_$(call var,$(1))) * 4 / 5 )):$(TAPS_$(call var,$(1)))
+steady = $(if $(TAPS_$(call var,$(1))),$(shell echo $$(( $(TAPS_$(call var,$(1))) * 4 / 5 ))):$(TAPS_$(call var,$(1))))
 # pore_histogram(runs, taps, out): the mean bulk-triangle count per bin of v over runs and taps
 pore_histogram = $(COLLECT) --table analysis_pore_histogram --x v_lo --y count --where tap=$(2) --mean --out $(3) $(1)
 # pooled_v0(mean histogram, label): the maximum-likelihood tail constant of
@@ -161,6 +165,7 @@ $(FIG_OUT)/fig7.png: $(call analysed,$(foreach x,$(FIG7_A),A-xi$(x))) figures/fi
 	   > $(FIG_WORK)/fig7/v0.tsv
 	@$(call blocks,$(FIG_OUT)/fig7.tsv,$(foreach x,$(FIG7_A),$(FIG_WORK)/fig7/$(x).tsv) $(FIG_WORK)/fig7/v0.tsv)
 	@gnuplot -e "data='$(FIG_OUT)/fig7.tsv'; out='$(FIG_OUT)/fig7'; labels='$(FIG7_A)'" figures/fig7.gp
+$(foreach x,$(FIG7_A),$(eval ARCHIVE_HISTOGRAMS_A_xi$(x) += $(call steady,A-xi$(x))))
 
 FIG8_TAPS := 5 10 20 30 40 100
 fig8_taps = $(foreach t,$(FIG8_TAPS),$(if $(shell [ $(t) -le $(TAPS_A_xi3) ] && echo y),$(t)))
@@ -173,6 +178,9 @@ $(FIG_OUT)/fig8.png: $(call analysed,A-xi3) figures/fig8.gp $(FIGURE_SOURCES) | 
 	   done; } > $(FIG_WORK)/fig8/v0.tsv
 	@$(call blocks,$(FIG_OUT)/fig8.tsv,$(foreach t,$(fig8_taps),$(FIG_WORK)/fig8/$(t).tsv) $(FIG_WORK)/fig8/v0.tsv)
 	@gnuplot -e "data='$(FIG_OUT)/fig8.tsv'; out='$(FIG_OUT)/fig8'; labels='$(fig8_taps)'" figures/fig8.gp
+# Every tap up to 100 (the curves, and Fig. 11's A2, found there) and every
+# 5th (the inset).
+ARCHIVE_HISTOGRAMS_A_xi3 += 0:100 0:$(TAPS_A_xi3):5
 
 # ---- Figures 9, 10, 11: the memory effect -----------------------------------
 # For each switch the equal-density states: A1, the switched runs at t_w = 30;
@@ -213,6 +221,7 @@ $(FIG_OUT)/fig11.png: $(MEMORY)/states.stamp figures/fig11.gp $(FIGURE_SOURCES)
 	   else $(call pore_histogram,$(call runs_of,A-xi3),$$a2,$(FIG_WORK)/fig11/A2.tsv); fi
 	@$(call blocks,$(FIG_OUT)/fig11.tsv,$(FIG_WORK)/fig11/A1.tsv $(FIG_WORK)/fig11/A2.tsv)
 	@gnuplot -e "data='$(FIG_OUT)/fig11.tsv'; out='$(FIG_OUT)/fig11'; a2='$(A2_TAP)'" figures/fig11.gp
+ARCHIVE_HISTOGRAMS_A_switch_0_5_to_3 += 30
 
 # ---- the shared rho(t) fits -------------------------------------------------
 $(foreach s,$(sort $(FIG1_SCENES) $(FIG2_SCENES) $(FIG3_SCENES)),$(eval $(call series_rule,$(s))))

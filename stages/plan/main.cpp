@@ -25,6 +25,7 @@
 
 namespace {
 const char* kHelp = R"(usage: plan --scale smoke|quick|paper --scenes DIR --out-dir DIR --runs-dir DIR
+            [--archive-dir DIR]
 
 Reads every DIR/*.json scene file, applies its "scales" patch for SCALE,
 checks the result as a scene, writes it to OUT_DIR/<name>.json and writes
@@ -37,10 +38,26 @@ RUNS_DIR/<hash>.<analysis hash>.analysed (named by the analysis version and
 the scene's analysis settings) with a rule that calls the `analyse_run`
 macro. Files that exist are up to date by their names alone.
 
-  --scale NAME     smoke, quick or paper
-  --scenes DIR     folder of scene files (data/scenes)
-  --out-dir DIR    where the scale's scenes and plan.mk go
-  --runs-dir DIR   where run files live (data/runs)
+With --archive-dir, a run whose archive entry ARCHIVE_DIR/runs/<hash>.<analysis
+hash>.db.xz exists is read by the figures from that entry (unpacked by the
+`unpack` macro to $(ARCHIVE_UNPACKED)/<hash>.<analysis hash>.db) instead of
+being simulated; every run also gets a rule packing its entry
+$(ARCHIVE_WORK)/<hash>.<analysis hash>.db (`pack_run` macro, for `make
+archive`) and, if archived, a target verify-<hash> (`verify_run` macro).
+
+Variables per scene (VAR: the scene name with every other character than
+letters and digits as _): SCENE_VAR, TAPS_VAR, RUNS_VAR (the files the
+figures read), ANALYSED_VAR (what they wait for), ENTRIES_VAR; and
+PLANNED_SCENES, PLANNED_RUNS, PLANNED_ANALYSES (simulated run files and
+their stamps), PLANNED_ENTRIES, ARCHIVED_RUNS, VERIFY_SAMPLE (the first run
+of each archived scene, re-simulated up to the scene's smoke-scale taps) and
+VERIFY_ALL (every archived run in full).
+
+  --scale NAME       smoke, quick or paper
+  --scenes DIR       folder of scene files (data/scenes)
+  --out-dir DIR      where the scale's scenes and plan.mk go
+  --runs-dir DIR     where run files live (data/runs)
+  --archive-dir DIR  the archive of this scale (data/archive for paper)
 
 Exit status: 0 done; 2 a scene file is wrong (the message names file and key).
 )";
@@ -75,6 +92,7 @@ int main(int argc, char** argv) {
         const std::string scale = cl.required("scale");
         const std::filesystem::path scenes = cl.required("scenes"), outDir = cl.required("out-dir"),
                                     runsDir = cl.required("runs-dir");
+        const std::string archiveDir = cl.option("archive-dir", "");
         cl.finish();
         if (scale != "smoke" && scale != "quick" && scale != "paper")
             throw tapsim::InputError("option --scale: expected smoke, quick or paper, got \"" + scale + "\"");
@@ -94,6 +112,7 @@ int main(int argc, char** argv) {
             std::string name;
             std::filesystem::path file;
             tapsim::Scene scene;
+            int smokeTaps;  // the taps of the smoke scale: how far `make verify` re-simulates a sample
         };
         std::vector<Planned> planned;
         int total = 0;
@@ -105,44 +124,73 @@ int main(int argc, char** argv) {
                 throw tapsim::InputError(f.string() + ": scales." + scale +
                                          ": missing (every scene file gives a patch per scale)");
             const auto patch = j["scales"][scale];
+            const auto smoke = j["scales"].value("smoke", nlohmann::json::object());
             j.erase("scales");
             j.merge_patch(patch);
             const std::string text = j.dump(2) + "\n";
-            Planned p{f.stem().string(), outDir / (f.stem().string() + ".json"), tapsim::parseScene(text, where)};
+            Planned p{f.stem().string(), outDir / (f.stem().string() + ".json"), tapsim::parseScene(text, where), 0};
+            p.smokeTaps = std::min(p.scene.taps, smoke.value("taps", p.scene.taps));
             tapsim::readAnalysisSettings(p.scene.analysis, where);  // refuse bad settings now, not mid-way
             if (!std::filesystem::exists(p.file) || tapsim::readWholeFile(p.file.string()) != text)
                 tapsim::writeFileAtomically(p.file.string(), text);
             total += p.scene.runs;
             planned.push_back(std::move(p));
         }
-        std::string allScenes, allRuns, allStamps;
-        int k = 0;  // runs are numbered k/total in the progress lines
-        for (const auto& [name, sceneFile, scene] : planned) {
+        std::string allScenes, allRuns, allStamps, allEntries, sample, all;
+        int k = 0, archived = 0;  // runs are numbered k/total in the progress lines
+        for (const auto& [name, sceneFile, scene, smokeTaps] : planned) {
             const std::string var = makeName(name);
             mk << "# " << name << ": " << scene.description << "\n" << "SCENE_" << var << " := " << sceneFile.string()
                << "\nTAPS_" << var << " := " << scene.taps << "\n";
-            std::ostringstream runList, stampList, rules;
+            std::ostringstream inputs, ready, entries, rules;
             for (int r = 0; r < scene.runs; ++r) {
-                const std::string hash = runHash(scene, r);
+                const std::string hash = runHash(scene, r), entry = hash + "." + analysisHash(hash, scene);
                 const std::string run = (runsDir / (hash + ".db")).string();
-                const std::string stamp = (runsDir / (hash + "." + analysisHash(hash, scene) + ".analysed")).string();
-                runList << " \\\n  " << run;
-                stampList << " \\\n  " << stamp;
+                const std::string stamp = (runsDir / (entry + ".analysed")).string();
                 const std::string label = "[" + std::to_string(++k) + "/" + std::to_string(total) + "] " + name +
                                           " run " + std::to_string(r + 1) + "/" + std::to_string(scene.runs);
                 rules << run << ": | $(SIMULATION_TOOLS)\n\t$(call simulate," << sceneFile.string() << "," << r
                       << ",$@," << label << ")\n"
                       << stamp << ": | " << run << " $(ANALYSIS_TOOLS)\n\t$(call analyse_run," << sceneFile.string()
                       << "," << run << ",$@," << label << ")\n";
+                allRuns += " \\\n  " + run;
+                allStamps += " \\\n  " + stamp;
+                if (archiveDir.empty()) {
+                    inputs << " \\\n  " << run;
+                    ready << " \\\n  " << stamp;
+                    continue;
+                }
+                const std::string work = "$(ARCHIVE_WORK)/" + entry + ".db";
+                entries << " \\\n  " << work;
+                rules << work << ": | " << stamp << " $(ARCHIVE_TOOLS)\n\t$(call pack_run," << sceneFile.string()
+                      << "," << run << ",$@," << var << "," << r << "," << label << ")\n";
+                const std::string xz = (std::filesystem::path(archiveDir) / "runs" / (entry + ".db.xz")).string();
+                if (!std::filesystem::exists(xz)) {
+                    inputs << " \\\n  " << run;
+                    ready << " \\\n  " << stamp;
+                    continue;
+                }
+                ++archived;
+                const std::string unpacked = "$(ARCHIVE_UNPACKED)/" + entry + ".db";
+                inputs << " \\\n  " << unpacked;
+                ready << " \\\n  " << unpacked;
+                rules << unpacked << ": " << xz << "\n\t$(call unpack,$<,$@)\n"
+                      << "verify-" << hash << ": " << xz << " | $(SIMULATION_TOOLS) $(ANALYSIS_TOOLS) $(ARCHIVE_TOOLS)"
+                      << "\n\t$(call verify_run," << xz << "," << r << ",$(VERIFY_TAPS_" << hash << ")," << label
+                      << ")\n";
+                all += " verify-" + hash;
+                mk << "VERIFY_TAPS_" << hash << " = $(if $(filter all,$(VERIFY)),"
+                   << scene.taps << "," << smokeTaps << ")\n";
+                if (r == 0) sample += " verify-" + hash;
             }
-            mk << "RUNS_" << var << " :=" << runList.str() << "\nANALYSED_" << var << " :=" << stampList.str()
-               << "\n" << rules.str() << "\n";
+            mk << "RUNS_" << var << " :=" << inputs.str() << "\nANALYSED_" << var << " :=" << ready.str()
+               << "\nENTRIES_" << var << " :=" << entries.str() << "\n" << rules.str() << "\n";
             allScenes += " " + name;
-            allRuns += " $(RUNS_" + var + ")";
-            allStamps += " $(ANALYSED_" + var + ")";
+            allEntries += " $(ENTRIES_" + var + ")";
         }
         mk << "PLANNED_SCENES :=" << allScenes << "\nPLANNED_RUNS :=" << allRuns << "\nPLANNED_ANALYSES :="
-           << allStamps << "\n";
+           << allStamps << "\nPLANNED_ENTRIES :=" << allEntries << "\nARCHIVED_RUNS := " << archived
+           << "\nVERIFY_SAMPLE :=" << sample << "\nVERIFY_ALL :=" << all << "\n.PHONY:" << all << "\n";
         tapsim::writeFileAtomically((outDir / "plan.mk").string(), mk.str());
         return 0;
     });
