@@ -24,6 +24,10 @@ target_link_libraries(engine_bench PRIVATE tapsim_cli)
 add_test(NAME pipeline_dag COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/pipeline/dag_test.sh ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR})
 add_test(NAME pipeline_smoke_figures
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/pipeline/smoke_figures.sh ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR})
+# The archive round trip: make archive, figures from the archive alone, make
+# verify, a changed value found, a changed scene re-simulated.
+add_test(NAME pipeline_archive
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/pipeline/archive_test.sh ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR})
 # The pipeline through a one-node Slurm cluster of its own (tests/pipeline/slurm_test.sh);
 # skipped, with the reason, where slurm-wlm and munge are not installed
 # (tests/pipeline/slurm_setup.sh installs them; CI does).
