@@ -116,7 +116,13 @@ void setParameters(FitReport& r, const std::vector<std::string>& names,
 constexpr double alphaMin = 0.02;
 constexpr double alphaMax = 0.9999;
 constexpr double alphaAtOne = 0.9995;  // above: refit with alpha = 1 (exponential law)
-constexpr double kFitTolerance = 1e-10;  // of the Mittag-Leffler evaluations inside fits
+// Relative tolerance of the Mittag-Leffler evaluations inside fits. An error
+// of 1e-7 in the kernel moves rho by (rho_inf - rho_0) 1e-7 ~ 1e-8, four
+// orders below the standard error of a mean rho(t) (~1e-4 with 80 runs).
+// 1e-10 gave the same fitted tau, alpha, rho_inf to 6 digits on every
+// quick-scale scene at 30-300 times the cost (the adaptive real integral
+// for alpha > 0.9 at large (t/tau)^alpha).
+constexpr double kFitTolerance = 1e-7;
 
 struct Kernel {
     double value, dLogTau, dShape;  // K, dK/dlog(tau), dK/dshape
