@@ -274,7 +274,7 @@ $(ERRORS)/thresholds.tsv: $(call analysed,$(ETR_SCENES)) | $(FIGURE_TOOLS)
 REPORT_SCENES := $(sort $(FIG1_SCENES) $(FIG2_SCENES) $(FIG3_SCENES))
 .PHONY: report
 report: $(REPORT)
-$(REPORT): $(FIGURES) $(ERRORS)/runs.tsv $(FIG_OUT)/errors.png $(ERRORS)/thresholds.tsv | $(BIN)/report
+$(REPORT): $(FIGURES) $(ERRORS)/runs.tsv $(FIG_OUT)/errors.png $(ERRORS)/thresholds.tsv paper/choices.md | $(BIN)/report
 	@echo "report: $@"
 	@mkdir -p $(dir $@)
 	@$(BIN)/report --scale $(SCALE) --out $@ --figures $(FIG_OUT) --fits $(SERIES) \
@@ -283,4 +283,7 @@ $(REPORT): $(FIGURES) $(ERRORS)/runs.tsv $(FIG_OUT)/errors.png $(ERRORS)/thresho
 	   --tsv "The engine's trade: stopping thresholds E_tr against rho and cost (grains A, 3 %)=$(ERRORS)/thresholds.tsv" \
 	   --tsv "Steady-state tail constant v0_pore of P(v) (grains A, Fig. 7; maximum likelihood over the bulk triangles with v >= $(TAIL_FROM) of the runs and the last fifth of taps)=$(FIG_WORK)/fig7/v0.tsv" \
 	   $(foreach f,$(wildcard $(FIG_WORK)/fig2/*.power.json $(SERIES)/*.mu.json),--extra $(f)) \
+	   --provenance "source commit=$$(git describe --always --dirty 2>/dev/null || echo unknown)" \
+	   $(if $(wildcard $(ARCHIVE_DIR)/SHA256SUMS),--provenance "archive=$(ARCHIVE_DIR): $(ARCHIVED_RUNS) of $(words $(PLANNED_RUNS)) runs read from it; SHA-256 of its SHA256SUMS $$(sha256sum $(ARCHIVE_DIR)/SHA256SUMS | cut -c1-64)") \
+	   --include paper/choices.md \
 	   $(foreach s,$(REPORT_SCENES),--scene $(s) $(call runs_of,$(s)))

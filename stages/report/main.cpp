@@ -21,6 +21,7 @@
 namespace {
 const char* kHelp = R"(usage: report --scale S --out FILE.md --figures DIR --fits DIR [--extra FIT.json...]
               [--tsv 'TITLE=FILE.tsv'...] [--image 'TITLE=FILE.png'...]
+              [--provenance 'WHAT=VALUE'...] [--include FILE.md...]
               --scene NAME RUN.db... [--scene NAME RUN.db...]
 
 Writes FILE.md (whole, then renamed): the figures DIR/figN.png embedded, and
@@ -29,7 +30,10 @@ DIR/NAME.ml.json (rho_inf, rho_0, tau, alpha with standard errors and
 bootstrap errors), the number of runs, their taps and the CPU time the runs
 cost (sum of the run files' timings); then each --extra fit (power laws, the
 mobility fits: every parameter with its error); then each --tsv as a
-Markdown table and each --image embedded, under its title.
+Markdown table and each --image embedded, under its title; a list of the
+--provenance items (commit, archive checksum, ...); each --include file
+verbatim (hand-written sections, such as where our choices differ from the
+study's).
 
 Exit status: 0 done; 2 bad input.
 )";
@@ -75,7 +79,8 @@ int main(int argc, char** argv) {
         // --scene and --extra repeat, so they are read here, not by CommandLine
         std::vector<SceneRuns> scenes;
         std::vector<std::string> extras, rest{argv[0]};
-        std::vector<std::pair<std::string, std::string>> tables, images;  // title, file
+        std::vector<std::pair<std::string, std::string>> tables, images, provenance;  // title, file or value
+        std::vector<std::string> includes;
         auto titled = [](const std::string& arg, const char* option) {
             const auto eq = arg.rfind('=');  // the title may hold '=', the file name does not
             if (eq == std::string::npos)
@@ -92,6 +97,10 @@ int main(int argc, char** argv) {
                 tables.push_back(titled(argv[++i], "--tsv"));
             } else if (a == "--image" && i + 1 < argc) {
                 images.push_back(titled(argv[++i], "--image"));
+            } else if (a == "--provenance" && i + 1 < argc) {
+                provenance.push_back(titled(argv[++i], "--provenance"));
+            } else if (a == "--include" && i + 1 < argc) {
+                includes.push_back(argv[++i]);
             } else if (a.rfind("--", 0) == 0) {
                 rest.push_back(a);  // an option of CommandLine, with its value
                 if (a.find('=') == std::string::npos && a != "--help" && i + 1 < argc) rest.push_back(argv[++i]);
@@ -185,6 +194,12 @@ int main(int argc, char** argv) {
         for (const auto& [title, file] : images)
             md << "## " << title << "\n\n![" << title << "](" << std::filesystem::relative(file, dir).string()
                << ")\n\n";
+        if (!provenance.empty()) {
+            md << "## Provenance\n\n";
+            for (const auto& [what, value] : provenance) md << "- " << what << ": `" << value << "`\n";
+            md << "\n";
+        }
+        for (const auto& f : includes) md << tapsim::readWholeFile(f) << "\n";
         md << "## Figures\n\n";
         for (int n = 1; n <= 11; ++n) {
             const auto png = figures / ("fig" + std::to_string(n) + ".png");
