@@ -28,6 +28,10 @@ add_test(NAME pipeline_smoke_figures
 # verify, a changed value found, a changed scene re-simulated.
 add_test(NAME pipeline_archive
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/pipeline/archive_test.sh ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR})
+# The committed paper-scale figures against the archive (skipped without one).
+add_test(NAME pipeline_paper_figures
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/pipeline/paper_figures_test.sh ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR})
+set_tests_properties(pipeline_paper_figures PROPERTIES SKIP_RETURN_CODE 77)
 # The pipeline through a one-node Slurm cluster of its own (tests/pipeline/slurm_test.sh);
 # skipped, with the reason, where slurm-wlm and munge are not installed
 # (tests/pipeline/slurm_setup.sh installs them; CI does).

@@ -1,0 +1,30 @@
+#!/usr/bin/env bash
+# The committed paper-scale figures match the archive: on a copy of nothing
+# but the archive (no run files), make figures SCALE=paper draws every figure
+# without simulating, and each data file equals the committed one under
+# figures/paper/. Skipped (status 77) while the repository holds no archive.
+set -euo pipefail
+repo=$1 build=$2
+archive="$repo/data/archive"
+if [ ! -f "$archive/SHA256SUMS" ]; then
+  echo "SKIPPED: $archive holds no archive yet (make archive SCALE=paper makes it)"
+  exit 77
+fi
+(cd "$archive" && sha256sum -c --quiet SHA256SUMS) || { echo "FAIL: sha256sum -c $archive/SHA256SUMS"; exit 1; }
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+start=$(date +%s)
+make -s -C "$repo" -j2 figures SCALE=paper BUILD="$build" RUNS_DIR="$work/no-runs" PLAN_DIR="$work/plan" \
+  FIG_OUT="$work/figures" FIG_WORK="$work/work" REPORT="$work/paper.md" ARCHIVE_UNPACKED="$work/unpacked" \
+  > "$work/log" 2>&1 || { tail -30 "$work/log"; echo "FAIL: make figures SCALE=paper from the archive"; exit 1; }
+echo "paper-scale figures and report from the archive in $(( $(date +%s) - start )) s"
+if grep -q '^run ' "$work/log"; then echo "FAIL: drawing from the archive simulated:"; grep '^run ' "$work/log" | head; exit 1; fi
+n=0
+for f in "$work"/figures/*.tsv; do
+  committed="$repo/figures/paper/$(basename "$f")"
+  [ -f "$committed" ] || { echo "FAIL: $committed is not committed"; exit 1; }
+  cmp -s "$f" "$committed" || { echo "FAIL: $committed differs from the one drawn from the archive"; exit 1; }
+  n=$((n + 1))
+done
+[ "$n" -ge 11 ] || { echo "FAIL: only $n data files drawn"; exit 1; }
+echo "all $n committed data files of figures/paper equal those drawn from the archive"
