@@ -163,7 +163,8 @@ archive:
 	@rm -rf $(ARCHIVE_DIR)/scenes && mkdir -p $(ARCHIVE_DIR)/scenes && \
 	 for s in $(PLANNED_SCENES); do cp $(PLAN_DIR)/$$s.json $(ARCHIVE_DIR)/scenes/; done
 	@$(BIN)/archive metadata --out-dir $(ARCHIVE_DIR) --entries $(ARCHIVE_DIR)/runs \
-	   --commit "$$(git describe --always --dirty 2>/dev/null || echo unknown)" $(PLANNED_ENTRIES)
+	   --commit "$$(git describe --always --dirty 2>/dev/null || echo unknown)" \
+	   --date "$$(git log -1 --format=%cs 2>/dev/null || date -u +%F)" $(PLANNED_ENTRIES)
 	@cd $(ARCHIVE_DIR) && find . -type f ! -name SHA256SUMS ! -name '*.tmp' | sed 's|^\./||' | LC_ALL=C sort | \
 	   xargs sha256sum > SHA256SUMS.tmp && mv SHA256SUMS.tmp SHA256SUMS
 	@echo "archive: $(words $(PLANNED_ENTRIES)) runs in $(ARCHIVE_DIR), $$(du -sb $(ARCHIVE_DIR) | cut -f1) bytes; largest file $$(find $(ARCHIVE_DIR) -type f -printf '%s\n' | sort -n | tail -1) bytes"

@@ -57,13 +57,15 @@ void writeJson(const std::filesystem::path& path, const json& j) {
     writeFileAtomically(path.string(), j.dump(2) + "\n");
 }
 
-json dataCite(const Totals& t, const std::string& commit, std::uintmax_t bytes, std::size_t files) {
+json dataCite(const Totals& t, const std::string& commit, const std::string& date, std::uintmax_t bytes,
+              std::size_t files) {
     return {
         {"types", {{"resourceTypeGeneral", "Dataset"}, {"resourceType", "Simulation output"}}},
         {"titles", json::array({{{"title", kTitle}}})},
         {"creators", json::array({{{"name", "The tapsim authors"}, {"nameType", "Organizational"}}})},
         {"publisher", "The tapsim authors"},
-        {"publicationYear", "2026"},
+        {"publicationYear", date.substr(0, 4)},
+        {"dates", json::array({{{"date", date}, {"dateType", "Created"}}})},
         {"version", commit},
         {"language", "en"},
         {"subjects", json::array({{{"subject", "granular compaction"}},
@@ -97,7 +99,7 @@ json dataCite(const Totals& t, const std::string& commit, std::uintmax_t bytes, 
 }
 
 json roCrate(const std::vector<EntrySummary>& entries, const Totals& t, const std::string& commit,
-             const std::filesystem::path& dir) {
+             const std::string& date, const std::filesystem::path& dir) {
     json graph = json::array();
     json parts = json::array(), scenes = json::array(), results = json::array();
     for (const auto& [scene, runs] : t.runsPerScene) {
@@ -140,7 +142,7 @@ json roCrate(const std::vector<EntrySummary>& entries, const Totals& t, const st
                      {"@type", "Dataset"},
                      {"name", kTitle},
                      {"description", summary(t, commit)},
-                     {"datePublished", "2026"},
+                     {"datePublished", date},
                      {"license", {{"@id", "https://spdx.org/licenses/MIT"}}},
                      {"citation", {{"@id", std::string("https://doi.org/") + kStudyDoi}}},
                      {"hasPart", parts},
@@ -174,14 +176,16 @@ json roCrate(const std::vector<EntrySummary>& entries, const Totals& t, const st
 
 }  // namespace
 
-void writeDatasetMetadata(const std::string& outDir, const std::string& commit,
+void writeDatasetMetadata(const std::string& outDir, const std::string& commit, const std::string& date,
                           const std::vector<EntrySummary>& entries) {
+    if (date.size() != 10 || date[4] != '-' || date[7] != '-')
+        throw InputError("option --date: expected YYYY-MM-DD, got \"" + date + "\"");
     const std::filesystem::path dir(outDir);
     const Totals t = totalsOf(entries);
     std::uintmax_t bytes = 0;
     for (const auto& e : entries) bytes += std::filesystem::file_size(e.compressedPath);
-    writeJson(dir / "ro-crate-metadata.json", roCrate(entries, t, commit, dir));
-    writeJson(dir / "datacite.json", dataCite(t, commit, bytes, entries.size()));
+    writeJson(dir / "ro-crate-metadata.json", roCrate(entries, t, commit, date, dir));
+    writeJson(dir / "datacite.json", dataCite(t, commit, date, bytes, entries.size()));
 }
 
 }  // namespace tapsim

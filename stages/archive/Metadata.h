@@ -23,9 +23,9 @@ struct EntrySummary {
 };
 
 // Writes outDir/datacite.json and outDir/ro-crate-metadata.json (each whole,
-// then renamed). `commit` names the source that made the archive; the scene
-// files are expected in outDir/scenes/.
-void writeDatasetMetadata(const std::string& outDir, const std::string& commit,
+// then renamed). `commit` names the source that made the archive and `date`
+// (YYYY-MM-DD) its date; the scene files are expected in outDir/scenes/.
+void writeDatasetMetadata(const std::string& outDir, const std::string& commit, const std::string& date,
                           const std::vector<EntrySummary>& entries);
 
 }  // namespace tapsim

@@ -27,7 +27,7 @@ const char* kHelp = R"(usage: archive pack RUN.db --scene SCENE.json --out ENTRY
                     [--histogram-taps LIST] [--position-taps LIST]
        archive scene ENTRY.db --out SCENE.json
        archive compare ENTRY.db RUN.db
-       archive metadata --out-dir DIR --commit ID --entries DIR ENTRY.db...
+       archive metadata --out-dir DIR --commit ID --date YYYY-MM-DD --entries DIR ENTRY.db...
 
 An archive entry (format tapsim-archive/1, data/archive/README.md) is an
 analysed run reduced to what the figures and a reader of the dataset need:
@@ -364,7 +364,7 @@ int compare(tapsim::CommandLine& cl) {
 }
 
 int metadata(tapsim::CommandLine& cl) {
-    const std::string outDir = cl.required("out-dir"), commit = cl.required("commit"),
+    const std::string outDir = cl.required("out-dir"), commit = cl.required("commit"), date = cl.required("date"),
                       entriesDir = cl.required("entries");
     cl.finish();
     std::vector<tapsim::EntrySummary> entries;
@@ -386,7 +386,7 @@ int metadata(tapsim::CommandLine& cl) {
         entries.push_back(e);
     }
     if (entries.empty()) throw tapsim::InputError("archive metadata: expected entries (see --help)");
-    tapsim::writeDatasetMetadata(outDir, commit, entries);
+    tapsim::writeDatasetMetadata(outDir, commit, date, entries);
     return 0;
 }
 }  // namespace
