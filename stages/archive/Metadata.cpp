@@ -111,8 +111,9 @@ json roCrate(const std::vector<EntrySummary>& entries, const Totals& t, const st
         graph.push_back({{"@id", id},
                          {"@type", "File"},
                          {"name", "scene " + scene},
-                         {"description", "Scene file at the paper scale (grains, box, intensity protocol, seed, "
-                                         "taps); input of its " + std::to_string(runs) + " runs"},
+                         {"description", "Scene file as planned (grains, box, intensity protocol, seed, taps, "
+                                         "analysis settings); input of the " + std::to_string(runs) +
+                                             (runs == 1 ? " run" : " runs") + " made from it"},
                          {"encodingFormat", "application/json"}});
     }
     for (const auto& e : entries) {
