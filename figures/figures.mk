@@ -231,20 +231,24 @@ ERRORS := $(FIG_WORK)/errors
 # How the errors of tau and rho_inf (scene ERR_SCENE) fall with the number of
 # runs fitted (its first n runs), against the CPU time those runs cost.
 ERR_SCENE := A-xi3
-$(ERRORS)/runs.tsv: $(call analysed,$(ERR_SCENE)) | $(FIGURE_TOOLS)
-	@echo "errors   tau and rho_inf of $(ERR_SCENE) against the number of runs and their CPU time"
+ERR_RUNS = $(words $(call runs_of,$(ERR_SCENE)))
+ERR_SUBSETS = $(foreach n,1 2 4 8 16 32 64 80,$(if $(shell [ $(n) -le $(ERR_RUNS) ] && echo y),$(n)))
+# One line per subset of the first n runs (each its own target, so that -j
+# fits them side by side): runs, their CPU seconds, tau and rho_inf with errors.
+$(ERRORS)/first-%.tsv: $(call analysed,$(ERR_SCENE)) | $(FIGURE_TOOLS)
 	@mkdir -p $(ERRORS)
-	@runs="$(call runs_of,$(ERR_SCENE))"; total=$$(echo $$runs | wc -w); \
-	 printf 'runs\tcpu_seconds\ttau\ttau_error\trho_inf\trho_inf_error\n' > $@.tmp; \
-	 for n in 1 2 4 8 16 32 64 80; do [ $$n -le $$total ] || break; sub=$$(echo $$runs | cut -d' ' -f1-$$n); \
-	   $(COLLECT) --table analysis_rho --x tap --y rho --out $(ERRORS)/sub.tsv $$sub && \
-	   $(COLLECT) --table timings --x tap --y cpu_seconds --out $(ERRORS)/cpu.tsv $$sub && \
-	   $(FIT) --model mittag-leffler --in $(ERRORS)/sub.tsv --x tap --y rho --run run --bootstrap 0 \
-	          --out $(ERRORS)/sub.json 2>/dev/null; \
-	   printf '%s\t%s\t%s\t%s\t%s\t%s\n' $$n $$(awk 'NR > 1 { s += $$3 } END { print s }' $(ERRORS)/cpu.tsv) \
-	     $(call param,$(ERRORS)/sub.json,tau) $$($(FIT) param $(ERRORS)/sub.json tau --error 2>/dev/null || echo NaN) \
-	     $(call param,$(ERRORS)/sub.json,rho_inf) $$($(FIT) param $(ERRORS)/sub.json rho_inf --error 2>/dev/null || echo NaN) \
-	     >> $@.tmp; done; mv $@.tmp $@
+	@sub="$(wordlist 1,$*,$(call runs_of,$(ERR_SCENE)))"; \
+	 $(COLLECT) --table analysis_rho --x tap --y rho --out $(ERRORS)/first-$*.rho.tsv $$sub && \
+	 $(COLLECT) --table timings --x tap --y cpu_seconds --out $(ERRORS)/first-$*.cpu.tsv $$sub && \
+	 { $(FIT) --model mittag-leffler --in $(ERRORS)/first-$*.rho.tsv --x tap --y rho --run run --bootstrap 0 \
+	          --out $(ERRORS)/first-$*.json 2>/dev/null || true; } && \
+	 printf '%s\t%s\t%s\t%s\t%s\t%s\n' $* $$(awk 'NR > 1 { s += $$3 } END { print s }' $(ERRORS)/first-$*.cpu.tsv) \
+	   $(call param,$(ERRORS)/first-$*.json,tau) $$($(FIT) param $(ERRORS)/first-$*.json tau --error 2>/dev/null || echo NaN) \
+	   $(call param,$(ERRORS)/first-$*.json,rho_inf) $$($(FIT) param $(ERRORS)/first-$*.json rho_inf --error 2>/dev/null || echo NaN) \
+	   > $@.tmp && mv $@.tmp $@
+$(ERRORS)/runs.tsv: $(foreach n,$(ERR_SUBSETS),$(ERRORS)/first-$(n).tsv)
+	@echo "errors   tau and rho_inf of $(ERR_SCENE) against the number of runs and their CPU time"
+	@{ printf 'runs\tcpu_seconds\ttau\ttau_error\trho_inf\trho_inf_error\n'; cat $^; } > $@.tmp && mv $@.tmp $@
 $(FIG_OUT)/errors.png: $(ERRORS)/runs.tsv figures/errors.gp $(FIGURE_SOURCES)
 	@mkdir -p $(FIG_OUT)
 	@gnuplot -e "data='$<'; out='$(FIG_OUT)/errors'; scene='$(ERR_SCENE)'" figures/errors.gp
