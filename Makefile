@@ -1,5 +1,6 @@
 # tapsim: the user's entry point.
-#   make figures [SCALE=quick]  runs, analyses, fits, Figures 1-11 and the report (README: scales)
+#   make figures [SCALE=paper]  runs (or the archive), analyses, fits, Figures 1-11, the report (README: scales)
+#   make archive | verify       rebuild data/archive from the runs | re-simulate archived runs (VERIFY=all)
 #   make test                   install missing Debian packages, build, run the test suite
 #   make runs | analyses | report | figN | clean-figures   parts of the figure pipeline
 #   make bench | bench-analyse | bench-fit                 benchmarks (they print figures)
@@ -14,7 +15,7 @@ DEBIAN_PACKAGES := cmake g++ make libeigen3-dev libcgal-dev libgsl-dev \
 
 .PHONY: all deps build test bench figures runs analyses clean
 
-SCALE      ?= quick
+SCALE      ?= paper
 SCENES_DIR ?= data/scenes
 RUNS_DIR   ?= data/runs
 LAUNCH     ?=
@@ -162,6 +163,12 @@ archive:
 	   *" $$(basename $$f .xz) "*) ;; *) echo "archive  removing $$f (no longer planned)"; rm -f $$f;; esac; done
 	@rm -rf $(ARCHIVE_DIR)/scenes && mkdir -p $(ARCHIVE_DIR)/scenes && \
 	 for s in $(PLANNED_SCENES); do cp $(PLAN_DIR)/$$s.json $(ARCHIVE_DIR)/scenes/; done
+	@$(MAKE) --no-print-directory figures
+	@rm -rf $(ARCHIVE_WORK)/fits && mkdir -p $(ARCHIVE_WORK)/fits && \
+	 for k in $$(grep -rhoE '"cache_key": "[0-9a-f]{64}"' $(FIG_WORK) | grep -oE '[0-9a-f]{64}' | sort -u); do \
+	   for f in $(ARCHIVE_DIR)/fits/$$k.json $(ARCHIVE_DIR)/fits/$$k.curve.tsv $(FIT_CACHE)/$$k.json $(FIT_CACHE)/$$k.curve.tsv; do \
+	     [ ! -f $$f ] || cp $$f $(ARCHIVE_WORK)/fits/; done; done && \
+	 rm -rf $(ARCHIVE_DIR)/fits && mv $(ARCHIVE_WORK)/fits $(ARCHIVE_DIR)/fits
 	@$(BIN)/archive metadata --out-dir $(ARCHIVE_DIR) --entries $(ARCHIVE_DIR)/runs \
 	   --commit "$$(git describe --always --dirty 2>/dev/null || echo unknown)" \
 	   --date "$$(git log -1 --format=%cs 2>/dev/null || date -u +%F)" $(PLANNED_ENTRIES)

@@ -8,6 +8,10 @@ FIG_OUT  ?= figures/$(SCALE)
 FIG_WORK ?= $(BUILD)/figures/$(SCALE)
 COLLECT  := $(BIN)/collect
 FIT      := $(BIN)/fit
+# Fit results are reused by content (fit --cache: the fit code, options and
+# input bytes name them): from the archive's fits/, else from FIT_CACHE.
+FIT_CACHE ?= $(BUILD)/fit-cache
+FIT_CACHE_OPTIONS = --cache $(FIT_CACHE) $(if $(ARCHIVE_DIR),$(if $(wildcard $(ARCHIVE_DIR)/fits),--cache-from $(ARCHIVE_DIR)/fits))
 FIGURE_TOOLS := $(COLLECT) $(FIT) $(BIN)/archtrack
 FIGURE_SOURCES := figures/style.gp figures/render.gp figures/figures.mk
 
@@ -34,7 +38,7 @@ BOOTSTRAP ?= $(BOOTSTRAP_$(SCALE))
 # (t >= 5) and its curve.
 rho_series = $(COLLECT) --table analysis_rho --x tap --y rho --out $(2).runs.tsv $(call runs_of,$(1)) && \
   $(COLLECT) --table analysis_rho --x tap --y rho --mean --out $(2).mean.tsv $(call runs_of,$(1)) && \
-  $(FIT) --model mittag-leffler --in $(2).runs.tsv --x tap --y rho --run run --out $(2).ml.json \
+  $(FIT) $(FIT_CACHE_OPTIONS) --model mittag-leffler --in $(2).runs.tsv --x tap --y rho --run run --out $(2).ml.json \
          --curve $(2).ml.tsv --bootstrap $(BOOTSTRAP) 2>/dev/null
 
 # The rho(t) series and Mittag-Leffler fit of each scene, shared by the
@@ -86,7 +90,7 @@ $(FIG_OUT)/fig2.png: $(call series,$(FIG2_SCENES)) figures/fig2.gp $(FIGURE_SOUR
 	@$(call announce,2,tau and alpha against xi^(1/2) for grains A and B)
 	@mkdir -p $(FIG_WORK)/fig2 $(FIG_OUT)
 	@$(call fit_table,A,$(FIG2_A),$(SERIES),$(FIG_WORK)/fig2) && $(call fit_table,B,$(FIG2_B),$(SERIES),$(FIG_WORK)/fig2)
-	@for g in A B; do $(FIT) --model power --in $(FIG_WORK)/fig2/$$g.tsv --x xi --y tau --sigma tau_error \
+	@for g in A B; do $(FIT) $(FIT_CACHE_OPTIONS) --model power --in $(FIG_WORK)/fig2/$$g.tsv --x xi --y tau --sigma tau_error \
 	   --out $(FIG_WORK)/fig2/$$g.power.json --curve $(FIG_WORK)/fig2/$$g.power.tsv 2>/dev/null \
 	   || printf 'xi\ttau\n' > $(FIG_WORK)/fig2/$$g.power.tsv; done
 	@$(call blocks,$(FIG_OUT)/fig2.tsv,$(foreach f,A B A.power B.power,$(FIG_WORK)/fig2/$(f).tsv))
@@ -102,7 +106,7 @@ FIG3_SCENES := A-xi0.5 A-xi3
 mobility_series = $(COLLECT) --table analysis_mobility --x tap --y mobility --out $(2).mu.runs.tsv $(call runs_of,$(1)) && \
   $(COLLECT) --table analysis_mobility --x tap --y mobility --mean --out $(2).mu.mean.tsv $(call runs_of,$(1)) && \
   { tau=$$($(FIT) param $(2).ml.json tau 2>/dev/null) && alpha=$$($(FIT) param $(2).ml.json alpha 2>/dev/null) && \
-    $(FIT) --model mobility --tau $$tau --alpha $$alpha --in $(2).mu.runs.tsv --x tap --y mobility --run run \
+    $(FIT) $(FIT_CACHE_OPTIONS) --model mobility --tau $$tau --alpha $$alpha --in $(2).mu.runs.tsv --x tap --y mobility --run run \
       --out $(2).mu.json --curve $(2).mu.fit.tsv --bootstrap $(BOOTSTRAP) 2>/dev/null || \
     printf 'tap\tmobility\n' > $(2).mu.fit.tsv; }
 $(FIG_OUT)/fig3.png: $(call series,$(FIG3_SCENES)) figures/fig3.gp $(FIGURE_SOURCES) | $(FIGURE_TOOLS)
@@ -240,7 +244,7 @@ $(ERRORS)/first-%.tsv: $(call analysed,$(ERR_SCENE)) | $(FIGURE_TOOLS)
 	@sub="$(wordlist 1,$*,$(call runs_of,$(ERR_SCENE)))"; \
 	 $(COLLECT) --table analysis_rho --x tap --y rho --out $(ERRORS)/first-$*.rho.tsv $$sub && \
 	 $(COLLECT) --table timings --x tap --y cpu_seconds --out $(ERRORS)/first-$*.cpu.tsv $$sub && \
-	 { $(FIT) --model mittag-leffler --in $(ERRORS)/first-$*.rho.tsv --x tap --y rho --run run --bootstrap 0 \
+	 { $(FIT) $(FIT_CACHE_OPTIONS) --model mittag-leffler --in $(ERRORS)/first-$*.rho.tsv --x tap --y rho --run run --bootstrap 0 \
 	          --out $(ERRORS)/first-$*.json 2>/dev/null || true; } && \
 	 printf '%s\t%s\t%s\t%s\t%s\t%s\n' $* $$(awk 'NR > 1 { s += $$3 } END { print s }' $(ERRORS)/first-$*.cpu.tsv) \
 	   $(call param,$(ERRORS)/first-$*.json,tau) $$($(FIT) param $(ERRORS)/first-$*.json tau --error 2>/dev/null || echo NaN) \

@@ -2,6 +2,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 #include <sstream>
 #include <string>
@@ -14,6 +15,7 @@
 #include "JsonReader.h"
 #include "Laws.h"
 #include "MittagLeffler.h"
+#include "Sha256.h"
 
 namespace {
 
@@ -55,6 +57,10 @@ Options:
   --tau T --alpha A the Mittag-Leffler tau (taps) and alpha, for --model mobility
   --bootstrap N     bootstrap replicas over runs (default 200; 0 = none)
   --seed S          seed of the bootstrap's random stream (default 1)
+  --cache DIR       reuse a result of the same fit: named by the SHA-256 of the
+                    fit code, the options and the input's bytes, looked up in
+                    --cache-from DIR (read only, may be missing) and in DIR,
+                    and stored in DIR when it is computed
 
 fit mlf prints E_{alpha,beta}(Z) for each Z <= 0 with 17 significant digits
 (0 < alpha <= 1, 0 <= beta <= 2, default beta = 1).
@@ -144,7 +150,37 @@ int runFit(tapsim::CommandLine& cli) {
     o.bootstrapReplicas = static_cast<int>(cli.integer("bootstrap", 0, 100000, 200));
     o.seed = static_cast<std::uint64_t>(cli.integer("seed", 0, 1LL << 62, 1));
     const auto curve = cli.option("curve");
+    const auto cache = cli.option("cache");
+    const auto cacheFrom = cli.option("cache-from");
     cli.finish();
+    if (cacheFrom && !cache) throw tapsim::InputError("option --cache-from needs --cache DIR");
+
+    // The name of this fit's result: code, options and input, not file names.
+    std::string key;
+    if (cache) {
+        tapsim::Sha256 h;
+        std::ostringstream o17;
+        o17.precision(17);
+        o17 << TAPSIM_FIT_CODE_HASH << "\n" << model << "\n" << columns.x << "\n" << columns.y << "\n"
+            << columns.run.value_or("-") << "\n" << columns.sigma.value_or("-") << "\n" << table.value_or("-") << "\n"
+            << o.xMin << " " << o.xMax << " " << tau << " " << alpha << " " << o.bootstrapReplicas << " " << o.seed
+            << " " << (curve ? "curve" : "-") << "\n";
+        h.update(o17.str());
+        h.update(tapsim::readWholeFile(in));
+        key = h.hexDigest();
+        for (const auto& dir : {cacheFrom, cache}) {
+            if (!dir) continue;
+            const std::string base = *dir + "/" + key;
+            if (!std::filesystem::exists(base + ".json") || (curve && !std::filesystem::exists(base + ".curve.tsv")))
+                continue;
+            auto j = tapsim::parseJson(tapsim::readWholeFile(base + ".json"), base + ".json");
+            j["input"]["file"] = in;
+            if (curve) tapsim::writeFileAtomically(*curve, tapsim::readWholeFile(base + ".curve.tsv"));
+            tapsim::writeFileAtomically(out, j.dump(2) + "\n");
+            std::cerr << "fit: " << model << " from " << base << ".json -> " << out << "\n";
+            return 0;
+        }
+    }
 
     const bool sqlite = endsWith(in, ".db") || endsWith(in, ".sqlite") || endsWith(in, ".sqlite3");
     if (sqlite && !table) throw tapsim::InputError(in + ": an SQLite input needs --table NAME");
@@ -169,6 +205,15 @@ int runFit(tapsim::CommandLine& cli) {
         if (report.converged)
             for (double x : xs) tsv << x << "\t" << tapsim::evaluateLaw(report, x) << "\n";
         tapsim::writeFileAtomically(*curve, tsv.str());
+        if (cache) {
+            std::filesystem::create_directories(*cache);
+            tapsim::writeFileAtomically(*cache + "/" + key + ".curve.tsv", tsv.str());
+        }
+    }
+    if (cache) {
+        j["cache_key"] = key;
+        std::filesystem::create_directories(*cache);
+        tapsim::writeFileAtomically(*cache + "/" + key + ".json", j.dump(2) + "\n");
     }
     tapsim::writeFileAtomically(out, j.dump(2) + "\n");
     std::cerr << "fit: " << model << (report.converged ? " converged" : " did not converge: " + report.message)
