@@ -9,8 +9,7 @@
 #include "Analysis.h"
 #include "Delaunay.h"
 #include "Cli.h"
-#include "Random.h"
-#include "TapCycle.h"
+#include "SettledPacking.h"
 
 using namespace tapsim;
 
@@ -30,13 +29,8 @@ double medianMs(const std::function<void()>& f, int repeats = 200) {
 }  // namespace
 
 int main() {
-    Scene scene;
-    scene.intensity = {{0, 0.03}};
-    DiskSet disks;
-    const auto seed = runSeed(1, 0);
-    settleFromInsertion(disks, scene, seed);
-    applyTap(disks, scene, seed, 0);
-    const auto& p = disks.position;
+    const Scene& scene = standardScene();
+    const auto& p = settledPacking();
     const Box box{scene.d, scene.box.width, scene.grains.mu};
     AnalysisSettings all = readAnalysisSettings(nlohmann::json::object(), "defaults");
     auto only = [&](const char* name) {

@@ -13,30 +13,12 @@
 #include "AnalysisStore.h"
 #include "Delaunay.h"
 #include "Mobility.h"
-#include "Random.h"
-#include "TapCycle.h"
+#include "SettledPacking.h"
 
 using namespace tapsim;
 
 namespace {
-const std::vector<Vec2>& settledPacking() {
-    static const std::vector<Vec2> positions = [] {
-        Scene s;
-        s.intensity = {{0, 0.03}};
-        DiskSet disks;
-        const auto seed = runSeed(1, 0);
-        settleFromInsertion(disks, s, seed);
-        applyTap(disks, s, seed, 0);
-        return disks.position;
-    }();
-    return positions;
-}
-
-const Scene kScene = [] {
-    Scene s;
-    s.intensity = {{0, 0.03}};
-    return s;
-}();
+const Scene& kScene = standardScene();
 
 // Area of the convex hull (Andrew's monotone chain), L^2.
 double convexHullArea(std::vector<Vec2> p) {
