@@ -66,6 +66,8 @@ int Statement::columns() const { return sqlite3_column_count(s_); }
 
 std::int64_t Statement::integer(int column) const { return sqlite3_column_int64(s_, column); }
 
+double Statement::number(int column) const { return sqlite3_column_double(s_, column); }
+
 std::string Statement::text(int column) const {
     const auto* p = sqlite3_column_blob(s_, column);
     return p ? std::string(static_cast<const char*>(p), static_cast<std::size_t>(sqlite3_column_bytes(s_, column)))

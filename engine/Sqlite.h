@@ -59,6 +59,7 @@ public:
     void reset();
     int columns() const;
     std::int64_t integer(int column) const;
+    double number(int column) const;
     std::string text(int column) const;  // also blobs; "" for NULL
     sqlite3_stmt* get() { return s_; }
 

@@ -147,7 +147,7 @@ void insertArches(Database& db, const std::vector<TapAnalysis>& taps, int diskCo
 }  // namespace
 
 std::vector<std::pair<int, double>> readComHeights(const std::string& runPath) {
-    Database db(runPath, Database::Mode::ReadWrite);
+    Database db(runPath, Database::Mode::ReadOnly);
     Statement s(db, "SELECT tap, com_height FROM taps WHERE tap >= 0 ORDER BY tap");
     std::vector<std::pair<int, double>> rows;
     while (s.step())
@@ -205,7 +205,7 @@ std::string analysisDigest(const std::string& runPath, const std::vector<std::st
     std::vector<std::string> wanted;
     for (const auto& o : observables)
         for (const auto& t : analysisTablesOf(o)) wanted.push_back(t);
-    Database db(runPath, Database::Mode::ReadWrite);
+    Database db(runPath, Database::Mode::ReadOnly);
     Sha256 h;
     Statement tables(db, "SELECT name, sql FROM sqlite_master WHERE type = 'table' AND name LIKE 'analysis\\_%' "
                          "ESCAPE '\\' ORDER BY name");

@@ -8,7 +8,6 @@
 #include <vector>
 
 #include <nlohmann/json.hpp>
-#include <sqlite3.h>
 
 #include "AnalysisSettings.h"
 #include "AnalysisStore.h"
@@ -208,7 +207,7 @@ std::string observableCondition(const std::vector<std::string>& observables) {
 double totalCpuSeconds(tapsim::Database& db, const std::string& schema) {
     tapsim::Statement s(db, "SELECT total(cpu_seconds) FROM " + schema + ".timings");
     s.step();
-    return sqlite3_column_double(s.get(), 0);
+    return s.number(0);
 }
 
 int pack(tapsim::CommandLine& cl) {

@@ -9,14 +9,13 @@
 #include <sstream>
 #include <vector>
 
-#include <sqlite3.h>
-
 #include "AtomicFile.h"
 #include "Cli.h"
 #include "Errors.h"
 #include "JsonReader.h"
 #include "ModelVersion.h"
 #include "RunFile.h"
+#include "Sqlite.h"
 
 namespace {
 const char* kHelp = R"(usage: report --scale S --out FILE.md --figures DIR --fits DIR [--extra FIT.json...]
@@ -46,15 +45,10 @@ struct SceneRuns {
 // CPU seconds and taps of one run file (its timings table).
 std::pair<double, int> runCost(const std::string& path) {
     const tapsim::RunFile file(path);  // checks it is a run file
-    sqlite3* db = nullptr;
-    sqlite3_open_v2(path.c_str(), &db, SQLITE_OPEN_READONLY, nullptr);
-    sqlite3_stmt* st = nullptr;
-    sqlite3_prepare_v2(db, "SELECT sum(cpu_seconds), max(tap) FROM timings", -1, &st, nullptr);
-    std::pair<double, int> cost{0.0, 0};
-    if (sqlite3_step(st) == SQLITE_ROW) cost = {sqlite3_column_double(st, 0), sqlite3_column_int(st, 1)};
-    sqlite3_finalize(st);
-    sqlite3_close(db);
-    return cost;
+    tapsim::Database db(path, tapsim::Database::Mode::ReadOnly);
+    tapsim::Statement s(db, "SELECT total(cpu_seconds), max(tap) FROM timings");
+    s.step();
+    return {s.number(0), static_cast<int>(s.integer(1))};
 }
 
 std::string valueWithError(const nlohmann::json& p) {
