@@ -20,7 +20,16 @@ SCENES_DIR ?= data/scenes
 RUNS_DIR   ?= data/runs
 LAUNCH     ?=
 BIN        := $(BUILD)/bin
-PLAN_DIR   ?= $(BUILD)/plan/$(SCALE)
+# The model version the scenes run under (engine/ModelVersion.h; a scene may
+# name its own). The archive holds the paper scale under model 2, so the paper
+# scale plans model 2 and `make figures` draws the archived runs; with
+# MODEL=$(CURRENT_MODEL) SCALE=paper it plans the current model at the study's
+# scale, which simulates every run (hours: README, "Scales"). The other
+# scales run the current model.
+CURRENT_MODEL := $(shell sed -n 's/.*kModelVersion = "\(.*\)";/\1/p' engine/ModelVersion.h)
+MODEL_paper := tapsim-model-2
+MODEL       ?= $(MODEL_$(SCALE))
+PLAN_DIR   ?= $(BUILD)/plan/$(SCALE)$(if $(MODEL),-$(MODEL))
 PLAN       := $(PLAN_DIR)/plan.mk
 # The archive (data/archive/README.md) holds the paper scale; runs it holds
 # are read from it, the others are simulated.
@@ -72,6 +81,10 @@ bench-analyse: build
 ifneq ($(filter runs analyses fig% figures clean-figures report archive archive-entries verify verify-%,$(MAKECMDGOALS)),)
 include $(PLAN)
 include figures/figures.mk
+$(info tapsim: SCALE=$(SCALE) under model $(or $(MODEL),$(CURRENT_MODEL))$(if $(ARCHIVE_DIR),$(if \
+  $(filter-out $(CURRENT_MODEL),$(MODEL)), (the runs archived in $(ARCHIVE_DIR); the engine's current model \
+  is $(CURRENT_MODEL), whose paper scale is not archived: SCALE=quick simulates it in about 45 min with -j2), \
+  reading the runs archived in $(ARCHIVE_DIR) and simulating the rest)))
 endif
 
 SIMULATION_TOOLS := $(BIN)/settle $(BIN)/tap
@@ -83,11 +96,11 @@ ARCHIVE_TOOLS    := $(BIN)/archive
 $(BIN)/%: build ;
 
 # The plan is remade when a scene, what names the files or the archive changes.
-$(PLAN): $(wildcard $(SCENES_DIR)/*.json) stages/plan/main.cpp engine/ModelVersion.h \
+$(PLAN): $(wildcard $(SCENES_DIR)/*.json data/scenes/*.json) stages/plan/main.cpp engine/ModelVersion.h \
          $(if $(ARCHIVE_DIR),$(wildcard $(ARCHIVE_DIR)/SHA256SUMS))
 	@$(MAKE) --no-print-directory build
 	@$(BIN)/plan --scale $(SCALE) --scenes $(SCENES_DIR) --out-dir $(PLAN_DIR) --runs-dir $(RUNS_DIR) \
-	   $(if $(ARCHIVE_DIR),--archive-dir $(ARCHIVE_DIR))
+	   $(if $(ARCHIVE_DIR),--archive-dir $(ARCHIVE_DIR)) $(if $(MODEL),--model $(MODEL))
 
 # simulate(scene file, run index, run file, label): settle once, tap to the
 # end (resuming a killed run from its last complete tap), then publish the

@@ -9,6 +9,7 @@ add_library(tapsim_engine STATIC
   Settler.cpp
   Sha256.cpp
   Sqlite.cpp
+  StoppingRules.cpp
   TapCycle.cpp
 )
 target_include_directories(tapsim_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

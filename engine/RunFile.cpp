@@ -18,9 +18,10 @@ namespace tapsim {
 
 namespace {
 
-const char* kSchema = R"sql(
-CREATE TABLE run (key TEXT PRIMARY KEY, value TEXT NOT NULL);
-CREATE TABLE taps (
+// The taps table: model 2's columns, and for later models the counts of
+// every stopping path (engine/StoppingRules.h). Model-2 run files keep
+// model 2's schema, so their results digest is unchanged.
+const char* kTapColumns = R"sql(
   tap INTEGER PRIMARY KEY,          -- -1 settled from rest, 0 zero tap, then 1, 2, ...
   xi REAL NOT NULL,                 -- intensity of this tap (dimensionless)
   events INTEGER NOT NULL,          -- events taken from the calendar, all kinds
@@ -29,19 +30,36 @@ CREATE TABLE taps (
   wall_collisions INTEGER NOT NULL, -- floor and side walls
   cell_crossings INTEGER NOT NULL,
   stale_predictions INTEGER NOT NULL,
-  zeno_slowdowns INTEGER NOT NULL,
+  zeno_slowdowns INTEGER NOT NULL,  -- slow-downs by 3 of the study's rule (model 2: of its rule)
   detachments INTEGER NOT NULL,
   stopped_by_energy INTEGER NOT NULL,
-  stopped_outright INTEGER NOT NULL,
+  stopped_outright INTEGER NOT NULL, -- the study's last resort (model 2: its rule's)
   max_overlap REAL NOT NULL,        -- largest overlap at a contact, in units of d
   settle_time REAL NOT NULL,        -- simulated time to rest, sqrt(L/g)
   com_height REAL NOT NULL          -- mean centre height, L
-);
+)sql";
+const char* kPathColumns = R"sql(,
+  net_slowdowns INTEGER NOT NULL,   -- slow-downs by 3 of the safety net
+  net_stopped INTEGER NOT NULL,     -- the safety net's last resort (stopped_by_energy + stopped_outright + net_stopped = N)
+  detached_disks INTEGER NOT NULL,  -- disks detached at least once in this tap
+  slowed_disks INTEGER NOT NULL,    -- disks slowed down by the study's rule at least once
+  net_slowed_disks INTEGER NOT NULL, -- disks slowed down by the safety net at least once
+  study_run_collisions INTEGER NOT NULL, -- collisions in the Zeno runs the study's rule ended
+  net_run_collisions INTEGER NOT NULL    -- collisions in the Zeno runs the safety net ended)sql";
+constexpr int kTapColumnCount = 15, kPathColumnCount = 7;
+
+const char* kTables = R"sql(
 CREATE TABLE snapshots (tap INTEGER PRIMARY KEY, positions BLOB NOT NULL);
 CREATE TABLE state (id INTEGER PRIMARY KEY CHECK (id = 0), tap INTEGER NOT NULL, positions BLOB NOT NULL);
 CREATE TABLE timings (tap INTEGER PRIMARY KEY, cpu_seconds REAL NOT NULL, host TEXT NOT NULL);
 )sql";
 
+bool countsPaths(const std::string& model) { return model != kModel2Version; }
+
+std::string schema(const std::string& model) {
+    return std::string("CREATE TABLE run (key TEXT PRIMARY KEY, value TEXT NOT NULL);\nCREATE TABLE taps (") +
+           kTapColumns + (countsPaths(model) ? kPathColumns : "") + "\n);" + kTables;
+}
 
 bool fileExists(const std::string& path) {
     struct stat st{};
@@ -107,7 +125,11 @@ RunFile::RunFile(const std::string& path, const std::string& openPath, bool crea
         const std::string format = metaValue("format");
         if (format != kRunFormat)
             throw InputError(path + ": run format \"" + format + "\", this program reads \"" + kRunFormat + "\"");
-        scene_ = parseScene(metaValue("scene"), path + " (its stored scene)");
+        const std::string model = metaValue("model_version");
+        if (model != kModelVersion && model != kModel2Version)
+            throw InputError(path + ": made by model version \"" + model + "\"; this engine runs " +
+                             kModel2Version + " and " + kModelVersion + ": re-create the run with settle");
+        scene_ = parseScene(metaValue("scene"), path + " (its stored scene)", model);
         runIndex_ = std::stoi(metaValue("run_index"));
         seed_ = std::stoull(metaValue("seed"));
         Statement a(db_, "SELECT value FROM run WHERE key = 'archive'", path_);
@@ -154,11 +176,11 @@ RunFile RunFile::create(const std::string& path, const Scene& scene, int runInde
     f.runIndex_ = runIndex;
     f.seed_ = seed;
     f.exec("PRAGMA synchronous = NORMAL");
-    f.exec(std::string("BEGIN; ") + kSchema);
+    f.exec("BEGIN; " + schema(scene.model));
     Statement s(f.db_, "INSERT INTO run (key, value) VALUES (?, ?)", path);
     const std::pair<const char*, std::string> rows[] = {
         {"format", kRunFormat},
-        {"model_version", kModelVersion},
+        {"model_version", scene.model},
         {"scene", canonicalJson(scene.simulation)},
         {"run_index", std::to_string(runIndex)},
         {"seed", std::to_string(seed)},
@@ -188,8 +210,11 @@ void RunFile::appendTap(const TapRecord& r, const std::vector<Vec2>& positions) 
     const std::string blob = encodePositions(positions);
     exec("BEGIN IMMEDIATE");
     try {
-        Statement t(db_,
-                    "INSERT INTO taps VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)", path_);
+        const bool paths = countsPaths(scene_.model);
+        const int columns = kTapColumnCount + (paths ? kPathColumnCount : 0);
+        std::string insert = "INSERT INTO taps VALUES (?";
+        for (int k = 1; k < columns; ++k) insert += ", ?";
+        Statement t(db_, insert + ")", path_);
         const SettleStats& s = r.stats;
         t.bind(1, std::int64_t{r.tap});
         t.bind(2, r.xi);
@@ -200,6 +225,12 @@ void RunFile::appendTap(const TapRecord& r, const std::vector<Vec2>& positions) 
         t.bind(13, s.maxOverlap / scene_.d);
         t.bind(14, s.duration);
         t.bind(15, r.comHeight);
+        if (paths) {
+            const std::int64_t pathCounts[kPathColumnCount] = {
+                s.netSlowdowns,  s.netStopped,   s.detachedDisks,           s.slowedDisks,
+                s.netSlowedDisks, s.zenoRunCosts.studyCollisions, s.zenoRunCosts.netCollisions};
+            for (int k = 0; k < kPathColumnCount; ++k) t.bind(16 + k, pathCounts[k]);
+        }
         t.step();
         if (scene_.keepsPositionsAt(r.tap)) {
             Statement k(db_, "INSERT INTO snapshots VALUES (?, ?)", path_);

@@ -33,15 +33,40 @@ void readGrains(JsonReader r, Grains& g) {
     r.finish();
 }
 
+// The keys of one model's rules only: the other model's are refused by name.
 void readStopping(JsonReader r, StoppingRules& s) {
     s.energyTranslational = r.number("energy_translational", 1e-15, 1.0, s.energyTranslational);
     s.energyRotational = r.number("energy_rotational", 1e-15, 1.0, s.energyRotational);
     s.quietCollisions = static_cast<int>(r.integer("quiet_collisions", 1, 1000, s.quietCollisions));
-    s.zenoSpan = r.number("zeno_span", 1e-12, 1.0, s.zenoSpan);
-    s.zenoCollisions = static_cast<int>(r.integer("zeno_collisions", 2, 1000, s.zenoCollisions));
     s.detachMove = r.number("detach_move", 0.0, 0.5, s.detachMove);
-    s.maxSlowdowns = static_cast<int>(r.integer("max_slowdowns", 1, 1000, s.maxSlowdowns));
+    s.maxSlowdowns = static_cast<int>(r.integer("max_slowdowns", 1, 100000, s.maxSlowdowns));
     s.eventBudget = r.integer("event_budget", 1000, 1'000'000'000'000LL, s.eventBudget);
+    const char* model2Keys[] = {"zeno_span", "zeno_collisions"};
+    const char* model3Keys[] = {"tau_tr", "tau_tr_reading", "tau_tr_factor", "detach_collisions", "net_span",
+                                "net_collisions"};
+    if (s.zeno == ZenoRule::Model2) {
+        for (const char* k : model3Keys)
+            if (r.has(k)) r.fail(k, std::string("is a key of ") + kModelVersion + ", not of " + kModel2Version);
+        s.zenoSpan = r.number("zeno_span", 1e-12, 1.0, s.zenoSpan);
+        s.zenoCollisions = static_cast<int>(r.integer("zeno_collisions", 2, 1000, s.zenoCollisions));
+    } else {
+        for (const char* k : model2Keys)
+            if (r.has(k))
+                r.fail(k, std::string("is a key of ") + kModel2Version + "; under " + kModelVersion +
+                              " the study's rule has tau_tr and the safety net net_span, net_collisions");
+        const std::string reading = r.choice("tau_tr_reading", {"fixed", "running_mean"},
+                                             s.tauTrReading == TauTrReading::Fixed ? "fixed" : "running_mean");
+        s.tauTrReading = reading == "fixed" ? TauTrReading::Fixed : TauTrReading::RunningMean;
+        if (s.tauTrReading == TauTrReading::Fixed && r.has("tau_tr_factor"))
+            r.fail("tau_tr_factor", "applies to tau_tr_reading \"running_mean\" only");
+        if (s.tauTrReading == TauTrReading::RunningMean && r.has("tau_tr"))
+            r.fail("tau_tr", "applies to tau_tr_reading \"fixed\" only (running_mean takes tau_tr_factor)");
+        s.tauTr = r.number("tau_tr", 1e-12, 1.0, s.tauTr);
+        s.tauTrFactor = r.number("tau_tr_factor", 1e-6, 0.5, s.tauTrFactor);
+        s.detachCollisions = static_cast<int>(r.integer("detach_collisions", 1, 1000, s.detachCollisions));
+        s.netSpan = r.number("net_span", 1e-15, 1.0, s.netSpan);
+        s.netCollisions = static_cast<int>(r.integer("net_collisions", 2, 1000, s.netCollisions));
+    }
     r.finish();
 }
 
@@ -74,11 +99,13 @@ void readKeep(JsonReader& r, Scene& sc) {
 
 }  // namespace
 
-Scene parseScene(const std::string& text, const std::string& where) {
+Scene parseScene(const std::string& text, const std::string& where, const std::string& model) {
     Scene sc;
     sc.simulation = parseJson(text, where);
     JsonReader r(sc.simulation, where);
     sc.description = r.string("description", "");
+    sc.model = r.choice("model", {kModel2Version, kModelVersion}, model);
+    sc.stopping.zeno = sc.model == kModel2Version ? ZenoRule::Model2 : ZenoRule::Study;
     readGrains(r.object("grains"), sc.grains);
     sc.N = static_cast<int>(r.integer("N", 1, 1'000'000));
     sc.d = r.number("d", 1e-6, 1.0);
@@ -117,10 +144,12 @@ Scene parseScene(const std::string& text, const std::string& where) {
         sc.analysis = sc.simulation["analysis"];
     }
     r.finish();
-    for (const char* key : {"analysis", "runs", "description"}) sc.simulation.erase(key);
+    for (const char* key : {"analysis", "runs", "description", "model"}) sc.simulation.erase(key);
     return sc;
 }
 
-Scene readScene(const std::string& path) { return parseScene(readWholeFile(path), path); }
+Scene readScene(const std::string& path, const std::string& model) {
+    return parseScene(readWholeFile(path), path, model);
+}
 
 }  // namespace tapsim

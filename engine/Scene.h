@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "Grains.h"
+#include "ModelVersion.h"
 #include "Settler.h"
 
 namespace tapsim {
@@ -22,6 +23,11 @@ struct IntensityStep {
 
 struct Scene {
     std::string description;
+    // The model version it runs under (engine/ModelVersion.h): the key
+    // "model", else the version the scene is read for. It is stored and
+    // hashed beside `simulation`, not in it, so a scene that names the
+    // version it is read for has the same runs as one that does not.
+    std::string model;
     Grains grains;
     int N = 1000;
     double d = 0.01784;       // diameter, L
@@ -46,10 +52,11 @@ struct Scene {
     bool keepsPositionsAt(int tap) const;
 };
 
-// Parses and validates a scene; `where` names its file in messages. Throws
-// InputError naming the key, the allowed range and the value found.
-Scene parseScene(const std::string& text, const std::string& where);
-Scene readScene(const std::string& path);
+// Parses and validates a scene; `where` names its file in messages. A scene
+// without the key "model" runs under `model`. Throws InputError naming the
+// key, the allowed range and the value found.
+Scene parseScene(const std::string& text, const std::string& where, const std::string& model = kModelVersion);
+Scene readScene(const std::string& path, const std::string& model = kModelVersion);
 
 // The scene as canonical JSON text: keys sorted, no spaces, numbers in
 // shortest round-trip form. Equal scenes give equal bytes.

@@ -46,26 +46,18 @@ struct Disk {
     EventKind kind = EventKind::None;
     int partner = 0;
     std::uint32_t partnerCount = 0;
+    int lastPartner = 0;  // the body of its last collision (disk index or wall code)
 };
 
-// Bookkeeping of the stopping rules, per disk.
-struct History {
-    double lastCollision = -1.0;
-    int quiet = 0;            // consecutive collisions below both energy thresholds
-    int ringSize = 0;         // how many of the last zenoCollisions times are in the ring
-    int ringHead = 0;         // index of the oldest entry
-    int lastPartner = 0;      // partner code of the last collision
-    int samePartner = 0;      // consecutive collisions with that partner
-    int slowdowns = 0;        // Zeno triggers in the current run
-};
+// Bits of Settler::touched_.
+constexpr std::uint8_t kDetached = 1, kSlowed = 2, kNetSlowed = 4;
 
 class Settler {
 public:
     Settler(DiskSet& set, double d, const Container& box, const Grains& grains,
             const StoppingRules& rules, bool check)
         : set_(set), d_(d), width_(box.width), grains_(grains), rules_(rules), check_(check),
-          n_(set.size()), disks_(n_), history_(n_), ring_(static_cast<std::size_t>(n_) * rules.zenoCollisions),
-          tree_(std::max(n_, 1)) {
+          n_(set.size()), disks_(n_), touched_(n_, 0), book_(n_, rules), tree_(std::max(n_, 1)) {
         inertia_ = kInertiaFactor * 0.25 * d * d;
         nx_ = std::max(1, static_cast<int>(std::floor(width_ / d)));
         if (width_ / nx_ <= d && nx_ > 1) --nx_;
@@ -201,7 +193,7 @@ private:
         };
         int stopped[kMaxNeighbours];
         int nStopped = 0;
-        const int last = history_[i].lastPartner;
+        const int last = a.lastPartner;
         forEachNear(a.cell, 1, [&](int j) {
             const Disk& b = disks_[j];
             if (j == i) return true;
@@ -311,48 +303,40 @@ private:
     // ---- stopping rules ---------------------------------------------------
     // Called for each moving participant just after its collision with the
     // body `partner` (disk index or wall code); n points from that body into
-    // disk i.
+    // disk i. The book decides (engine/StoppingRules.h); this carries it out.
     void afterCollision(int i, int partner, bool partnerImmovable, Vec2 n) {
         Disk& a = disks_[i];
-        History& h = history_[i];
-        if (h.lastCollision >= 0 && now_ - h.lastCollision >= rules_.zenoSpan) h.slowdowns = 0;
-        h.lastCollision = now_;
-        h.samePartner = partner == h.lastPartner ? h.samePartner + 1 : 1;
-        h.lastPartner = partner;
-
+        a.lastPartner = partner;
         const double eTrans = 0.5 * norm2(a.v), eRot = 0.5 * inertia_ * a.w * a.w;
-        h.quiet = (eTrans < rules_.energyTranslational && eRot < rules_.energyRotational) ? h.quiet + 1 : 0;
-        if (h.quiet >= rules_.quietCollisions) {
-            stop(i);
-            ++stats_.stoppedByEnergy;
-            return;
+        switch (book_.afterCollision(i, now_, partner, partnerImmovable, eTrans, eRot)) {
+            case StopAction::Continue: return;
+            case StopAction::StopByEnergy: ++stats_.stoppedByEnergy; stop(i); return;
+            case StopAction::StopOutright: ++stats_.stoppedOutright; stop(i); return;
+            case StopAction::NetStopOutright: ++stats_.netStopped; stop(i); return;
+            case StopAction::Detach:
+                if (detach(i, partner, n)) {
+                    ++stats_.detachments;
+                    touched_[i] |= kDetached;
+                    return;
+                }
+                [[fallthrough]];  // no room to move: slow it down instead
+            case StopAction::SlowDown:
+                ++stats_.zenoSlowdowns;
+                touched_[i] |= kSlowed;
+                slowDown(a);
+                return;
+            case StopAction::NetSlowDown:
+                ++stats_.netSlowdowns;
+                touched_[i] |= kNetSlowed;
+                slowDown(a);
+                return;
         }
+    }
 
-        // Zeno rule: the ring holds the times of the last zenoCollisions collisions.
-        const int K = rules_.zenoCollisions;
-        double* ring = &ring_[static_cast<std::size_t>(i) * K];
-        if (h.ringSize < K) {
-            ring[(h.ringHead + h.ringSize++) % K] = now_;
-        } else {
-            ring[h.ringHead] = now_;
-            h.ringHead = (h.ringHead + 1) % K;
-        }
-        if (h.ringSize < K || now_ - ring[h.ringHead] >= rules_.zenoSpan) return;
-        h.ringSize = 0;
-        h.ringHead = 0;
-        if (++h.slowdowns > rules_.maxSlowdowns) {
-            stop(i);
-            ++stats_.stoppedOutright;
-            return;
-        }
-        if (h.slowdowns == 1 && partnerImmovable && h.samePartner >= K && detach(i, partner, n)) {
-            ++stats_.detachments;
-            return;
-        }
+    static void slowDown(Disk& a) {
         a.v *= 1.0 / 3.0;
         a.w *= 1.0 / 3.0;
         ++a.count;
-        ++stats_.zenoSlowdowns;
     }
 
     // A stopped disk schedules nothing, so the moving disks around it, whose
@@ -363,6 +347,7 @@ private:
         a.w = 0;
         a.stopped = true;
         ++a.count;
+        book_.stopped(i);
         forEachNear(a.cell, 1, [&](int j) {
             if (j != i && !disks_[j].stopped) predict(j);
             return true;
@@ -419,6 +404,12 @@ private:
             set_.velocity[i] = a.v;
             set_.spin[i] = a.w;
         }
+        for (const auto bits : touched_) {
+            stats_.detachedDisks += (bits & kDetached) ? 1 : 0;
+            stats_.slowedDisks += (bits & kSlowed) ? 1 : 0;
+            stats_.netSlowedDisks += (bits & kNetSlowed) ? 1 : 0;
+        }
+        stats_.zenoRunCosts = book_.costs();
         stats_.duration = now_;
         return stats_;
     }
@@ -496,8 +487,9 @@ private:
     double cellSize_ = 1;
     std::vector<int> head_;
     std::vector<Disk> disks_;
-    std::vector<History> history_;
-    std::vector<double> ring_;
+    // Which stopping paths touched each disk in this settling (kDetached ...).
+    std::vector<std::uint8_t> touched_;
+    StoppingBook book_;
     EventTree tree_;
     double now_ = 0;
     SettleStats stats_;

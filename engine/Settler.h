@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "Grains.h"
+#include "StoppingRules.h"
 #include "Vec2.h"
 
 namespace tapsim {
@@ -22,34 +23,6 @@ struct DiskSet {
     int size() const { return static_cast<int>(position.size()); }
 };
 
-// When a disk counts as at rest, and how runs of collisions at vanishing
-// intervals (Zeno runs) are ended. Energies in m g L, times in sqrt(L/g).
-struct StoppingRules {
-    // Energy rule: a disk stops when its translational and rotational kinetic
-    // energies, read just after each collision, stayed below these thresholds
-    // in its last `quietCollisions` collisions.
-    double energyTranslational = 5e-5;
-    double energyRotational = 1e-6;
-    int quietCollisions = 10;
-    // Zeno rule (our reading of the study's detachment): a disk whose last
-    // `zenoCollisions` collisions, with any partners, span less than
-    // `zenoSpan` is in a Zeno run. The first time in a run, if all those
-    // collisions were with one immovable body (floor, wall or stopped disk),
-    // it is detached: moved away from that body by at most detachMove * d, no
-    // closer to anything else than to it, its speed lowered so that its total
-    // energy does not rise. Otherwise (and when no such move exists) its
-    // velocity and spin are divided by 3. A run ends at the first interval
-    // between two collisions of the disk that is at least zenoSpan; after
-    // `maxSlowdowns` slow-downs in one run the disk is stopped outright (the
-    // last resort the study reports for under 1% of the disks).
-    double zenoSpan = 1e-3;
-    int zenoCollisions = 10;
-    double detachMove = 0.1414213562373095;  // sqrt(2)/10, in units of d
-    int maxSlowdowns = 30;
-    // Settling gives up after this many events (a diagnosis, never a hang).
-    std::int64_t eventBudget = 50'000'000;
-};
-
 struct SettleStats {
     std::int64_t events = 0;              // events taken from the calendar (all kinds)
     std::int64_t diskCollisions = 0;      // moving disk with moving disk
@@ -57,10 +30,17 @@ struct SettleStats {
     std::int64_t wallCollisions = 0;      // floor and side walls
     std::int64_t cellCrossings = 0;
     std::int64_t stalePredictions = 0;  // events found out of date when they came up
-    std::int64_t zenoSlowdowns = 0;
+    // What each stopping path did (engine/StoppingRules.h): actions, the
+    // disks they touched (each disk counted once per settling) and the
+    // collisions spent in the Zeno runs each rule ended.
+    std::int64_t zenoSlowdowns = 0;  // slow-downs by 3 of the study's rule (model 2: of its rule)
     std::int64_t detachments = 0;
+    std::int64_t netSlowdowns = 0;   // slow-downs by 3 of the safety net (model 3)
+    int detachedDisks = 0, slowedDisks = 0, netSlowedDisks = 0;
+    ZenoRunCosts zenoRunCosts;
     int stoppedByEnergy = 0;
-    int stoppedOutright = 0;  // last resort of the Zeno rule
+    int stoppedOutright = 0;  // last resort of the study's rule (model 2: of its rule)
+    int netStopped = 0;       // last resort of the safety net
     double maxOverlap = 0;    // largest overlap seen at a contact, in L (>= 0)
     double duration = 0;      // simulated time until the last disk stopped
     bool atRest = false;      // false: the event budget ran out first

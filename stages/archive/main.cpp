@@ -221,7 +221,8 @@ int pack(tapsim::CommandLine& cl) {
     const tapsim::RunFile run(runPath);
     if (!run.archiveRecord().empty()) throw tapsim::InputError(runPath + ": is an archive entry already");
     const tapsim::Scene scene = tapsim::readScene(scenePath);
-    if (tapsim::canonicalJson(scene.simulation) != tapsim::canonicalJson(run.scene().simulation))
+    if (tapsim::canonicalJson(scene.simulation) != tapsim::canonicalJson(run.scene().simulation) ||
+        scene.model != run.scene().model)
         throw tapsim::InputError("option --scene: " + scenePath + " is not the scene of " + runPath);
     if (run.lastTap() != scene.taps)
         throw tapsim::InputError(runPath + ": holds taps up to " + std::to_string(run.lastTap()) + " of " +
@@ -293,6 +294,7 @@ int scene(tapsim::CommandLine& cl) {
     const tapsim::RunFile entry(entryPath);
     nlohmann::json s = entry.scene().simulation;
     s["analysis"] = record.at("analysis");
+    s["model"] = entry.scene().model;
     tapsim::writeFileAtomically(out, s.dump(2) + "\n");
     return 0;
 }

@@ -36,10 +36,6 @@ int main(int argc, char** argv) {
         const auto& scene = file.scene();
         const int until = static_cast<int>(cl.integer("until", 0, 10'000'000, scene.taps));
         cl.finish();
-        if (file.modelVersion() != tapsim::kModelVersion)
-            throw tapsim::InputError(file.path() + ": made by model version \"" + file.modelVersion() +
-                                     "\", this tap is \"" + tapsim::kModelVersion +
-                                     "\"; its results would not be one run: re-create it with settle");
         if (!file.archiveRecord().empty())
             throw tapsim::InputError(file.path() + ": is an archive entry (positions only at the taps figures "
                                      "draw), not a run to continue; `make runs` re-simulates it");

@@ -30,8 +30,9 @@ std::string scratch(const std::string& name) {
 }
 
 // settle (taps -1, 0) then taps 1..until, in one process.
-std::string makeRun(const std::string& path, int until, int runIndex = 0) {
-    const Scene scene = readScene(kGolden);
+std::string makeRun(const std::string& path, int until, int runIndex = 0,
+                    const std::string& model = kModelVersion) {
+    const Scene scene = readScene(kGolden, model);
     const auto seed = runSeed(scene.seed, static_cast<std::uint64_t>(runIndex));
     auto file = RunFile::create(path, scene, runIndex, seed);
     DiskSet disks;
@@ -57,11 +58,19 @@ std::string sceneError(const std::string& text) {
 }
 }  // namespace
 
-TEST_CASE("the golden scene's results digest is pinned (a change of physics needs a new model version)") {
+TEST_CASE("the golden scene's results digest is pinned for each model (a change of physics needs a new version)") {
     const std::string digest = makeRun(scratch("golden"), 4);
     std::printf("golden digest %s (model %s)\n", digest.c_str(), kModelVersion);
-    CHECK(std::string(kModelVersion) == "tapsim-model-2");
-    CHECK(digest == "55a30e056a63c52c5be1d1585e3c8c81050bf26b0fcd1c196ac8f40008ca0060");
+    CHECK(std::string(kModelVersion) == "tapsim-model-3");
+    CHECK(digest == "0b67d590b9a4f896361acc96de2e8ca6b880b96f031a8b420f4cf3ea89132376");
+    // model 2 is still run bit for bit as it was when it was current
+    const std::string path2 = scratch("golden-model-2");
+    CHECK(makeRun(path2, 4, 0, kModel2Version) == "55a30e056a63c52c5be1d1585e3c8c81050bf26b0fcd1c196ac8f40008ca0060");
+    // and a model-2 run file continues under model 2
+    extendRun(path2, 5);
+    const std::string whole = scratch("golden-model-2-whole");
+    CHECK(RunFile(path2).resultsDigest() == makeRun(whole, 5, 0, kModel2Version));
+    CHECK(RunFile(path2).modelVersion() == kModel2Version);
 }
 
 TEST_CASE("same scene and seed give identical results; another run index gives others") {

@@ -71,7 +71,7 @@ void settleAndTap(const std::string& name, const Scene& s, bool mayRunOutOfBudge
             CHECK(st.stillMoving > 0);
             return;
         }
-        CHECK(st.stoppedByEnergy + st.stoppedOutright == s.N);
+        CHECK(st.stoppedByEnergy + st.stoppedOutright + st.netStopped == s.N);
         CHECK(worstOverlap(ds, s) <= 1e-9);
         for (int i = 0; i < ds.size(); ++i) REQUIRE(norm(ds.velocity[i]) == 0.0);
     }

@@ -1,0 +1,128 @@
+#include "StoppingRules.h"
+
+#include <algorithm>
+
+namespace tapsim {
+
+namespace {
+constexpr double kNoInterval = std::numeric_limits<double>::infinity();
+}
+
+StoppingBook::StoppingBook(int n, const StoppingRules& rules)
+    : rules_(rules), history_(static_cast<std::size_t>(n)),
+      ringLength_(rules.zeno == ZenoRule::Model2 ? rules.zenoCollisions : rules.netCollisions) {
+    ring_.resize(static_cast<std::size_t>(n) * static_cast<std::size_t>(ringLength_));
+}
+
+double StoppingBook::tauTr() const {
+    if (rules_.tauTrReading == TauTrReading::Fixed) return rules_.tauTr;
+    return longCount_ == 0 ? 0.0 : rules_.tauTrFactor * (longSum_ / static_cast<double>(longCount_));
+}
+
+StopAction StoppingBook::afterCollision(int i, double now, int partner, bool immovable, double eTrans,
+                                        double eRot) {
+    History& h = history_[static_cast<std::size_t>(i)];
+    const bool quiet = eTrans < rules_.energyTranslational && eRot < rules_.energyRotational;
+    h.quiet = quiet ? h.quiet + 1 : 0;
+    if (rules_.zeno == ZenoRule::Model2) return model2(i, h, now, partner, immovable);
+    const double interval = h.lastCollision >= 0 ? now - h.lastCollision : kNoInterval;
+    return study(i, h, now, interval, partner, immovable);
+}
+
+bool StoppingBook::ringSpansLess(int i, History& h, double now, int size, double span) {
+    double* ring = &ring_[static_cast<std::size_t>(i) * static_cast<std::size_t>(ringLength_)];
+    if (h.ringSize < size) {
+        ring[(h.ringHead + h.ringSize++) % size] = now;
+    } else {
+        ring[h.ringHead] = now;
+        h.ringHead = (h.ringHead + 1) % size;
+    }
+    if (h.ringSize < size || now - ring[h.ringHead] >= span) return false;
+    h.ringSize = 0;
+    h.ringHead = 0;
+    return true;
+}
+
+// Model 2: a run ends at the first interval of at least zenoSpan; every
+// zenoCollisions collisions within zenoSpan slow the disk down (the first
+// time in a run, when they were all with one immovable body, detach it).
+StopAction StoppingBook::model2(int i, History& h, double now, int partner, bool immovable) {
+    if (h.lastCollision >= 0 && now - h.lastCollision >= rules_.zenoSpan) h.slowdowns = 0;
+    h.lastCollision = now;
+    h.samePartner = partner == h.lastPartner ? h.samePartner + 1 : 1;
+    h.lastPartner = partner;
+    if (h.quiet >= rules_.quietCollisions) return StopAction::StopByEnergy;
+    if (!ringSpansLess(i, h, now, rules_.zenoCollisions, rules_.zenoSpan)) return StopAction::Continue;
+    if (++h.slowdowns > rules_.maxSlowdowns) return StopAction::StopOutright;
+    if (h.slowdowns == 1 && immovable && h.samePartner >= rules_.zenoCollisions) return StopAction::Detach;
+    return StopAction::SlowDown;
+}
+
+// The study's rule. A chain is a run of consecutive collisions with one
+// immovable body, each after an interval below tau_tr (the first of them
+// after any interval). When a chain exceeds detachCollisions collisions the
+// disk is detached; while its intervals then stay below tau_tr (whoever the
+// partner), each collision slows it down by 3; after maxSlowdowns of them it
+// is stopped outright. An interval of at least tau_tr ends the run.
+// The safety net sees every other run: netCollisions collisions within
+// netSpan that are not the study's (not a chain of that length, not a run it
+// is ending) slow the disk down by 3, up to maxSlowdowns per run of
+// intervals below netSpan, then stop it outright.
+StopAction StoppingBook::study(int i, History& h, double now, double interval, int partner, bool immovable) {
+    const double tau = tauTr();
+    const bool shortInterval = interval < tau;
+    if (rules_.tauTrReading == TauTrReading::RunningMean && !shortInterval && interval != kNoInterval) {
+        longSum_ += interval;
+        ++longCount_;
+    }
+    if (!shortInterval) endStudyRun(h);
+    if (!(interval < rules_.netSpan)) endNetRun(h);
+    h.chain = immovable ? (partner == h.lastPartner && shortInterval ? h.chain + 1 : 1) : 0;
+    h.lastPartner = partner;
+    h.lastCollision = now;
+    if (h.ending) ++h.runCollisions;
+    if (h.netEnding) ++h.netRunCollisions;
+
+    if (h.quiet >= rules_.quietCollisions) return StopAction::StopByEnergy;
+    if (h.ending) return ++h.slowdowns > rules_.maxSlowdowns ? StopAction::StopOutright : StopAction::SlowDown;
+    if (h.chain > rules_.detachCollisions) {
+        h.ending = true;
+        h.slowdowns = 0;
+        h.runCollisions = h.chain;
+        h.chain = 0;
+        h.ringSize = h.ringHead = 0;
+        return StopAction::Detach;
+    }
+    if (!ringSpansLess(i, h, now, rules_.netCollisions, rules_.netSpan)) return StopAction::Continue;
+    if (h.chain >= rules_.netCollisions) return StopAction::Continue;  // the study's chain: not the net's
+    if (!h.netEnding) {
+        h.netEnding = true;
+        h.netSlowdowns = 0;
+        h.netRunCollisions = rules_.netCollisions;
+    }
+    return ++h.netSlowdowns > rules_.maxSlowdowns ? StopAction::NetStopOutright : StopAction::NetSlowDown;
+}
+
+void StoppingBook::endStudyRun(History& h) {
+    if (!h.ending) return;
+    costs_.studyCollisions += h.runCollisions;
+    h.runCollisions = 0;
+    h.ending = false;
+    h.slowdowns = 0;
+}
+
+void StoppingBook::endNetRun(History& h) {
+    if (!h.netEnding) return;
+    costs_.netCollisions += h.netRunCollisions;
+    h.netRunCollisions = 0;
+    h.netEnding = false;
+    h.netSlowdowns = 0;
+}
+
+void StoppingBook::stopped(int i) {
+    History& h = history_[static_cast<std::size_t>(i)];
+    endStudyRun(h);
+    endNetRun(h);
+}
+
+}  // namespace tapsim

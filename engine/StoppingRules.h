@@ -1,0 +1,147 @@
+// When a disk counts as at rest, and how runs of collisions at vanishing
+// intervals (Zeno runs) are ended: the rules of paper/MODEL.md, "Stopping
+// rules", kept apart from the event loop so that each can be read, tested
+// and converged on its own. The settler reports every collision of a moving
+// disk to a StoppingBook and carries out the action it returns.
+//
+// Units: energies in m g L, times in sqrt(L/g), lengths in d where stated.
+#pragma once
+
+#include <cstdint>
+#include <limits>
+#include <vector>
+
+namespace tapsim {
+
+// Which rule ends Zeno runs; the model version of a scene selects it
+// (engine/ModelVersion.h).
+enum class ZenoRule : std::uint8_t {
+    // tapsim-model-2: any zenoCollisions collisions of a disk, whoever the
+    // partners, within zenoSpan slow it down by 3 (detached first when they
+    // were all with one immovable body). Kept so that model-2 runs stay
+    // reproducible; it drags disks that are still rolling into place.
+    Model2,
+    // tapsim-model-3: the study's detachment rule, acting only on runs of
+    // more than detachCollisions consecutive collisions with one immovable
+    // body at intervals below tau_tr, plus a safety net with a much shorter
+    // span for the runs the study is silent about (moving or alternating
+    // partners).
+    Study,
+};
+
+// How tau_tr, the study's threshold on the interval between two bounces, is read.
+enum class TauTrReading : std::uint8_t {
+    Fixed,        // tau_tr = tauTr
+    RunningMean,  // tau_tr = tauTrFactor x the running mean of the long intervals (StoppingBook)
+};
+
+struct StoppingRules {
+    // Energy rule (the study's): a disk stops when its translational and
+    // rotational kinetic energies, read just after each collision, stayed
+    // below these thresholds in its last `quietCollisions` collisions.
+    double energyTranslational = 5e-5;
+    double energyRotational = 1e-6;
+    int quietCollisions = 10;
+
+    ZenoRule zeno = ZenoRule::Study;
+
+    // -- the study's detachment rule (ZenoRule::Study) --
+    TauTrReading tauTrReading = TauTrReading::Fixed;
+    double tauTr = 1e-3;        // sqrt(L/g), the Fixed reading
+    double tauTrFactor = 0.1;   // the RunningMean reading's multiplier, in (0, 0.5]
+    int detachCollisions = 10;  // the rule fires on the (detachCollisions + 1)-th collision
+    // The safety net: netCollisions collisions within netSpan, unless they
+    // are the study rule's (all with one immovable body, or in a run it is
+    // already ending).
+    double netSpan = 1e-6;
+    int netCollisions = 10;
+
+    // -- shared by both rules --
+    double detachMove = 0.1414213562373095;  // sqrt(2)/10: the largest detachment move, in d
+    // Slow-downs by 3 in one run after which a disk is stopped outright (the
+    // study's last resort, "if that cannot be reached").
+    int maxSlowdowns = 30;
+
+    // -- model 2's Zeno rule (ZenoRule::Model2) --
+    double zenoSpan = 1e-3;
+    int zenoCollisions = 10;
+
+    // Settling gives up after this many events (a diagnosis, never a hang).
+    std::int64_t eventBudget = 50'000'000;
+};
+
+// What the settler must do to a disk just after one of its collisions.
+enum class StopAction : std::uint8_t {
+    Continue,        // nothing: the disk flies on
+    StopByEnergy,    // energy rule: make it immovable
+    Detach,          // move it away from the immovable body it hit; if there is no room, SlowDown
+    SlowDown,        // divide its velocity and spin by 3 (the study's rule; model 2's rule)
+    NetSlowDown,     // the same, by the safety net
+    StopOutright,    // the study's last resort (or model 2's): make it immovable
+    NetStopOutright, // the safety net's last resort
+};
+
+// Collisions spent in the Zeno runs each rule acted on, from the first
+// collision of the run to its end (an interval at least the rule's
+// threshold, or the disk's stop).
+struct ZenoRunCosts {
+    std::int64_t studyCollisions = 0;
+    std::int64_t netCollisions = 0;
+};
+
+// The per-disk bookkeeping of the rules over one settling phase (one call of
+// settleUntilAtRest): created with the phase, so the running mean of tau_tr
+// starts afresh in every phase.
+class StoppingBook {
+public:
+    StoppingBook(int n, const StoppingRules& rules);
+
+    // Disk i, moving, has just collided at time `now` with `partner` (a disk
+    // index or a negative wall code; `immovable` for walls, floor and stopped
+    // disks); eTrans and eRot are its kinetic energies just after the
+    // collision. Returns what must happen to it.
+    StopAction afterCollision(int i, double now, int partner, bool immovable, double eTrans, double eRot);
+
+    // Disk i was made immovable (by whatever rule): closes its runs.
+    void stopped(int i);
+
+    // tau_tr now (0 while the RunningMean reading has seen no interval).
+    double tauTr() const;
+    const ZenoRunCosts& costs() const { return costs_; }
+
+private:
+    struct History {
+        double lastCollision = -1.0;
+        int lastPartner = std::numeric_limits<int>::min();
+        int samePartner = 0;  // consecutive collisions with lastPartner (model 2)
+        int quiet = 0;        // consecutive collisions below both energy thresholds
+        // the study's rule
+        int chain = 0;            // consecutive collisions with one immovable body at short intervals
+        bool ending = false;      // the rule fired; the run lasts while intervals stay short
+        int slowdowns = 0;        // slow-downs in this run (model 2: its only counter)
+        std::int64_t runCollisions = 0;  // collisions of the run the study's rule is ending
+        // the safety net (and model 2's ring)
+        int ringSize = 0, ringHead = 0;
+        bool netEnding = false;
+        int netSlowdowns = 0;
+        std::int64_t netRunCollisions = 0;
+    };
+
+    StopAction model2(int i, History& h, double now, int partner, bool immovable);
+    StopAction study(int i, History& h, double now, double interval, int partner, bool immovable);
+    // Pushes `now` into disk i's ring of the last `size` collision times;
+    // true when the ring is full and spans less than `span`.
+    bool ringSpansLess(int i, History& h, double now, int size, double span);
+    void endStudyRun(History& h);
+    void endNetRun(History& h);
+
+    StoppingRules rules_;
+    std::vector<History> history_;
+    std::vector<double> ring_;
+    int ringLength_;
+    double longSum_ = 0;  // RunningMean: the intervals at least tau_tr seen so far
+    std::int64_t longCount_ = 0;
+    ZenoRunCosts costs_;
+};
+
+}  // namespace tapsim
