@@ -3,6 +3,7 @@
 #   make archive | verify       rebuild data/archive from the runs | re-simulate archived runs (VERIFY=all)
 #   make test                   install missing Debian packages, build, run the test suite
 #   make runs | analyses | report | figN | clean-figures   parts of the figure pipeline
+#   make convergence            the artificial stopping thresholds tightened by 10 (data/convergence)
 #   make bench | bench-analyse | bench-fit                 benchmarks (they print figures)
 # Binaries are built by CMake into $(BUILD); run files go to $(RUNS_DIR);
 # the figure layer is figures/figures.mk.
@@ -78,9 +79,10 @@ bench-analyse: build
 # reruns follow content, never timestamps. Binaries are order-only
 # prerequisites: rebuilding them reruns nothing unless the model version
 # (part of every name) changes.
-ifneq ($(filter runs analyses fig% figures clean-figures report archive archive-entries verify verify-%,$(MAKECMDGOALS)),)
+ifneq ($(filter runs analyses fig% figures clean-figures report archive archive-entries verify verify-% convergence-table,$(MAKECMDGOALS)),)
 include $(PLAN)
 include figures/figures.mk
+include figures/convergence.mk
 $(info tapsim: SCALE=$(SCALE) under model $(or $(MODEL),$(CURRENT_MODEL))$(if $(ARCHIVE_DIR),$(if \
   $(filter-out $(CURRENT_MODEL),$(MODEL)), (the runs archived in $(ARCHIVE_DIR); the engine's current model \
   is $(CURRENT_MODEL), whose paper scale is not archived: SCALE=quick simulates it in about 45 min with -j2), \
@@ -132,6 +134,15 @@ runs: $(PLANNED_RUNS)
 
 analyses: $(PLANNED_ANALYSES)
 	@echo "analyses: all $(words $(PLANNED_ANALYSES)) runs of SCALE=$(SCALE) are analysed"
+
+# ---- convergence of the artificial rules ---------------------------------------
+# The scenes of data/convergence (README, "Convergence"), quick scale unless
+# CONVERGENCE_SCALE says otherwise: runs, analyses, fits, the table and its page.
+CONVERGENCE_SCALE ?= quick
+.PHONY: convergence
+convergence:
+	@$(MAKE) --no-print-directory convergence-table SCALE=$(CONVERGENCE_SCALE) SCENES_DIR=data/convergence \
+	   PLAN_DIR=$(BUILD)/plan/convergence-$(CONVERGENCE_SCALE) ARCHIVE_DIR= MODEL=
 
 # ---- the archive (data/archive/README.md) ------------------------------------
 comma := ,

@@ -281,6 +281,21 @@ std::vector<Vec2> RunFile::snapshot(int tap) const {
     return decodePositions(s.text(0), path_ + ": snapshot of tap " + std::to_string(tap));
 }
 
+std::vector<std::pair<std::string, double>> RunFile::stoppingPaths() const {
+    std::vector<std::string> columns = {"events", "stopped_by_energy", "stopped_outright", "zeno_slowdowns", "detachments"};
+    if (countsPaths(scene_.model))
+        for (const char* c : {"net_stopped", "net_slowdowns", "detached_disks", "slowed_disks", "net_slowed_disks",
+                              "study_run_collisions", "net_run_collisions"})
+            columns.emplace_back(c);
+    std::string sql = "SELECT count(*)";
+    for (const auto& c : columns) sql += ", avg(" + c + ")";
+    Statement s(db_, sql + " FROM taps WHERE tap >= 1", path_);
+    std::vector<std::pair<std::string, double>> out;
+    if (!s.step() || s.integer(0) == 0) return out;
+    for (std::size_t k = 0; k < columns.size(); ++k) out.emplace_back(columns[k], s.number(static_cast<int>(k + 1)));
+    return out;
+}
+
 std::string RunFile::resultsDigest() const {
     Sha256 h;
     const char* tables[][2] = {{"run", "key"}, {"taps", "tap"}, {"snapshots", "tap"}, {"state", "id"}};

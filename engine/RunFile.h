@@ -74,6 +74,11 @@ public:
     // InputError if the tap was not kept.
     std::vector<Vec2> snapshot(int tap) const;
 
+    // Per tap, the mean over taps 1 .. lastTap() of the events and of each
+    // stopping path's counts (the taps table's columns, by name); empty
+    // before tap 1.
+    std::vector<std::pair<std::string, double>> stoppingPaths() const;
+
     // SHA-256 over the results (tables run, taps, snapshots, state, row by
     // row in key order, every value with its type); timings are left out.
     std::string resultsDigest() const;

@@ -48,7 +48,7 @@ $(ARCHIVE_WORK)/<hash>.<analysis hash>.db (`pack_run` macro, for `make
 archive`) and, if archived, a target verify-<hash> (`verify_run` macro).
 
 Variables per scene (VAR: the scene name with every other character than
-letters and digits as _): SCENE_VAR, TAPS_VAR, RUNS_VAR (the files the
+letters and digits as _): SCENE_VAR, TAPS_VAR, MODEL_VAR, RUNS_VAR (the files the
 figures read), ANALYSED_VAR (what they wait for), ENTRIES_VAR; and
 PLANNED_SCENES, PLANNED_RUNS, PLANNED_ANALYSES (simulated run files and
 their stamps), PLANNED_ENTRIES, ARCHIVED_RUNS, VERIFY_SAMPLE (the first run
@@ -168,7 +168,7 @@ int main(int argc, char** argv) {
         for (const auto& [name, sceneFile, scene, smokeTaps] : planned) {
             const std::string var = makeName(name);
             mk << "# " << name << ": " << scene.description << "\n" << "SCENE_" << var << " := " << sceneFile.string()
-               << "\nTAPS_" << var << " := " << scene.taps << "\n";
+               << "\nTAPS_" << var << " := " << scene.taps << "\nMODEL_" << var << " := " << scene.model << "\n";
             std::ostringstream inputs, ready, entries, rules;
             for (int r = 0; r < scene.runs; ++r) {
                 const std::string hash = runHash(scene, r), entry = hash + "." + analysisHash(hash, scene);

@@ -13,7 +13,9 @@ namespace {
 const char* kHelp = R"(usage: runinfo RUN.db [--digest | --export TAP [--out FILE]]
 
 Without options: a summary of the run (scene, run index, seed, model version,
-taps done, taps whose positions are kept).
+taps done, taps whose positions are kept) and how its disks came to rest:
+per tap (mean over taps 1 to the last) the events, and the disks each
+stopping path stopped or touched (data/README.md, "Run file").
 
   --digest       print the SHA-256 of the run's results (every table but the
                  timings): equal digests mean byte-identical results
@@ -78,6 +80,9 @@ int main(int argc, char** argv) {
                   << "kept taps     " << kept.size();
         for (std::size_t i = 0; i < kept.size() && i < 20; ++i) std::cout << (i ? ", " : ": ") << kept[i];
         std::cout << (kept.size() > 20 ? ", ..." : "") << "\n";
+        const auto paths = file.stoppingPaths();
+        if (!paths.empty()) std::cout << "per tap (mean over taps 1.." << file.lastTap() << ")\n";
+        for (const auto& [what, mean] : paths) std::printf("  %-24s %12.1f\n", what.c_str(), mean);
         return 0;
     });
 }
