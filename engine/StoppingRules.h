@@ -1,7 +1,7 @@
 // When a disk counts as at rest, and how runs of collisions at vanishing
-// intervals (Zeno runs) are ended: the rules of paper/MODEL.md, "Stopping
-// rules", kept apart from the event loop so that each can be read, tested
-// and converged on its own. The settler reports every collision of a moving
+// intervals (Zeno runs) are ended (data/README.md, "Zeno runs"), kept apart
+// from the event loop so that each can be read, tested and converged on its
+// own. The settler reports every collision of a moving
 // disk to a StoppingBook and carries out the action it returns.
 //
 // Units: energies in m g L, times in sqrt(L/g), lengths in d where stated.
@@ -46,7 +46,7 @@ struct StoppingRules {
     ZenoRule zeno = ZenoRule::Study;
 
     // -- the study's detachment rule (ZenoRule::Study) --
-    TauTrReading tauTrReading = TauTrReading::Fixed;
+    TauTrReading tauTrReading = TauTrReading::RunningMean;
     double tauTr = 1e-3;        // sqrt(L/g), the Fixed reading
     double tauTrFactor = 0.1;   // the RunningMean reading's multiplier, in (0, 0.5]
     int detachCollisions = 10;  // the rule fires on the (detachCollisions + 1)-th collision

@@ -49,10 +49,11 @@ double worstOverlap(const DiskSet& ds, const Scene& s) {
 }
 
 void report(const std::string& name, const SettleStats& st, int n) {
-    std::printf("  %-28s events %9lld  collisions %9lld  stopped outright %5.2f %%  detached %lld  slowed %lld  %s\n",
-                name.c_str(), static_cast<long long>(st.events), static_cast<long long>(st.collisions()),
-                100.0 * st.stoppedOutright / n, static_cast<long long>(st.detachments),
-                static_cast<long long>(st.zenoSlowdowns), st.atRest ? "at rest" : "EVENT BUDGET EXHAUSTED");
+    std::printf("  %-28s events %9lld  stopped outright %5.2f %% (net %5.2f %%)  detached %5.1f %%  slowed %5.1f %%  "
+                "net-slowed %5.1f %% of the disks  %s\n",
+                name.c_str(), static_cast<long long>(st.events), 100.0 * st.stoppedOutright / n,
+                100.0 * st.netStopped / n, 100.0 * st.detachedDisks / n, 100.0 * st.slowedDisks / n,
+                100.0 * st.netSlowedDisks / n, st.atRest ? "at rest" : "EVENT BUDGET EXHAUSTED");
 }
 
 // Insertion, settling from rest, one tap; checks that each ends and is sound.
