@@ -79,10 +79,13 @@ bench-analyse: build
 # reruns follow content, never timestamps. Binaries are order-only
 # prerequisites: rebuilding them reruns nothing unless the model version
 # (part of every name) changes.
+comma := ,
+space := $(subst ,, )
+
 ifneq ($(filter runs analyses fig% figures clean-figures report archive archive-entries verify verify-% convergence-table,$(MAKECMDGOALS)),)
 include $(PLAN)
 include figures/figures.mk
-include figures/convergence.mk
+include figures/stopping.mk
 $(info tapsim: SCALE=$(SCALE) under model $(or $(MODEL),$(CURRENT_MODEL))$(if $(ARCHIVE_DIR),$(if \
   $(filter-out $(CURRENT_MODEL),$(MODEL)), (the runs archived in $(ARCHIVE_DIR); the engine's current model \
   is $(CURRENT_MODEL), whose paper scale is not archived: SCALE=quick simulates it in about 45 min with -j2), \
@@ -142,11 +145,11 @@ CONVERGENCE_SCALE ?= quick
 .PHONY: convergence
 convergence:
 	@$(MAKE) --no-print-directory convergence-table SCALE=$(CONVERGENCE_SCALE) SCENES_DIR=data/convergence \
-	   PLAN_DIR=$(BUILD)/plan/convergence-$(CONVERGENCE_SCALE) ARCHIVE_DIR= MODEL=
+	   PLAN_DIR=$(BUILD)/plan/convergence-$(CONVERGENCE_SCALE) ARCHIVE_DIR= MODEL= \
+	   FIG_OUT=figures/convergence-$(CONVERGENCE_SCALE) FIG_WORK=$(BUILD)/figures/convergence-$(CONVERGENCE_SCALE) \
+	   STOPPING_SCENES='$$(PLANNED_SCENES)'
 
 # ---- the archive (data/archive/README.md) ------------------------------------
-comma := ,
-space := $(subst ,, )
 tap_list = $(subst $(space),$(comma),$(strip $(1)))
 
 # unpack(entry.db.xz, file): an archive entry, ready for the figure tools.

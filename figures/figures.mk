@@ -282,13 +282,15 @@ $(ERRORS)/thresholds.tsv: $(call analysed,$(ETR_SCENES)) | $(FIGURE_TOOLS)
 REPORT_SCENES := $(sort $(FIG1_SCENES) $(FIG2_SCENES) $(FIG3_SCENES))
 .PHONY: report
 report: $(REPORT)
-$(REPORT): $(FIGURES) $(ERRORS)/runs.tsv $(FIG_OUT)/errors.png $(ERRORS)/thresholds.tsv paper/choices.md | $(BIN)/report
+$(REPORT): $(FIGURES) $(ERRORS)/runs.tsv $(FIG_OUT)/errors.png $(ERRORS)/thresholds.tsv $(FIG_OUT)/stopping.tsv \
+           paper/choices.md | $(BIN)/report
 	@echo "report: $@"
 	@mkdir -p $(dir $@)
 	@$(BIN)/report --scale $(SCALE) --out $@ --figures $(FIG_OUT) --fits $(SERIES) \
 	   --tsv "Error of tau and rho_inf against the runs fitted and their CPU time ($(ERR_SCENE))=$(ERRORS)/runs.tsv" \
 	   --image "Relative errors against CPU time ($(ERR_SCENE))=$(FIG_OUT)/errors.png" \
 	   --tsv "The engine's trade: stopping thresholds E_tr against rho and cost (grains A, 3 %)=$(ERRORS)/thresholds.tsv" \
+	   --tsv "$(STOPPING_TITLE)=$(FIG_OUT)/stopping.tsv" \
 	   --tsv "Steady-state tail constant v0_pore of P(v) (grains A, Fig. 7; maximum likelihood over the bulk triangles with v >= $(TAIL_FROM) of the runs and the last fifth of taps)=$(FIG_WORK)/fig7/v0.tsv" \
 	   $(foreach f,$(wildcard $(FIG_WORK)/fig2/*.power.json $(SERIES)/*.mu.json),--extra $(f)) \
 	   --provenance "source commit=$$(git describe --always 2>/dev/null || echo unknown)$$(git status --porcelain \
