@@ -1,6 +1,7 @@
 # What the stopping rules did, per scene (included by the Makefile): rho at
-# taps 10, 50 and the last, the cost per tap and the disks each stopping
-# path (data/README.md, "Zeno runs") stopped or touched, in
+# taps 10, 50 and the last, the cost per tap, the disks each stopping path
+# (data/README.md, "Zeno runs") stopped or touched and, where the scene
+# analyses pores, the tail constant v0_pore of its steady-state P(v), in
 # figures/$(SCALE)/stopping.tsv, a table of the report. `make convergence`
 # draws the same table for data/convergence (each scene of data/scenes with
 # one artificial threshold tightened by 10, or under model 2's rule, on the
@@ -36,6 +37,8 @@ $(STOPPING)/$(1).tsv: $(call analysed,$(1)) | $(FIGURE_TOOLS)
 	   for t in 10 50 $(TAPS_$(call var,$(1))); do printf '\t'; tail -n 1 $(STOPPING)/$(1)/rho-$$$$t.tsv | cut -f 2,3 | tr -d '\n'; done; \
 	   printf '\t'; tail -n 1 $(STOPPING)/$(1)/cpu.tsv | cut -f 2 | tr -d '\n'; \
 	   printf '\t'; tail -n 1 $(STOPPING)/$(1)/paths.tsv | $(call means_of,$(PATHS_$(MODEL_$(call var,$(1))))) | tr -d '\n'; \
+	   printf '\t'; { $$(call pore_histogram,$(call runs_of,$(1)),$$(call steady,$(1)),$(STOPPING)/$(1)/pores.tsv) \
+	     2>/dev/null && $$(call pooled_v0,$(STOPPING)/$(1)/pores.tsv,v0) | cut -f 2,3 | tr -d '\n'; } || printf 'NaN\tNaN'; \
 	   echo; } | awk -F'\t' -v OFS='\t' '{ for (i = 4; i <= NF; i++) if ($$$$i != "NaN") \
 	     $$$$i = $$$$i < 10 ? sprintf("%.4f", $$$$i) : sprintf("%.0f", $$$$i); print }' > $$@.tmp && mv $$@.tmp $$@
 endef
@@ -46,9 +49,9 @@ $(FIG_OUT)/stopping.tsv: $(foreach s,$(STOPPING_SCENES),$(STOPPING)/$(s).tsv)
 	@mkdir -p $(FIG_OUT)
 	@{ printf 'scene\tmodel\truns\trho(10)\tsem\trho(50)\tsem\trho(last tap)\tsem\tCPU s per tap\tevents per tap'; \
 	   printf '\tstopped outright per tap\tnet stops per tap\tdisks detached per tap\tdisks slowed (study) per tap'; \
-	   printf '\tdisks slowed (net) per tap\n'; cat $^; } > $@.tmp && mv $@.tmp $@
+	   printf '\tdisks slowed (net) per tap\tv0_pore (last fifth of taps)\terror\n'; cat $^; } > $@.tmp && mv $@.tmp $@
 
-STOPPING_TITLE = What the stopping rules did: rho at taps 10, 50 and the last (mean and standard error over runs); per tap (mean over taps 1 to the last and over runs) the CPU time, the events and the disks each path stopped or touched (model 2 counts only its outright stops)
+STOPPING_TITLE = What the stopping rules did: rho at taps 10, 50 and the last (mean and standard error over runs); per tap (mean over taps 1 to the last and over runs) the CPU time, the events and the disks each path stopped or touched (model 2 counts only its outright stops); v0_pore of P(v) over the last fifth of taps (Fig. 7's estimator)
 
 .PHONY: convergence-table
 convergence-table: $(CONVERGENCE_PAGE)
