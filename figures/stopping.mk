@@ -12,7 +12,7 @@ STOPPING := $(FIG_WORK)/stopping
 CONVERGENCE_PAGE := paper/convergence-$(SCALE).md
 # The scenes of the table: those of the report (one intensity each), or with
 # `make convergence` every scene of data/convergence.
-STOPPING_SCENES ?= $(REPORT_SCENES) $(ETR_SCENES)
+STOPPING_SCENES ?= $(sort $(REPORT_SCENES) $(ETR_SCENES))
 $(foreach s,$(filter-out $(REPORT_SCENES),$(STOPPING_SCENES)),$(eval $(call series_rule,$(s))))
 
 # Per tap, mean over the taps 1..T of every run (collect groups them all under
