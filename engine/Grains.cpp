@@ -30,6 +30,7 @@ Kick collideDisks(const Grains& g, double d, Vec2 n, Vec2 v1, Vec2 v2, double w1
     const Vec2 dv = v1 - v2;
     const double vn = dot(n, dv);
     const double vt = dot(t, dv) - 0.5 * d * (w1 + w2);
+    if (!(vn < 0.0)) return Kick{};
     const double eps = restitution(g, -vn);
     const double beta = tangentialRestitution(g, eps, vn, vt);
     const double M = 0.5;  // reduced mass m/2
@@ -43,6 +44,7 @@ Kick collideWithImmovable(const Grains& g, double d, Vec2 n, Vec2 v, double w) {
     const Vec2 t = perp(n);
     const double vn = dot(n, v);
     const double vt = dot(t, v) - 0.5 * d * w;
+    if (!(vn < 0.0)) return Kick{};
     const double eps = restitution(g, -vn);
     const double beta = tangentialRestitution(g, eps, vn, vt);
     const Vec2 dP = (-(1.0 + eps) * vn) * n + (-q * (1.0 + beta) / (1.0 + q) * vt) * t;

@@ -20,7 +20,8 @@ struct Grains {
 // Velocity-dependent normal restitution (Eq. 5), v = normal impact speed >= 0:
 //   eps(v) = 1 - (1 - eps0) (v/v0)^(1/5)  for v <= v0 (viscoelastic),
 //   eps(v) = eps0 (v/v0)^(-1/4)          for v >= v0 (plastic).
-// Continuous at v0, eps(0) = 1, 0 < eps <= 1 for eps0 in (0, 1].
+// Continuous at v0, eps(0) = 1, 0 < eps <= 1 for eps0 in (0, 1]; for eps0 = 0
+// impacts faster than v0 are perfectly plastic (eps = 0).
 double restitution(const Grains& g, double v);
 
 // Tangential restitution (Eqs. 1, 2) given the normal and tangential parts of
@@ -38,8 +39,10 @@ struct Kick {
 };
 
 // Disk-disk collision. n: unit vector from the centre of disk 2 to that of
-// disk 1, at contact; v1, v2, w1, w2 just before; d the diameter. The caller
-// guarantees the disks approach (n.(v1 - v2) < 0). Afterwards, exactly (up to
+// disk 1, at contact; v1, v2, w1, w2 just before; d the diameter. Disks that
+// do not approach (n.(v1 - v2) >= 0) exchange no impulse: the Kick is zero
+// (roundoff gives such contacts where perfectly plastic grains, eps = 0, stay
+// touching; eps(v) is defined for v >= 0 only). Otherwise, exactly (up to
 // roundoff) n.v_r' = -eps n.v_r and t.v_r' = -beta t.v_r with
 // v_r = (v1 - v2) - (d/2)(w1 + w2) t, t = perp(n); linear momentum and the
 // angular momentum about the contact point are conserved.
@@ -47,7 +50,8 @@ Kick collideDisks(const Grains& g, double d, Vec2 n, Vec2 v1, Vec2 v2, double w1
 
 // Disk against an immovable body (wall, floor or stopped disk): the same rule
 // with infinite mass on the other side. n: unit vector from the body into the
-// disk; v, w before. Only dv1 and dw1 of the result are set.
+// disk; v, w before. Only dv1 and dw1 of the result are set; zero if the disk
+// does not approach (n.v >= 0).
 Kick collideWithImmovable(const Grains& g, double d, Vec2 n, Vec2 v, double w);
 
 }  // namespace tapsim
