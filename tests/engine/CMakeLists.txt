@@ -2,6 +2,8 @@ foreach(t collision flight_times event_tree random settle stopping)
   tapsim_add_test(engine_${t} test_${t}.cpp LIBS tapsim_engine)
 endforeach()
 
+target_compile_definitions(engine_stopping PRIVATE TAPSIM_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/../data")
+
 tapsim_add_test(engine_runfile test_runfile.cpp LIBS tapsim_cli)
 target_compile_definitions(engine_runfile PRIVATE TAPSIM_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/../data")
 

@@ -4,8 +4,12 @@
 // counted path.
 #include <doctest/doctest.h>
 
+#include <cmath>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
+#include "AtomicFile.h"
 #include "StoppingRules.h"
 #include "TapCycle.h"
 
@@ -157,4 +161,24 @@ TEST_CASE("a standard tap of grains A at 3 %: outright stops under 1 %, every di
         CHECK(st.zenoRunCosts.netCollisions >= s.stopping.netCollisions * st.netSlowedDisks);
         CHECK(st.zenoRunCosts.studyCollisions + st.zenoRunCosts.netCollisions < st.collisions());
     }
+}
+
+TEST_CASE("a tap that once gave NaN: contacts that do not approach exchange no impulse (A, 3 %, tau_tr 1e-4)") {
+    // Tap 147 of run 3 of data/convergence/A-xi3-fixed-0.1 (quick scale),
+    // from its packing at tap 146: before the collision rule refused
+    // non-approaching contacts, a slowed-down disk touching a stopped one
+    // with n.v >= 0 got eps of a negative speed, NaN, and the tap failed.
+    const auto doc = nlohmann::json::parse(readWholeFile(TAPSIM_TEST_DATA "/a3-tap146.json"));
+    std::vector<Vec2> positions;
+    for (const auto& p : doc.at("positions")) positions.push_back({p.at(0).get<double>(), p.at(1).get<double>()});
+    Scene s;
+    s.grains = {0.6, 0.4, 0.5, 0.02};
+    s.intensity = {{0, 0.03}};
+    s.stopping.tauTrReading = TauTrReading::Fixed;
+    s.stopping.tauTr = 1e-4;
+    DiskSet disks(positions);
+    const SettleStats st = applyTap(disks, s, doc.at("seed").get<std::uint64_t>(), 147);
+    REQUIRE(st.atRest);
+    CHECK(st.stoppedByEnergy + st.stoppedOutright + st.netStopped == s.N);
+    for (const auto& p : disks.position) REQUIRE((std::isfinite(p.x) && std::isfinite(p.y)));
 }
