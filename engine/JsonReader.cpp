@@ -8,6 +8,11 @@
 namespace tapsim {
 
 namespace {
+
+// Limits of every JSON input (data/README.md, "JSON inputs").
+constexpr std::size_t kMaxJsonBytes = 1 << 20;
+constexpr std::size_t kMaxJsonDepth = 64;
+
 std::string shortDump(const nlohmann::json& v) {
     std::string s = v.dump();
     return s.size() > 60 ? s.substr(0, 57) + "..." : s;
@@ -18,6 +23,92 @@ std::string formatNumber(double x) {
     s << x;
     return s.str();
 }
+
+// nlohmann's own DOM parser, plus what it lacks: a depth limit (its documents
+// are destroyed and printed recursively, so a deep one crashes the process),
+// refusal of duplicate keys (it keeps the last one silently) and messages
+// that name the key path where the text went wrong.
+class DocumentBuilder : public nlohmann::json::json_sax_t {
+public:
+    explicit DocumentBuilder(std::string where) : where_(std::move(where)) {}
+    nlohmann::json take() { return std::move(root_); }
+
+    bool null() override { return scalar(nullptr); }
+    bool boolean(bool v) override { return scalar(v); }
+    bool number_integer(number_integer_t v) override { return scalar(v); }
+    bool number_unsigned(number_unsigned_t v) override { return scalar(v); }
+    bool number_float(number_float_t v, const string_t&) override { return scalar(v); }
+    bool string(string_t& v) override { return scalar(std::move(v)); }
+    bool binary(binary_t& v) override { return scalar(std::move(v)); }
+    bool start_object(std::size_t) override { return open(nlohmann::json::object()); }
+    bool start_array(std::size_t) override { return open(nlohmann::json::array()); }
+    bool end_object() override { return close(); }
+    bool end_array() override { return close(); }
+    bool key(string_t& k) override {
+        Level& top = open_.back();
+        if (top.node->contains(k))
+            throw InputError(where_ + ": " + path(k) + ": duplicate key (each key may appear once in an object)");
+        top.key = std::move(k);
+        return true;
+    }
+    bool parse_error(std::size_t position, const std::string& token,
+                     const nlohmann::json::exception& e) override {
+        const std::string at = open_.empty() ? "" : " (near " + path() + ")";
+        if (e.id == 406)  // out_of_range: a number beyond the doubles
+            throw InputError(where_ + ": " + path() + ": the number " +
+                             token + " is beyond the range of a double (about 1.8e308)");
+        throw InputError(where_ + ": not valid JSON at byte " + std::to_string(position) + at + ": " + e.what());
+    }
+
+private:
+    struct Level {
+        nlohmann::json* node;  // an object or array being filled
+        std::string key;       // objects: the key of the value being read
+    };
+
+    // The key path of the value being read ("grains.eps0", "intensity[1].xi").
+    std::string path(const std::string& lastKey = "") const {
+        std::string p;
+        for (std::size_t i = 0; i < open_.size(); ++i) {
+            const Level& l = open_[i];
+            const bool last = i + 1 == open_.size();  // the others hold their open child last
+            if (l.node->is_object()) p += (p.empty() ? "" : ".") + (last && !lastKey.empty() ? lastKey : l.key);
+            else p += "[" + std::to_string(l.node->size() - (last ? 0 : 1)) + "]";
+        }
+        if (p.size() > 60) p = p.substr(0, 57) + "...";
+        return p.empty() ? "the top level" : p;
+    }
+
+    bool scalar(nlohmann::json v) {
+        put(std::move(v));
+        return true;
+    }
+    nlohmann::json* put(nlohmann::json v) {
+        if (open_.empty()) {
+            root_ = std::move(v);
+            return &root_;
+        }
+        Level& top = open_.back();
+        if (top.node->is_object()) return &((*top.node)[top.key] = std::move(v));
+        top.node->push_back(std::move(v));
+        return &top.node->back();
+    }
+    bool open(nlohmann::json container) {
+        if (open_.size() >= kMaxJsonDepth)
+            throw InputError(where_ + ": " + path() + ": nested deeper than " + std::to_string(kMaxJsonDepth) +
+                             " levels of objects and arrays, the most a JSON input may have (data/README.md)");
+        open_.push_back({put(std::move(container)), ""});
+        return true;
+    }
+    bool close() {
+        open_.pop_back();
+        return true;
+    }
+
+    std::string where_;
+    nlohmann::json root_;
+    std::vector<Level> open_;
+};
 }  // namespace
 
 JsonReader::JsonReader(const nlohmann::json& object, std::string where, std::string path)
@@ -63,6 +154,8 @@ std::int64_t JsonReader::integer(const std::string& key, std::int64_t lo, std::i
     const auto& v = value(key);
     const std::string range = "[" + std::to_string(lo) + ", " + std::to_string(hi) + "]";
     if (!v.is_number_integer())
+        fail(key, "expected an integer in " + range + ", got " + shortDump(v));
+    if (v.is_number_unsigned() && v.get<std::uint64_t>() > static_cast<std::uint64_t>(hi))
         fail(key, "expected an integer in " + range + ", got " + shortDump(v));
     const auto x = v.get<std::int64_t>();
     if (x < lo || x > hi) fail(key, "expected an integer in " + range + ", got " + shortDump(v));
@@ -121,11 +214,13 @@ void JsonReader::finish() const {
 }
 
 nlohmann::json parseJson(const std::string& text, const std::string& where) {
-    try {
-        return nlohmann::json::parse(text);
-    } catch (const nlohmann::json::parse_error& e) {
-        throw InputError(where + ": not valid JSON (" + std::string(e.what()) + ")");
-    }
+    if (text.size() > kMaxJsonBytes)
+        throw InputError(where + ": " + std::to_string(text.size()) + " bytes, more than the " +
+                         std::to_string(kMaxJsonBytes) + " (1 MiB) a JSON input may have (data/README.md); "
+                         "write long tap lists as {\"from\", \"to\", \"step\"} ranges");
+    DocumentBuilder builder(where);
+    nlohmann::json::sax_parse(text, &builder);
+    return builder.take();
 }
 
 }  // namespace tapsim
