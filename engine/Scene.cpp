@@ -24,6 +24,10 @@ std::string canonicalJson(const nlohmann::json& j) { return j.dump(); }
 namespace {
 
 constexpr int kMaxTaps = 10'000'000;
+// Memory limits (data/README.md): cells of side d in the insertion box (the
+// cell grids of insertion and settling), collision times of the Zeno rule.
+constexpr double kMaxCells = 1e7;
+constexpr double kMaxCollisionTimes = 1e8;
 
 void readGrains(JsonReader r, Grains& g) {
     g.eps0 = r.number("eps0", 0.0, 1.0);
@@ -117,6 +121,11 @@ Scene parseScene(const std::string& text, const std::string& where, const std::s
     }
     if (sc.d >= sc.box.width) r.fail("d", "must be smaller than box.width");
     if (sc.d >= sc.fillHeight) r.fail("d", "must be smaller than box.fill_height");
+    const double cells = (sc.box.width / sc.d) * (sc.fillHeight / sc.d);
+    if (cells > kMaxCells)
+        r.fail("box", "box.width / d x box.fill_height / d = " + std::to_string(std::llround(cells)) +
+                          " cells of side d, more than the 10^7 the engine's cell grids may take (8 bytes "
+                          "each, data/README.md); lower box.width or box.fill_height, or raise d");
     const double fraction = sc.N * M_PI * sc.d * sc.d / 4 / (sc.box.width * sc.fillHeight);
     if (fraction > 0.52)
         r.fail("N", "N disks of diameter d fill " + std::to_string(fraction) +
@@ -139,6 +148,15 @@ Scene parseScene(const std::string& text, const std::string& where, const std::s
     sc.runs = static_cast<int>(r.integer("runs", 1, 100000, 1));
     readKeep(r, sc);
     if (r.has("stopping")) readStopping(r.object("stopping"), sc.stopping);
+    {
+        const bool model2 = sc.stopping.zeno == ZenoRule::Model2;  // the rule's ring of collision times
+        const int ring = model2 ? sc.stopping.zenoCollisions : sc.stopping.netCollisions;
+        const std::string key = model2 ? "zeno_collisions" : "net_collisions";
+        if (static_cast<double>(sc.N) * ring > kMaxCollisionTimes)
+            r.fail("stopping." + key, "N x " + key + " = " + std::to_string(sc.N) + " x " + std::to_string(ring) +
+                                          " collision times, more than the 10^8 the stopping rules may keep "
+                                          "(8 bytes each, data/README.md); lower " + key + " or N");
+    }
     if (r.has("analysis")) {
         r.object("analysis");
         sc.analysis = sc.simulation["analysis"];

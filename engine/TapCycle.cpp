@@ -12,9 +12,12 @@ std::vector<Vec2> randomInsertion(const Scene& scene, RandomStream& rng) {
     const double width = scene.box.width, height = scene.fillHeight;
     const int nx = std::max(1, static_cast<int>(width / d)), ny = std::max(1, static_cast<int>(height / d));
     const double cx = width / nx, cy = height / ny;  // cells of side >= d
-    std::vector<std::vector<int>> cells(static_cast<std::size_t>(nx) * ny);
+    // Cell lists: the first disk of each cell and the next one of each disk
+    // (4 bytes per cell: Scene.cpp bounds the cells, data/README.md).
+    std::vector<int> head(static_cast<std::size_t>(nx) * ny, -1), next;
     std::vector<Vec2> placed;
     placed.reserve(scene.N);
+    next.reserve(scene.N);
     const std::int64_t maxAttempts = 10'000LL * scene.N;
     std::int64_t attempts = 0;
     while (static_cast<int>(placed.size()) < scene.N) {
@@ -28,10 +31,12 @@ std::vector<Vec2> randomInsertion(const Scene& scene, RandomStream& rng) {
         bool free = true;
         for (int y = std::max(iy - 1, 0); free && y <= std::min(iy + 1, ny - 1); ++y)
             for (int x = std::max(ix - 1, 0); free && x <= std::min(ix + 1, nx - 1); ++x)
-                for (int j : cells[static_cast<std::size_t>(y) * nx + x])
+                for (int j = head[static_cast<std::size_t>(y) * nx + x]; j >= 0; j = next[j])
                     if (norm2(p - placed[j]) < d * d) { free = false; break; }
         if (!free) continue;
-        cells[static_cast<std::size_t>(iy) * nx + ix].push_back(static_cast<int>(placed.size()));
+        int& first = head[static_cast<std::size_t>(iy) * nx + ix];
+        next.push_back(first);
+        first = static_cast<int>(placed.size());
         placed.push_back(p);
     }
     return placed;
