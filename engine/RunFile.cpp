@@ -1,8 +1,13 @@
 #include "RunFile.h"
 
+#include <algorithm>
 #include <bit>
+#include <cerrno>
+#include <charconv>
 #include <cstdio>
+#include <cmath>
 #include <cstring>
+#include <sstream>
 #include <stdexcept>
 #include <sys/stat.h>
 #include <unistd.h>
@@ -11,6 +16,7 @@
 
 #include "Errors.h"
 #include "ModelVersion.h"
+#include "Random.h"
 #include "Sha256.h"
 #include "Sqlite.h"
 
@@ -106,59 +112,100 @@ std::vector<Vec2> decodePositions(const std::string& blob, const std::string& wh
     return out;
 }
 
+std::vector<Vec2> checkedPacking(const std::string& blob, const Scene& scene, const std::string& where) {
+    const std::vector<Vec2> p = decodePositions(blob, where);
+    const double d = scene.d, width = scene.box.width, tol = kPackingTolerance * d;
+    auto fail = [&](const std::string& what) {
+        throw InputError(where + ": " + what + ": the file is damaged; re-create it with settle");
+    };
+    if (p.size() != static_cast<std::size_t>(scene.N))
+        fail(std::to_string(p.size()) + " disks stored, the scene has N = " + std::to_string(scene.N));
+    auto text = [](auto... values) {
+        std::ostringstream s;
+        s.precision(17);
+        (s << ... << values);
+        return s.str();
+    };
+    auto disk = [&](std::size_t i) { return text("disk ", i, " at (", p[i].x, ", ", p[i].y, ")"); };
+    for (std::size_t i = 0; i < p.size(); ++i) {
+        if (!std::isfinite(p[i].x) || !std::isfinite(p[i].y)) fail(disk(i) + " is not a finite position");
+        if (p[i].x < 0.5 * d - tol || p[i].x > width - 0.5 * d + tol || p[i].y < 0.5 * d - tol)
+            fail(disk(i) + text(" is outside the box (walls at 0 and ", width, ", floor at 0, d = ", d, ")"));
+    }
+    // Overlaps: disks sorted by row of height d, then x; a disk can only
+    // overlap disks of its own row and the next within d in x.
+    std::vector<std::size_t> order(p.size());
+    for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+    auto row = [&](std::size_t i) { return std::floor(p[i].y / d); };
+    std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+        return row(a) != row(b) ? row(a) < row(b) : p[a].x != p[b].x ? p[a].x < p[b].x : a < b;
+    });
+    const auto at = [&](double r, double x) {  // first position in `order` at (row r, x) or after
+        return std::lower_bound(order.begin(), order.end(), std::pair{r, x}, [&](std::size_t a, const auto& key) {
+                   return row(a) != key.first ? row(a) < key.first : p[a].x < key.second;
+               }) - order.begin();
+    };
+    for (std::size_t k = 0; k < order.size(); ++k) {
+        const std::size_t i = order[k];
+        for (const double r : {row(i), row(i) + 1}) {
+            for (auto m = at(r, r == row(i) ? p[i].x : p[i].x - d); m < static_cast<std::ptrdiff_t>(order.size()); ++m) {
+                const std::size_t j = order[static_cast<std::size_t>(m)];
+                if (row(j) != r || p[j].x > p[i].x + d) break;
+                const double overlap = d - norm(p[i] - p[j]);
+                if (j != i && overlap > tol)
+                    fail(disk(i) + " and " + disk(j) +
+                         text(" overlap by ", overlap / d, " d (more than the ", kPackingTolerance, " d allowed)"));
+            }
+        }
+    }
+    return p;
+}
+
 RunFile::RunFile(const std::string& path) : RunFile(path, path, false) {}
 
 RunFile::RunFile(const std::string& path, const std::string& openPath, bool create)
     : path_(path), openPath_(openPath) {
     if (!create && !fileExists(openPath))
         throw InputError(path + ": no such run file (create it with `settle`)");
-    const int flags = SQLITE_OPEN_READWRITE | (create ? SQLITE_OPEN_CREATE : 0);
-    if (sqlite3_open_v2(openPath.c_str(), &db_, flags, nullptr) != SQLITE_OK) {
-        const std::string msg = db_ ? sqlite3_errmsg(db_) : "out of memory";
-        sqlite3_close(db_);
-        throw InputError(path + ": cannot open as SQLite: " + msg);
-    }
-    sqlite3_busy_timeout(db_, 10000);
+    db_ = std::make_unique<Database>(openPath, create ? Database::Mode::Create : Database::Mode::ReadWrite);
     if (create) return;
-    try {
-        exec("PRAGMA synchronous = NORMAL");
-        const std::string format = metaValue("format");
-        if (format != kRunFormat)
-            throw InputError(path + ": run format \"" + format + "\", this program reads \"" + kRunFormat + "\"");
-        const std::string model = metaValue("model_version");
-        if (model != kModelVersion && model != kModel2Version)
-            throw InputError(path + ": made by model version \"" + model + "\"; this engine runs " +
-                             kModel2Version + " and " + kModelVersion + ": re-create the run with settle");
-        scene_ = parseScene(metaValue("scene"), path + " (its stored scene)", model);
-        runIndex_ = std::stoi(metaValue("run_index"));
-        seed_ = std::stoull(metaValue("seed"));
-        Statement a(db_, "SELECT value FROM run WHERE key = 'archive'", path_);
-        if (a.step()) archive_ = a.text(0);
-    } catch (...) {
-        sqlite3_close(db_);
-        throw;
-    }
+    exec("PRAGMA synchronous = NORMAL");
+    const std::string format = metaValue("format");
+    if (format != kRunFormat)
+        throw InputError(path + ": run format \"" + format + "\", this program reads \"" + kRunFormat + "\"");
+    const std::string model = metaValue("model_version");
+    if (model != kModelVersion && model != kModel2Version)
+        throw InputError(path + ": made by model version \"" + model + "\"; this engine runs " +
+                         kModel2Version + " and " + kModelVersion + ": re-create the run with settle");
+    scene_ = parseScene(metaValue("scene"), path + " (its stored scene)", model);
+    runIndex_ = static_cast<int>(storedInteger("run_index", kMaxRuns - 1));
+    seed_ = storedInteger("seed", UINT64_MAX);
+    if (seed_ != runSeed(scene_.seed, static_cast<std::uint64_t>(runIndex_)))
+        throw InputError(path + ": run key seed = " + std::to_string(seed_) + " is not the seed of run " +
+                         std::to_string(runIndex_) + " of its stored scene (" +
+                         std::to_string(runSeed(scene_.seed, static_cast<std::uint64_t>(runIndex_))) +
+                         "): the file is damaged; re-create it with settle");
+    Statement a(db_->get(), "SELECT value FROM run WHERE key = 'archive'", path_);
+    if (a.step()) archive_ = a.text(0);
 }
 
-RunFile::~RunFile() { sqlite3_close(db_); }
+RunFile::~RunFile() = default;
+RunFile::RunFile(RunFile&&) noexcept = default;
 
-RunFile::RunFile(RunFile&& o) noexcept
-    : path_(std::move(o.path_)), openPath_(std::move(o.openPath_)), db_(o.db_), scene_(std::move(o.scene_)),
-      runIndex_(o.runIndex_), seed_(o.seed_) {
-    o.db_ = nullptr;
-}
+void RunFile::exec(const std::string& sql) const { db_->exec(sql); }
 
-void RunFile::exec(const std::string& sql) const {
-    char* err = nullptr;
-    if (sqlite3_exec(db_, sql.c_str(), nullptr, nullptr, &err) != SQLITE_OK) {
-        const std::string msg = err ? err : "unknown error";
-        sqlite3_free(err);
-        throw InputError(path_ + ": " + msg + " (is it a tapsim run file?)");
-    }
+std::uint64_t RunFile::storedInteger(const std::string& key, std::uint64_t max) const {
+    const std::string text = metaValue(key);
+    std::uint64_t x = 0;
+    const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), x);
+    if (text.empty() || ec != std::errc() || end != text.data() + text.size() || x > max)
+        throw InputError(path_ + ": run key " + key + ": expected a decimal integer in [0, " + std::to_string(max) +
+                         "], got \"" + text + "\": the file is damaged; re-create it with settle");
+    return x;
 }
 
 std::string RunFile::metaValue(const std::string& key) const {
-    Statement s(db_, "SELECT value FROM run WHERE key = ?", path_);
+    Statement s(db_->get(), "SELECT value FROM run WHERE key = ?", path_);
     s.bind(1, key);
     if (!s.step()) throw InputError(path_ + ": table run has no key \"" + key + "\" (not a complete run file)");
     return s.text(0);
@@ -175,46 +222,52 @@ RunFile RunFile::create(const std::string& path, const Scene& scene, int runInde
     f.scene_ = scene;
     f.runIndex_ = runIndex;
     f.seed_ = seed;
-    f.exec("PRAGMA synchronous = NORMAL");
-    f.exec("BEGIN; " + schema(scene.model));
-    Statement s(f.db_, "INSERT INTO run (key, value) VALUES (?, ?)", path);
-    const std::pair<const char*, std::string> rows[] = {
-        {"format", kRunFormat},
-        {"model_version", scene.model},
-        {"scene", canonicalJson(scene.simulation)},
-        {"run_index", std::to_string(runIndex)},
-        {"seed", std::to_string(seed)},
-    };
-    for (const auto& [k, v] : rows) {
-        sqlite3_reset(s.get());
-        s.bind(1, std::string(k));
-        s.bind(2, v);
-        s.step();
+    try {
+        f.exec("PRAGMA synchronous = NORMAL");
+        f.exec("BEGIN; " + schema(scene.model));
+        Statement s(f.db_->get(), "INSERT INTO run (key, value) VALUES (?, ?)", path);
+        const std::pair<const char*, std::string> rows[] = {
+            {"format", kRunFormat},
+            {"model_version", scene.model},
+            {"scene", canonicalJson(scene.simulation)},
+            {"run_index", std::to_string(runIndex)},
+            {"seed", std::to_string(seed)},
+        };
+        for (const auto& [k, v] : rows) s.insert(std::string(k), v);
+        f.exec("COMMIT");
+    } catch (...) {
+        f.db_.reset();
+        std::remove(tmp.c_str());
+        std::remove((tmp + "-journal").c_str());
+        throw;
     }
-    f.exec("COMMIT");
     return f;
 }
 
 void RunFile::publish() {
     if (openPath_ == path_) return;
-    sqlite3_close(db_);
-    db_ = nullptr;
+    db_.reset();
     if (std::rename(openPath_.c_str(), path_.c_str()) != 0)
-        throw std::runtime_error("cannot rename " + openPath_ + " to " + path_);
+        throw std::runtime_error("cannot rename " + openPath_ + " to " + path_ + ": " + std::strerror(errno));
     openPath_ = path_;
-    if (sqlite3_open_v2(path_.c_str(), &db_, SQLITE_OPEN_READWRITE, nullptr) != SQLITE_OK)
-        throw std::runtime_error(path_ + ": cannot reopen after renaming");
+    db_ = std::make_unique<Database>(path_, Database::Mode::ReadWrite);
 }
 
 void RunFile::appendTap(const TapRecord& r, const std::vector<Vec2>& positions) {
     const std::string blob = encodePositions(positions);
     exec("BEGIN IMMEDIATE");
     try {
+        // The state must still be the tap this one followed: otherwise another
+        // process appended taps meanwhile (two `tap`s on one run).
+        if (const int last = lastTap(); last != r.tap - 1)
+            throw InputError(path_ + ": another process is adding taps to this run (its last tap is now " +
+                             std::to_string(last) + ", this process made tap " + std::to_string(r.tap) +
+                             "); this one stopped and wrote nothing: let the other finish");
         const bool paths = countsPaths(scene_.model);
         const int columns = kTapColumnCount + (paths ? kPathColumnCount : 0);
         std::string insert = "INSERT INTO taps VALUES (?";
         for (int k = 1; k < columns; ++k) insert += ", ?";
-        Statement t(db_, insert + ")", path_);
+        Statement t(db_->get(), insert + ")", path_);
         const SettleStats& s = r.stats;
         t.bind(1, std::int64_t{r.tap});
         t.bind(2, r.xi);
@@ -233,52 +286,61 @@ void RunFile::appendTap(const TapRecord& r, const std::vector<Vec2>& positions) 
         }
         t.step();
         if (scene_.keepsPositionsAt(r.tap)) {
-            Statement k(db_, "INSERT INTO snapshots VALUES (?, ?)", path_);
+            Statement k(db_->get(), "INSERT INTO snapshots VALUES (?, ?)", path_);
             k.bind(1, std::int64_t{r.tap});
             k.bindBlob(2, blob);
             k.step();
         }
-        Statement st(db_, "INSERT OR REPLACE INTO state VALUES (0, ?, ?)", path_);
+        Statement st(db_->get(), "INSERT OR REPLACE INTO state VALUES (0, ?, ?)", path_);
         st.bind(1, std::int64_t{r.tap});
         st.bindBlob(2, blob);
         st.step();
-        Statement tm(db_, "INSERT INTO timings VALUES (?, ?, ?)", path_);
+        Statement tm(db_->get(), "INSERT INTO timings VALUES (?, ?, ?)", path_);
         tm.bind(1, std::int64_t{r.tap});
         tm.bind(2, r.cpuSeconds);
         tm.bind(3, hostName());
         tm.step();
+        exec("COMMIT");
     } catch (...) {
-        exec("ROLLBACK");
+        // SQLite may have rolled back already (a full disk does): then there is
+        // nothing to undo, and the original error is the one to tell.
+        if (!sqlite3_get_autocommit(db_->get())) sqlite3_exec(db_->get(), "ROLLBACK", nullptr, nullptr, nullptr);
         throw;
     }
-    exec("COMMIT");
 }
 
 int RunFile::lastTap() const {
-    Statement s(db_, "SELECT tap FROM state WHERE id = 0", path_);
+    Statement s(db_->get(), "SELECT tap FROM state WHERE id = 0", path_);
     return s.step() ? static_cast<int>(s.integer(0)) : -2;
 }
 
 std::vector<Vec2> RunFile::statePositions() const {
-    Statement s(db_, "SELECT positions FROM state WHERE id = 0", path_);
+    Statement s(db_->get(), "SELECT tap, positions FROM state WHERE id = 0", path_);
     if (!s.step()) throw InputError(path_ + ": holds no complete tap");
-    return decodePositions(s.text(0), path_ + ": state");
+    const auto tap = s.integer(0);
+    Statement t(db_->get(), "SELECT max(tap) FROM taps", path_);
+    t.step();
+    if (sqlite3_column_type(t.get(), 0) != SQLITE_INTEGER || t.integer(0) != tap)
+        throw InputError(path_ + ": its state is tap " + std::to_string(tap) + " but its taps table ends at " +
+                         (sqlite3_column_type(t.get(), 0) == SQLITE_NULL ? std::string("no tap") : t.text(0)) +
+                         ": the file is damaged; re-create it with settle");
+    return checkedPacking(s.text(1), scene_, path_ + ": state (tap " + std::to_string(tap) + ")");
 }
 
 std::vector<int> RunFile::keptTaps() const {
-    Statement s(db_, "SELECT tap FROM snapshots ORDER BY tap", path_);
+    Statement s(db_->get(), "SELECT tap FROM snapshots ORDER BY tap", path_);
     std::vector<int> taps;
     while (s.step()) taps.push_back(static_cast<int>(s.integer(0)));
     return taps;
 }
 
 std::vector<Vec2> RunFile::snapshot(int tap) const {
-    Statement s(db_, "SELECT positions FROM snapshots WHERE tap = ?", path_);
+    Statement s(db_->get(), "SELECT positions FROM snapshots WHERE tap = ?", path_);
     s.bind(1, std::int64_t{tap});
     if (!s.step())
         throw InputError(path_ + ": no positions kept at tap " + std::to_string(tap) +
                          " (the scene's keep_positions decides which taps are kept)");
-    return decodePositions(s.text(0), path_ + ": snapshot of tap " + std::to_string(tap));
+    return checkedPacking(s.text(0), scene_, path_ + ": snapshot of tap " + std::to_string(tap));
 }
 
 std::vector<std::pair<std::string, double>> RunFile::stoppingPaths() const {
@@ -289,7 +351,7 @@ std::vector<std::pair<std::string, double>> RunFile::stoppingPaths() const {
             columns.emplace_back(c);
     std::string sql = "SELECT count(*)";
     for (const auto& c : columns) sql += ", avg(" + c + ")";
-    Statement s(db_, sql + " FROM taps WHERE tap >= 1", path_);
+    Statement s(db_->get(), sql + " FROM taps WHERE tap >= 1", path_);
     std::vector<std::pair<std::string, double>> out;
     if (!s.step() || s.integer(0) == 0) return out;
     for (std::size_t k = 0; k < columns.size(); ++k) out.emplace_back(columns[k], s.number(static_cast<int>(k + 1)));
@@ -301,7 +363,7 @@ std::string RunFile::resultsDigest() const {
     const char* tables[][2] = {{"run", "key"}, {"taps", "tap"}, {"snapshots", "tap"}, {"state", "id"}};
     for (const auto& [table, key] : tables) {
         h.update(std::string(table) + '\0');
-        Statement s(db_, std::string("SELECT * FROM ") + table + " ORDER BY " + key, path_);
+        Statement s(db_->get(), std::string("SELECT * FROM ") + table + " ORDER BY " + key, path_);
         hashRows(h, s.get());
     }
     return h.hexDigest();

@@ -16,14 +16,15 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "Scene.h"
 #include "Settler.h"
+#include "Sqlite.h"
 #include "Vec2.h"
 
-struct sqlite3;
 
 namespace tapsim {
 
@@ -69,9 +70,11 @@ public:
 
     // The last complete tap and its positions; -2 if the file holds no tap.
     int lastTap() const;
+    // Checked (checkedPacking), and the state's tap must be the last of the
+    // taps table; InputError naming what is wrong otherwise.
     std::vector<Vec2> statePositions() const;
     std::vector<int> keptTaps() const;
-    // InputError if the tap was not kept.
+    // Checked like statePositions(); InputError if the tap was not kept.
     std::vector<Vec2> snapshot(int tap) const;
 
     // Per tap, the mean over taps 1 .. lastTap() of the events and of each
@@ -87,15 +90,26 @@ private:
     RunFile(const std::string& path, const std::string& openPath, bool create);
     void exec(const std::string& sql) const;
     std::string metaValue(const std::string& key) const;
+    // A run key holding a decimal integer in [0, max]; InputError otherwise.
+    std::uint64_t storedInteger(const std::string& key, std::uint64_t max) const;
 
     std::string path_;      // the name it is known by
     std::string openPath_;  // the file open now (path_ or its .tmp)
-    sqlite3* db_ = nullptr;
+    std::unique_ptr<Database> db_;
     Scene scene_;
     int runIndex_ = 0;
     std::uint64_t seed_ = 0;
     std::string archive_;
 };
+
+// Stored packings are static: every disk inside the box and no two
+// overlapping by more than this, in d (data/README.md, "Run file").
+inline constexpr double kPackingTolerance = 1e-9;
+
+// Decodes a stored packing of `scene` and checks it: N disks, finite, inside
+// the box, no overlap beyond kPackingTolerance d. InputError naming `where`,
+// the disk and what is wrong otherwise.
+std::vector<Vec2> checkedPacking(const std::string& blob, const Scene& scene, const std::string& where);
 
 // Little-endian encoding of positions, as stored.
 std::string encodePositions(const std::vector<Vec2>& positions);

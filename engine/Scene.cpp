@@ -145,7 +145,7 @@ Scene parseScene(const std::string& text, const std::string& where, const std::s
         sc.intensity.push_back(st);
     }
     sc.seed = static_cast<std::uint64_t>(r.integer("seed", 0, (1LL << 53)));
-    sc.runs = static_cast<int>(r.integer("runs", 1, 100000, 1));
+    sc.runs = static_cast<int>(r.integer("runs", 1, kMaxRuns, 1));
     readKeep(r, sc);
     if (r.has("stopping")) readStopping(r.object("stopping"), sc.stopping);
     {

@@ -21,6 +21,9 @@ struct IntensityStep {
     double xi = 0;  // dimensionless; 0.03 is "3 %"
 };
 
+// The most runs a scene may have ("runs" is in [1, kMaxRuns]).
+inline constexpr int kMaxRuns = 100'000;
+
 struct Scene {
     std::string description;
     // The model version it runs under (engine/ModelVersion.h): the key

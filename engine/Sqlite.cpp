@@ -10,14 +10,37 @@
 
 namespace tapsim {
 
+void throwSqliteError(sqlite3* db, int rc, const std::string& where) {
+    const std::string msg = db ? sqlite3_errmsg(db) : sqlite3_errstr(rc);
+    switch (rc & 0xff) {
+        case SQLITE_FULL:
+            throw std::runtime_error(where + ": the disk is full (" + msg + "); free space and run again: " +
+                                     "the step that failed wrote nothing");
+        case SQLITE_IOERR:
+            throw std::runtime_error(where + ": " + msg + " (a full disk, a file size limit or a failing device); " +
+                                     "the step that failed wrote nothing");
+        case SQLITE_NOMEM: throw std::runtime_error(where + ": out of memory (" + msg + ")");
+        case SQLITE_BUSY:
+        case SQLITE_LOCKED:
+            throw InputError(where + ": another process holds this file (" + msg +
+                             "); wait until it has finished, then run again");
+        case SQLITE_READONLY:
+        case SQLITE_PERM:
+        case SQLITE_CANTOPEN:
+            throw InputError(where + ": cannot open or write (" + msg + "); check the path and its permissions");
+        case SQLITE_CONSTRAINT: throw std::runtime_error(where + ": " + msg);
+        default: throw InputError(where + ": " + msg + " (is it a tapsim run file?)");
+    }
+}
+
 Database::Database(const std::string& path, Mode mode) : path_(path) {
     const int flags = mode == Mode::ReadOnly    ? SQLITE_OPEN_READONLY
                       : mode == Mode::ReadWrite ? SQLITE_OPEN_READWRITE
                                                 : SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE;
-    if (sqlite3_open_v2(path.c_str(), &db_, flags, nullptr) != SQLITE_OK) {
-        const std::string msg = db_ ? sqlite3_errmsg(db_) : "out of memory";
+    const int rc = sqlite3_open_v2(path.c_str(), &db_, flags, nullptr);
+    if (rc != SQLITE_OK) {
         sqlite3_close(db_);
-        throw InputError(path + ": cannot open as SQLite: " + msg);
+        throwSqliteError(nullptr, rc, path);
     }
     sqlite3_busy_timeout(db_, 10000);
 }
@@ -25,17 +48,13 @@ Database::Database(const std::string& path, Mode mode) : path_(path) {
 Database::~Database() { sqlite3_close(db_); }
 
 void Database::exec(const std::string& sql) {
-    char* err = nullptr;
-    if (sqlite3_exec(db_, sql.c_str(), nullptr, nullptr, &err) != SQLITE_OK) {
-        const std::string msg = err ? err : "unknown error";
-        sqlite3_free(err);
-        throw InputError(path_ + ": " + msg);
-    }
+    const int rc = sqlite3_exec(db_, sql.c_str(), nullptr, nullptr, nullptr);
+    if (rc != SQLITE_OK) throwSqliteError(db_, rc, path_);
 }
 
 Statement::Statement(sqlite3* db, const std::string& sql, const std::string& where) : db_(db), where_(where) {
-    if (sqlite3_prepare_v2(db, sql.c_str(), -1, &s_, nullptr) != SQLITE_OK)
-        throw InputError(where + ": " + sqlite3_errmsg(db) + " (is it a tapsim run file?)");
+    const int rc = sqlite3_prepare_v2(db, sql.c_str(), -1, &s_, nullptr);
+    if (rc != SQLITE_OK) throwSqliteError(db, rc, where);
 }
 
 Statement::~Statement() { sqlite3_finalize(s_); }
@@ -57,7 +76,7 @@ bool Statement::step() {
     const int rc = sqlite3_step(s_);
     if (rc == SQLITE_ROW) return true;
     if (rc == SQLITE_DONE) return false;
-    throw std::runtime_error(where_ + ": sqlite: " + sqlite3_errmsg(db_));
+    throwSqliteError(db_, rc, where_);
 }
 
 void Statement::reset() { sqlite3_reset(s_); }
@@ -85,7 +104,7 @@ void hashRows(Sha256& h, sqlite3_stmt* rows) {
     for (;;) {
         const int rc = sqlite3_step(rows);
         if (rc == SQLITE_DONE) return;
-        if (rc != SQLITE_ROW) throw std::runtime_error(std::string("sqlite: ") + sqlite3_errstr(rc));
+        if (rc != SQLITE_ROW) throwSqliteError(sqlite3_db_handle(rows), rc, sqlite3_db_filename(sqlite3_db_handle(rows), "main"));
         for (int c = 0; c < columns; ++c) {
             const int type = sqlite3_column_type(rows, c);
             std::string cell(1, static_cast<char>(type));

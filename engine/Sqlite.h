@@ -13,7 +13,7 @@ namespace tapsim {
 
 class Sha256;
 
-// One open database. InputError naming the path if it cannot be opened.
+// One open database; throwSqliteError naming the path if it cannot be opened.
 class Database {
 public:
     enum class Mode { ReadOnly, ReadWrite, Create };
@@ -21,7 +21,7 @@ public:
     ~Database();
     Database(const Database&) = delete;
     Database& operator=(const Database&) = delete;
-    // Runs SQL without results; InputError naming the path on failure.
+    // Runs SQL without results; throwSqliteError naming the path on failure.
     void exec(const std::string& sql);
     sqlite3* get() { return db_; }
     const std::string& path() const { return path_; }
@@ -54,7 +54,7 @@ public:
         step();
         reset();
     }
-    // True while it yields rows; std::runtime_error on an SQLite error.
+    // True while it yields rows; throwSqliteError on an SQLite error.
     bool step();
     void reset();
     int columns() const;
@@ -68,6 +68,14 @@ private:
     std::string where_;
     sqlite3_stmt* s_ = nullptr;
 };
+
+// Throws the failure `rc` of an SQLite call on `db` (or of opening it, db
+// null), naming the file `where`. Causes outside the input are told as such:
+// a full disk, an I/O error or no memory as std::runtime_error (exit status
+// 1); the file locked by another process, or not writable, as InputError
+// saying so. Only the rest (not SQLite, damaged, not the expected tables)
+// adds "(is it a tapsim run file?)".
+[[noreturn]] void throwSqliteError(sqlite3* db, int rc, const std::string& where);
 
 // Feeds every remaining row of `rows` into `h`, cell by cell: the SQLite type
 // code as one byte, then 8 little-endian bytes (integer or IEEE-754 double)

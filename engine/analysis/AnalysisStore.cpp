@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <bit>
+#include <cmath>
 #include <cstdint>
 #include <map>
 #include <optional>
@@ -150,8 +151,13 @@ std::vector<std::pair<int, double>> readComHeights(const std::string& runPath) {
     Database db(runPath, Database::Mode::ReadOnly);
     Statement s(db, "SELECT tap, com_height FROM taps WHERE tap >= 0 ORDER BY tap");
     std::vector<std::pair<int, double>> rows;
-    while (s.step())
-        rows.emplace_back(sqlite3_column_int(s.get(), 0), sqlite3_column_double(s.get(), 1));
+    while (s.step()) {
+        const int tap = sqlite3_column_int(s.get(), 0);
+        if (sqlite3_column_type(s.get(), 1) != SQLITE_FLOAT || !std::isfinite(s.number(1)))
+            throw InputError(runPath + ": taps.com_height of tap " + std::to_string(tap) + " is \"" + s.text(1) +
+                             "\", not a finite number: the file is damaged; re-create it with settle");
+        rows.emplace_back(tap, s.number(1));
+    }
     return rows;
 }
 

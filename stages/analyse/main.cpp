@@ -76,8 +76,9 @@ int main(int argc, char** argv) {
                 throw tapsim::InputError(runPath + ": keeps no positions (snapshots), which rho, contacts, pores "
                                          "and arches need; the scene's keep_positions decides which taps are kept");
             for (int tap : kept) {
+                const auto positions = run.snapshot(tap);
                 try {
-                    taps.push_back({tap, tapsim::analysePacking(run.snapshot(tap), box, settings)});
+                    taps.push_back({tap, tapsim::analysePacking(positions, box, settings)});
                 } catch (const tapsim::InputError& e) {
                     throw tapsim::InputError(runPath + ": tap " + std::to_string(tap) + ": " + e.what());
                 }
