@@ -10,3 +10,11 @@ target_compile_definitions(engine_runfile PRIVATE TAPSIM_TEST_DATA="${CMAKE_CURR
 add_test(NAME engine_kill_resume
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/kill_resume.sh ${CMAKE_BINARY_DIR}/bin
                  ${CMAKE_CURRENT_SOURCE_DIR}/../data/kill_scene.json)
+
+# Regression tests of issue 16 (bad input, damaged run files, faults).
+tapsim_add_test(engine_bad_input test_bad_input.cpp LIBS tapsim_cli)
+target_compile_definitions(engine_bad_input PRIVATE TAPSIM_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/../data")
+add_test(NAME engine_bad_input_stages
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/bad_input_stages.sh ${CMAKE_BINARY_DIR}/bin
+                 ${CMAKE_CURRENT_SOURCE_DIR}/../data/golden_scene.json)
+set_tests_properties(engine_bad_input engine_bad_input_stages PROPERTIES LABELS regression)
