@@ -40,8 +40,9 @@ struct TapRecord {
 
 class RunFile {
 public:
-    // Opens an existing run file. InputError if it is missing, not SQLite or
-    // not a tapsim run file.
+    // Opens an existing run file. InputError if it is missing, not SQLite,
+    // not a tapsim run file, or its run keys are damaged (run_index and seed
+    // must be decimal integers, the seed that of the run index).
     explicit RunFile(const std::string& path);
     ~RunFile();
     RunFile(const RunFile&) = delete;
@@ -65,7 +66,9 @@ public:
     const std::string& archiveRecord() const { return archive_; }
 
     // Appends a complete tap in one transaction: its row, its snapshot if the
-    // scene keeps that tap, the state and the timing.
+    // scene keeps that tap, the state and the timing. InputError, writing
+    // nothing, if the state is no longer tap record.tap - 1 (another process
+    // appended taps meanwhile).
     void appendTap(const TapRecord& record, const std::vector<Vec2>& positions);
 
     // The last complete tap and its positions; -2 if the file holds no tap.

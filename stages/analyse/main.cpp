@@ -33,8 +33,9 @@ tables. The same run and settings give identical tables (see --digest).
                       (default: rho,mobility,contacts,pores,arches)
   --digest            print the SHA-256 of the analysis tables and exit
 
-Exit status: 0 done; 2 bad input (the message names the file, key or option),
-and then the run file is left as it was.
+Exit status: 0 done; 2 bad input (the message names the file, key or option;
+also a damaged run file: kept positions that are not a packing, heights that
+are not numbers), and then the run file is left as it was.
 )help";
 }  // namespace
 

@@ -23,7 +23,8 @@ stopping path stopped or touched (data/README.md, "Run file").
                  (format "tapsim-packing/1", see data/README.md) to
                  standard output or to --out FILE (written then renamed)
 
-Exit status: 0 done; 2 bad input (not a run file, tap not kept).
+Exit status: 0 done; 2 bad input (not a run file, a damaged one, tap not
+kept, positions that are not a packing: nothing is exported then).
 )";
 
 // Shortest text that reads back as the same double.

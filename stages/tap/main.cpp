@@ -22,9 +22,14 @@ otherwise it is silent but for errors.
 
   --until T      last tap to make (default: the scene's taps)
 
+Before it continues, it checks the stored state (N disks, finite, inside
+the box, no overlaps, at the last tap of the taps table; data/README.md).
+
 Exit status: 0 done (also when there was nothing left to do); 2 bad input
-(not a run file, a run made by another model version); 1 a tap did not come
-to rest within the event budget (nothing of that tap is written).
+(not a run file, a damaged one, a run made by another model version) or
+another process adding taps to the same run (this one then stops and writes
+nothing); 1 a tap did not come to rest within the event budget, or the disk
+is full or failing (nothing of that tap is written; run tap again later).
 )";
 }  // namespace
 

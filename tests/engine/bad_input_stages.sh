@@ -65,7 +65,7 @@ unchanged index expect 2 "run key run_index: expected a decimal integer" "$bin/t
 damage seed "UPDATE run SET value = '-5x' WHERE key = 'seed'"
 unchanged seed expect 2 "run key seed: expected a decimal integer" "$bin/runinfo" "$work/seed.db"
 damage notaps "DROP TABLE taps"
-unchanged notaps expect 2 "no such table: taps" "$bin/tap" "$work/notaps.db"
+unchanged notaps expect 2 "no such table: taps" "$bin/tap" "$work/notaps.db" --until 2
 
 # F17: a write that fails (file size limit: EFBIG, as a full disk) is told as such, exit 1, nothing left
 ( trap '' XFSZ; ulimit -f 12; exec "$bin/settle" --scene "$scene" --run 0 --out "$work/full.db" ) 2> "$work/err"
