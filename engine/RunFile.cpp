@@ -88,6 +88,18 @@ std::uint64_t readLittleEndian(const char* p) {
     return bits;
 }
 
+// True if another connection holds `path` (an SQLite file) locked.
+bool tmpIsLocked(const std::string& path) {
+    sqlite3* db = nullptr;
+    bool locked = false;
+    if (sqlite3_open_v2(path.c_str(), &db, SQLITE_OPEN_READWRITE, nullptr) == SQLITE_OK) {
+        const int rc = sqlite3_exec(db, "BEGIN IMMEDIATE; ROLLBACK", nullptr, nullptr, nullptr);
+        locked = (rc & 0xff) == SQLITE_BUSY || (rc & 0xff) == SQLITE_LOCKED;
+    }
+    sqlite3_close(db);
+    return locked;
+}
+
 }  // namespace
 
 std::string encodePositions(const std::vector<Vec2>& positions) {
@@ -216,13 +228,19 @@ std::string RunFile::modelVersion() const { return metaValue("model_version"); }
 RunFile RunFile::create(const std::string& path, const Scene& scene, int runIndex, std::uint64_t seed) {
     if (fileExists(path)) throw InputError(path + ": exists already; remove it or choose another name");
     const std::string tmp = path + ".tmp";
-    std::remove(tmp.c_str());
+    if (fileExists(tmp) && tmpIsLocked(tmp))
+        throw InputError(path + ": another settle is creating this run (" + tmp +
+                         " is locked); let it finish, or choose another name");
+    std::remove(tmp.c_str());  // left by a settle that was killed
     std::remove((tmp + "-journal").c_str());
     RunFile f(path, tmp, true);
     f.scene_ = scene;
     f.runIndex_ = runIndex;
     f.seed_ = seed;
     try {
+        // Held locked until publish(), so that a second settle of the same
+        // run cannot take the file for a stale one.
+        f.exec("PRAGMA locking_mode = EXCLUSIVE");
         f.exec("PRAGMA synchronous = NORMAL");
         f.exec("BEGIN; " + schema(scene.model));
         Statement s(f.db_->get(), "INSERT INTO run (key, value) VALUES (?, ?)", path);

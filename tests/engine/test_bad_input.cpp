@@ -256,3 +256,29 @@ TEST_CASE("Two processes appending taps to one run: the second stops, writes not
     CHECK(first.resultsDigest() == before);
     CHECK(first.lastTap() == 1);
 }
+
+TEST_CASE("Two settles of one run: the second is refused while the first creates it; a stale .tmp is replaced") {
+    const std::string path = scratch("two-settles");
+    const Scene scene = readScene(kGolden);
+    const auto seed = runSeed(scene.seed, 0);
+    auto first = RunFile::create(path, scene, 0, seed);
+    std::string message;
+    try {
+        RunFile::create(path, scene, 0, seed);
+    } catch (const InputError& e) {
+        message = e.what();
+    }
+    CHECK(contains(message, "another settle is creating this run"));
+    DiskSet disks;
+    first.appendTap(runTap(disks, scene, seed, -1), disks.position);
+    first.publish();
+    CHECK(RunFile(path).lastTap() == -1);
+    CHECK_FALSE(std::filesystem::exists(path + ".tmp-journal"));
+
+    const std::string other = scratch("stale-tmp");
+    writeFileAtomically(other + ".tmp", "left by a settle that was killed");
+    auto again = RunFile::create(other, scene, 0, seed);
+    again.appendTap(runTap(disks, scene, seed, -1), disks.position);
+    again.publish();
+    CHECK(RunFile(other).lastTap() == -1);
+}
