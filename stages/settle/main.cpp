@@ -25,7 +25,8 @@ complete: RUN.db either exists whole or not at all. Append taps with `tap`.
   --out FILE     the run file to create (must not exist)
 
 Exit status: 0 done; 2 bad input (the message names the file and key, also
-for a scene too large for memory: data/README.md); 1 the packing did not
+for a scene too large for memory: data/README.md) or another settle creating
+the same run; 1 the packing did not
 come to rest within the event budget, or the disk is full or failing (then
 neither RUN.db nor RUN.db.tmp is left).
 )";
