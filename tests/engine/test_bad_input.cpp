@@ -135,15 +135,27 @@ TEST_CASE("F18: a key given twice is refused") {
 
 TEST_CASE("F19: the documented ranges of the stopping thresholds are the ones enforced") {
     const std::string readme = readWholeFile(kDataReadme);
-    for (const std::string key : {"energy_translational", "energy_rotational", "zeno_span"}) {
+    // key, what else the scene needs for it to apply
+    const std::pair<std::string, std::string> keys[] = {
+        {"energy_translational", ""},
+        {"energy_rotational", ""},
+        {"tau_tr", "\"tau_tr_reading\": \"fixed\", "},
+        {"net_span", ""},
+        {"zeno_span", "MODEL2"},
+    };
+    for (const auto& [key, needs] : keys) {
         std::smatch m;
         const std::regex row("\\| `stopping\\." + key + "` \\| \\[([0-9e.-]+), 1\\]");
         REQUIRE_MESSAGE(std::regex_search(readme, m, row), "data/README.md documents no closed range for ", key);
         const std::string lo = m[1];
-        const double below = std::stod(lo) * 0.5;
-        CHECK(sceneError(golden("\"N\": 40", "\"N\": 40, \"stopping\": {\"" + key + "\": " + lo + "}")).empty());
-        CHECK(contains(sceneError(golden("\"N\": 40", "\"N\": 40, \"stopping\": {\"" + key +
-                                                          "\": " + std::to_string(below) + "}")),
+        auto scene = [&, key = key, needs = needs](const std::string& value) {
+            const bool model2 = needs == "MODEL2";
+            return golden("\"N\": 40", std::string("\"N\": 40, ") + (model2 ? "\"model\": \"tapsim-model-2\", " : "") +
+                                           "\"stopping\": {" + (model2 ? "" : needs) + "\"" + key + "\": " + value + "}");
+        };
+        INFO(key);
+        CHECK(sceneError(scene(lo)).empty());
+        CHECK(contains(sceneError(scene(std::to_string(std::stod(lo) * 0.5))),
                        "stopping." + key + ": expected a number in [" + lo + ", 1]"));
     }
 }
@@ -174,7 +186,11 @@ TEST_CASE("F7: boxes and Zeno memories the engine cannot hold are refused up fro
                    "s.json: box: box.width / d x box.fill_height / d = "));
     CHECK(contains(sceneError(golden({{"\"d\": 0.01784", "\"d\": 1e-6"}, {"\"width\": 0.2", "\"width\": 1e6"}})),
                    "more than the 10^7 the engine's cell grids may take"));
-    CHECK(contains(sceneError(golden({{"\"N\": 40", "\"N\": 200000, \"stopping\": {\"zeno_collisions\": 1000}"},
+    CHECK(contains(sceneError(golden({{"\"N\": 40", "\"N\": 200000, \"stopping\": {\"net_collisions\": 1000}"},
+                                      {"\"fill_height\": 0.15", "\"fill_height\": 2000"}})),
+                   "s.json: stopping.net_collisions: N x net_collisions = 200000 x 1000"));
+    CHECK(contains(sceneError(golden({{"\"N\": 40", "\"N\": 200000, \"model\": \"tapsim-model-2\", "
+                                                 "\"stopping\": {\"zeno_collisions\": 1000}"},
                                       {"\"fill_height\": 0.15", "\"fill_height\": 2000"}})),
                    "s.json: stopping.zeno_collisions: N x zeno_collisions = 200000 x 1000"));
 }
