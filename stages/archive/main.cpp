@@ -60,15 +60,20 @@ constexpr const char* kArchiveFormat = "tapsim-archive/1";
 enum class Rows { All, HistogramTaps, PositionTaps };
 
 // The archived tables and columns: the one definition of the dataset's
-// schema (data/archive/README.md). "*" keeps every column. Tables a run
-// does not have (observables its scene does not ask for) are skipped.
+// schema (data/archive/README.md). "*" keeps every column; `ifPresent` are
+// kept where the run has them (the stopping paths of model-3 run files).
+// Tables a run does not have (observables its scene does not ask for) are
+// skipped.
 struct Archived {
     const char* table;
     const char* columns;
     Rows rows;
+    const char* ifPresent = "";
 };
 const Archived kArchived[] = {
-    {"taps", "tap, xi, events, zeno_slowdowns, detachments, stopped_outright, max_overlap", Rows::All},
+    {"taps", "tap, xi, events, zeno_slowdowns, detachments, stopped_outright, max_overlap", Rows::All,
+     "stopped_by_energy, net_slowdowns, net_stopped, detached_disks, slowed_disks, net_slowed_disks, "
+     "study_run_collisions, net_run_collisions"},
     {"timings", "*", Rows::All},
     {"analysis_settings", "*", Rows::All},
     {"analysis_rho", "tap, rho, disks_in_window, packing_height", Rows::All},
@@ -140,6 +145,12 @@ std::vector<Column> archivedColumns(tapsim::Database& db, const std::string& sch
             throw tapsim::InputError(db.path() + ": table " + a.table + " has no column " + name +
                                      " (a run file of an older format?)");
         cols.push_back(*it);
+    }
+    std::stringstream optional(a.ifPresent);
+    for (std::string name; std::getline(optional, name, ',');) {
+        name.erase(0, name.find_first_not_of(' '));
+        auto it = std::find_if(all.begin(), all.end(), [&](const Column& c) { return c.name == name; });
+        if (it != all.end()) cols.push_back(*it);
     }
     return cols;
 }
