@@ -19,6 +19,8 @@ $(foreach s,$(filter-out $(REPORT_SCENES),$(STOPPING_SCENES)),$(eval $(call seri
 # the scene's one xi): events and, for model 3, the disks each path touched.
 PATHS_tapsim-model-2 := events,stopped_outright
 PATHS_tapsim-model-3 := events,stopped_outright,net_stopped,detached_disks,slowed_disks,net_slowed_disks
+# model 2 has no other paths: NaN in their columns
+PAD_tapsim-model-2 := \tNaN\tNaN\tNaN\tNaN
 # the mean columns of collect --mean (x, then y and y_sem pairs, then rows)
 means_of = cut -f $(shell seq -s, 2 2 $$(( 2 * $(words $(subst $(comma), ,$(1))) )))
 # rho_at(scene, tap, out): rho at a tap, mean and standard error over runs (NaN past the last tap)
@@ -37,6 +39,7 @@ $(STOPPING)/$(1).tsv: $(call analysed,$(1)) | $(FIGURE_TOOLS)
 	   for t in 10 50 $(TAPS_$(call var,$(1))); do printf '\t'; tail -n 1 $(STOPPING)/$(1)/rho-$$$$t.tsv | cut -f 2,3 | tr -d '\n'; done; \
 	   printf '\t'; tail -n 1 $(STOPPING)/$(1)/cpu.tsv | cut -f 2 | tr -d '\n'; \
 	   printf '\t'; tail -n 1 $(STOPPING)/$(1)/paths.tsv | $(call means_of,$(PATHS_$(MODEL_$(call var,$(1))))) | tr -d '\n'; \
+	   printf '$(PAD_$(MODEL_$(call var,$(1))))'; \
 	   printf '\t'; { $$(call pore_histogram,$(call runs_of,$(1)),$$(call steady,$(1)),$(STOPPING)/$(1)/pores.tsv) \
 	     2>/dev/null && $$(call pooled_v0,$(STOPPING)/$(1)/pores.tsv,v0) | cut -f 2,3 | tr -d '\n'; } || printf 'NaN\tNaN'; \
 	   echo; } | awk -F'\t' -v OFS='\t' '{ for (i = 4; i <= NF; i++) if ($$$$i != "NaN") \
