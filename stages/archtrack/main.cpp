@@ -110,9 +110,7 @@ int main(int argc, char** argv) {
         std::stringstream list(tapList);
         for (std::string t; std::getline(list, t, ',');) {
             Snapshot s;
-            try { s.tap = std::stoi(t); } catch (...) {
-                throw tapsim::InputError("option --taps: expected tap numbers, got \"" + t + "\"");
-            }
+            s.tap = static_cast<int>(tapsim::parseInteger(t, "option --taps", -1, 1 << 30));
             s.position = file.snapshot(s.tap);
             s.members = readMembers(path, s.tap);
             snaps.push_back(std::move(s));

@@ -32,7 +32,12 @@ renamed), a header line naming the columns, then one line per row:
                    average then runs over those rows of every run)
   --x-min, --x-max keep X in this range
 
-Exit status: 0 done; 2 bad input (a missing table or column, no rows).
+Numbers must be whole numbers of the text ("5abc" is refused). Rows with a
+NULL in a Y column are left out (e.g. v0_pore where there are too few pores).
+
+Exit status: 0 done; 2 bad input (a missing table or column, a run without a
+row in range or whose rows in range are all NULL in a Y column, a value that
+is text, not a number).
 )";
 
 std::vector<std::string> split(const std::string& s) {
@@ -62,12 +67,14 @@ int main(int argc, char** argv) {
     return tapsim::runMain("collect", [&] {
         tapsim::CommandLine cl(argc, argv, kHelp, {"mean"});
         const std::string table = cl.required("table"), x = cl.required("x"), out = cl.required("out");
-        const auto ys = split(cl.required("y"));
+        const std::string yList = cl.required("y");
+        const auto ys = split(yList);
         const auto where = cl.option("where");
         const double xMin = cl.number("x-min", -1e300, 1e300, -1e300);
         const double xMax = cl.number("x-max", -1e300, 1e300, 1e300);
         const bool mean = cl.flag("mean");
         cl.finish();
+        if (xMax < xMin) throw tapsim::InputError("options --x-min and --x-max: an empty range");
         const auto& runs = cl.positional();
         if (runs.empty()) throw tapsim::InputError("no run files given (see --help)");
         if (ys.empty()) throw tapsim::InputError("option --y: expected one or more column names");
@@ -86,13 +93,12 @@ int main(int argc, char** argv) {
                 throw tapsim::InputError("option --where: expected COLUMN=NUMBER, got \"" + *where + "\"");
             const std::string value = where->substr(eq + 1);
             const auto colon = value.find(':');
-            try {
-                whereLo = std::stod(value.substr(0, colon));
-                whereHi = colon == std::string::npos ? whereLo : std::stod(value.substr(colon + 1));
-            } catch (...) {
-                throw tapsim::InputError("option --where: expected COLUMN=NUMBER or COLUMN=LOW:HIGH, got \"" +
-                                         *where + "\"");
-            }
+            const std::string what = "option --where " + *where;
+            whereLo = tapsim::parseNumber(value.substr(0, colon), what, -1e300, 1e300);
+            whereHi = colon == std::string::npos ? whereLo
+                                                 : tapsim::parseNumber(value.substr(colon + 1), what, -1e300, 1e300);
+            if (whereHi < whereLo)
+                throw tapsim::InputError(what + ": expected LOW:HIGH with LOW <= HIGH");
             sql += " WHERE " + col + " >= ?1 - 1e-9 AND " + col + " <= ?2 + 1e-9";
         }
         sql += " ORDER BY " + x;
@@ -119,18 +125,30 @@ int main(int argc, char** argv) {
                 sqlite3_bind_double(st, 1, whereLo);
                 sqlite3_bind_double(st, 2, whereHi);
             }
-            int matched = 0;  // rows in range (those with a NULL value are left out)
+            int matched = 0, complete = 0;  // rows in range; those without a NULL value
+            auto value = [&](int column, const std::string& name) {
+                const int type = sqlite3_column_type(st, column);
+                if (type == SQLITE_TEXT || type == SQLITE_BLOB)
+                    throw tapsim::InputError(path + ": table " + table + ", column " + name + ": expected a number, got " +
+                                             (type == SQLITE_TEXT ? "the text \"" +
+                                                  std::string(reinterpret_cast<const char*>(sqlite3_column_text(st, column))) + "\""
+                                                                  : std::string("a blob")));
+                return sqlite3_column_double(st, column);
+            };
             while (sqlite3_step(st) == SQLITE_ROW) {
-                const double xv = sqlite3_column_double(st, 0);
+                if (sqlite3_column_type(st, 0) == SQLITE_NULL) continue;
+                const double xv = value(0, x);
                 if (xv < xMin || xv > xMax) continue;
                 ++matched;
                 std::vector<double> v;
-                bool complete = true;
+                bool null = false;
                 for (std::size_t k = 0; k < ys.size(); ++k) {
-                    complete = complete && sqlite3_column_type(st, static_cast<int>(k) + 1) != SQLITE_NULL;
-                    v.push_back(sqlite3_column_double(st, static_cast<int>(k) + 1));
+                    const int column = static_cast<int>(k) + 1;
+                    null = null || sqlite3_column_type(st, column) == SQLITE_NULL;
+                    v.push_back(null ? 0.0 : value(column, ys[k]));
                 }
-                if (!complete) continue;  // e.g. v0_pore where too few pores
+                if (null) continue;  // e.g. v0_pore where too few pores
+                ++complete;
                 if (mean) {
                     byX[xv].push_back(v);
                 } else {
@@ -143,6 +161,10 @@ int main(int argc, char** argv) {
             sqlite3_close(db);
             if (matched == 0)
                 throw tapsim::InputError(path + ": table " + table + " has no rows in the range asked for");
+            if (complete == 0)
+                throw tapsim::InputError(path + ": table " + table + ": every one of its " + std::to_string(matched) +
+                                         " rows in the range asked for has a NULL in " + yList +
+                                         " (not computed there: see data/README.md)");
         }
         if (mean) {
             tsv << x;

@@ -1,5 +1,6 @@
 #include "Cli.h"
 
+#include <cctype>
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
@@ -74,32 +75,53 @@ std::string CommandLine::required(const std::string& name) {
 
 double CommandLine::number(const std::string& name, double lo, double hi, double fallback) {
     auto v = option(name);
-    if (!v) return fallback;
-    char* end = nullptr;
-    errno = 0;
-    const double x = std::strtod(v->c_str(), &end);
-    if (end == v->c_str() || *end != '\0' || errno != 0 || !std::isfinite(x) || x < lo || x > hi)
-        throw InputError("option --" + name + ": expected a number in [" + std::to_string(lo) +
-                         ", " + std::to_string(hi) + "], got \"" + *v + "\"");
-    return x;
+    return v ? parseNumber(*v, "option --" + name, lo, hi) : fallback;
 }
 
 std::int64_t CommandLine::integer(const std::string& name, std::int64_t lo, std::int64_t hi,
                                   std::int64_t fallback) {
     auto v = option(name);
-    if (!v) return fallback;
-    char* end = nullptr;
-    errno = 0;
-    const long long x = std::strtoll(v->c_str(), &end, 10);
-    if (end == v->c_str() || *end != '\0' || errno != 0 || x < lo || x > hi)
-        throw InputError("option --" + name + ": expected an integer in [" + std::to_string(lo) +
-                         ", " + std::to_string(hi) + "], got \"" + *v + "\"");
-    return x;
+    return v ? parseInteger(*v, "option --" + name, lo, hi) : fallback;
 }
 
 void CommandLine::finish() const {
     for (const auto& [name, used] : used_)
         if (!used) throw InputError("unknown option --" + name + " (see --help)");
+}
+
+namespace {
+std::string shortest(double x) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%g", x);
+    return buf;
+}
+
+// strtod and strtoll skip leading white space and accept a sign; a number
+// on a command line starts with a digit, a sign or a point.
+bool startsLikeNumber(const std::string& text) {
+    return !text.empty() && (std::isdigit(static_cast<unsigned char>(text[0])) || text[0] == '-' ||
+                             text[0] == '+' || text[0] == '.');
+}
+}  // namespace
+
+double parseNumber(const std::string& text, const std::string& what, double lo, double hi) {
+    char* end = nullptr;
+    errno = 0;
+    const double x = startsLikeNumber(text) ? std::strtod(text.c_str(), &end) : 0.0;
+    if (!startsLikeNumber(text) || *end != '\0' || errno != 0 || !std::isfinite(x) || x < lo || x > hi)
+        throw InputError(what + ": expected a number in [" + shortest(lo) + ", " + shortest(hi) + "], got \"" +
+                         text + "\"");
+    return x;
+}
+
+std::int64_t parseInteger(const std::string& text, const std::string& what, std::int64_t lo, std::int64_t hi) {
+    char* end = nullptr;
+    errno = 0;
+    const long long x = startsLikeNumber(text) ? std::strtoll(text.c_str(), &end, 10) : 0;
+    if (!startsLikeNumber(text) || *end != '\0' || errno != 0 || x < lo || x > hi)
+        throw InputError(what + ": expected an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) +
+                         "], got \"" + text + "\"");
+    return x;
 }
 
 int runMain(const char* program, const std::function<int()>& body) {

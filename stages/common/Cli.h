@@ -38,6 +38,12 @@ private:
     std::vector<std::string> positional_;
 };
 
+// The whole of `text` as a number (an integer) in [lo, hi]: "10abc", " 5",
+// "", "nan" and "inf" are refused. InputError "<what>: expected ..., got
+// "<text>"" otherwise. Every number of a command line is read by these.
+double parseNumber(const std::string& text, const std::string& what, double lo, double hi);
+std::int64_t parseInteger(const std::string& text, const std::string& what, std::int64_t lo, std::int64_t hi);
+
 // Runs body(); maps InputError to status 2 and other exceptions to status 1,
 // printing "<program>: <message>" on standard error.
 int runMain(const char* program, const std::function<int()>& body);
