@@ -12,8 +12,8 @@
 
 namespace tapsim {
 
-void writeFileAtomically(const std::string& path, const std::string& content) {
-    const std::string tmp = path + ".tmp";
+namespace {
+void writeTemporary(const std::string& tmp, const std::string& content) {
     std::FILE* f = std::fopen(tmp.c_str(), "wb");
     if (!f) throw std::runtime_error("cannot write " + tmp + ": " + std::strerror(errno));
     const bool ok = std::fwrite(content.data(), 1, content.size(), f) == content.size() &&
@@ -22,11 +22,35 @@ void writeFileAtomically(const std::string& path, const std::string& content) {
         std::remove(tmp.c_str());
         throw std::runtime_error("cannot write " + tmp + ": " + std::strerror(errno));
     }
-    if (std::rename(tmp.c_str(), path.c_str()) != 0) {
-        std::remove(tmp.c_str());
-        throw std::runtime_error("cannot rename " + tmp + " to " + path + ": " +
-                                 std::strerror(errno));
+}
+}  // namespace
+
+void writeFilesAtomically(const std::vector<std::pair<std::string, std::string>>& files) {
+    std::size_t written = 0;
+    auto removeTemporaries = [&](std::size_t from) {
+        for (std::size_t k = from; k < written; ++k) std::remove((files[k].first + ".tmp").c_str());
+    };
+    try {
+        for (const auto& [path, content] : files) {
+            writeTemporary(path + ".tmp", content);
+            ++written;
+        }
+    } catch (...) {
+        removeTemporaries(0);
+        throw;
     }
+    for (std::size_t k = 0; k < files.size(); ++k) {
+        const std::string tmp = files[k].first + ".tmp";
+        if (std::rename(tmp.c_str(), files[k].first.c_str()) != 0) {
+            const std::string why = std::strerror(errno);
+            removeTemporaries(k);
+            throw std::runtime_error("cannot rename " + tmp + " to " + files[k].first + ": " + why);
+        }
+    }
+}
+
+void writeFileAtomically(const std::string& path, const std::string& content) {
+    writeFilesAtomically({{path, content}});
 }
 
 std::string readWholeFile(const std::string& path) {

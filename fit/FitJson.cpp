@@ -1,5 +1,12 @@
 #include "FitJson.h"
 
+#include <algorithm>
+#include <cmath>
+
+#include "AtomicFile.h"
+#include "Errors.h"
+#include "JsonReader.h"
+
 namespace tapsim {
 
 nlohmann::json fitReportJson(const FitReport& r) {
@@ -30,6 +37,38 @@ nlohmann::json fitReportJson(const FitReport& r) {
         {"cpu_seconds", r.cpuSeconds},
     };
     return out;
+}
+
+nlohmann::json readFitResult(const std::string& path) {
+    const auto j = parseJson(readWholeFile(path), path);
+    auto refuse = [&](const std::string& what) {
+        throw InputError(path + ": not a fit result (the JSON `fit --out` writes): " + what);
+    };
+    if (!j.is_object()) refuse("expected an object");
+    const auto& laws = lawNames();
+    if (!j.contains("model") || !j["model"].is_string() ||
+        std::find(laws.begin(), laws.end(), j["model"].get<std::string>()) == laws.end())
+        refuse("key model: expected the name of a law (see fit --help)");
+    if (!j.contains("converged") || !j["converged"].is_boolean()) refuse("key converged: expected true or false");
+    if (!j.contains("message") || !j["message"].is_string()) refuse("key message: expected a text");
+    if (!j.contains("parameters") || !j["parameters"].is_object() || j["parameters"].empty())
+        refuse("key parameters: expected an object of parameters");
+    for (const auto& [name, p] : j["parameters"].items()) {
+        if (!p.is_object()) refuse("parameters." + name + ": expected an object");
+        for (const char* key : {"value", "error", "bootstrap_error"})
+            if (p.contains(key) && !p[key].is_number() && !p[key].is_null())
+                refuse("parameters." + name + "." + key + ": expected a number, got " + p[key].dump());
+        if (!p.contains("value")) refuse("parameters." + name + ": has no value");
+    }
+    return j;
+}
+
+double fitParameter(const nlohmann::json& parameter, const std::string& key, const std::string& what) {
+    if (!parameter.contains(key) || parameter[key].is_null()) {
+        if (key == "value") throw InputError(what + ": has no value (NaN)");
+        return std::nan("");
+    }
+    return parameter[key].get<double>();
 }
 
 }  // namespace tapsim

@@ -1,6 +1,8 @@
 // The JSON form of a fit report (fit/README.md, "Output").
 #pragma once
 
+#include <string>
+
 #include <nlohmann/json.hpp>
 
 #include "Laws.h"
@@ -8,5 +10,17 @@
 namespace tapsim {
 
 nlohmann::json fitReportJson(const FitReport& report);
+
+// A fit result file as fitReportJson writes it (fit/README.md, "Output"):
+// an object with "model" (one of lawNames()), "converged" (true or false),
+// "message" (text) and "parameters" (an object of parameters, each an object
+// whose "value", "error" and "bootstrap_error" are numbers, or null where
+// NaN). InputError naming the file and what is wrong otherwise.
+nlohmann::json readFitResult(const std::string& path);
+
+// A number of a parameter of a result read by readFitResult: "value" (an
+// InputError naming `what` when it is null) or "error" (NaN for a fixed
+// parameter, which has none).
+double fitParameter(const nlohmann::json& parameter, const std::string& key, const std::string& what);
 
 }  // namespace tapsim

@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <optional>
 #include <sstream>
 #include <string>
 
@@ -44,19 +45,20 @@ Input (--in):
   --y COLUMN        ordinate (rho, tau, mu or P)
   --run COLUMN      run identifier: the fit is made to the mean over runs,
                     weighted by its standard error, plus a bootstrap over runs
-  --sigma COLUMN    standard error of each y (used only without --run)
+  --sigma COLUMN    standard error of each y (not with --run)
 
 Options:
   --out FILE.json   the result (written whole or not at all)
   --curve FILE.tsv  also the fitted law at every x of the fit range, as
-                    columns x and the y column's name (for plotting)
+                    columns x and the y column's name (for plotting); written
+                    with --out: both or neither
   --x-min X         lower end of the fit range (default 5 for mittag-leffler,
                     stretched and mobility: skips the transient; for tail: where
                     P has fallen to half its maximum right of the peak)
   --x-max X         upper end of the fit range (default: no limit)
   --tau T --alpha A the Mittag-Leffler tau (taps) and alpha, for --model mobility
-  --bootstrap N     bootstrap replicas over runs (default 200; 0 = none)
-  --seed S          seed of the bootstrap's random stream (default 1)
+  --bootstrap N     bootstrap replicas over runs (default 200; 0 = none; needs --run)
+  --seed S          seed of the bootstrap's random stream (default 1; needs --run)
   --cache DIR       reuse a result of the same fit: named by the SHA-256 of the
                     fit code, the options and the input's bytes, looked up in
                     --cache-from DIR (read only, may be missing) and in DIR,
@@ -73,18 +75,7 @@ bool endsWith(const std::string& s, const std::string& tail) {
     return s.size() >= tail.size() && s.compare(s.size() - tail.size(), tail.size(), tail) == 0;
 }
 
-double parseZ(const std::string& text) {
-    std::size_t used = 0;
-    double z = 0.0;
-    try {
-        z = std::stod(text, &used);
-    } catch (const std::exception&) {
-        used = 0;
-    }
-    if (used == 0 || used != text.size() || !(z <= 0.0))
-        throw tapsim::InputError("mlf: expected a number Z <= 0, got \"" + text + "\"");
-    return z;
-}
+double parseZ(const std::string& text) { return tapsim::parseNumber(text, "mlf: Z", -1e300, 0.0); }
 
 int runMlf(tapsim::CommandLine& cli) {
     const double alpha = cli.number("alpha", 1e-300, 1.0, -1.0);
@@ -112,17 +103,23 @@ int runParam(tapsim::CommandLine& cli) {
     cli.finish();
     const auto& args = cli.positional();
     if (args.size() != 3) throw tapsim::InputError("param: expected FILE.json NAME (see --help)");
-    const auto j = tapsim::parseJson(tapsim::readWholeFile(args[1]), args[1]);
-    if (!j.contains("converged") || !j["converged"].is_boolean() || !j.contains("parameters"))
-        throw tapsim::InputError(args[1] + ": not a fit result (no converged/parameters)");
+    const auto j = tapsim::readFitResult(args[1]);
     if (!j["converged"].get<bool>())
-        throw tapsim::InputError(args[1] + ": the fit did not converge: " + j.value("message", std::string()));
+        throw tapsim::InputError(args[1] + ": the fit did not converge: " + j["message"].get<std::string>());
     const auto& p = j["parameters"];
     if (!p.contains(args[2])) throw tapsim::InputError(args[1] + ": no parameter \"" + args[2] + "\"");
-    // A parameter held fixed (given, or at a bound) has no error: NaN.
-    const auto& q = p[args[2]];
-    std::printf("%.17g\n", error ? q.value("error", std::nan("")) : q.at("value").get<double>());
+    std::printf("%.17g\n", tapsim::fitParameter(p[args[2]], error ? "error" : "value",
+                                                 args[1] + ": parameter " + args[2]));
     return 0;
+}
+
+// --out and --curve are written together: both or, if one cannot be, neither.
+void writeResult(const std::string& out, const nlohmann::json& j, const std::optional<std::string>& curve,
+                 const std::string& curveText) {
+    std::vector<std::pair<std::string, std::string>> files;
+    if (curve) files.emplace_back(*curve, curveText);
+    files.emplace_back(out, j.dump(2) + "\n");
+    tapsim::writeFilesAtomically(files);
 }
 
 int runFit(tapsim::CommandLine& cli) {
@@ -149,6 +146,12 @@ int runFit(tapsim::CommandLine& cli) {
     }
     o.bootstrapReplicas = static_cast<int>(cli.integer("bootstrap", 0, 100000, 200));
     o.seed = static_cast<std::uint64_t>(cli.integer("seed", 0, 1LL << 62, 1));
+    if (columns.run && columns.sigma)
+        throw tapsim::InputError("options --run and --sigma: not together (with --run the errors are those of the "
+                                 "mean over runs)");
+    for (const char* name : {"bootstrap", "seed"})
+        if (!columns.run && cli.option(name))
+            throw tapsim::InputError(std::string("option --") + name + ": the bootstrap is over runs; it needs --run");
     const auto curve = cli.option("curve");
     const auto cache = cli.option("cache");
     const auto cacheFrom = cli.option("cache-from");
@@ -173,10 +176,9 @@ int runFit(tapsim::CommandLine& cli) {
             const std::string base = *dir + "/" + key;
             if (!std::filesystem::exists(base + ".json") || (curve && !std::filesystem::exists(base + ".curve.tsv")))
                 continue;
-            auto j = tapsim::parseJson(tapsim::readWholeFile(base + ".json"), base + ".json");
+            auto j = tapsim::readFitResult(base + ".json");
             j["input"]["file"] = in;
-            if (curve) tapsim::writeFileAtomically(*curve, tapsim::readWholeFile(base + ".curve.tsv"));
-            tapsim::writeFileAtomically(out, j.dump(2) + "\n");
+            writeResult(out, j, curve, curve ? tapsim::readWholeFile(base + ".curve.tsv") : "");
             std::cerr << "fit: " << model << " from " << base << ".json -> " << out << "\n";
             return 0;
         }
@@ -193,6 +195,7 @@ int runFit(tapsim::CommandLine& cli) {
     if (table) j["input"]["table"] = *table;
     if (columns.run) j["input"]["run"] = *columns.run;
     if (columns.sigma) j["input"]["sigma"] = *columns.sigma;
+    std::string curveText;
     if (curve) {
         std::ostringstream tsv;
         tsv.precision(12);
@@ -204,7 +207,7 @@ int runFit(tapsim::CommandLine& cli) {
         xs.erase(std::unique(xs.begin(), xs.end()), xs.end());
         if (report.converged)
             for (double x : xs) tsv << x << "\t" << tapsim::evaluateLaw(report, x) << "\n";
-        tapsim::writeFileAtomically(*curve, tsv.str());
+        curveText = tsv.str();
         if (cache) {
             std::filesystem::create_directories(*cache);
             tapsim::writeFileAtomically(*cache + "/" + key + ".curve.tsv", tsv.str());
@@ -215,7 +218,7 @@ int runFit(tapsim::CommandLine& cli) {
         std::filesystem::create_directories(*cache);
         tapsim::writeFileAtomically(*cache + "/" + key + ".json", j.dump(2) + "\n");
     }
-    tapsim::writeFileAtomically(out, j.dump(2) + "\n");
+    writeResult(out, j, curve, curveText);
     std::cerr << "fit: " << model << (report.converged ? " converged" : " did not converge: " + report.message)
               << " (" << report.points << " points, chi2/dof " << report.chi2PerDof << ") -> " << out << "\n";
     return 0;

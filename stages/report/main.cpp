@@ -12,7 +12,7 @@
 #include "AtomicFile.h"
 #include "Cli.h"
 #include "Errors.h"
-#include "JsonReader.h"
+#include "FitJson.h"
 #include "ModelVersion.h"
 #include "RunFile.h"
 #include "Sqlite.h"
@@ -33,9 +33,11 @@ mobility fits: every parameter with its error); then each --tsv as a
 Markdown table and each --image embedded, under its title; a list of the
 --provenance items (commit, archive checksum, ...); each --include file
 verbatim (hand-written sections, such as where our choices differ from the
-study's); with --figures, the figures DIR/figN.png embedded.
+study's); with --figures, the figures DIR/figN.png embedded. Every fit file
+must be a result of `fit` (NAME.ml.json one of the mittag-leffler law); any
+other JSON is refused.
 
-Exit status: 0 done; 2 bad input.
+Exit status: 0 done; 2 bad input (the message names the file and what is wrong).
 )";
 
 struct SceneRuns {
@@ -58,20 +60,28 @@ RunCost runCost(const std::string& path) {
     return {s.number(0), static_cast<int>(s.integer(1)), file.modelVersion()};
 }
 
-std::string valueWithError(const nlohmann::json& p) {
+std::string valueWithError(const nlohmann::json& p, const std::string& what) {
     char buf[128];
-    const double v = p.value("value", std::nan(""));
+    const double v = tapsim::fitParameter(p, "value", what);
     if (p.value("fixed", false)) {
         std::snprintf(buf, sizeof buf, "%.4g (fixed)", v);
         return buf;
     }
-    std::snprintf(buf, sizeof buf, "%.5g ± %.2g", v, p.value("error", std::nan("")));
+    std::snprintf(buf, sizeof buf, "%.5g ± %.2g", v, tapsim::fitParameter(p, "error", what));
     std::string s = buf;
     if (p.contains("bootstrap_error")) {
-        std::snprintf(buf, sizeof buf, " (bootstrap ± %.2g)", p["bootstrap_error"].get<double>());
+        std::snprintf(buf, sizeof buf, " (bootstrap ± %.2g)", tapsim::fitParameter(p, "bootstrap_error", what));
         s += buf;
     }
     return s;
+}
+
+std::string chi2PerDof(const nlohmann::json& fit) {
+    char chi[32];
+    const double x = fit.contains("chi2_per_dof") && fit["chi2_per_dof"].is_number() ? fit["chi2_per_dof"].get<double>()
+                                                                                     : std::nan("");
+    std::snprintf(chi, sizeof chi, "%.3g", x);
+    return chi;
 }
 }  // namespace
 
@@ -149,34 +159,35 @@ int main(int argc, char** argv) {
             }
             total += cpu;
             const auto path = fits / (s.name + ".ml.json");
-            const auto j = tapsim::parseJson(tapsim::readWholeFile(path.string()), path.string());
+            const auto j = tapsim::readFitResult(path.string());
             md << "| " << s.name << " | " << s.runs.size() << " | " << taps << " | " << std::lround(cpu) << " | ";
-            if (j.value("converged", false)) {
+            if (j["converged"].get<bool>()) {
                 const auto& p = j["parameters"];
-                char chi[32];
-                std::snprintf(chi, sizeof chi, "%.3g", j.value("chi2_per_dof", std::nan("")));
-                md << valueWithError(p["rho_inf"]) << " | " << valueWithError(p["rho_0"]) << " | "
-                   << valueWithError(p["tau"]) << " | " << valueWithError(p["alpha"]) << " | " << chi << " | ";
+                if (j["model"] != "mittag-leffler")
+                    throw tapsim::InputError(path.string() + ": expected a mittag-leffler fit, got model " +
+                                             j["model"].dump());
+                auto param = [&](const char* name) { return valueWithError(p[name], path.string() + ": parameter " + name); };
+                md << param("rho_inf") << " | " << param("rho_0") << " | " << param("tau") << " | " << param("alpha")
+                   << " | " << chi2PerDof(j) << " | ";
                 for (const auto& n : j.value("notes", nlohmann::json::array())) md << n.get<std::string>() << " ";
                 md << "|\n";
             } else {
-                md << "— | — | — | — | — | not fitted: " << j.value("message", std::string()) << " |\n";
+                md << "— | — | — | — | — | not fitted: " << j["message"].get<std::string>() << " |\n";
             }
         }
         md << "\nCPU time of all these runs: " << std::lround(total) << " s.\n\n";
         if (!extras.empty()) {
             md << "| fit | law | parameters | chi^2/dof |\n|---|---|---|---|\n";
             for (const auto& e : extras) {
-                const auto j = tapsim::parseJson(tapsim::readWholeFile(e), e);
-                md << "| " << std::filesystem::path(e).stem().string() << " | " << j.value("model", std::string())
+                const auto j = tapsim::readFitResult(e);
+                md << "| " << std::filesystem::path(e).stem().string() << " | " << j["model"].get<std::string>()
                    << " | ";
-                if (j.value("converged", false)) {
-                    for (const auto& [name, p] : j["parameters"].items()) md << name << " = " << valueWithError(p) << "; ";
-                    char chi[32];
-                    std::snprintf(chi, sizeof chi, "%.3g", j.value("chi2_per_dof", std::nan("")));
-                    md << " | " << chi << " |\n";
+                if (j["converged"].get<bool>()) {
+                    for (const auto& [name, p] : j["parameters"].items())
+                        md << name << " = " << valueWithError(p, e + ": parameter " + name) << "; ";
+                    md << " | " << chi2PerDof(j) << " |\n";
                 } else {
-                    md << "not fitted: " << j.value("message", std::string()) << " | |\n";
+                    md << "not fitted: " << j["message"].get<std::string>() << " | |\n";
                 }
             }
             md << "\n";
