@@ -11,6 +11,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <map>
 #include <sstream>
 #include <vector>
 
@@ -20,6 +21,7 @@
 #include "Errors.h"
 #include "JsonReader.h"
 #include "ModelVersion.h"
+#include "RunName.h"
 #include "Scene.h"
 #include "Sha256.h"
 
@@ -29,8 +31,9 @@ const char* kHelp = R"(usage: plan --scale smoke|quick|paper --scenes DIR --out-
 
 Reads every DIR/*.json scene file (one holding "extends": "PATH" is the
 scene file PATH, relative to its folder, with the rest of it applied as a
-JSON merge patch), applies its "scales" patch for SCALE,
-checks the result as a scene, writes it to OUT_DIR/<name>.json and writes
+JSON merge patch), applies each of its "scales" patches (smoke, quick and
+paper, each required) and checks every result as a scene, writes the one
+for SCALE to OUT_DIR/<name>.json and writes
 OUT_DIR/plan.mk: for each scene the list of its run files
 RUNS_DIR/<hash>.db, where <hash> is the SHA-256 (first 20 hex digits) of the
 model version, the scene's simulation part (everything but analysis, runs
@@ -41,14 +44,20 @@ the scene's analysis settings) with a rule that calls the `analyse_run`
 macro. Files that exist are up to date by their names alone.
 
 With --archive-dir, a run whose archive entry ARCHIVE_DIR/runs/<hash>.<analysis
-hash>.db.xz exists is read by the figures from that entry (unpacked by the
+hash>.db.xz exists (and matches its line in ARCHIVE_DIR/SHA256SUMS: an entry
+that is not listed there, or whose SHA-256 differs, is refused) is read by
+the figures from that entry (unpacked by the
 `unpack` macro to $(ARCHIVE_UNPACKED)/<hash>.<analysis hash>.db) instead of
 being simulated; every run also gets a rule packing its entry
 $(ARCHIVE_WORK)/<hash>.<analysis hash>.db (`pack_run` macro, for `make
 archive`) and, if archived, a target verify-<hash> (`verify_run` macro).
 
-Variables per scene (VAR: the scene name with every other character than
-letters and digits as _): SCENE_VAR, TAPS_VAR, MODEL_VAR, RUNS_VAR (the files the
+Names: a scene file's name (without .json) is made of letters, digits and
+. _ - and starts with a letter or digit; folders may also hold / and +. Any
+other character would be read by Make or the shell, and is refused; so are
+two scene names with the same VAR.
+
+Variables per scene (VAR: the scene name with . and - as _): SCENE_VAR, TAPS_VAR, MODEL_VAR, RUNS_VAR (the files the
 figures read), ANALYSED_VAR (what they wait for), ENTRIES_VAR; and
 PLANNED_SCENES, PLANNED_RUNS, PLANNED_ANALYSES (simulated run files and
 their stamps), PLANNED_ENTRIES, ARCHIVED_RUNS, VERIFY_SAMPLE (the first run
@@ -64,23 +73,30 @@ VERIFY_ALL (every archived run in full).
                      with their key "model" (default: the engine's current
                      one); written into each scale's scene file
 
-Exit status: 0 done; 2 a scene file is wrong (the message names file and key).
+Exit status: 0 done; 2 a scene file, a name, an option or an archive entry is
+wrong (the message names the file, key or option and what to do).
 )";
 
-// The name of run `index` of a scene: content, not position, decides it.
-std::string runHash(const tapsim::Scene& scene, int index) {
-    tapsim::Sha256 h;
-    h.update(scene.model + '\n' + tapsim::canonicalJson(scene.simulation) + '\n' +
-             std::to_string(index));
-    return h.hexDigest().substr(0, 20);
+// Names reach Make (targets, variables, $(call) arguments) and the shell of
+// its recipes unquoted, so they are kept to an alphabet neither gives a
+// meaning: scene names letters, digits, '.', '_', '-' (starting with a
+// letter or digit); folders also '/' and '+'.
+bool isSafe(const std::string& s, bool folder) {
+    if (s.empty() || (!std::isalnum(static_cast<unsigned char>(s[0])) && !(folder && (s[0] == '/' || s[0] == '.'))))
+        return false;
+    for (char c : s)
+        if (!std::isalnum(static_cast<unsigned char>(c)) && c != '.' && c != '_' && c != '-' &&
+            !(folder && (c == '/' || c == '+')))
+            return false;
+    return true;
 }
 
-// The name of the analysis of a run: the run's hash, the scene's analysis
-// settings and the analysis version.
-std::string analysisHash(const std::string& run, const tapsim::Scene& scene) {
-    tapsim::Sha256 h;
-    h.update(std::string(tapsim::kAnalysisVersion) + '\n' + tapsim::canonicalJson(scene.analysis) + '\n' + run);
-    return h.hexDigest().substr(0, 12);
+std::filesystem::path folderOption(tapsim::CommandLine& cl, const std::string& name, bool required) {
+    const std::string dir = required ? cl.required(name) : cl.option(name, "");
+    if (!dir.empty() && !isSafe(dir, true))
+        throw tapsim::InputError("option --" + name + ": \"" + dir + "\" holds a character Make or the shell would "
+                                 "read (folders are limited to letters, digits and . _ - / +); use another folder");
+    return dir;
 }
 
 // A scene file as JSON; one that holds "extends": "PATH" (relative to its
@@ -100,11 +116,40 @@ nlohmann::json readSceneFile(const std::filesystem::path& f) {
     return b;
 }
 
-// Make variable names may not hold every character of a file name.
+// The Make variable part of a scene name (figures/figures.mk: `var`).
 std::string makeName(std::string s) {
     for (auto& c : s)
-        if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+        if (c == '.' || c == '-') c = '_';
     return s;
+}
+
+// Every file's hash in DIR/SHA256SUMS ("<hash>  <file>" lines), by file.
+std::map<std::string, std::string> checksums(const std::filesystem::path& dir) {
+    std::map<std::string, std::string> sums;
+    const auto file = dir / "SHA256SUMS";
+    if (!std::filesystem::exists(file)) return sums;
+    std::istringstream in(tapsim::readWholeFile(file.string()));
+    for (std::string line; std::getline(in, line);)
+        if (line.size() > 66 && line.compare(64, 2, "  ") == 0) sums[line.substr(66)] = line.substr(0, 64);
+    return sums;
+}
+// Reading an entry checks its checksum first: one that SHA256SUMS does not
+// list, or whose SHA-256 differs, is not read.
+void checkEntry(const std::string& xz, const std::filesystem::path& archiveDir,
+                const std::map<std::string, std::string>& sums) {
+    const std::string listed = "runs/" + std::filesystem::path(xz).filename().string();
+    const auto it = sums.find(listed);
+    if (it == sums.end())
+        throw tapsim::InputError(xz + ": not listed in " + (archiveDir / "SHA256SUMS").string() +
+                                 ", so it cannot be checked: delete it (it is then simulated) or rebuild the "
+                                 "archive (make archive)");
+    tapsim::Sha256 h;
+    h.update(tapsim::readWholeFile(xz));
+    if (h.hexDigest() != it->second)
+        throw tapsim::InputError(xz + ": its SHA-256 is " + h.hexDigest() + ", " +
+                                 (archiveDir / "SHA256SUMS").string() + " lists " + it->second +
+                                 ": the entry is damaged or was changed; restore it (git checkout -- " + xz +
+                                 ") or delete it (it is then simulated)");
 }
 }  // namespace
 
@@ -112,15 +157,18 @@ int main(int argc, char** argv) {
     return tapsim::runMain("plan", [&] {
         tapsim::CommandLine cl(argc, argv, kHelp);
         const std::string scale = cl.required("scale");
-        const std::filesystem::path scenes = cl.required("scenes"), outDir = cl.required("out-dir"),
-                                    runsDir = cl.required("runs-dir");
-        const std::string archiveDir = cl.option("archive-dir", "");
+        const auto scenes = folderOption(cl, "scenes", true), outDir = folderOption(cl, "out-dir", true),
+                   runsDir = folderOption(cl, "runs-dir", true), archiveDir = folderOption(cl, "archive-dir", false);
         const std::string model = cl.option("model", tapsim::kModelVersion);
         cl.finish();
         if (model != tapsim::kModelVersion && model != tapsim::kModel2Version)
             throw tapsim::InputError("option --model: expected " + std::string(tapsim::kModel2Version) + " or " +
                                      tapsim::kModelVersion + ", got \"" + model + "\"");
-        if (scale != "smoke" && scale != "quick" && scale != "paper")
+        if (!cl.positional().empty())
+            throw tapsim::InputError("unexpected argument \"" + cl.positional().front() +
+                                     "\" (a folder name with a space? see --help)");
+        const std::vector<std::string> scales{"smoke", "quick", "paper"};
+        if (std::find(scales.begin(), scales.end(), scale) == scales.end())
             throw tapsim::InputError("option --scale: expected smoke, quick or paper, got \"" + scale + "\"");
         if (!std::filesystem::is_directory(scenes))
             throw tapsim::InputError("option --scenes: " + scenes.string() + " is not a folder");
@@ -129,6 +177,18 @@ int main(int argc, char** argv) {
             if (e.path().extension() == ".json") files.push_back(e.path());
         std::sort(files.begin(), files.end());
         if (files.empty()) throw tapsim::InputError(scenes.string() + ": holds no scene files (*.json)");
+        std::map<std::string, std::string> vars;  // Make variable part -> scene file
+        for (const auto& f : files) {
+            const std::string name = f.stem().string();
+            if (!isSafe(name, false))
+                throw tapsim::InputError(f.string() + ": the name \"" + name + "\" holds a character Make or the "
+                                         "shell would read; scene names are letters, digits and . _ - (starting "
+                                         "with a letter or digit): rename the file");
+            const auto [it, fresh] = vars.emplace(makeName(name), f.string());
+            if (!fresh)
+                throw tapsim::InputError(f.string() + ": its Make variable name " + makeName(name) + " is that of " +
+                                         it->second + " (. and - become _): rename one of them");
+        }
         std::filesystem::create_directories(outDir);
 
         std::ostringstream mk;
@@ -144,34 +204,57 @@ int main(int argc, char** argv) {
         int total = 0;
         for (const auto& f : files) {
             auto j = readSceneFile(f);
-            const std::string where = f.string() + " (scale " + scale + ")";
-            if (!j.is_object() || !j.contains("scales") || !j["scales"].is_object() ||
-                !j["scales"].contains(scale) || !j["scales"][scale].is_object())
-                throw tapsim::InputError(f.string() + ": scales." + scale +
-                                         ": missing (every scene file gives a patch per scale)");
-            const auto patch = j["scales"][scale];
-            const auto smoke = j["scales"].value("smoke", nlohmann::json::object());
-            j.erase("scales");
-            j.merge_patch(patch);
-            if (!j.contains("model")) j["model"] = model;
-            const std::string text = j.dump(2) + "\n";
-            Planned p{f.stem().string(), outDir / (f.stem().string() + ".json"), tapsim::parseScene(text, where), 0};
-            p.smokeTaps = std::min(p.scene.taps, smoke.value("taps", p.scene.taps));
-            tapsim::readAnalysisSettings(p.scene.analysis, where);  // refuse bad settings now, not mid-way
+            if (!j.is_object() || !j.contains("scales") || !j["scales"].is_object())
+                throw tapsim::InputError(f.string() + ": scales: missing (every scene file gives a patch per scale: "
+                                         "\"scales\": {\"smoke\": {...}, \"quick\": {...}, \"paper\": {...}})");
+            for (const auto& [name, patch] : j["scales"].items())
+                if (std::find(scales.begin(), scales.end(), name) == scales.end())
+                    throw tapsim::InputError(f.string() + ": scales." + name +
+                                             ": unknown scale (expected smoke, quick and paper)");
+            const auto base = [&] {
+                auto b = j;
+                b.erase("scales");
+                return b;
+            }();
+            // Every scale's scene is checked, not only the one planned.
+            std::string text;
+            int smokeTaps = 0;
+            tapsim::Scene atScale;
+            for (const auto& s : scales) {
+                const std::string at = f.string() + " (scale " + s + ")";
+                if (!j["scales"].contains(s) || !j["scales"][s].is_object())
+                    throw tapsim::InputError(f.string() + ": scales." + s +
+                                             ": missing (every scene file gives a patch per scale, an object)");
+                auto scaled = base;
+                scaled.merge_patch(j["scales"][s]);
+                if (!scaled.contains("model")) scaled["model"] = model;
+                const std::string t = scaled.dump(2) + "\n";
+                tapsim::Scene sc = tapsim::parseScene(t, at);
+                tapsim::readAnalysisSettings(sc.analysis, at);  // refuse bad settings now, not mid-way
+                if (s == "smoke") smokeTaps = sc.taps;
+                if (s == scale) {
+                    text = t;
+                    atScale = std::move(sc);
+                }
+            }
+            Planned p{f.stem().string(), outDir / (f.stem().string() + ".json"), std::move(atScale), 0};
+            p.smokeTaps = std::min(p.scene.taps, smokeTaps);
             if (!std::filesystem::exists(p.file) || tapsim::readWholeFile(p.file.string()) != text)
                 tapsim::writeFileAtomically(p.file.string(), text);
             total += p.scene.runs;
             planned.push_back(std::move(p));
         }
+        const auto sums = archiveDir.empty() ? std::map<std::string, std::string>{} : checksums(archiveDir);
         std::string allScenes, allRuns, allStamps, allEntries, sample, all;
         int k = 0, archived = 0;  // runs are numbered k/total in the progress lines
         for (const auto& [name, sceneFile, scene, smokeTaps] : planned) {
             const std::string var = makeName(name);
-            mk << "# " << name << ": " << scene.description << "\n" << "SCENE_" << var << " := " << sceneFile.string()
+            mk << "# " << name << "\n" << "SCENE_" << var << " := " << sceneFile.string()
                << "\nTAPS_" << var << " := " << scene.taps << "\nMODEL_" << var << " := " << scene.model << "\n";
             std::ostringstream inputs, ready, entries, rules;
             for (int r = 0; r < scene.runs; ++r) {
-                const std::string hash = runHash(scene, r), entry = hash + "." + analysisHash(hash, scene);
+                const std::string hash = tapsim::runName(scene, r),
+                                  entry = hash + "." + tapsim::analysisName(hash, scene.analysis);
                 const std::string run = (runsDir / (hash + ".db")).string();
                 const std::string stamp = (runsDir / (entry + ".analysed")).string();
                 const std::string label = "[" + std::to_string(++k) + "/" + std::to_string(total) + "] " + name +
@@ -191,7 +274,8 @@ int main(int argc, char** argv) {
                 entries << " \\\n  " << work;
                 rules << work << ": | " << stamp << " $(ARCHIVE_TOOLS)\n\t$(call pack_run," << sceneFile.string()
                       << "," << run << ",$@," << var << "," << r << "," << label << ")\n";
-                const std::string xz = (std::filesystem::path(archiveDir) / "runs" / (entry + ".db.xz")).string();
+                const std::string xz = (archiveDir / "runs" / (entry + ".db.xz")).string();
+                if (std::filesystem::exists(xz)) checkEntry(xz, archiveDir, sums);
                 if (!std::filesystem::exists(xz)) {
                     inputs << " \\\n  " << run;
                     ready << " \\\n  " << stamp;

@@ -8,9 +8,10 @@
 #include "Cli.h"
 #include "Errors.h"
 #include "RunFile.h"
+#include "RunName.h"
 
 namespace {
-const char* kHelp = R"(usage: runinfo RUN.db [--digest | --export TAP [--out FILE]]
+const char* kHelp = R"(usage: runinfo RUN.db [--digest | --name | --export TAP [--out FILE]]
 
 Without options: a summary of the run (scene, run index, seed, model version,
 taps done, taps whose positions are kept) and how its disks came to rest:
@@ -19,6 +20,8 @@ stopping path stopped or touched (data/README.md, "Run file").
 
   --digest       print the SHA-256 of the run's results (every table but the
                  timings): equal digests mean byte-identical results
+  --name         print the name the pipeline gives this run file (stages/plan):
+                 the hash of its model version, scene and run index
   --export TAP   write the positions kept at TAP as a JSON document
                  (format "tapsim-packing/1", see data/README.md) to
                  standard output or to --out FILE (written then renamed)
@@ -53,22 +56,26 @@ std::string packingJson(const tapsim::RunFile& file, int tap) {
 
 int main(int argc, char** argv) {
     return tapsim::runMain("runinfo", [&] {
-        tapsim::CommandLine cl(argc, argv, kHelp, {"digest"});
+        tapsim::CommandLine cl(argc, argv, kHelp, {"digest", "name"});
         if (cl.positional().size() != 1) throw tapsim::InputError("expected one run file (see --help)");
-        const bool digest = cl.flag("digest");
+        const bool digest = cl.flag("digest"), name = cl.flag("name");
         const auto exportTap = cl.option("export");
         const auto out = cl.option("out");
         cl.finish();
+        if (int(digest) + int(name) + int(exportTap.has_value()) > 1)
+            throw tapsim::InputError("options --digest, --name and --export: one at a time");
+        if (out && !exportTap) throw tapsim::InputError("option --out: only with --export TAP");
         tapsim::RunFile file(cl.positional()[0]);
         if (digest) {
             std::cout << file.resultsDigest() << "\n";
             return 0;
         }
+        if (name) {
+            std::cout << tapsim::runName(file.modelVersion(), file.scene(), file.runIndex()) << "\n";
+            return 0;
+        }
         if (exportTap) {
-            int tap = 0;
-            try { tap = std::stoi(*exportTap); } catch (...) {
-                throw tapsim::InputError("option --export: expected a tap number, got \"" + *exportTap + "\"");
-            }
+            const int tap = static_cast<int>(tapsim::parseInteger(*exportTap, "option --export", -1, 1 << 30));
             const std::string json = packingJson(file, tap);
             if (out) tapsim::writeFileAtomically(*out, json); else std::cout << json;
             return 0;

@@ -1,0 +1,21 @@
+// The names the pipeline gives run files and their analyses (stages/plan;
+// data/archive/README.md): content, not position, decides them.
+#pragma once
+
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "Scene.h"
+
+namespace tapsim {
+
+// Run `index` of a scene: the first 20 hex digits of the SHA-256 of the
+// scene's model version, its simulation part and the index.
+std::string runName(const Scene& scene, int index);
+
+// The analysis of a run: the first 12 hex digits of the SHA-256 of the
+// analysis version, the scene's analysis settings and the run's name.
+std::string analysisName(const std::string& run, const nlohmann::json& analysis);
+
+}  // namespace tapsim
