@@ -82,7 +82,7 @@ bench-analyse: build
 comma := ,
 space := $(subst ,, )
 
-ifneq ($(filter runs analyses fig% figures clean-figures report archive archive-entries verify verify-% convergence-table,$(MAKECMDGOALS)),)
+ifneq ($(filter runs analyses fig% figures clean-figures report archive archive-entries archive-index verify-% convergence-table,$(MAKECMDGOALS)),)
 include $(PLAN)
 include figures/figures.mk
 include figures/stopping.mk
@@ -100,26 +100,43 @@ ARCHIVE_TOOLS    := $(BIN)/archive
 # name them as order-only prerequisites.
 $(BIN)/%: build ;
 
+# quote(text): one shell word holding exactly `text`.
+quote = '$(subst ','\'',$(1))'
+
 # The plan is remade when a scene, what names the files or the archive changes.
-$(PLAN): $(wildcard $(SCENES_DIR)/*.json data/scenes/*.json) stages/plan/main.cpp engine/ModelVersion.h \
+# Its folders reach it quoted: plan refuses a name Make or the shell would read.
+# A scene file whose name Make cannot hold as a prerequisite (a space, ':' or
+# ';') is none; the folder is, so adding that file replans, and plan refuses it.
+# (data/scenes: the scene files others extend.)
+SCENE_FILES := $(foreach f,$(wildcard $(SCENES_DIR)/*.json data/scenes/*.json),$(if $(findstring :,$(f))$(findstring ;,$(f)),,$(wildcard $(f))))
+$(PLAN): $(wildcard $(SCENES_DIR)) $(SCENE_FILES) stages/plan/main.cpp stages/common/RunName.cpp engine/ModelVersion.h \
          $(if $(ARCHIVE_DIR),$(wildcard $(ARCHIVE_DIR)/SHA256SUMS))
 	@$(MAKE) --no-print-directory build
-	@$(BIN)/plan --scale $(SCALE) --scenes $(SCENES_DIR) --out-dir $(PLAN_DIR) --runs-dir $(RUNS_DIR) \
-	   $(if $(ARCHIVE_DIR),--archive-dir $(ARCHIVE_DIR)) $(if $(MODEL),--model $(MODEL))
+	@$(BIN)/plan --scale $(call quote,$(SCALE)) --scenes $(call quote,$(SCENES_DIR)) --out-dir $(call quote,$(PLAN_DIR)) \
+	   --runs-dir $(call quote,$(RUNS_DIR)) $(if $(ARCHIVE_DIR),--archive-dir $(call quote,$(ARCHIVE_DIR))) \
+	   $(if $(MODEL),--model $(call quote,$(MODEL)))
 
 # simulate(scene file, run index, run file, label): settle once, tap to the
 # end (resuming a killed run from its last complete tap), then publish the
-# run file under its final name; a half-done run stays RUN.db.part. Each
-# attempt appends to RUN.db.log: when, the messages of settle, tap and
-# LAUNCH (without LAUNCH on a terminal they stay there, with tap's progress),
-# how it ended. A failure prints one line naming the run and its log.
+# run file under its final name; a half-done run stays RUN.db.part, and is
+# resumed only if it is this run (`runinfo --name` gives the name it was
+# planned under; another scene's, run index's or model version's is refused
+# with exit status 2). Each attempt appends to RUN.db.log: when, the messages
+# of settle, tap and LAUNCH (without LAUNCH on a terminal they stay there, with
+# tap's progress), how it ended. LAUNCH is read by the shell when a step runs
+# (`launch`), so a LAUNCH the shell cannot read fails that run like any other
+# failure. A failure prints one line naming the run and its log.
 define simulate
 	@mkdir -p $(dir $(3))
 	@echo "run  $(4)  -> $(3)"
 	@log=$(3).log; exec 3>&2; echo "== $$(date -u +%FT%TZ) $(4), make on $$(hostname)" >> $$log; \
+	 if [ -e $(3).part ] && [ "$$($(BIN)/runinfo $(3).part --name 2>> $$log)" != $(notdir $(basename $(3))) ]; then \
+	   msg="run  $(4)  FAILED: $(3).part is not the run $(notdir $(basename $(3))) (another scene, run index or model version, or no run file: runinfo $(3).part); delete it (rm $(3).part) and run make again"; \
+	   echo "== $$msg" >> $$log; echo "$$msg" >&3; exit 2; fi; \
+	 launcher=$(call quote,$(LAUNCH)); launch() ( eval "$$launcher \"\$$@\"" ); \
 	 $(if $(LAUNCH),,[ -t 2 ] && echo "(its messages went to the terminal)" >> $$log ||) exec 2>> $$log; \
-	 { test -f $(3).part || $(LAUNCH) $(BIN)/settle --scene $(1) --run $(2) --out $(3).part >> $$log; } && \
-	 $(LAUNCH) $(BIN)/tap $(3).part >> $$log && mv $(3).part $(3) && echo "== done" >> $$log || \
+	 { test -f $(3).part || launch $(BIN)/settle --scene $(1) --run $(2) --out $(3).part >> $$log; } && \
+	 launch $(BIN)/tap $(3).part >> $$log && mv $(3).part $(3) && echo "== done" >> $$log || \
 	 { echo "== failed (exit status $$?)" >> $$log; echo "run  $(4)  FAILED, its log: $$log" >&3; exit 1; }
 endef
 
@@ -152,28 +169,37 @@ convergence:
 # ---- the archive (data/archive/README.md) ------------------------------------
 tap_list = $(subst $(space),$(comma),$(strip $(1)))
 
+# unpack_sh(entry.db.xz, file): shell commands that check an archive entry
+# against its line in SHA256SUMS (exit status 2 if it is not listed or differs)
+# and only then decompress it to `file`. Every reading of an entry goes
+# through them.
+unpack_sh = (cd $(ARCHIVE_DIR) && grep -qxF "$$(sha256sum runs/$(notdir $(1)))" SHA256SUMS) || \
+  { echo "$(1): not the file $(ARCHIVE_DIR)/SHA256SUMS lists (damaged, changed or unlisted): restore it (git checkout -- $(1)) or check the archive (make verify)" >&2; exit 2; }; \
+  xz -dc $(1) > $(2).tmp && mv $(2).tmp $(2)
+
 # unpack(entry.db.xz, file): an archive entry, ready for the figure tools.
 define unpack
 	@mkdir -p $(dir $(2))
-	@xz -dc $(1) > $(2).tmp && mv $(2).tmp $(2)
+	@$(call unpack_sh,$(1),$(2))
 endef
 
 # pack_run(scene file, run file, entry, scene variable, run index, label): the
 # archive entry of an analysed run, with the pore histograms and positions at
 # the taps the figures read (figures/figures.mk, ARCHIVE_HISTOGRAMS_<scene>,
-# ARCHIVE_POSITIONS_<scene>_<run>), compressed into the archive.
+# ARCHIVE_POSITIONS_<scene>_<run>), compressed into $(ARCHIVE_WORK)/runs;
+# `archive-index` moves the entries into the archive with their checksums.
 define pack_run
-	@mkdir -p $(dir $(3)) $(ARCHIVE_DIR)/runs
+	@mkdir -p $(dir $(3)) $(ARCHIVE_WORK)/runs
 	@echo "archive  $(6)"
 	@$(BIN)/archive pack $(2) --scene $(1) --out $(3) --histogram-taps '$(call tap_list,$(ARCHIVE_HISTOGRAMS_$(4)))' \
 	   --position-taps '$(call tap_list,$(ARCHIVE_POSITIONS_$(4)_$(5)))'
-	@xz -9e -T1 -c $(3) > $(ARCHIVE_DIR)/runs/$(notdir $(3)).xz.tmp && mv $(ARCHIVE_DIR)/runs/$(notdir $(3)).xz.tmp $(ARCHIVE_DIR)/runs/$(notdir $(3)).xz
+	@xz -9e -T1 -c $(3) > $(ARCHIVE_WORK)/runs/$(notdir $(3)).xz.tmp && mv $(ARCHIVE_WORK)/runs/$(notdir $(3)).xz.tmp $(ARCHIVE_WORK)/runs/$(notdir $(3)).xz
 endef
 
 # verify_run(entry.db.xz, run index, taps, label): re-simulate a run from its
 # archived scene and seed up to `taps`, analyse it, compare bit for bit.
 define verify_run
-	@d=$(BUILD)/verify/$(notdir $(1)); rm -rf $$d && mkdir -p $$d && xz -dc $(1) > $$d/entry.db && \
+	@d=$(BUILD)/verify/$(notdir $(1)); rm -rf $$d && mkdir -p $$d && { $(call unpack_sh,$(1),$$d/entry.db); } && \
 	 $(BIN)/archive scene $$d/entry.db --out $$d/scene.json && \
 	 $(BIN)/settle --scene $$d/scene.json --run $(2) --out $$d/run.db && $(BIN)/tap $$d/run.db --until $(3) && \
 	 $(BIN)/analyse $$d/run.db --scene $$d/scene.json && \
@@ -181,21 +207,30 @@ define verify_run
 	 rm -rf $$d; else echo "verify   $(4), taps 0..$(3): $$r" >&2; exit 1; fi
 endef
 
-.PHONY: archive archive-entries verify
+.PHONY: archive archive-entries archive-index verify verify-runs
 archive:
 	@test -n "$(ARCHIVE_DIR)" || { echo "make archive: SCALE=$(SCALE) has no archive; the archive ($(ARCHIVE_DIR_paper)) holds SCALE=paper" >&2; exit 2; }
 	@rm -rf $(ARCHIVE_WORK)
 	@$(MAKE) --no-print-directory archive-entries
-	@for f in $(ARCHIVE_DIR)/runs/*.db.xz; do [ -e "$$f" ] || continue; case " $(notdir $(PLANNED_ENTRIES)) " in \
-	   *" $$(basename $$f .xz) "*) ;; *) echo "archive  removing $$f (no longer planned)"; rm -f $$f;; esac; done
-	@rm -rf $(ARCHIVE_DIR)/scenes && mkdir -p $(ARCHIVE_DIR)/scenes && \
-	 for s in $(PLANNED_SCENES); do cp $(PLAN_DIR)/$$s.json $(ARCHIVE_DIR)/scenes/; done
 	@$(MAKE) --no-print-directory figures
-	@rm -rf $(ARCHIVE_WORK)/fits && mkdir -p $(ARCHIVE_WORK)/fits && \
+	@mkdir -p $(ARCHIVE_WORK)/fits && \
 	 for k in $$(grep -rhoE '"cache_key": "[0-9a-f]{64}"' $(FIG_WORK) | grep -oE '[0-9a-f]{64}' | sort -u); do \
 	   for f in $(ARCHIVE_DIR)/fits/$$k.json $(ARCHIVE_DIR)/fits/$$k.curve.tsv $(FIT_CACHE)/$$k.json $(FIT_CACHE)/$$k.curve.tsv; do \
-	     [ ! -f $$f ] || cp $$f $(ARCHIVE_WORK)/fits/; done; done && \
-	 rm -rf $(ARCHIVE_DIR)/fits && mv $(ARCHIVE_WORK)/fits $(ARCHIVE_DIR)/fits
+	     [ ! -f $$f ] || cp $$f $(ARCHIVE_WORK)/fits/; done; done
+	@$(MAKE) --no-print-directory archive-index
+
+# archive-index: the packed entries ($(ARCHIVE_WORK)/runs) and fits
+# ($(ARCHIVE_WORK)/fits, if `archive` collected them) into the archive, the
+# entries no scene plans any longer out of it, then the scenes, the metadata
+# and SHA256SUMS. Until it runs the archive is left as it was.
+archive-index: archive-entries
+	@test -n "$(ARCHIVE_DIR)" || { echo "make archive-index: SCALE=$(SCALE) has no archive" >&2; exit 2; }
+	@mkdir -p $(ARCHIVE_DIR)/runs && for f in $(ARCHIVE_WORK)/runs/*.db.xz; do [ ! -e "$$f" ] || mv $$f $(ARCHIVE_DIR)/runs/; done
+	@for f in $(ARCHIVE_DIR)/runs/*; do [ -e "$$f" ] || continue; case " $(notdir $(PLANNED_ENTRIES)) " in \
+	   *" $$(basename $$f .xz) "*) ;; *) echo "archive  removing $$f (no longer planned)"; rm -f $$f;; esac; done
+	@[ ! -d $(ARCHIVE_WORK)/fits ] || { rm -rf $(ARCHIVE_DIR)/fits && mv $(ARCHIVE_WORK)/fits $(ARCHIVE_DIR)/fits; }
+	@rm -rf $(ARCHIVE_DIR)/scenes && mkdir -p $(ARCHIVE_DIR)/scenes && \
+	 for s in $(PLANNED_SCENES); do cp $(PLAN_DIR)/$$s.json $(ARCHIVE_DIR)/scenes/; done
 	@$(BIN)/archive metadata --out-dir $(ARCHIVE_DIR) --entries $(ARCHIVE_DIR)/runs \
 	   --commit "$$(git describe --always --dirty 2>/dev/null || echo unknown)" \
 	   --date "$$(git log -1 --format=%cs 2>/dev/null || date -u +%F)" $(PLANNED_ENTRIES)
@@ -204,10 +239,24 @@ archive:
 	@echo "archive: $(words $(PLANNED_ENTRIES)) runs in $(ARCHIVE_DIR), $$(du -sb $(ARCHIVE_DIR) | cut -f1) bytes; largest file $$(find $(ARCHIVE_DIR) -type f -printf '%s\n' | sort -n | tail -1) bytes"
 archive-entries: $(PLANNED_ENTRIES)
 
-verify: $(if $(filter all,$(VERIFY)),$(VERIFY_ALL),$(VERIFY_SAMPLE))
+# verify: first every check of the archive that is cheap (`archive check`:
+# SHA256SUMS complete and matching, the RO-Crate's checksums, every entry's
+# name against its content), before anything is planned from it; then
+# (verify-runs) the re-simulated runs: a sample (the first run of each scene up
+# to its smoke-scale taps) or, with VERIFY=all, every run in full.
+VERIFIED_all = all $(words $(VERIFY_ALL)) archived runs of the planned scenes re-simulated in full from their seeds: \
+  every archived value, results digest and analysis digest identical
+VERIFIED_sample = $(words $(VERIFY_SAMPLE)) of $(ARCHIVED_RUNS) archived runs re-simulated from their seeds (the first \
+  run of each scene, up to its smoke-scale taps): every archived value at those taps identical; the other runs and \
+  taps are checked by their checksums only (make verify VERIFY=all re-simulates every run in full)
+verify: | $(ARCHIVE_TOOLS)
+	@test -n "$(ARCHIVE_DIR)" || { echo "make verify: SCALE=$(SCALE) has no archive; the archive ($(ARCHIVE_DIR_paper)) holds SCALE=paper" >&2; exit 2; }
+	@$(BIN)/archive check $(ARCHIVE_DIR) $(if $(MODEL),--model $(MODEL))
+	@$(MAKE) --no-print-directory verify-runs
+verify-runs: $(if $(filter all,$(VERIFY)),$(VERIFY_ALL),$(VERIFY_SAMPLE))
 	@test "$(ARCHIVED_RUNS)" -gt 0 || { echo "make verify: no archived runs for SCALE=$(SCALE) in '$(ARCHIVE_DIR)'" >&2; exit 2; }
-	@cd $(ARCHIVE_DIR) && sha256sum -c --quiet SHA256SUMS && echo "verify: SHA256SUMS of $(ARCHIVE_DIR) match"
-	@echo "verify: $(words $^) archived runs re-simulated from their seeds, every archived value identical"
+	@echo "verify: $(if $(filter all,$(VERIFY)),$(VERIFIED_all),$(VERIFIED_sample))"
+	@echo "verify: SHA-256 of $(ARCHIVE_DIR)/SHA256SUMS $$(sha256sum $(ARCHIVE_DIR)/SHA256SUMS | cut -c1-64) (the report cites the one it was drawn from: paper/$(SCALE).md, Provenance)"
 
 clean:
 	rm -rf $(BUILD)

@@ -1,11 +1,16 @@
 // archive: the compact, citable form of analysed runs (data/archive).
 #include <algorithm>
 #include <charconv>
+#include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <map>
+#include <set>
 #include <sstream>
 #include <string>
 #include <vector>
+
+#include <unistd.h>
 
 #include <nlohmann/json.hpp>
 
@@ -20,6 +25,8 @@
 #include "Sqlite.h"
 
 #include "Metadata.h"
+#include "ModelVersion.h"
+#include "RunName.h"
 
 namespace {
 const char* kHelp = R"(usage: archive pack RUN.db --scene SCENE.json --out ENTRY.db
@@ -27,6 +34,7 @@ const char* kHelp = R"(usage: archive pack RUN.db --scene SCENE.json --out ENTRY
        archive scene ENTRY.db --out SCENE.json
        archive compare ENTRY.db RUN.db
        archive metadata --out-dir DIR --commit ID --date YYYY-MM-DD --entries DIR ENTRY.db...
+       archive check DIR [--model VERSION]
 
 An archive entry (format tapsim-archive/1, data/archive/README.md) is an
 analysed run reduced to what the figures and a reader of the dataset need:
@@ -40,18 +48,30 @@ tools (collect, archtrack, report) read it like a run file.
   pack      writes ENTRY.db (whole, then renamed) from an analysed RUN.db
             whose analysis matches SCENE.json (the planned scene)
   scene     writes the scene an entry was simulated and analysed with, to
-            re-simulate it (settle, tap --until, analyse)
+            re-simulate it (settle --run INDEX, tap --until, analyse); its
+            "runs" is the entry's run index + 1 (the entry does not record
+            how many runs its scene has, and that does not change a run)
   compare   compares a re-simulated, analysed RUN.db (it may stop early:
             tap --until) with ENTRY.db, bit for bit, at every archived row
             up to RUN.db's last tap; a run of full length is also compared by
             its results and analysis digests
   metadata  writes DIR/datacite.json and DIR/ro-crate-metadata.json for the
             entries (compressed copies in --entries DIR, named ENTRY.db.xz)
+  check     checks an archive folder without re-simulating it (make verify):
+            SHA256SUMS lists every file but itself, each with its SHA-256; the
+            RO-Crate's SHA-256 and size of each entry; every run of every
+            scene in DIR/scenes is an entry, every entry is one of them, and
+            each entry's content (model version, scene, run index, analysis
+            settings) hashes to its name and holds every tap of its scene.
+            Scenes without the key "model" are read under --model (default:
+            the engine's current version). Prints one line per check and
+            one per problem found
 
 LIST: comma-separated taps T, ranges A:B or strided ranges A:B:S (inclusive).
 
-Exit status: 0 done (compare: identical); 1 compare found a difference;
-2 bad input (the message names the file, key or option).
+Exit status: 0 done (compare: identical; check: no problem); 1 compare found
+a difference, check a problem; 2 bad input (the message names the file, key
+or option).
 )";
 
 constexpr const char* kArchiveFormat = "tapsim-archive/1";
@@ -306,6 +326,9 @@ int scene(tapsim::CommandLine& cl) {
     nlohmann::json s = entry.scene().simulation;
     s["analysis"] = record.at("analysis");
     s["model"] = entry.scene().model;
+    // The number of runs does not determine a run, and the entry does not
+    // record it; the run re-simulated must be one of them.
+    s["runs"] = entry.runIndex() + 1;
     tapsim::writeFileAtomically(out, s.dump(2) + "\n");
     return 0;
 }
@@ -375,6 +398,222 @@ int compare(tapsim::CommandLine& cl) {
     return equal ? 0 : 1;
 }
 
+// `archive check DIR`: what can be checked of an archive without
+// re-simulating it. Each problem found is one line; the result one line per check.
+class ArchiveCheck {
+public:
+    ArchiveCheck(std::filesystem::path dir, std::string model) : dir_(std::move(dir)), model_(std::move(model)) {
+        if (!std::filesystem::is_directory(dir_))
+            throw tapsim::InputError("archive check: " + dir_.string() + " is not a folder");
+        if (!std::filesystem::exists(dir_ / "SHA256SUMS"))
+            throw tapsim::InputError("archive check: " + (dir_ / "SHA256SUMS").string() +
+                                     ": missing (is it an archive? `make archive` writes one)");
+    }
+
+    // SHA256SUMS: every line well formed, every file it lists present with that
+    // SHA-256, and no file of the folder unlisted.
+    void checksums() {
+        std::istringstream in(tapsim::readWholeFile((dir_ / "SHA256SUMS").string()));
+        std::map<std::string, std::string> listed;
+        int n = 0;
+        for (std::string line; std::getline(in, line);) {
+            ++n;
+            const bool hex = line.size() > 66 && line.compare(64, 2, "  ") == 0 &&
+                             line.find_first_not_of("0123456789abcdef") >= 64;
+            if (!hex) {
+                problem("SHA256SUMS line " + std::to_string(n) + ": expected \"<64 hex digits>  <file>\", got \"" +
+                        line + "\"");
+                continue;
+            }
+            const std::string file = line.substr(66);
+            if (!listed.emplace(file, line.substr(0, 64)).second) problem("SHA256SUMS: lists " + file + " twice");
+        }
+        int matching = 0;
+        for (const auto& [file, hash] : listed) {
+            const auto path = dir_ / file;
+            if (file == "SHA256SUMS" || file.find("..") != std::string::npos || file[0] == '/') {
+                problem("SHA256SUMS: lists " + file + ", which is not a file of the archive");
+            } else if (!std::filesystem::is_regular_file(path)) {
+                problem(file + ": listed in SHA256SUMS, missing");
+            } else if (sha256Of(path) != hash) {
+                problem(file + ": its SHA-256 is not the one SHA256SUMS lists (changed or damaged)");
+            } else {
+                ++matching;
+            }
+        }
+        int files = 0;
+        for (const auto& e : std::filesystem::recursive_directory_iterator(dir_)) {
+            if (!e.is_regular_file()) continue;
+            const std::string file = std::filesystem::relative(e.path(), dir_).string();
+            if (file == "SHA256SUMS") continue;
+            ++files;
+            if (!listed.count(file)) problem(file + ": not listed in SHA256SUMS");
+        }
+        report("SHA256SUMS lists " + std::to_string(listed.size()) + " files, " + std::to_string(matching) +
+               " of them present with that SHA-256; the folder holds " + std::to_string(files) + " files besides it");
+    }
+
+    // ro-crate-metadata.json: the SHA-256 and size it records of every entry.
+    void roCrate() {
+        const auto path = dir_ / "ro-crate-metadata.json";
+        std::set<std::string> recorded;
+        int matching = 0;
+        try {
+            const auto j = nlohmann::json::parse(tapsim::readWholeFile(path.string()));
+            for (const auto& item : j.at("@graph")) {
+                const std::string id = item.value("@id", "");
+                if (id.rfind("runs/", 0) != 0) continue;
+                recorded.insert(id);
+                const auto file = dir_ / id;
+                if (!std::filesystem::is_regular_file(file)) {
+                    problem("ro-crate-metadata.json: records " + id + ", which is missing");
+                } else if (item.value("sha256", "") != sha256Of(file) ||
+                           item.value("contentSize", "") != std::to_string(std::filesystem::file_size(file))) {
+                    problem(id + ": its SHA-256 or size is not the one ro-crate-metadata.json records");
+                } else {
+                    ++matching;
+                }
+            }
+        } catch (const std::exception& e) {
+            problem("ro-crate-metadata.json: cannot be read as an RO-Crate (" + std::string(e.what()) + ")");
+        }
+        for (const auto& entry : entries())
+            if (!recorded.count("runs/" + entry)) problem("runs/" + entry + ": not recorded in ro-crate-metadata.json");
+        report("ro-crate-metadata.json records " + std::to_string(recorded.size()) + " entries, " +
+               std::to_string(matching) + " of them with the SHA-256 and size of the file");
+    }
+
+    // The entries against the scenes: every run of every scene in scenes/ is
+    // an entry named by the hash of what determines it, every entry is one of
+    // them, and each entry's content (model version, scene, run index,
+    // analysis settings) hashes to its name and holds every tap of its scene.
+    void entriesAgainstScenes() {
+        std::map<std::string, std::pair<std::string, int>> expected;  // entry -> scene, run index
+        std::map<std::string, tapsim::Scene> scenes;
+        if (std::filesystem::is_directory(dir_ / "scenes"))
+            for (const auto& e : std::filesystem::directory_iterator(dir_ / "scenes")) {
+                if (e.path().extension() != ".json") continue;
+                const std::string name = e.path().stem().string();
+                try {
+                    const tapsim::Scene scene = tapsim::readScene(e.path().string(), model_);
+                    for (int r = 0; r < scene.runs; ++r) {
+                        const std::string run = tapsim::runName(scene, r);
+                        expected[run + "." + tapsim::analysisName(run, scene.analysis) + ".db.xz"] = {name, r};
+                    }
+                    scenes.emplace(name, scene);
+                } catch (const tapsim::InputError& err) {
+                    problem(std::string("scenes/") + e.path().filename().string() + ": " + err.what());
+                }
+            }
+        int sound = 0;
+        const auto present = entries();
+        for (const auto& entry : present) {
+            const auto it = expected.find(entry);
+            if (it == expected.end()) {
+                problem("runs/" + entry + ": not a run of the scenes in scenes/ (under model version " + model_ +
+                        " where a scene names none)");
+                continue;
+            }
+            const auto& [sceneName, index] = it->second;
+            if (entryMatches("runs/" + entry, entry, sceneName, index, scenes.at(sceneName))) ++sound;
+        }
+        for (const auto& [entry, run] : expected)
+            if (!present.count(entry))
+                problem("runs/" + entry + ": missing (run " + std::to_string(run.second) + " of scene " + run.first + ")");
+        report(std::to_string(present.size()) + " entries for the " + std::to_string(expected.size()) + " runs of the " +
+               std::to_string(scenes.size()) + " scenes in scenes/; " + std::to_string(sound) +
+               " of them named by the hash of the model version, scene, run index and analysis settings they hold, "
+               "with every tap of their scene");
+    }
+
+    int finish() const {
+        for (const auto& line : problems_) std::cout << "archive check: " << dir_.string() << ": PROBLEM " << line << "\n";
+        for (const auto& line : reports_) std::cout << "archive check: " << dir_.string() << ": " << line << "\n";
+        if (!problems_.empty())
+            std::cout << "archive check: " << problems_.size() << " problems; restore the archive (git checkout -- "
+                      << dir_.string() << ") or rebuild it (make archive)\n";
+        return problems_.empty() ? 0 : 1;
+    }
+
+private:
+    void problem(const std::string& line) { problems_.push_back(line); }
+    void report(const std::string& line) { reports_.push_back(line); }
+
+    static std::string sha256Of(const std::filesystem::path& path) {
+        tapsim::Sha256 h;
+        h.update(tapsim::readWholeFile(path.string()));
+        return h.hexDigest();
+    }
+
+    std::set<std::string> entries() const {
+        std::set<std::string> names;
+        if (std::filesystem::is_directory(dir_ / "runs"))
+            for (const auto& e : std::filesystem::directory_iterator(dir_ / "runs"))
+                if (e.is_regular_file()) names.insert(e.path().filename().string());
+        return names;
+    }
+
+    bool entryMatches(const std::string& id, const std::string& entry, const std::string& sceneName, int index,
+                      const tapsim::Scene& scene) {
+        const auto tmp = std::filesystem::temp_directory_path() /
+                         ("tapsim-check-" + std::to_string(getpid()) + "-" + entry.substr(0, 20) + ".db");
+        struct Remove {
+            std::filesystem::path p;
+            ~Remove() { std::filesystem::remove(p); }
+        } removeTmp{tmp};
+        std::string why;
+        try {
+            decompress(dir_ / id, tmp);
+            const tapsim::RunFile run(tmp.string());
+            const auto record = recordOf(tmp.string());
+            const std::string name = tapsim::runName(run.scene(), run.runIndex());
+            tapsim::Database db(tmp.string(), tapsim::Database::Mode::ReadOnly);
+            tapsim::Statement taps(db, "SELECT count(*), min(tap), max(tap) FROM taps");
+            taps.step();
+            if (name + "." + tapsim::analysisName(name, record.at("analysis")) + ".db.xz" != entry)
+                why = "its content (model version " + run.modelVersion() + ", run index " +
+                      std::to_string(run.runIndex()) + ", its scene and analysis settings) hashes to another name";
+            else if (record.at("scene_name") != sceneName || run.runIndex() != index)
+                why = "holds run " + std::to_string(run.runIndex()) + " of scene " + record.at("scene_name").dump() +
+                      ", expected run " + std::to_string(index) + " of " + sceneName;
+            else if (taps.integer(1) != -1 || taps.integer(2) != scene.taps || taps.integer(0) != scene.taps + 2 ||
+                     record.at("last_tap") != scene.taps)
+                why = "does not hold every tap -1.." + std::to_string(scene.taps) + " of its scene";
+        } catch (const std::exception& e) {
+            why = std::string("cannot be read as an entry: ") + e.what();
+        }
+        if (!why.empty()) problem(id + ": " + why);
+        return why.empty();
+    }
+
+    static void decompress(const std::filesystem::path& xz, const std::filesystem::path& out) {
+        std::string quoted = "'";
+        for (char c : xz.string()) quoted += c == '\'' ? std::string("'\\''") : std::string(1, c);
+        std::FILE* in = popen(("xz -dc -- " + quoted + "' 2>/dev/null").c_str(), "r");
+        if (!in) throw std::runtime_error("cannot run xz");
+        std::string bytes;
+        char buf[1 << 16];
+        for (std::size_t n; (n = std::fread(buf, 1, sizeof buf, in)) > 0;) bytes.append(buf, n);
+        if (pclose(in) != 0) throw tapsim::InputError("not an xz file (xz -dc fails)");
+        tapsim::writeFileAtomically(out.string(), bytes);
+    }
+
+    std::filesystem::path dir_;
+    std::string model_;  // of the scenes in scenes/ that do not name one
+    std::vector<std::string> problems_, reports_;
+};
+
+int check(tapsim::CommandLine& cl) {
+    if (cl.positional().size() != 2) throw tapsim::InputError("archive check: expected one archive folder (see --help)");
+    const std::string model = cl.option("model", tapsim::kModelVersion);
+    cl.finish();
+    ArchiveCheck c(cl.positional()[1], model);
+    c.checksums();
+    c.roCrate();
+    c.entriesAgainstScenes();
+    return c.finish();
+}
+
 int metadata(tapsim::CommandLine& cl) {
     const std::string outDir = cl.required("out-dir"), commit = cl.required("commit"), date = cl.required("date"),
                       entriesDir = cl.required("entries");
@@ -411,6 +650,7 @@ int main(int argc, char** argv) {
         if (verb == "scene") return scene(cl);
         if (verb == "compare") return compare(cl);
         if (verb == "metadata") return metadata(cl);
-        throw tapsim::InputError("expected pack, scene, compare or metadata (see --help), got \"" + verb + "\"");
+        if (verb == "check") return check(cl);
+        throw tapsim::InputError("expected pack, scene, compare, metadata or check (see --help), got \"" + verb + "\"");
     });
 }

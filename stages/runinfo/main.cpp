@@ -71,7 +71,7 @@ int main(int argc, char** argv) {
             return 0;
         }
         if (name) {
-            std::cout << tapsim::runName(file.modelVersion(), file.scene(), file.runIndex()) << "\n";
+            std::cout << tapsim::runName(file.scene(), file.runIndex()) << "\n";
             return 0;
         }
         if (exportTap) {
