@@ -1,0 +1,312 @@
+#!/usr/bin/env bash
+# Regression tests of the pipeline, archive and stage options (issue 16: a
+# bad-input and fault audit). One case per defect, each a CTest test of its
+# own (label `regression`, tests/CMakeLists.txt):
+#   regression_test.sh CASE REPO BUILD
+# Each case works in a scratch folder on tiny scenes (tests/data/dag-scenes:
+# 150 disks, 3 taps) and asserts what the tool answers: exit status, the
+# message (file, key or option named, what to do) and that nothing is
+# half-written.
+set -uo pipefail
+case_=$1 repo=$2 build=$3
+bin=$build/bin
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+fail() { echo "FAIL ($case_): $*"; exit 1; }
+
+# expect STATUS PATTERN CMD...: CMD exits with STATUS and its output matches
+# the extended regular expression PATTERN.
+expect() {
+  local status=$1 pattern=$2; shift 2
+  local out got
+  out=$("$@" 2>&1); got=$?
+  [ "$got" = "$status" ] || fail "$* exited $got, expected $status: $out"
+  grep -qE -- "$pattern" <<< "$out" || fail "$*: the message does not match '$pattern': $out"
+}
+
+# make_ ARGS...: make in the repository on scratch folders, at smoke scale.
+make_() {
+  make -s -C "$repo" SCALE=smoke BUILD="$build" SCENES_DIR="$work/scenes" RUNS_DIR="$work/runs" \
+       PLAN_DIR="$work/plan" "$@"
+}
+
+# One run file of a tiny scene, analysed: $work/run.db, its scene $work/scene.json.
+analysed_run() {
+  sed '/"scales"/,$d' "$repo/tests/data/dag-scenes/small-a.json" | sed '$ s/,$//' > "$work/scene.json"
+  echo '}' >> "$work/scene.json"
+  "$bin/settle" --scene "$work/scene.json" --run 0 --out "$work/run.db" > /dev/null &&
+    "$bin/tap" "$work/run.db" 2> /dev/null && "$bin/analyse" "$work/run.db" --scene "$work/scene.json" ||
+    fail "could not make an analysed run of $work/scene.json"
+}
+
+# A small archive of the two dag scenes (small-a: 2 runs, small-b: 1) at
+# $work/archive, made by the Makefile's own targets from analysed runs.
+small_archive() {
+  cp -r "$repo/tests/data/dag-scenes" "$work/scenes"
+  make_ -j2 archive-entries archive-index ARCHIVE_DIR="$work/archive" ARCHIVE_WORK="$work/entries" \
+    > "$work/archive.log" 2>&1 || { cat "$work/archive.log"; fail "make archive-entries archive-index"; }
+  [ "$(ls "$work/archive/runs" | wc -l)" = 3 ] || fail "the small archive does not hold 3 entries"
+}
+verify_() {
+  make_ -j2 verify ARCHIVE_DIR="$work/archive" ARCHIVE_UNPACKED="$work/unpacked" "$@"
+}
+
+case $case_ in
+F1)  # make verify VERIFY=all re-simulates runs of index >= 1 (their scene gives enough runs)
+  small_archive
+  verify_ VERIFY=all > "$work/verify.log" 2>&1 || { cat "$work/verify.log"; fail "make verify VERIFY=all"; }
+  grep -q 'small-a run 2/2, taps 0..3: every archived value identical; results digest identical; analysis digest identical' \
+    "$work/verify.log" || { cat "$work/verify.log"; fail "run 2 of small-a was not re-simulated identical"; }
+  [ "$(grep -c 'results digest identical; analysis digest identical' "$work/verify.log")" = 3 ] ||
+    { cat "$work/verify.log"; fail "not every run re-simulated in full"; }
+  ;;
+
+F2)  # plain make verify says what it checked and finds what its checksums alone miss
+  small_archive
+  verify_ > "$work/verify.log" 2>&1 || { cat "$work/verify.log"; fail "make verify on an untouched archive"; }
+  # 7 files: 3 entries, 2 scenes, datacite.json, ro-crate-metadata.json
+  for said in 'SHA256SUMS lists 7 files, 7 of them present with that SHA-256; the folder holds 7 files besides it' \
+              'ro-crate-metadata.json records 3 entries, 3 of them with the SHA-256 and size of the file' \
+              '3 entries for the 3 runs of the 2 scenes in scenes/; 3 of them named by the hash' \
+              '2 of 3 archived runs re-simulated from their seeds .*the other runs and taps are checked by their checksums only'; do
+    grep -qE "$said" "$work/verify.log" || { cat "$work/verify.log"; fail "make verify does not say: $said"; }
+  done
+  cp -r "$work/archive" "$work/pristine"
+  restore() { rm -rf "$work/archive"; cp -r "$work/pristine" "$work/archive"; }
+  # a value changed in the run the sample does not re-simulate, SHA256SUMS regenerated
+  sample=" $(sed -n 's/^VERIFY_SAMPLE :=//p' "$work/plan/plan.mk") "
+  for v in $(sed -n 's/^VERIFY_ALL :=//p' "$work/plan/plan.mk"); do
+    case $sample in *" $v "*) ;; *) hash=${v#verify-} ;; esac
+  done
+  entry=$(basename "$(ls "$work/archive/runs/$hash".*)")
+  xz -dc "$work/archive/runs/$entry" > "$work/e.db"
+  sqlite3 "$work/e.db" "UPDATE analysis_rho SET rho = rho * (1 + 1e-15) WHERE tap = 3"
+  xz -9e -c "$work/e.db" > "$work/archive/runs/$entry"
+  (cd "$work/archive" && find . -type f ! -name SHA256SUMS | sed 's|^\./||' | LC_ALL=C sort | xargs sha256sum > SHA256SUMS)
+  expect 2 "PROBLEM runs/$entry: its SHA-256 or size is not the one ro-crate-metadata.json records" verify_
+  restore
+  # the entry's line deleted from SHA256SUMS
+  sed -i "/$entry/d" "$work/archive/SHA256SUMS"
+  expect 2 "PROBLEM runs/$entry: not listed in SHA256SUMS" verify_
+  restore
+  # an unlisted extra file
+  echo extra > "$work/archive/scenes/extra.txt"
+  expect 2 'PROBLEM scenes/extra.txt: not listed in SHA256SUMS' verify_
+  restore
+  # an entry copied over another (one run counted twice)
+  other=$(ls "$work/archive/runs" | grep -v "$entry" | head -1)
+  cp "$work/archive/runs/$other" "$work/archive/runs/$entry"
+  (cd "$work/archive" && find . -type f ! -name SHA256SUMS | sed 's|^\./||' | LC_ALL=C sort | xargs sha256sum > SHA256SUMS)
+  expect 2 "PROBLEM runs/$entry: its content .* hashes to another name" verify_
+  ;;
+
+F3)  # reading an entry checks its checksum first: plan, and the rules that unpack
+  small_archive
+  entry=$(ls "$work/archive/runs" | head -1)
+  plan_() { "$bin/plan" --scale smoke --scenes "$work/scenes" --out-dir "$work/plan2" --runs-dir "$work/runs" \
+              --archive-dir "$work/archive"; }
+  plan_ || fail "plan on the untouched archive"
+  grep -q '^ARCHIVED_RUNS := 3$' "$work/plan2/plan.mk" || fail "plan does not read the 3 entries"
+  hash=${entry%%.*}
+  make_ "verify-$hash" ARCHIVE_DIR="$work/archive" ARCHIVE_UNPACKED="$work/unpacked" > "$work/v.log" 2>&1 ||
+    { cat "$work/v.log"; fail "make verify-$hash of the untouched entry"; }
+  cp "$work/archive/runs/$entry" "$work/entry.xz"
+  printf 'x' >> "$work/archive/runs/$entry"  # changed after the checksums were written
+  expect 2 "$work/archive/runs/$entry: its SHA-256 is [0-9a-f]{64}, .*SHA256SUMS lists [0-9a-f]{64}: the entry is damaged or was changed; restore it" plan_
+  # the rules that read an entry check it too (the entry changed after planning)
+  expect 2 "$work/archive/runs/$entry: not the file .*SHA256SUMS lists .*restore it" \
+    make_ "verify-$hash" ARCHIVE_DIR="$work/archive" ARCHIVE_UNPACKED="$work/unpacked"
+  cp "$work/entry.xz" "$work/archive/runs/$entry"
+  sed -i "/$entry/d" "$work/archive/SHA256SUMS"
+  expect 2 "$work/archive/runs/$entry: not listed in .*SHA256SUMS, so it cannot be checked" plan_
+  ;;
+
+F4)  # names reach Make and the shell only from a safe alphabet; free text never
+  mkdir -p "$work/scenes"
+  cp "$repo/tests/data/dag-scenes/small-a.json" "$work/scenes/"
+  plan_() { "$bin/plan" --scale smoke --scenes "$work/scenes" --out-dir "$work/plan" "$@"; }
+  # a description holding a newline and a Make function is not read by Make, even under make -n
+  sed -i 's|"description": "DAG test scene small-a"|"description": "x\\n$(shell touch '"$work"'/PWNED)"|' \
+    "$work/scenes/small-a.json"
+  grep -q 'PWNED' "$work/scenes/small-a.json" || fail "the description was not set"
+  make_ -n runs RUNS_DIR="$work/runs-desc" > "$work/n.log" 2>&1 ||
+    { cat "$work/n.log"; fail "make -n runs with a free-text description"; }
+  make_ runs RUNS_DIR="$work/runs-desc" > "$work/runs.log" 2>&1 ||
+    { cat "$work/runs.log"; fail "make runs with a free-text description"; }
+  [ ! -e "$work/PWNED" ] || fail "the description ran a command"
+  ! grep -q 'PWNED' "$work/plan/plan.mk" || fail "the description reached plan.mk"
+  # scene names outside letters, digits and . _ -
+  for bad in 'a`touch PWNED`' 'a b' 'a,b' "a'b" 'a;b' 'a$(X)' '-a' 'a:b' 'a#b' 'a%b' 'a"b' 'a\b'; do
+    rm -f "$work/scenes/"*.json
+    cp "$repo/tests/data/dag-scenes/small-a.json" "$work/scenes/$bad.json"
+    expect 2 "$work/scenes/.*: the name .* holds a character Make or the shell would read.*rename the file" \
+      plan_ --runs-dir "$work/runs"
+    case $bad in *[\ \;:\`]*) expect 2 "rename the file" make_ runs ;; esac  # what Make itself reads first
+  done
+  [ ! -e "$work/PWNED" ] && [ ! -e "$repo/PWNED" ] || fail "a scene name ran a command"
+  [ ! -e "$work/runs" ] || fail "a refused plan left runs"
+  # two names, one Make variable
+  rm -f "$work/scenes/"*.json
+  cp "$repo/tests/data/dag-scenes/small-a.json" "$work/scenes/A-xi3.json"
+  cp "$repo/tests/data/dag-scenes/small-b.json" "$work/scenes/A_xi3.json"
+  expect 2 "A_xi3.json: its Make variable name A_xi3 is that of .*A-xi3.json .*rename one of them" \
+    plan_ --runs-dir "$work/runs"
+  # a folder with a space (Make splits it) or a character the shell reads
+  rm -f "$work/scenes/A_xi3.json"
+  expect 2 'plan: option --runs-dir: ".*/runs dir" holds a character Make or the shell would read' \
+    make_ runs RUNS_DIR="$work/runs dir"
+  [ ! -e "$work/runs" ] || fail "RUNS_DIR with a space wrote to $work/runs"
+  expect 2 "option --runs-dir: .* holds a character Make or the shell would read" plan_ --runs-dir "$work/r;touch $work/PWNED"
+  expect 2 "option --runs-dir: .* holds a character Make or the shell would read" make_ runs RUNS_DIR="$work/r;touch $work/PWNED"
+  [ ! -e "$work/PWNED" ] || fail "RUNS_DIR ran a command"
+  # stray arguments
+  expect 2 'plan: unexpected argument "extra"' plan_ --runs-dir "$work/runs" extra
+  ;;
+
+F9)  # a .part is resumed only if it is the run its name says
+  cp -r "$repo/tests/data/dag-scenes" "$work/scenes"
+  rm "$work/scenes/small-b.json"
+  make_ runs > "$work/runs.log" 2>&1 || { cat "$work/runs.log"; fail "make runs"; }
+  mapfile -t runs < <(sed -n '/^RUNS_small_a :=/,/^[A-Z]/p' "$work/plan/plan.mk" | grep -oE '[^ ]+\.db')
+  [ "${#runs[@]}" = 2 ] || fail "small-a has not 2 runs: ${runs[*]}"
+  # run 0 offered as the half-done run 1
+  mv "${runs[1]}" "$work/run1.db"
+  cp "${runs[0]}" "${runs[1]}.part"
+  expect 2 "${runs[1]}.part is not the run $(basename "${runs[1]}" .db) .*delete it \(rm ${runs[1]}.part\)" make_ runs
+  [ ! -e "${runs[1]}" ] || fail "another run's .part was published as ${runs[1]}"
+  cmp -s "${runs[0]}" "${runs[1]}.part" || fail "the refused .part was changed"
+  grep -q "is not the run" "${runs[1]}.log" || fail "the run log does not say why"
+  # a file that is not a run file at all
+  echo junk > "${runs[1]}.part"
+  expect 2 "${runs[1]}.part is not the run .*delete it" make_ runs
+  # deleted, as told: the run is made again, identical
+  rm "${runs[1]}.part"
+  make_ runs > "$work/runs.log" 2>&1 || { cat "$work/runs.log"; fail "make runs after deleting the .part"; }
+  [ "$("$bin/runinfo" "${runs[1]}" --digest)" = "$("$bin/runinfo" "$work/run1.db" --digest)" ] ||
+    fail "run 1 made again differs"
+  ;;
+
+F10)  # fit writes --curve and --out together: both or neither
+  awk 'BEGIN { print "t\trho\trun"; for (r = 0; r < 2; ++r) for (t = 0; t <= 100; ++t)
+               printf "%d\t%.12f\t%d\n", t, 0.84 - 0.04 * exp(-t / 20) + 1e-5 * r * ((t % 3) - 1), r }' > "$work/rho.tsv"
+  "$bin/fit" --model mittag-leffler --in "$work/rho.tsv" --x t --y rho --run run --bootstrap 0 \
+    --out "$work/missing/ml.json" --curve "$work/curve.tsv" > "$work/fit.log" 2>&1 &&
+    fail "fit with an --out it cannot write exited 0"
+  grep -q "cannot write $work/missing/ml.json.tmp" "$work/fit.log" || fail "the message does not name --out: $(cat "$work/fit.log")"
+  [ ! -e "$work/curve.tsv" ] && [ ! -e "$work/curve.tsv.tmp" ] || fail "the curve was written without its result"
+  # a cached result: the same
+  "$bin/fit" --model mittag-leffler --in "$work/rho.tsv" --x t --y rho --run run --bootstrap 0 --cache "$work/cache" \
+    --out "$work/ml.json" --curve "$work/c1.tsv" 2> /dev/null || fail "fit into the cache"
+  "$bin/fit" --model mittag-leffler --in "$work/rho.tsv" --x t --y rho --run run --bootstrap 0 --cache "$work/cache" \
+    --out "$work/missing/ml.json" --curve "$work/c2.tsv" 2> /dev/null && fail "fit from the cache to a missing folder exited 0"
+  [ ! -e "$work/c2.tsv" ] || fail "the cached curve was written without its result"
+  ;;
+
+F13)  # plan checks every scale of a scene file, not only the one planned
+  mkdir -p "$work/scenes"
+  plan_() { "$bin/plan" --scale smoke --scenes "$work/scenes" --out-dir "$work/plan" --runs-dir "$work/runs"; }
+  scene() { sed "s/\"quick\": {/\"quick\": {$1/" "$repo/tests/data/dag-scenes/small-a.json" > "$work/scenes/s.json"; }
+  scene '"taps": "5",'
+  expect 2 "$work/scenes/s.json \(scale quick\).*taps.*\"5\"" plan_
+  scene '"taps": -5,'
+  expect 2 "$work/scenes/s.json \(scale quick\).*taps.*-5" plan_
+  scene '"analysis": {"contacts": {"cutoffs": [3]}},'
+  expect 2 "$work/scenes/s.json \(scale quick\).*cutoffs" plan_
+  sed 's/"quick"/"quik"/' "$repo/tests/data/dag-scenes/small-a.json" > "$work/scenes/s.json"
+  expect 2 "$work/scenes/s.json: scales.quik: unknown scale \(expected smoke, quick and paper\)" plan_
+  sed 's/"quick": {/"quick": 5, "q": {/' "$repo/tests/data/dag-scenes/small-a.json" > "$work/scenes/s.json"
+  expect 2 "$work/scenes/s.json: scales.q: unknown scale" plan_
+  [ ! -e "$work/plan/plan.mk" ] || fail "a refused plan wrote plan.mk"
+  ;;
+
+F14)  # numbers are read whole; conflicting and unused options are refused
+  analysed_run
+  expect 2 'option --where tap=5abc: expected a number' \
+    "$bin/collect" --table analysis_rho --x tap --y rho --where tap=5abc --out "$work/c.tsv" "$work/run.db"
+  expect 2 'option --where tap=1:2x: expected a number' \
+    "$bin/collect" --table analysis_rho --x tap --y rho --where tap=1:2x --out "$work/c.tsv" "$work/run.db"
+  expect 2 'option --where tap=3:1: expected LOW:HIGH with LOW <= HIGH' \
+    "$bin/collect" --table analysis_rho --x tap --y rho --where tap=3:1 --out "$work/c.tsv" "$work/run.db"
+  expect 2 'option --x-min: expected a number' \
+    "$bin/collect" --table analysis_rho --x tap --y rho --x-min ' 1' --out "$work/c.tsv" "$work/run.db"
+  [ ! -e "$work/c.tsv" ] || fail "collect wrote its output on bad options"
+  expect 2 'option --export: expected an integer in \[-1, [0-9]+\], got "2abc"' "$bin/runinfo" "$work/run.db" --export 2abc
+  expect 2 'options --digest, --name and --export: one at a time' "$bin/runinfo" "$work/run.db" --digest --export 2
+  expect 2 'option --out: only with --export TAP' "$bin/runinfo" "$work/run.db" --out "$work/p.json"
+  [ ! -e "$work/p.json" ] || fail "runinfo wrote --out without --export"
+  expect 2 'option --taps: expected an integer' "$bin/archtrack" --taps 2abc --out "$work/a.tsv" "$work/run.db"
+  printf 't\trho\terr\n1\t0.8\t0.1\n2\t0.81\t0.1\n3\t0.82\t0.1\n' > "$work/p.tsv"
+  expect 2 'option --bootstrap: the bootstrap is over runs; it needs --run' \
+    "$bin/fit" --model power --in "$work/p.tsv" --x t --y rho --bootstrap 5 --out "$work/f.json"
+  expect 2 'options --run and --sigma: not together' \
+    "$bin/fit" --model power --in "$work/p.tsv" --x t --y rho --run t --sigma err --out "$work/f.json"
+  expect 2 'option --alpha: expected a number' "$bin/fit" mlf --alpha 0.5x -1
+  [ ! -e "$work/f.json" ] || fail "fit wrote its output on bad options"
+  ;;
+
+F15)  # collect refuses columns it cannot read as numbers
+  analysed_run
+  sqlite3 "$work/run.db" "CREATE TABLE t (tap INTEGER PRIMARY KEY, v REAL, w); INSERT INTO t VALUES (0, NULL, 1), (1, NULL, 'abc')"
+  expect 2 "$work/run.db: table t: every one of its 2 rows in the range asked for has a NULL in v" \
+    "$bin/collect" --table t --x tap --y v --out "$work/c.tsv" "$work/run.db"
+  expect 2 "$work/run.db: table t, column w: expected a number, got the text \"abc\"" \
+    "$bin/collect" --table t --x tap --y w --out "$work/c.tsv" "$work/run.db"
+  expect 2 "column w: expected a number, got the text" \
+    "$bin/collect" --table t --x tap --y w --mean --out "$work/c.tsv" "$work/run.db"
+  [ ! -e "$work/c.tsv" ] || fail "collect wrote its output"
+  "$bin/collect" --table t --x tap --y w --where tap=0 --out "$work/c.tsv" "$work/run.db" || fail "a numeric row"
+  [ "$(tail -1 "$work/c.tsv")" = "$(printf '0\t0\t1')" ] || fail "collect of a numeric row: $(cat "$work/c.tsv")"
+  ;;
+
+F16)  # fit param reads a fit result, or says what is wrong with it
+  fitjson() { printf '{"model": "power", "converged": true, "message": "", "parameters": {"K": %s}}\n' "$1" > "$work/f.json"; }
+  fitjson '{"error": 1}'
+  expect 2 "$work/f.json: not a fit result .*parameters.K: has no value" "$bin/fit" param "$work/f.json" K
+  fitjson '{"value": "3"}'
+  expect 2 "$work/f.json: not a fit result .*parameters.K.value: expected a number" "$bin/fit" param "$work/f.json" K
+  fitjson '{"value": null, "error": null}'
+  expect 2 "$work/f.json: parameter K: has no value" "$bin/fit" param "$work/f.json" K
+  fitjson '{"value": 2, "error": "x"}'
+  expect 2 "parameters.K.error: expected a number" "$bin/fit" param "$work/f.json" K --error
+  fitjson '{"value": 2}'
+  [ "$("$bin/fit" param "$work/f.json" K)" = 2 ] || fail "fit param of a sound result"
+  [ "$("$bin/fit" param "$work/f.json" K --error)" = nan ] || fail "fit param --error of a fixed parameter"
+  ;;
+
+F21)  # a LAUNCH the shell cannot read fails the run like any failure: the FAILED line, the cause in the log
+  cp -r "$repo/tests/data/dag-scenes" "$work/scenes"
+  rm "$work/scenes/small-b.json"
+  make_ runs LAUNCH="'" > "$work/runs.log" 2>&1 && fail "make runs with LAUNCH=\"'\" exited 0"
+  grep -qE '^run  \[1/2\] small-a run 1/2  FAILED, its log: .*\.db\.log$' "$work/runs.log" ||
+    fail "no FAILED line naming the run and its log: $(cat "$work/runs.log")"
+  log=$(grep -m1 -oE '[^ ]+\.db\.log$' "$work/runs.log")
+  grep -qiE 'unterminated|syntax error' "$log" || fail "the log does not hold the shell's message: $(cat "$log")"
+  grep -q '== failed (exit status 2)' "$log" || fail "the log does not say how the run ended: $(cat "$log")"
+  # a LAUNCH with quoted words still works
+  make_ runs LAUNCH="env 'TAPSIM_X=a b'" > "$work/runs.log" 2>&1 || { cat "$work/runs.log"; fail "a quoted LAUNCH"; }
+  ;;
+
+F22)  # report reads only fit results
+  mkdir -p "$work/fits" "$work/figures"
+  analysed_run
+  printf '{"model": "mittag-leffler", "converged": false, "message": "too few points", "parameters": {"tau": {"value": null}}}\n' \
+    > "$work/fits/s.ml.json"
+  report_() { "$bin/report" --scale smoke --out "$work/r.md" --figures "$work/figures" --fits "$work/fits" "$@" \
+                --scene s "$work/run.db"; }
+  report_ || fail "report of a sound (unconverged) fit"
+  rm "$work/r.md"
+  echo '{"a": 1}' > "$work/x.json"
+  expect 2 "$work/x.json: not a fit result .*key model" report_ --extra "$work/x.json"
+  echo '[1, 2]' > "$work/x.json"
+  expect 2 "$work/x.json: not a fit result .*expected an object" report_ --extra "$work/x.json"
+  printf '{"model": "power", "converged": true, "message": "", "parameters": {"K": {"value": "big"}}}\n' > "$work/x.json"
+  expect 2 "$work/x.json: not a fit result .*parameters.K.value: expected a number" report_ --extra "$work/x.json"
+  printf '{"model": "power", "converged": true, "message": "", "parameters": {"K": {"value": 1, "error": 1}}}\n' \
+    > "$work/fits/s.ml.json"
+  expect 2 "$work/fits/s.ml.json: expected a mittag-leffler fit" report_
+  [ ! -e "$work/r.md" ] || fail "report wrote its output"
+  ;;
+
+*) fail "unknown case (see the list in tests/CMakeLists.txt)" ;;
+esac
+echo "$case_: as expected"
