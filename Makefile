@@ -1,6 +1,6 @@
 # tapsim: the user's entry point.
 #   make figures [SCALE=paper]  runs (or the archive), analyses, fits, Figures 1-11, the report (README: scales)
-#   make archive | verify       rebuild data/archive from the runs | re-simulate archived runs (VERIFY=all)
+#   make archive | verify       rebuild data/archive from the runs | check it, re-simulate archived runs (VERIFY=all)
 #   make test                   install missing Debian packages, build, run the test suite
 #   make runs | analyses | report | figN | clean-figures   parts of the figure pipeline
 #   make convergence            the artificial stopping thresholds tightened by 10 (data/convergence)
@@ -92,7 +92,7 @@ $(info tapsim: SCALE=$(SCALE) under model $(or $(MODEL),$(CURRENT_MODEL))$(if $(
   reading the runs archived in $(ARCHIVE_DIR) and simulating the rest)))
 endif
 
-SIMULATION_TOOLS := $(BIN)/settle $(BIN)/tap
+SIMULATION_TOOLS := $(BIN)/settle $(BIN)/tap $(BIN)/runinfo
 ANALYSIS_TOOLS   := $(BIN)/analyse
 ARCHIVE_TOOLS    := $(BIN)/archive
 

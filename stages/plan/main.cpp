@@ -57,8 +57,9 @@ Names: a scene file's name (without .json) is made of letters, digits and
 other character would be read by Make or the shell, and is refused; so are
 two scene names with the same VAR.
 
-Variables per scene (VAR: the scene name with . and - as _): SCENE_VAR, TAPS_VAR, MODEL_VAR, RUNS_VAR (the files the
-figures read), ANALYSED_VAR (what they wait for), ENTRIES_VAR; and
+Variables per scene (VAR: the scene name with . and - as _): SCENE_VAR,
+TAPS_VAR, MODEL_VAR, RUNS_VAR (the files the figures read), ANALYSED_VAR
+(what they wait for), ENTRIES_VAR; and
 PLANNED_SCENES, PLANNED_RUNS, PLANNED_ANALYSES (simulated run files and
 their stamps), PLANNED_ENTRIES, ARCHIVED_RUNS, VERIFY_SAMPLE (the first run
 of each archived scene, re-simulated up to the scene's smoke-scale taps) and
@@ -133,6 +134,7 @@ std::map<std::string, std::string> checksums(const std::filesystem::path& dir) {
         if (line.size() > 66 && line.compare(64, 2, "  ") == 0) sums[line.substr(66)] = line.substr(0, 64);
     return sums;
 }
+
 // Reading an entry checks its checksum first: one that SHA256SUMS does not
 // list, or whose SHA-256 differs, is not read.
 void checkEntry(const std::string& xz, const std::filesystem::path& archiveDir,
