@@ -38,6 +38,7 @@ ARCHIVE_DIR_paper := data/archive
 ARCHIVE_DIR       ?= $(ARCHIVE_DIR_$(SCALE))
 ARCHIVE_UNPACKED  ?= $(BUILD)/archive/$(SCALE)
 ARCHIVE_WORK      ?= $(BUILD)/archive-work/$(SCALE)
+VERIFY_WORK       ?= $(BUILD)/verify/$(SCALE)
 
 all: build
 
@@ -199,7 +200,7 @@ endef
 # verify_run(entry.db.xz, run index, taps, label): re-simulate a run from its
 # archived scene and seed up to `taps`, analyse it, compare bit for bit.
 define verify_run
-	@d=$(BUILD)/verify/$(notdir $(1)); rm -rf $$d && mkdir -p $$d && { $(call unpack_sh,$(1),$$d/entry.db); } && \
+	@d=$(VERIFY_WORK)/$(notdir $(1)); rm -rf $$d && mkdir -p $$d && { $(call unpack_sh,$(1),$$d/entry.db); } && \
 	 $(BIN)/archive scene $$d/entry.db --out $$d/scene.json && \
 	 $(BIN)/settle --scene $$d/scene.json --run $(2) --out $$d/run.db && $(BIN)/tap $$d/run.db --until $(3) && \
 	 $(BIN)/analyse $$d/run.db --scene $$d/scene.json && \

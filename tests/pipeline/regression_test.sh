@@ -24,10 +24,11 @@ expect() {
   grep -qE -- "$pattern" <<< "$out" || fail "$*: the message does not match '$pattern': $out"
 }
 
-# make_ ARGS...: make in the repository on scratch folders, at smoke scale.
+# make_ ARGS...: make in the repository on scratch folders (none shared with
+# another test, which may run at the same time), at smoke scale.
 make_() {
   make -s -C "$repo" SCALE=smoke BUILD="$build" SCENES_DIR="$work/scenes" RUNS_DIR="$work/runs" \
-       PLAN_DIR="$work/plan" "$@"
+       PLAN_DIR="$work/plan" VERIFY_WORK="$work/verify" "$@"
 }
 
 # One run file of a tiny scene, analysed: $work/run.db, its scene $work/scene.json.
