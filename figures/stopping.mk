@@ -33,11 +33,11 @@ $(STOPPING)/$(1).tsv: $(call analysed,$(1)) | $(FIGURE_TOOLS)
 	@$(foreach t,10 50 $(TAPS_$(call var,$(1))),$(call rho_at,$(1),$(t),$(STOPPING)/$(1)/rho-$(t).tsv) && ) \
 	 $(COLLECT) --table taps --x xi --y $(PATHS_$(MODEL_$(call var,$(1)))) --where tap=1:$(TAPS_$(call var,$(1))) \
 	   --mean --out $(STOPPING)/$(1)/paths.tsv $(call runs_of,$(1)) && \
-	 $(COLLECT) --table timings --x host --y cpu_seconds --where tap=1:$(TAPS_$(call var,$(1))) --mean \
+	 $(COLLECT) --table timings --x tap --y cpu_seconds --where tap=1:$(TAPS_$(call var,$(1))) \
 	   --out $(STOPPING)/$(1)/cpu.tsv $(call runs_of,$(1)) && \
 	 { printf '%s\t%s\t%s' $(1) $(MODEL_$(call var,$(1))) $(words $(call runs_of,$(1))); \
 	   for t in 10 50 $(TAPS_$(call var,$(1))); do printf '\t'; tail -n 1 $(STOPPING)/$(1)/rho-$$$$t.tsv | cut -f 2,3 | tr -d '\n'; done; \
-	   printf '\t'; tail -n 1 $(STOPPING)/$(1)/cpu.tsv | cut -f 2 | tr -d '\n'; \
+	   printf '\t'; awk 'NR > 1 { s += $$$$3; n++ } END { printf "%.12g", s / n }' $(STOPPING)/$(1)/cpu.tsv; \
 	   printf '\t'; tail -n 1 $(STOPPING)/$(1)/paths.tsv | $(call means_of,$(PATHS_$(MODEL_$(call var,$(1))))) | tr -d '\n'; \
 	   printf '$(PAD_$(MODEL_$(call var,$(1))))'; \
 	   printf '\t'; { $$(call pore_histogram,$(call runs_of,$(1)),$$(call steady,$(1)),$(STOPPING)/$(1)/pores.tsv) \
