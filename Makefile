@@ -89,7 +89,7 @@ include figures/figures.mk
 include figures/stopping.mk
 $(info tapsim: SCALE=$(SCALE) under model $(or $(MODEL),$(CURRENT_MODEL))$(if $(ARCHIVE_DIR),$(if \
   $(filter-out $(CURRENT_MODEL),$(MODEL)), (the runs archived in $(ARCHIVE_DIR); the engine's current model \
-  is $(CURRENT_MODEL), whose paper scale is not archived: SCALE=quick simulates it in about 45 min with -j2), \
+  is $(CURRENT_MODEL), whose paper scale is not archived: SCALE=quick simulates it in about 15 min with -j2), \
   reading the runs archived in $(ARCHIVE_DIR) and simulating the rest)))
 endif
 
