@@ -13,6 +13,7 @@
 
 #include <sqlite3.h>
 
+#include "SceneError.h"
 #include "AtomicFile.h"
 #include "Errors.h"
 #include "Grains.h"
@@ -48,14 +49,6 @@ std::string golden(std::initializer_list<std::pair<std::string, std::string>> ed
 }
 std::string golden(const std::string& from, const std::string& to) { return golden({{from, to}}); }
 
-std::string sceneError(const std::string& text) {
-    try {
-        parseScene(text, "s.json");
-    } catch (const InputError& e) {
-        return e.what();
-    }
-    return "";
-}
 
 bool contains(const std::string& s, const std::string& part) { return s.find(part) != std::string::npos; }
 

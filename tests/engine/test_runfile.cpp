@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <string>
 
+#include "SceneError.h"
 #include "AtomicFile.h"
 #include "Errors.h"
 #include "ModelVersion.h"
@@ -48,14 +49,6 @@ void extendRun(const std::string& path, int until) {
         file.appendTap(runTap(disks, file.scene(), file.seed(), t), disks.position);
 }
 
-std::string sceneError(const std::string& text) {
-    try {
-        parseScene(text, "s.json");
-    } catch (const InputError& e) {
-        return e.what();
-    }
-    return "";
-}
 }  // namespace
 
 TEST_CASE("the golden scene's results digest is pinned for each model (a change of physics needs a new version)") {
