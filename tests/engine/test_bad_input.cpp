@@ -13,7 +13,6 @@
 
 #include <sqlite3.h>
 
-#include "SceneError.h"
 #include "AtomicFile.h"
 #include "Errors.h"
 #include "Grains.h"
@@ -22,6 +21,7 @@
 #include "RunFile.h"
 #include "Scene.h"
 #include "TapCycle.h"
+#include "SceneError.h"
 
 using namespace tapsim;
 

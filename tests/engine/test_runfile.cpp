@@ -7,7 +7,6 @@
 #include <filesystem>
 #include <string>
 
-#include "SceneError.h"
 #include "AtomicFile.h"
 #include "Errors.h"
 #include "ModelVersion.h"
@@ -15,6 +14,7 @@
 #include "RunDriver.h"
 #include "RunFile.h"
 #include "Scene.h"
+#include "SceneError.h"
 
 using namespace tapsim;
 
