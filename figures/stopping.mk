@@ -1,5 +1,5 @@
 # What the stopping rules did, per scene (included by the Makefile): rho at
-# taps 10, 50 and the last, the cost per tap, the disks each stopping path
+# taps 10, 50 and the last, the events per tap, the disks each stopping path
 # (data/README.md, "Zeno runs") stopped or touched and, where the scene
 # analyses pores, the tail constant v0_pore of its steady-state P(v), in
 # figures/$(SCALE)/stopping.tsv, a table of the report. `make convergence`
@@ -33,11 +33,8 @@ $(STOPPING)/$(1).tsv: $(call analysed,$(1)) | $(FIGURE_TOOLS)
 	@$(foreach t,10 50 $(TAPS_$(call var,$(1))),$(call rho_at,$(1),$(t),$(STOPPING)/$(1)/rho-$(t).tsv) && ) \
 	 $(COLLECT) --table taps --x xi --y $(PATHS_$(MODEL_$(call var,$(1)))) --where tap=1:$(TAPS_$(call var,$(1))) \
 	   --mean --out $(STOPPING)/$(1)/paths.tsv $(call runs_of,$(1)) && \
-	 $(COLLECT) --table timings --x tap --y cpu_seconds --where tap=1:$(TAPS_$(call var,$(1))) \
-	   --out $(STOPPING)/$(1)/cpu.tsv $(call runs_of,$(1)) && \
 	 { printf '%s\t%s\t%s' $(1) $(MODEL_$(call var,$(1))) $(words $(call runs_of,$(1))); \
 	   for t in 10 50 $(TAPS_$(call var,$(1))); do printf '\t'; tail -n 1 $(STOPPING)/$(1)/rho-$$$$t.tsv | cut -f 2,3 | tr -d '\n'; done; \
-	   printf '\t'; awk 'NR > 1 { s += $$$$3; n++ } END { printf "%.12g", s / n }' $(STOPPING)/$(1)/cpu.tsv; \
 	   printf '\t'; tail -n 1 $(STOPPING)/$(1)/paths.tsv | $(call means_of,$(PATHS_$(MODEL_$(call var,$(1))))) | tr -d '\n'; \
 	   printf '$(PAD_$(MODEL_$(call var,$(1))))'; \
 	   printf '\t'; { $$(call pore_histogram,$(call runs_of,$(1)),$$(call steady,$(1)),$(STOPPING)/$(1)/pores.tsv) \
@@ -50,11 +47,11 @@ $(foreach s,$(STOPPING_SCENES),$(eval $(call stopping_row,$(s))))
 $(FIG_OUT)/stopping.tsv: $(foreach s,$(STOPPING_SCENES),$(STOPPING)/$(s).tsv)
 	@echo "stopping paths of $(words $(STOPPING_SCENES)) scenes: $@"
 	@mkdir -p $(FIG_OUT)
-	@{ printf 'scene\tmodel\truns\trho(10)\tsem\trho(50)\tsem\trho(last tap)\tsem\tCPU s per tap\tevents per tap'; \
+	@{ printf 'scene\tmodel\truns\trho(10)\tsem\trho(50)\tsem\trho(last tap)\tsem\tevents per tap'; \
 	   printf '\tstopped outright per tap\tnet stops per tap\tdisks detached per tap\tdisks slowed (study) per tap'; \
 	   printf '\tdisks slowed (net) per tap\tv0_pore (last fifth of taps)\terror\n'; cat $^; } > $@.tmp && mv $@.tmp $@
 
-STOPPING_TITLE = What the stopping rules did: rho at taps 10, 50 and the last (mean and standard error over runs); per tap (mean over taps 1 to the last and over runs) the CPU time, the events and the disks each path stopped or touched (model 2 counts only its outright stops); v0_pore of P(v) over the last fifth of taps (Fig. 7's estimator)
+STOPPING_TITLE = What the stopping rules did: rho at taps 10, 50 and the last (mean and standard error over runs); per tap (mean over taps 1 to the last and over runs) the events and the disks each path stopped or touched (model 2 counts only its outright stops); v0_pore of P(v) over the last fifth of taps (Fig. 7's estimator)
 
 .PHONY: convergence-table
 convergence-table: $(CONVERGENCE_PAGE)
