@@ -132,7 +132,7 @@ define simulate
 	@echo "run  $(4)  -> $(3)"
 	@log=$(3).log; exec 3>&2; echo "== $$(date -u +%FT%TZ) $(4), make on $$(hostname)" >> $$log; \
 	 if [ -e $(3).part ] && [ "$$($(BIN)/runinfo $(3).part --name 2>> $$log)" != $(notdir $(basename $(3))) ]; then \
-	   msg="run  $(4)  FAILED: $(3).part is not the run $(notdir $(basename $(3))) (another scene, run index or model version, or no run file: runinfo $(3).part); delete it (rm $(3).part) and run make again"; \
+	   msg="run  $(4)  FAILED, its log: $$log: $(3).part is not the run $(notdir $(basename $(3))) (another scene, run index or model version, or no run file: runinfo $(3).part); delete it (rm $(3).part) and run make again"; \
 	   echo "== $$msg" >> $$log; echo "$$msg" >&3; exit 2; fi; \
 	 launcher=$(call quote,$(LAUNCH)); launch() ( eval "$$launcher \"\$$@\"" ); \
 	 $(if $(LAUNCH),,[ -t 2 ] && echo "(its messages went to the terminal)" >> $$log ||) exec 2>> $$log; \

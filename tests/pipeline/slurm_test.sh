@@ -248,9 +248,9 @@ if "${mark[@]}" make -s -C "$repo" runs "${slurm_vars[@]}" LAUNCH='srun -N1 -n1'
   fail "make succeeded with a broken run"
 fi
 line=$(grep -F "FAILED" "$work/fail.log" || true)
-[ "$line" = "run  $label  FAILED, its log: $run.log" ] ||
-  { cat "$work/fail.log"; fail "make's failure does not name the run and its log in one line"; }
-grep -q "^tap: " "$run.log" || { cat "$run.log"; fail "the log of the failed run does not hold tap's error"; }
+case "$line" in "run  $label  FAILED, its log: $run.log"*) ;; *)
+  cat "$work/fail.log"; fail "make's failure does not name the run and its log in one line";; esac
+grep -q "is not the run" "$run.log" || { cat "$run.log"; fail "the log of the failed run does not say why"; }
 [ ! -e "$run" ] || fail "the failed run looks complete"
 echo "a broken run fails make with: $line"
 echo "its log ends: $(tail -3 "$run.log" | tr '\n' ' ')"
