@@ -47,14 +47,14 @@ bool StoppingBook::ringSpansLess(int i, History& h, double now, int size, double
 // zenoCollisions collisions within zenoSpan slow the disk down (the first
 // time in a run, when they were all with one immovable body, detach it).
 StopAction StoppingBook::model2(int i, History& h, double now, int partner, bool immovable) {
-    if (h.lastCollision >= 0 && now - h.lastCollision >= rules_.zenoSpan) h.slowdowns = 0;
+    if (h.lastCollision >= 0 && now - h.lastCollision >= rules_.zenoSpan) h.study.slowdowns = 0;
     h.lastCollision = now;
     h.samePartner = partner == h.lastPartner ? h.samePartner + 1 : 1;
     h.lastPartner = partner;
     if (h.quiet >= rules_.quietCollisions) return StopAction::StopByEnergy;
     if (!ringSpansLess(i, h, now, rules_.zenoCollisions, rules_.zenoSpan)) return StopAction::Continue;
-    if (++h.slowdowns > rules_.maxSlowdowns) return StopAction::StopOutright;
-    if (h.slowdowns == 1 && immovable && h.samePartner >= rules_.zenoCollisions) return StopAction::Detach;
+    if (++h.study.slowdowns > rules_.maxSlowdowns) return StopAction::StopOutright;
+    if (h.study.slowdowns == 1 && immovable && h.samePartner >= rules_.zenoCollisions) return StopAction::Detach;
     return StopAction::SlowDown;
 }
 
@@ -75,54 +75,33 @@ StopAction StoppingBook::study(int i, History& h, double now, double interval, i
         longSum_ += interval;
         ++longCount_;
     }
-    if (!shortInterval) endStudyRun(h);
-    if (!(interval < rules_.netSpan)) endNetRun(h);
+    if (!shortInterval) costs_.studyCollisions += h.study.end();
+    if (!(interval < rules_.netSpan)) costs_.netCollisions += h.net.end();
     h.chain = immovable ? (partner == h.lastPartner && shortInterval ? h.chain + 1 : 1) : 0;
     h.lastPartner = partner;
     h.lastCollision = now;
-    if (h.ending) ++h.runCollisions;
-    if (h.netEnding) ++h.netRunCollisions;
+    h.study.note();
+    h.net.note();
 
     if (h.quiet >= rules_.quietCollisions) return StopAction::StopByEnergy;
-    if (h.ending) return ++h.slowdowns > rules_.maxSlowdowns ? StopAction::StopOutright : StopAction::SlowDown;
+    if (h.study.active)
+        return ++h.study.slowdowns > rules_.maxSlowdowns ? StopAction::StopOutright : StopAction::SlowDown;
     if (h.chain > rules_.detachCollisions) {
-        h.ending = true;
-        h.slowdowns = 0;
-        h.runCollisions = h.chain;
+        h.study.start(h.chain);
         h.chain = 0;
         h.ringSize = h.ringHead = 0;
         return StopAction::Detach;
     }
     if (!ringSpansLess(i, h, now, rules_.netCollisions, rules_.netSpan)) return StopAction::Continue;
     if (h.chain >= rules_.netCollisions) return StopAction::Continue;  // the study's chain: not the net's
-    if (!h.netEnding) {
-        h.netEnding = true;
-        h.netSlowdowns = 0;
-        h.netRunCollisions = rules_.netCollisions;
-    }
-    return ++h.netSlowdowns > rules_.maxSlowdowns ? StopAction::NetStopOutright : StopAction::NetSlowDown;
-}
-
-void StoppingBook::endStudyRun(History& h) {
-    if (!h.ending) return;
-    costs_.studyCollisions += h.runCollisions;
-    h.runCollisions = 0;
-    h.ending = false;
-    h.slowdowns = 0;
-}
-
-void StoppingBook::endNetRun(History& h) {
-    if (!h.netEnding) return;
-    costs_.netCollisions += h.netRunCollisions;
-    h.netRunCollisions = 0;
-    h.netEnding = false;
-    h.netSlowdowns = 0;
+    if (!h.net.active) h.net.start(rules_.netCollisions);
+    return ++h.net.slowdowns > rules_.maxSlowdowns ? StopAction::NetStopOutright : StopAction::NetSlowDown;
 }
 
 void StoppingBook::stopped(int i) {
     History& h = history_[static_cast<std::size_t>(i)];
-    endStudyRun(h);
-    endNetRun(h);
+    costs_.studyCollisions += h.study.end();
+    costs_.netCollisions += h.net.end();
 }
 
 }  // namespace tapsim

@@ -110,21 +110,26 @@ public:
     const ZenoRunCosts& costs() const { return costs_; }
 
 private:
+    // A Zeno run a rule is ending: it lasts while the disk's intervals stay
+    // below the rule's threshold.
+    struct EndingRun {
+        bool active = false;
+        int slowdowns = 0;              // slow-downs in this run
+        std::int64_t collisions = 0;    // collisions of the run, from its first
+        void start(std::int64_t firstCollisions) { *this = {true, 0, firstCollisions}; }
+        void note() { collisions += active ? 1 : 0; }
+        // Ends the run; the collisions it cost (0 if none was active).
+        std::int64_t end() { const auto c = active ? collisions : 0; *this = {}; return c; }
+    };
     struct History {
         double lastCollision = -1.0;
         int lastPartner = std::numeric_limits<int>::min();
         int samePartner = 0;  // consecutive collisions with lastPartner (model 2)
         int quiet = 0;        // consecutive collisions below both energy thresholds
-        // the study's rule
-        int chain = 0;            // consecutive collisions with one immovable body at short intervals
-        bool ending = false;      // the rule fired; the run lasts while intervals stay short
-        int slowdowns = 0;        // slow-downs in this run (model 2: its only counter)
-        std::int64_t runCollisions = 0;  // collisions of the run the study's rule is ending
-        // the safety net (and model 2's ring)
-        int ringSize = 0, ringHead = 0;
-        bool netEnding = false;
-        int netSlowdowns = 0;
-        std::int64_t netRunCollisions = 0;
+        int chain = 0;        // the study's rule: consecutive collisions with one immovable body at short intervals
+        EndingRun study;      // the study's rule (model 2: its slow-downs per run)
+        EndingRun net;        // the safety net
+        int ringSize = 0, ringHead = 0;  // the ring of collision times (net, model 2)
     };
 
     StopAction model2(int i, History& h, double now, int partner, bool immovable);
@@ -132,8 +137,6 @@ private:
     // Pushes `now` into disk i's ring of the last `size` collision times;
     // true when the ring is full and spans less than `span`.
     bool ringSpansLess(int i, History& h, double now, int size, double span);
-    void endStudyRun(History& h);
-    void endNetRun(History& h);
 
     StoppingRules rules_;
     std::vector<History> history_;
