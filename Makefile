@@ -4,7 +4,7 @@
 #   make test                   install missing Debian packages, build, run the test suite
 #   make runs | analyses | report | figN | clean-figures   parts of the figure pipeline
 #   make convergence            the artificial stopping thresholds tightened by 10 (data/convergence)
-#   make bench | bench-analyse | bench-fit                 benchmarks (they print figures)
+#   make bench | bench-lammps | bench-analyse | bench-fit  benchmarks (they print figures)
 # Binaries are built by CMake into $(BUILD); run files go to $(RUNS_DIR);
 # the figure layer is figures/figures.mk.
 
@@ -29,6 +29,13 @@ BIN        := $(BUILD)/bin
 # scales run the current model.
 CURRENT_MODEL := $(shell sed -n 's/.*kModelVersion = "\(.*\)";/\1/p' engine/ModelVersion.h)
 MODEL_paper := tapsim-model-2
+# The engine that simulates a model version: this build's for the current
+# one; for a past one (engine/ModelVersion.h, kPastModels: one entry a line)
+# the engine of its commit, built from git on first use (`make engine`).
+model_commit = $(shell sed -n 's/.*{"$(1)", "\([0-9a-f]*\)".*/\1/p' engine/ModelVersion.h)
+engine_build = $(BUILD)/engines/$(call model_commit,$(1))/build
+engine_bin = $(if $(filter $(CURRENT_MODEL),$(1)),$(BIN),$(call engine_build,$(1))/bin)
+simulation_tools = $(call engine_bin,$(1))/settle $(call engine_bin,$(1))/tap $(BIN)/runinfo
 MODEL       ?= $(MODEL_$(SCALE))
 PLAN_DIR   ?= $(BUILD)/plan/$(SCALE)$(if $(MODEL),-$(MODEL))
 PLAN       := $(PLAN_DIR)/plan.mk
@@ -62,8 +69,35 @@ build: deps
 test: build
 	@ctest --test-dir $(BUILD) --output-on-failure -j $(JOBS)
 
-bench: build
-	@$(BUILD)/tests/engine_bench && tests/bench/compare_lammps.sh $(BUILD)
+# bench: this engine beside the previous model version's (built once from its
+# commit), interleaved, about a minute (BENCH_LONG=1: 10 rounds); then the
+# scaling in N. bench-lammps: the tap cycle in LAMMPS beside ours (about 15 min).
+BENCH_BASE := tapsim-model-3
+.PHONY: bench-lammps
+bench: build $(call engine_build,$(BENCH_BASE))/tests/engine_bench
+	@tests/bench/side_by_side.sh $(BUILD)/tests/engine_bench $(call engine_build,$(BENCH_BASE))/tests/engine_bench \
+	   $(if $(BENCH_LONG),--long)
+	@$(BUILD)/tests/engine_bench --scaling
+bench-lammps: build
+	@tests/bench/compare_lammps.sh $(BUILD)
+
+# ---- engines of past model versions -----------------------------------------
+# `make engine MODEL=tapsim-model-3` builds the engine of a past model version
+# from its commit (the git history of this clone) into build/engines/<commit>;
+# the simulation rules and `make verify` use it for the scenes of that version.
+.PHONY: engine
+engine:
+	@test -n "$(call model_commit,$(MODEL))" || { echo "make engine: MODEL=$(MODEL) is not a past model version \
+	  (engine/ModelVersion.h lists them; the current one, $(CURRENT_MODEL), is built by make build)" >&2; exit 2; }
+	@$(MAKE) --no-print-directory $(call engine_bin,$(MODEL))/tap
+$(BUILD)/engines/%/build/bin/settle $(BUILD)/engines/%/build/bin/tap $(BUILD)/engines/%/build/tests/engine_bench:
+	@git cat-file -e $*^{commit} 2>&1 || { echo "engine $*: not a commit of this checkout's history: \
+	   build the engines of past model versions from a clone of the repository" >&2; exit 2; }; \
+	 echo "engine   commit $$(echo $* | cut -c1-12) (engine/ModelVersion.h), once, into $(BUILD)/engines/$* (a few minutes)"; \
+	 rm -rf $(BUILD)/engines/$* && mkdir -p $(BUILD)/engines/$*/src && \
+	 git archive $* | tar -x -C $(BUILD)/engines/$*/src && \
+	 cmake -S $(BUILD)/engines/$*/src -B $(BUILD)/engines/$*/build -DCMAKE_BUILD_TYPE=Release >/dev/null && \
+	 cmake --build $(BUILD)/engines/$*/build -j $(JOBS) --target settle tap engine_bench >/dev/null
 
 .PHONY: bench-fit
 bench-fit: build
@@ -83,7 +117,7 @@ bench-analyse: build
 comma := ,
 space := $(subst ,, )
 
-ifneq ($(filter runs analyses fig% figures clean-figures report archive archive-entries archive-index verify-% convergence-table,$(MAKECMDGOALS)),)
+ifneq ($(filter runs analyses fig% figures clean-figures report archive archive-entries archive-index verify-% check-table,$(MAKECMDGOALS)),)
 include $(PLAN)
 include figures/figures.mk
 include figures/stopping.mk
@@ -93,7 +127,6 @@ $(info tapsim: SCALE=$(SCALE) under model $(or $(MODEL),$(CURRENT_MODEL))$(if $(
   reading the runs archived in $(ARCHIVE_DIR) and simulating the rest)))
 endif
 
-SIMULATION_TOOLS := $(BIN)/settle $(BIN)/tap $(BIN)/runinfo
 ANALYSIS_TOOLS   := $(BIN)/analyse
 ARCHIVE_TOOLS    := $(BIN)/archive
 
@@ -117,7 +150,7 @@ $(PLAN): $(wildcard $(SCENES_DIR)) $(SCENE_FILES) stages/plan/main.cpp stages/co
 	   --runs-dir $(call quote,$(RUNS_DIR)) $(if $(ARCHIVE_DIR),--archive-dir $(call quote,$(ARCHIVE_DIR))) \
 	   $(if $(MODEL),--model $(call quote,$(MODEL)))
 
-# simulate(scene file, run index, run file, label): settle once, tap to the
+# simulate(scene file, run index, run file, label, model version): settle once, tap to the
 # end (resuming a killed run from its last complete tap), then publish the
 # run file under its final name; a half-done run stays RUN.db.part, and is
 # resumed only if it is this run (`runinfo --name` gives the name it was
@@ -136,8 +169,8 @@ define simulate
 	   echo "== $$msg" >> $$log; echo "$$msg" >&3; exit 2; fi; \
 	 launcher=$(call quote,$(LAUNCH)); launch() ( eval "$$launcher \"\$$@\"" ); \
 	 $(if $(LAUNCH),,[ -t 2 ] && echo "(its messages went to the terminal)" >> $$log ||) exec 2>> $$log; \
-	 { test -f $(3).part || launch $(BIN)/settle --scene $(1) --run $(2) --out $(3).part >> $$log; } && \
-	 launch $(BIN)/tap $(3).part >> $$log && mv $(3).part $(3) && echo "== done" >> $$log || \
+	 { test -f $(3).part || launch $(call engine_bin,$(5))/settle --scene $(1) --run $(2) --out $(3).part >> $$log; } && \
+	 launch $(call engine_bin,$(5))/tap $(3).part >> $$log && mv $(3).part $(3) && echo "== done" >> $$log || \
 	 { echo "== failed (exit status $$?)" >> $$log; echo "run  $(4)  FAILED, its log: $$log" >&3; exit 1; }
 endef
 
@@ -156,15 +189,19 @@ runs: $(PLANNED_RUNS)
 analyses: $(PLANNED_ANALYSES)
 	@echo "analyses: all $(words $(PLANNED_ANALYSES)) runs of SCALE=$(SCALE) are analysed"
 
-# ---- convergence of the artificial rules ---------------------------------------
-# The scenes of data/convergence (README, "Convergence"), quick scale unless
-# CONVERGENCE_SCALE says otherwise: runs, analyses, fits, the table and its page.
+# ---- convergence of the artificial rules; the engine against the previous one ----
+# `make convergence`: the scenes of data/convergence (README, "Convergence"):
+# each artificial threshold tightened by 10. `make core-check`: the scenes of
+# data/core-check, 16 runs of grains A at 3 % and B at 0.5 % under this
+# engine and under the previous model version's (the same physics, the same
+# seeds). Quick scale unless CONVERGENCE_SCALE says otherwise: runs,
+# analyses, fits, the stopping table and its page, paper/<set>-<scale>.md.
 CONVERGENCE_SCALE ?= quick
-.PHONY: convergence
-convergence:
-	@$(MAKE) --no-print-directory convergence-table SCALE=$(CONVERGENCE_SCALE) SCENES_DIR=data/convergence \
-	   PLAN_DIR=$(BUILD)/plan/convergence-$(CONVERGENCE_SCALE) ARCHIVE_DIR= MODEL= \
-	   FIG_OUT=figures/convergence-$(CONVERGENCE_SCALE) FIG_WORK=$(BUILD)/figures/convergence-$(CONVERGENCE_SCALE) \
+.PHONY: convergence core-check
+convergence core-check:
+	@$(MAKE) --no-print-directory check-table CHECK_SET=$@ SCALE=$(CONVERGENCE_SCALE) SCENES_DIR=data/$@ \
+	   PLAN_DIR=$(BUILD)/plan/$@-$(CONVERGENCE_SCALE) ARCHIVE_DIR= MODEL= \
+	   FIG_OUT=figures/$@-$(CONVERGENCE_SCALE) FIG_WORK=$(BUILD)/figures/$@-$(CONVERGENCE_SCALE) \
 	   STOPPING_SCENES='$$(PLANNED_SCENES)'
 
 # ---- the archive (data/archive/README.md) ------------------------------------
@@ -197,12 +234,14 @@ define pack_run
 	@xz -9e -T1 -c $(3) > $(ARCHIVE_WORK)/runs/$(notdir $(3)).xz.tmp && mv $(ARCHIVE_WORK)/runs/$(notdir $(3)).xz.tmp $(ARCHIVE_WORK)/runs/$(notdir $(3)).xz
 endef
 
-# verify_run(entry.db.xz, run index, taps, label): re-simulate a run from its
-# archived scene and seed up to `taps`, analyse it, compare bit for bit.
+# verify_run(entry.db.xz, run index, taps, label, model version): re-simulate
+# a run from its archived scene and seed up to `taps` with the engine of its
+# model version, analyse it, compare bit for bit.
 define verify_run
 	@d=$(VERIFY_WORK)/$(notdir $(1)); rm -rf $$d && mkdir -p $$d && { $(call unpack_sh,$(1),$$d/entry.db); } && \
 	 $(BIN)/archive scene $$d/entry.db --out $$d/scene.json && \
-	 $(BIN)/settle --scene $$d/scene.json --run $(2) --out $$d/run.db && $(BIN)/tap $$d/run.db --until $(3) && \
+	 $(call engine_bin,$(5))/settle --scene $$d/scene.json --run $(2) --out $$d/run.db && \
+	 $(call engine_bin,$(5))/tap $$d/run.db --until $(3) && \
 	 $(BIN)/analyse $$d/run.db --scene $$d/scene.json && \
 	 if r=$$($(BIN)/archive compare $$d/entry.db $$d/run.db); then echo "verify   $(4), taps 0..$(3): $${r#*): }"; \
 	 rm -rf $$d; else echo "verify   $(4), taps 0..$(3): $$r" >&2; exit 1; fi

@@ -1,7 +1,7 @@
 # The physics library: scenes, the event-driven engine, the tap cycle, run files.
 add_library(tapsim_engine STATIC
   AtomicFile.cpp
-  FlightTimes.cpp
+  Dynamics.cpp
   Grains.cpp
   JsonReader.cpp
   RunFile.cpp

@@ -8,47 +8,51 @@ namespace tapsim {
 double restitution(const Grains& g, double v) {
     const double r = v / g.v0;
     if (r <= 1.0) return 1.0 - (1.0 - g.eps0) * std::pow(r, 0.2);
-    return g.eps0 * std::pow(r, -0.25);
+    return g.eps0 / std::sqrt(std::sqrt(r));  // r^(-1/4), two correctly rounded roots
 }
 
-double tangentialRestitution(const Grains& g, double eps, double vn, double vt) {
+double tangentialRestitution(const Grains& g, double eps, double vn, double vt, double massRatio) {
     const double avt = std::fabs(vt);
     if (avt == 0.0) return g.beta0;
-    const double q = kInertiaFactor;
-    const double sliding = -1.0 + g.mu * (1.0 + 1.0 / q) * (1.0 + eps) * std::fabs(vn) / avt;
+    const double sliding = -1.0 + g.mu * massRatio * (1.0 + eps) * std::fabs(vn) / avt;
     return std::min(g.beta0, sliding);
 }
 
-// Both rules share one form: with reduced mass M (m/2 for two disks, m against
-// an immovable body), the impulse on the first body is
-//   dP = -M (1 + eps) vn n - M q (1 + beta)/(1 + q) vt t,
-// and each disk's spin changes by -(2/(q m d)) t.dP.
+namespace {
 
-Kick collideDisks(const Grains& g, double d, Vec2 n, Vec2 v1, Vec2 v2, double w1, double w2) {
-    const double q = kInertiaFactor;
+// The rule of both kinds of collision: the impulse on the first body from
+// the contact-point relative velocity (vn, vt) and the effective masses.
+Vec2 impulse(const Grains& g, Vec2 n, double vn, double vt, double M, double Mt) {
+    const double eps = restitution(g, -vn);
+    const double beta = tangentialRestitution(g, eps, vn, vt, M / Mt);
+    return (-(1.0 + eps) * M * vn) * n + (-(1.0 + beta) * Mt * vt) * perp(n);
+}
+
+}  // namespace
+
+Kick collideDisks(const Grains& g, Vec2 n, Vec2 v1, double w1, const Body& b1, Vec2 v2, double w2, const Body& b2) {
     const Vec2 t = perp(n);
     const Vec2 dv = v1 - v2;
     const double vn = dot(n, dv);
-    const double vt = dot(t, dv) - 0.5 * d * (w1 + w2);
     if (!(vn < 0.0)) return Kick{};
-    const double eps = restitution(g, -vn);
-    const double beta = tangentialRestitution(g, eps, vn, vt);
-    const double M = 0.5;  // reduced mass m/2
-    const Vec2 dP = (-M * (1.0 + eps) * vn) * n + (-M * q * (1.0 + beta) / (1.0 + q) * vt) * t;
-    const double dw = -2.0 / (q * d) * dot(t, dP);
-    return Kick{dP, -dP, dw, dw};
+    const double vt = dot(t, dv) - (b1.radius * w1 + b2.radius * w2);
+    const double M = b1.mass * b2.mass / (b1.mass + b2.mass);
+    const double Mt = 1.0 / (1.0 / b1.mass + 1.0 / b2.mass + b1.radius * b1.radius / b1.inertia +
+                             b2.radius * b2.radius / b2.inertia);
+    const Vec2 dP = impulse(g, n, vn, vt, M, Mt);
+    const double tP = dot(t, dP);
+    return Kick{(1.0 / b1.mass) * dP, (-1.0 / b2.mass) * dP, -b1.radius / b1.inertia * tP,
+                -b2.radius / b2.inertia * tP};
 }
 
-Kick collideWithImmovable(const Grains& g, double d, Vec2 n, Vec2 v, double w) {
-    const double q = kInertiaFactor;
+Kick collideWithImmovable(const Grains& g, Vec2 n, Vec2 v, double w, const Body& b) {
     const Vec2 t = perp(n);
     const double vn = dot(n, v);
-    const double vt = dot(t, v) - 0.5 * d * w;
     if (!(vn < 0.0)) return Kick{};
-    const double eps = restitution(g, -vn);
-    const double beta = tangentialRestitution(g, eps, vn, vt);
-    const Vec2 dP = (-(1.0 + eps) * vn) * n + (-q * (1.0 + beta) / (1.0 + q) * vt) * t;
-    return Kick{dP, {}, -2.0 / (q * d) * dot(t, dP), 0.0};
+    const double vt = dot(t, v) - b.radius * w;
+    const double Mt = 1.0 / (1.0 / b.mass + b.radius * b.radius / b.inertia);
+    const Vec2 dP = impulse(g, n, vn, vt, b.mass, Mt);
+    return Kick{(1.0 / b.mass) * dP, {}, -b.radius / b.inertia * dot(t, dP), 0.0};
 }
 
 }  // namespace tapsim

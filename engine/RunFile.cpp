@@ -25,8 +25,9 @@ namespace tapsim {
 namespace {
 
 // The taps table: model 2's columns, and for later models the counts of
-// every stopping path (engine/StoppingRules.h). Model-2 run files keep
-// model 2's schema, so their results digest is unchanged.
+// every stopping path (engine/StoppingRules.h). Run files of each version
+// keep its schema (model 2 without those counts; before model 4 the seventh
+// column was cell_crossings), so their results digests are unchanged.
 const char* kTapColumns = R"sql(
   tap INTEGER PRIMARY KEY,          -- -1 settled from rest, 0 zero tap, then 1, 2, ...
   xi REAL NOT NULL,                 -- intensity of this tap (dimensionless)
@@ -34,8 +35,8 @@ const char* kTapColumns = R"sql(
   disk_collisions INTEGER NOT NULL, -- moving with moving disk
   obstacle_collisions INTEGER NOT NULL, -- moving with stopped disk
   wall_collisions INTEGER NOT NULL, -- floor and side walls
-  cell_crossings INTEGER NOT NULL,
-  stale_predictions INTEGER NOT NULL,
+  shell_exits INTEGER NOT NULL,     -- a disk left its neighbourhood (list rebuilt)
+  stale_predictions INTEGER NOT NULL, -- events found out of date when they came up
   zeno_slowdowns INTEGER NOT NULL,  -- slow-downs by 3 of the study's rule (model 2: of its rule)
   detachments INTEGER NOT NULL,
   stopped_by_energy INTEGER NOT NULL,
@@ -60,11 +61,12 @@ CREATE TABLE state (id INTEGER PRIMARY KEY CHECK (id = 0), tap INTEGER NOT NULL,
 CREATE TABLE timings (tap INTEGER PRIMARY KEY, cpu_seconds REAL NOT NULL, host TEXT NOT NULL);
 )sql";
 
-bool countsPaths(const std::string& model) { return model != kModel2Version; }
+bool countsPaths(const std::string& model) { return model != "tapsim-model-2"; }
 
-std::string schema(const std::string& model) {
+// The schema of the run files this engine makes (of the current model version).
+std::string schema() {
     return std::string("CREATE TABLE run (key TEXT PRIMARY KEY, value TEXT NOT NULL);\nCREATE TABLE taps (") +
-           kTapColumns + (countsPaths(model) ? kPathColumns : "") + "\n);" + kTables;
+           kTapColumns + kPathColumns + "\n);" + kTables;
 }
 
 bool fileExists(const std::string& path) {
@@ -186,9 +188,9 @@ RunFile::RunFile(const std::string& path, const std::string& openPath, bool crea
     if (format != kRunFormat)
         throw InputError(path + ": run format \"" + format + "\", this program reads \"" + kRunFormat + "\"");
     const std::string model = metaValue("model_version");
-    if (model != kModelVersion && model != kModel2Version)
-        throw InputError(path + ": made by model version \"" + model + "\"; this engine runs " +
-                         kModel2Version + " and " + kModelVersion + ": re-create the run with settle");
+    if (!knownModel(model))
+        throw InputError(path + ": made by model version \"" + model + "\", which this program does not know "
+                         "(engine/ModelVersion.h lists " + kModelVersion + " and the past ones): re-create the run with settle");
     scene_ = parseScene(metaValue("scene"), path + " (its stored scene)", model);
     runIndex_ = static_cast<int>(storedInteger("run_index", kMaxRuns - 1));
     seed_ = storedInteger("seed", UINT64_MAX);
@@ -231,6 +233,8 @@ RunFile RunFile::create(const std::string& path, const Scene& scene, int runInde
     if (fileExists(tmp) && tmpIsLocked(tmp))
         throw InputError(path + ": another settle is creating this run (" + tmp +
                          " is locked); let it finish, or choose another name");
+    if (const std::string why = notSimulated(scene.model); !why.empty())
+        throw InputError(path + ": not created: " + why);
     std::remove(tmp.c_str());  // left by a settle that was killed
     std::remove((tmp + "-journal").c_str());
     RunFile f(path, tmp, true);
@@ -242,7 +246,7 @@ RunFile RunFile::create(const std::string& path, const Scene& scene, int runInde
         // run cannot take the file for a stale one.
         f.exec("PRAGMA locking_mode = EXCLUSIVE");
         f.exec("PRAGMA synchronous = NORMAL");
-        f.exec("BEGIN; " + schema(scene.model));
+        f.exec("BEGIN; " + schema());
         Statement s(f.db_->get(), "INSERT INTO run (key, value) VALUES (?, ?)", path);
         const std::pair<const char*, std::string> rows[] = {
             {"format", kRunFormat},
@@ -290,7 +294,7 @@ void RunFile::appendTap(const TapRecord& r, const std::vector<Vec2>& positions) 
         t.bind(1, std::int64_t{r.tap});
         t.bind(2, r.xi);
         const std::int64_t counts[] = {s.events, s.diskCollisions, s.obstacleCollisions, s.wallCollisions,
-                                       s.cellCrossings, s.stalePredictions, s.zenoSlowdowns, s.detachments,
+                                       s.shellExits, s.stalePredictions, s.zenoSlowdowns, s.detachments,
                                        s.stoppedByEnergy, s.stoppedOutright};
         for (int k = 0; k < 10; ++k) t.bind(3 + k, counts[k]);
         t.bind(13, s.maxOverlap / scene_.d);

@@ -23,6 +23,8 @@ std::string canonicalJson(const nlohmann::json& j) { return j.dump(); }
 
 namespace {
 
+constexpr const char* kModel2 = "tapsim-model-2";  // the one past version with stopping keys of its own
+
 constexpr int kMaxTaps = 10'000'000;
 // Memory limits (data/README.md): cells of side d in the insertion box (the
 // cell grids of insertion and settling), collision times of the Zeno rule.
@@ -37,8 +39,10 @@ void readGrains(JsonReader r, Grains& g) {
     r.finish();
 }
 
-// The keys of one model's rules only: the other model's are refused by name.
-void readStopping(JsonReader r, StoppingRules& s) {
+// The stopping keys of the scene's model version. Model 2's two keys of its
+// own rule are checked and kept in the scene (its runs are read, not
+// simulated, by this engine); the other versions share the study's rule.
+void readStopping(JsonReader r, StoppingRules& s, const std::string& model) {
     s.energyTranslational = r.number("energy_translational", 1e-15, 1.0, s.energyTranslational);
     s.energyRotational = r.number("energy_rotational", 1e-15, 1.0, s.energyRotational);
     s.quietCollisions = static_cast<int>(r.integer("quiet_collisions", 1, 1000, s.quietCollisions));
@@ -46,31 +50,32 @@ void readStopping(JsonReader r, StoppingRules& s) {
     s.maxSlowdowns = static_cast<int>(r.integer("max_slowdowns", 1, 100000, s.maxSlowdowns));
     s.eventBudget = r.integer("event_budget", 1000, 1'000'000'000'000LL, s.eventBudget);
     const char* model2Keys[] = {"zeno_span", "zeno_collisions"};
-    const char* model3Keys[] = {"tau_tr", "tau_tr_reading", "tau_tr_factor", "detach_collisions", "net_span",
-                                "net_collisions"};
-    if (s.zeno == ZenoRule::Model2) {
-        for (const char* k : model3Keys)
-            if (r.has(k)) r.fail(k, std::string("is a key of ") + kModelVersion + ", not of " + kModel2Version);
-        s.zenoSpan = r.number("zeno_span", 1e-12, 1.0, s.zenoSpan);
-        s.zenoCollisions = static_cast<int>(r.integer("zeno_collisions", 2, 1000, s.zenoCollisions));
-    } else {
-        for (const char* k : model2Keys)
-            if (r.has(k))
-                r.fail(k, std::string("is a key of ") + kModel2Version + "; under " + kModelVersion +
-                              " the study's rule has tau_tr and the safety net net_span, net_collisions");
-        const std::string reading = r.choice("tau_tr_reading", {"fixed", "running_mean"},
-                                             s.tauTrReading == TauTrReading::Fixed ? "fixed" : "running_mean");
-        s.tauTrReading = reading == "fixed" ? TauTrReading::Fixed : TauTrReading::RunningMean;
-        if (s.tauTrReading == TauTrReading::Fixed && r.has("tau_tr_factor"))
-            r.fail("tau_tr_factor", "applies to tau_tr_reading \"running_mean\" only");
-        if (s.tauTrReading == TauTrReading::RunningMean && r.has("tau_tr"))
-            r.fail("tau_tr", "applies to tau_tr_reading \"fixed\" only (running_mean takes tau_tr_factor)");
-        s.tauTr = r.number("tau_tr", 1e-12, 1.0, s.tauTr);
-        s.tauTrFactor = r.number("tau_tr_factor", 1e-6, 0.5, s.tauTrFactor);
-        s.detachCollisions = static_cast<int>(r.integer("detach_collisions", 1, 1000, s.detachCollisions));
-        s.netSpan = r.number("net_span", 1e-15, 1.0, s.netSpan);
-        s.netCollisions = static_cast<int>(r.integer("net_collisions", 2, 1000, s.netCollisions));
+    const char* studyKeys[] = {"tau_tr", "tau_tr_reading", "tau_tr_factor", "detach_collisions", "net_span",
+                               "net_collisions"};
+    if (model == kModel2) {
+        for (const char* k : studyKeys)
+            if (r.has(k)) r.fail(k, std::string("is a key of the study's rule, not of ") + kModel2);
+        r.number("zeno_span", 1e-12, 1.0, 1e-3);
+        r.integer("zeno_collisions", 2, 1000, 10);
+        r.finish();
+        return;
     }
+    for (const char* k : model2Keys)
+        if (r.has(k))
+            r.fail(k, std::string("is a key of ") + kModel2 + "; under " + model +
+                          " the study's rule has tau_tr and the safety net net_span, net_collisions");
+    const std::string reading = r.choice("tau_tr_reading", {"fixed", "running_mean"},
+                                         s.tauTrReading == TauTrReading::Fixed ? "fixed" : "running_mean");
+    s.tauTrReading = reading == "fixed" ? TauTrReading::Fixed : TauTrReading::RunningMean;
+    if (s.tauTrReading == TauTrReading::Fixed && r.has("tau_tr_factor"))
+        r.fail("tau_tr_factor", "applies to tau_tr_reading \"running_mean\" only");
+    if (s.tauTrReading == TauTrReading::RunningMean && r.has("tau_tr"))
+        r.fail("tau_tr", "applies to tau_tr_reading \"fixed\" only (running_mean takes tau_tr_factor)");
+    s.tauTr = r.number("tau_tr", 1e-12, 1.0, s.tauTr);
+    s.tauTrFactor = r.number("tau_tr_factor", 1e-6, 0.5, s.tauTrFactor);
+    s.detachCollisions = static_cast<int>(r.integer("detach_collisions", 1, 1000, s.detachCollisions));
+    s.netSpan = r.number("net_span", 1e-15, 1.0, s.netSpan);
+    s.netCollisions = static_cast<int>(r.integer("net_collisions", 2, 1000, s.netCollisions));
     r.finish();
 }
 
@@ -108,8 +113,11 @@ Scene parseScene(const std::string& text, const std::string& where, const std::s
     sc.simulation = parseJson(text, where);
     JsonReader r(sc.simulation, where);
     sc.description = r.string("description", "");
-    sc.model = r.choice("model", {kModel2Version, kModelVersion}, model);
-    sc.stopping.zeno = sc.model == kModel2Version ? ZenoRule::Model2 : ZenoRule::Study;
+    {
+        std::vector<std::string> known{kModelVersion};
+        for (const PastModel& m : kPastModels) known.emplace_back(m.version);
+        sc.model = r.choice("model", known, model);
+    }
     readGrains(r.object("grains"), sc.grains);
     sc.N = static_cast<int>(r.integer("N", 1, 1'000'000));
     sc.d = r.number("d", 1e-6, 1.0);
@@ -147,16 +155,12 @@ Scene parseScene(const std::string& text, const std::string& where, const std::s
     sc.seed = static_cast<std::uint64_t>(r.integer("seed", 0, (1LL << 53)));
     sc.runs = static_cast<int>(r.integer("runs", 1, kMaxRuns, 1));
     readKeep(r, sc);
-    if (r.has("stopping")) readStopping(r.object("stopping"), sc.stopping);
-    {
-        const bool model2 = sc.stopping.zeno == ZenoRule::Model2;  // the rule's ring of collision times
-        const int ring = model2 ? sc.stopping.zenoCollisions : sc.stopping.netCollisions;
-        const std::string key = model2 ? "zeno_collisions" : "net_collisions";
-        if (static_cast<double>(sc.N) * ring > kMaxCollisionTimes)
-            r.fail("stopping." + key, "N x " + key + " = " + std::to_string(sc.N) + " x " + std::to_string(ring) +
-                                          " collision times, more than the 10^8 the stopping rules may keep "
-                                          "(8 bytes each, data/README.md); lower " + key + " or N");
-    }
+    if (r.has("stopping")) readStopping(r.object("stopping"), sc.stopping, sc.model);
+    if (static_cast<double>(sc.N) * sc.stopping.netCollisions > kMaxCollisionTimes)
+        r.fail("stopping.net_collisions", "N x net_collisions = " + std::to_string(sc.N) + " x " +
+                                              std::to_string(sc.stopping.netCollisions) +
+                                              " collision times, more than the 10^8 the stopping rules may keep "
+                                              "(8 bytes each, data/README.md); lower net_collisions or N");
     if (r.has("analysis")) {
         r.object("analysis");
         sc.analysis = sc.simulation["analysis"];

@@ -5,74 +5,275 @@
 #include <cstdint>
 #include <sstream>
 #include <stdexcept>
+#include <string>
 
 #include "EventTree.h"
-#include "FlightTimes.h"
 
 namespace tapsim {
-
 namespace {
 
-// What a disk's next event is. Each disk has exactly one scheduled event.
-enum class EventKind : std::uint8_t {
-    None,        // stopped: nothing scheduled
-    Disk,        // contact with disk `partner` (moving or stopped when predicted)
-    Floor,       // contact with the floor y = 0
-    LeftWall,    // contact with the wall x = 0
-    RightWall,   // contact with the wall x = width
-    CrossLeft,   // the centre leaves its cell through its left edge
-    CrossRight,  // ... right edge
-    CrossDown,   // ... lower edge
-    CrossUp,     // ... upper edge
-};
+// The kinds of event. Each moving disk has exactly one scheduled: the
+// earliest of its kinds below (the structs of that name predict and carry
+// them out).
+enum class EventKind : std::uint8_t { None, ShellExit, WallContact, PairContact, ObstacleContact };
 
-// Stopped neighbours gathered in one prediction before their quartics are
-// solved (more are handled at once; a 3 x 3 block of cells of side >= d
-// holds far fewer disks).
-constexpr int kMaxNeighbours = 64;
+// Partner codes of the walls (for the stopping rules): -1 - wall index.
+constexpr int wallCode(int w) { return -1 - w; }
 
-// Partner codes of the bodies that are not disks (for the same-partner count).
-constexpr int kFloorId = -1, kLeftWallId = -2, kRightWallId = -3;
-
-// The state of one disk at its own local time t (Lubachevsky): position r,
-// velocity v and spin w at time t; between events it flies a parabola.
-struct Disk {
+// A disk's flight at its own local time t (Lubachevsky): position r,
+// velocity v and spin w at t; between events it flies a parabola.
+struct Flight {
     Vec2 r, v;
-    double w = 0, t = 0;
-    std::uint32_t count = 0;  // bumped at every change of velocity: invalidates predictions
-    int cell = 0, next = -1, prev = -1;  // cell list links
-    bool stopped = false;
-    // the scheduled event (its time lives in the EventTree)
-    EventKind kind = EventKind::None;
-    int partner = 0;
-    std::uint32_t partnerCount = 0;
-    int lastPartner = 0;  // the body of its last collision (disk index or wall code)
+    double t = 0, w = 0;
 };
 
-// Bits of Settler::touched_.
+// The rest of a disk's state.
+struct DiskState {
+    std::uint32_t count = 0;  // bumped at every change of velocity: invalidates predictions
+    bool stopped = false;
+    EventKind kind = EventKind::None;  // the scheduled event (its time lives in the EventTree)
+    int partner = 0;                   // its disk or wall
+    std::uint32_t partnerCount = 0;    // that disk's count when it was predicted
+    int lastPartner = 0;               // the body of its last collision (disk index or wall code)
+    std::uint8_t touched = 0;          // stopping paths that acted on it (kDetached ...)
+};
 constexpr std::uint8_t kDetached = 1, kSlowed = 2, kNetSlowed = 4;
+
+// The neighbourhoods (Donev, Torquato and Stillinger's neighbour lists for
+// event-driven dynamics, with square neighbourhoods): each disk i has a
+// square of half side half_i around ref_i that it does not leave without a
+// ShellExit event (stopped disks: half 0 at their position). Two disks can
+// touch while both are in their squares only if the squares, grown by the
+// radii, overlap: then each is on the other's list. A list holds the moving
+// neighbours first, then the stopped ones. A grid of cells over the squares'
+// centres finds the new neighbours when a list is rebuilt.
+class Neighbourhoods {
+public:
+    Neighbourhoods(const std::vector<Flight>& flights, const std::vector<Body>& bodies,
+                   const std::vector<PlaneWall>& walls, double width, double shell)
+        : n_(static_cast<int>(flights.size())), walls_(walls), ref_(n_), half_(n_), cell_(n_), next_(n_), prev_(n_),
+          moving_(n_, 0), stopped_(n_, 0), nearWalls_(n_, 0) {
+        double rMax = 0, rMin = kNever, top = 0;
+        for (const Body& b : bodies) rMax = std::max(rMax, b.radius), rMin = std::min(rMin, b.radius);
+        for (const Flight& f : flights) top = std::max(top, f.r.y);
+        const double dMax = 2.0 * rMax;
+        tol_ = 1e-9 * dMax;
+        moveHalf_ = 0.5 * shell * dMax;
+        // Per axis, listed squares lie closer than 2 rMax + 2 half: cells of
+        // at least that side find them in the 3 x 3 cells around.
+        const double side = dMax + 2.0 * moveHalf_ + 2.0 * tol_;
+        nx_ = std::max(1, static_cast<int>(std::floor(width / side)));
+        cellSize_ = width / nx_;
+        ny_ = static_cast<int>(std::floor(top / cellSize_)) + 2;
+        head_.assign(static_cast<std::size_t>(nx_) * ny_, -1);
+        // Capacity: the neighbours' centres lie, now, in a square of side
+        // 2 (side + half) around ref_i; disks of radius >= rMin that do not
+        // overlap fill at most its area grown by rMin, pi rMin^2 each.
+        const double span = 2.0 * (side + moveHalf_) + 2.0 * rMin;
+        capacity_ = static_cast<int>(span * span / (M_PI * rMin * rMin)) + 2;
+        list_.assign(static_cast<std::size_t>(n_) * capacity_, -1);
+        for (int i = 0; i < n_; ++i) {
+            ref_[i] = flights[i].r;
+            half_[i] = moveHalf_;
+            insert(i, cellOf(ref_[i]));
+            noteWalls(i, bodies[i].radius);
+        }
+        for (int i = 0; i < n_; ++i)
+            forEachInCells(cell_[i], 1, [&](int j) {
+                if (j > i && mayTouch(i, j, bodies)) addMoving(i, j), addMoving(j, i);
+                return true;
+            });
+    }
+
+    const int* moving(int i) const { return &list_[static_cast<std::size_t>(i) * capacity_]; }
+    int movingCount(int i) const { return moving_[i]; }
+    const int* stopped(int i) const { return moving(i) + moving_[i]; }
+    int stoppedCount(int i) const { return stopped_[i]; }
+    Vec2 lower(int i) const { return ref_[i] - Vec2{half_[i], half_[i]}; }
+    Vec2 upper(int i) const { return ref_[i] + Vec2{half_[i], half_[i]}; }
+    // Bit w set: disk i can touch wall w without leaving its square.
+    unsigned nearWalls(int i) const { return nearWalls_[i]; }
+
+    // Can disks i and j touch while both stay in their squares?
+    bool mayTouch(int i, int j, const std::vector<Body>& bodies) const {
+        const double h = half_[i] + half_[j], sigma = bodies[i].radius + bodies[j].radius + tol_;
+        const double dx = std::max(std::fabs(ref_[i].x - ref_[j].x) - h, 0.0);
+        const double dy = std::max(std::fabs(ref_[i].y - ref_[j].y) - h, 0.0);
+        return dx * dx + dy * dy < sigma * sigma;
+    }
+
+    // Moving disk i, now at r, takes a new square around r and a new list.
+    void rebuild(int i, Vec2 r, const std::vector<Body>& bodies, const std::vector<DiskState>& state) {
+        const int* old = moving(i);
+        for (int k = 0; k < moving_[i] + stopped_[i]; ++k) removeMoving(old[k], i);
+        moving_[i] = stopped_[i] = 0;
+        ref_[i] = r;
+        relocate(i);
+        noteWalls(i, bodies[i].radius);
+        forEachInCells(cell_[i], 1, [&](int j) {
+            if (j != i && mayTouch(i, j, bodies)) {
+                if (state[j].stopped) addStopped(i, j); else addMoving(i, j);
+                addMoving(j, i);
+            }
+            return true;
+        });
+    }
+
+    // Disk i, at r, was stopped: its square shrinks to its position, and it
+    // moves to the stopped part of its neighbours' lists.
+    void stop(int i, Vec2 r) {
+        const int* list = moving(i);
+        for (int k = 0; k < moving_[i] + stopped_[i]; ++k) toStopped(list[k], i);
+        ref_[i] = r;
+        half_[i] = 0.0;
+        relocate(i);
+    }
+
+    // Calls visit(j) for every disk j whose square's centre is in the
+    // (2 reach + 1)^2 cells around the one of point p; stops early when
+    // visit returns false.
+    template <class Visit>
+    void forEachNear(Vec2 p, int reach, Visit&& visit) const { forEachInCells(cellOf(p), reach, visit); }
+
+    // For the checks: is j on i's list, in the part its state says?
+    bool lists(int i, int j, bool stoppedPart) const {
+        const int* a = stoppedPart ? stopped(i) : moving(i);
+        return std::find(a, a + (stoppedPart ? stopped_[i] : moving_[i]), j) != a + (stoppedPart ? stopped_[i] : moving_[i]);
+    }
+
+private:
+    void noteWalls(int i, double radius) {
+        unsigned bits = 0;
+        for (std::size_t w = 0; w < walls_.size(); ++w) {
+            const Vec2 n = walls_[w].n;
+            const Vec2 nearest{ref_[i].x - std::copysign(half_[i], n.x), ref_[i].y - std::copysign(half_[i], n.y)};
+            if (walls_[w].gap(nearest, radius) <= tol_) bits |= 1u << w;
+        }
+        nearWalls_[i] = static_cast<std::uint8_t>(bits);
+    }
+    int* slot(int i) { return &list_[static_cast<std::size_t>(i) * capacity_]; }
+    void checkRoom(int i) const {
+        if (moving_[i] + stopped_[i] >= capacity_)
+            throw std::logic_error("settle: the neighbour list of disk " + std::to_string(i) + " holds more than " +
+                                   std::to_string(capacity_) + " disks: they overlap");
+    }
+    void addMoving(int i, int j) {
+        checkRoom(i);
+        int* a = slot(i);
+        a[moving_[i] + stopped_[i]] = a[moving_[i]];
+        a[moving_[i]++] = j;
+    }
+    void addStopped(int i, int j) {
+        checkRoom(i);
+        slot(i)[moving_[i] + stopped_[i]++] = j;
+    }
+    void removeMoving(int i, int j) {
+        int* a = slot(i);
+        const int p = static_cast<int>(std::find(a, a + moving_[i], j) - a);
+        a[p] = a[moving_[i] - 1];
+        a[moving_[i] - 1] = a[moving_[i] + stopped_[i] - 1];
+        --moving_[i];
+    }
+    void toStopped(int i, int j) {
+        int* a = slot(i);
+        const int p = static_cast<int>(std::find(a, a + moving_[i], j) - a);
+        std::swap(a[p], a[moving_[i] - 1]);
+        --moving_[i];
+        ++stopped_[i];
+    }
+
+    // Square cells; the top row reaches up without bound, so a disk can fly
+    // as high as it likes.
+    int cellOf(Vec2 r) const {
+        const int cx = std::clamp(static_cast<int>(std::floor(r.x / cellSize_)), 0, nx_ - 1);
+        const int cy = std::clamp(static_cast<int>(std::floor(r.y / cellSize_)), 0, ny_ - 1);
+        return cy * nx_ + cx;
+    }
+    void insert(int i, int c) {
+        cell_[i] = c;
+        prev_[i] = -1;
+        next_[i] = head_[c];
+        if (next_[i] >= 0) prev_[next_[i]] = i;
+        head_[c] = i;
+    }
+    void relocate(int i) {
+        const int c = cellOf(ref_[i]);
+        if (c == cell_[i]) return;
+        if (prev_[i] >= 0) next_[prev_[i]] = next_[i]; else head_[cell_[i]] = next_[i];
+        if (next_[i] >= 0) prev_[next_[i]] = prev_[i];
+        insert(i, c);
+    }
+    template <class Visit>
+    void forEachInCells(int c, int reach, Visit&& visit) const {
+        const int cx = c % nx_, cy = c / nx_;
+        const int x0 = std::max(cx - reach, 0), x1 = std::min(cx + reach, nx_ - 1);
+        const int y0 = std::max(cy - reach, 0), y1 = std::min(cy + reach, ny_ - 1);
+        for (int y = y0; y <= y1; ++y)
+            for (int x = x0; x <= x1; ++x)
+                for (int j = head_[static_cast<std::size_t>(y) * nx_ + x]; j >= 0; j = next_[j])
+                    if (!visit(j)) return;
+    }
+
+    int n_;
+    std::vector<PlaneWall> walls_;
+    std::vector<Vec2> ref_;
+    std::vector<double> half_;
+    std::vector<int> cell_, next_, prev_, head_;
+    std::vector<int> moving_, stopped_;  // list lengths
+    std::vector<int> list_;              // capacity_ entries per disk
+    std::vector<std::uint8_t> nearWalls_;
+    int capacity_ = 0, nx_ = 1, ny_ = 1;
+    double cellSize_ = 1, moveHalf_ = 0, tol_ = 0;
+};
+
+// The earliest event found so far in one prediction.
+struct Candidate {
+    double time;
+    EventKind kind;
+    int partner = 0;
+};
+
+class Settler;
+
+// ---- the kinds of event ---------------------------------------------------
+// Each predicts, for one moving disk at (r, v) now, whether it comes before
+// the candidate (and then lowers it), and carries itself out when it comes up.
+
+// The disk leaves its square: its list is rebuilt around where it is.
+struct ShellExit {
+    static void predict(const Settler& s, int i, Vec2 r, Vec2 v, Candidate& c);
+    static void execute(Settler& s, int i);
+};
+// The disk touches one of the container's plane walls.
+struct WallContact {
+    static void predict(const Settler& s, int i, Vec2 r, Vec2 v, Candidate& c);
+    static void execute(Settler& s, int i);
+};
+// The disk touches a moving disk of its list (a quadratic: both fall alike).
+struct PairContact {
+    static void predict(const Settler& s, int i, Vec2 r, Vec2 v, Candidate& c);
+    static void execute(Settler& s, int i);
+};
+// The disk touches a stopped disk of its list (a quartic: only it falls).
+// The disk of its last collision, if stopped, is tried first of all
+// (predictLast), since a disk hopping on a support finds its next contact
+// there, and the searches after it are cut short; the others come last
+// (predict), after the cheap pair contacts have shortened the horizon too.
+struct ObstacleContact {
+    static void predictLast(const Settler& s, int i, Vec2 r, Vec2 v, Candidate& c);
+    static void predict(const Settler& s, int i, Vec2 r, Vec2 v, Candidate& c);
+    static void execute(Settler& s, int i);
+    static void consider(const Settler& s, int i, int j, Vec2 r, Vec2 v, Candidate& c);
+};
 
 class Settler {
 public:
-    Settler(DiskSet& set, double d, const Container& box, const Grains& grains,
-            const StoppingRules& rules, bool check)
-        : set_(set), d_(d), width_(box.width), grains_(grains), rules_(rules), check_(check),
-          n_(set.size()), disks_(n_), touched_(n_, 0), book_(n_, rules), tree_(std::max(n_, 1)) {
-        inertia_ = kInertiaFactor * 0.25 * d * d;
-        nx_ = std::max(1, static_cast<int>(std::floor(width_ / d)));
-        if (width_ / nx_ <= d && nx_ > 1) --nx_;
-        cellSize_ = width_ / nx_;
-        double top = 0;
-        for (const auto& p : set.position) top = std::max(top, p.y);
-        ny_ = static_cast<int>(std::floor(top / cellSize_)) + 2;
-        head_.assign(static_cast<std::size_t>(nx_) * ny_, -1);
-        for (int i = 0; i < n_; ++i) {
-            Disk& a = disks_[i];
-            a.r = set.position[i];
-            a.v = set.velocity[i];
-            a.w = set.spin[i];
-            insertIntoCell(i, cellOf(a.r));
-        }
+    Settler(DiskSet& set, const Container& box, const Grains& grains, const StoppingRules& rules,
+            const Numerics& numerics)
+        : set_(set), walls_(box.walls()), grains_(grains), rules_(rules), numerics_(numerics),
+          n_(set.size()), flight_(init(set)), body_(set.body), state_(n_), book_(n_, rules),
+          lists_(flight_, body_, walls_, box.width, numerics.shell), tree_(std::max(n_, 1)) {
+        if (walls_.size() > 8) throw std::logic_error("settle: more than 8 walls");
     }
 
     SettleStats run() {
@@ -84,230 +285,96 @@ public:
             if (stats_.events >= rules_.eventBudget) break;
             ++stats_.events;
             now_ = t;
-            execute(i);
-            if (check_) checkState();
+            switch (state_[i].kind) {
+                case EventKind::ShellExit: ShellExit::execute(*this, i); break;
+                case EventKind::WallContact: WallContact::execute(*this, i); break;
+                case EventKind::PairContact: PairContact::execute(*this, i); break;
+                case EventKind::ObstacleContact: ObstacleContact::execute(*this, i); break;
+                case EventKind::None: throw std::logic_error("settle: a disk without an event came up");
+            }
+            if (numerics_.checkEveryEvent) checkState();
         }
         return finish();
     }
 
 private:
-    // ---- kinematics -------------------------------------------------------
-    // Stopped disks are immovable (their v is zero and gravity is off).
-    Vec2 positionNow(const Disk& a) const {
-        if (a.stopped) return a.r;
-        const double dt = now_ - a.t;
-        return {a.r.x + a.v.x * dt, a.r.y + a.v.y * dt - 0.5 * dt * dt};
-    }
-    Vec2 velocityNow(const Disk& a) const {
-        return a.stopped ? Vec2{} : Vec2{a.v.x, a.v.y - (now_ - a.t)};
-    }
-    void advance(Disk& a) {
-        if (a.stopped) return;
-        a.r = positionNow(a);
-        a.v = velocityNow(a);
-        a.t = now_;
+    friend struct ShellExit;
+    friend struct WallContact;
+    friend struct PairContact;
+    friend struct ObstacleContact;
+
+    static std::vector<Flight> init(const DiskSet& set) {
+        std::vector<Flight> f(set.size());
+        for (int i = 0; i < set.size(); ++i) f[i] = {set.position[i], set.velocity[i], 0.0, set.spin[i]};
+        return f;
     }
 
-    // ---- cells ------------------------------------------------------------
-    // Square cells of side >= d; the top row reaches up without bound, so a
-    // disk can fly as high as it likes.
-    int cellOf(Vec2 r) const {
-        const int cx = std::clamp(static_cast<int>(std::floor(r.x / cellSize_)), 0, nx_ - 1);
-        const int cy = std::clamp(static_cast<int>(std::floor(r.y / cellSize_)), 0, ny_ - 1);
-        return cy * nx_ + cx;
+    // ---- kinematics (stopped disks are immovable: v = 0, no gravity) ------
+    Vec2 positionNow(int i) const {
+        const Flight& f = flight_[i];
+        return state_[i].stopped ? f.r : dyn_.position(f.r, f.v, now_ - f.t);
     }
-    void insertIntoCell(int i, int c) {
-        Disk& a = disks_[i];
-        a.cell = c;
-        a.prev = -1;
-        a.next = head_[c];
-        if (a.next >= 0) disks_[a.next].prev = i;
-        head_[c] = i;
+    Vec2 velocityNow(int i) const {
+        const Flight& f = flight_[i];
+        return state_[i].stopped ? Vec2{} : dyn_.velocity(f.v, now_ - f.t);
     }
-    void removeFromCell(int i) {
-        Disk& a = disks_[i];
-        if (a.prev >= 0) disks_[a.prev].next = a.next; else head_[a.cell] = a.next;
-        if (a.next >= 0) disks_[a.next].prev = a.prev;
-    }
-    void moveToCell(int i, int c) {
-        if (c == disks_[i].cell) return;
-        removeFromCell(i);
-        insertIntoCell(i, c);
-    }
-    // Calls visit(j) for every disk j in the (2 reach + 1)^2 cells around
-    // cell c, in a fixed order; stops early when visit returns false.
-    template <class Visit>
-    void forEachNear(int c, int reach, Visit&& visit) const {
-        const int cx = c % nx_, cy = c / nx_;
-        const int x0 = std::max(cx - reach, 0), x1 = std::min(cx + reach, nx_ - 1);
-        const int y0 = std::max(cy - reach, 0), y1 = std::min(cy + reach, ny_ - 1);
-        for (int y = y0; y <= y1; ++y) {
-            const int* row = head_.data() + static_cast<std::ptrdiff_t>(y) * nx_;
-            for (int x = x0; x <= x1; ++x)
-                for (int j = row[x]; j >= 0; j = disks_[j].next)
-                    if (!visit(j)) return;
-        }
+    void advance(int i) {
+        if (state_[i].stopped) return;
+        Flight& f = flight_[i];
+        f.r = positionNow(i);
+        f.v = velocityNow(i);
+        f.t = now_;
     }
 
-    // ---- prediction -------------------------------------------------------
-    // Schedules the first event of disk i after now: the earliest of its cell
-    // crossing, its wall contacts and its contacts with the disks of the 3 x 3
-    // cells around it. The crossing bounds the horizon of the search.
+    // Schedules the first event of moving disk i after now.
     void predict(int i) {
-        Disk& a = disks_[i];
-        if (a.stopped) {
-            a.kind = EventKind::None;
+        if (state_[i].stopped) {
+            state_[i].kind = EventKind::None;
             tree_.set(i, kNever);
             return;
         }
-        const Vec2 r = positionNow(a), v = velocityNow(a);
-        const int cx = a.cell % nx_, cy = a.cell / nx_;
-        double best = kNever;
-        EventKind kind = EventKind::None;
-        auto consider = [&](double tau, EventKind k) {
-            if (tau < best) { best = tau; kind = k; }
-        };
-        // cell edges (none at the outer edges of the grid)
-        if (v.x < 0 && cx > 0) consider(std::max(0.0, (cx * cellSize_ - r.x) / v.x), EventKind::CrossLeft);
-        if (v.x > 0 && cx < nx_ - 1) consider(std::max(0.0, ((cx + 1) * cellSize_ - r.x) / v.x), EventKind::CrossRight);
-        if (cy > 0) consider(fallTime(r.y - cy * cellSize_, v.y), EventKind::CrossDown);
-        if (cy < ny_ - 1) consider(riseTime((cy + 1) * cellSize_ - r.y, v.y), EventKind::CrossUp);
-        // walls
-        const double half = 0.5 * d_;
-        consider(floorContactTime(r.y - half, v.y), EventKind::Floor);
-        consider(wallContactTime(r.x - half, -v.x), EventKind::LeftWall);
-        consider(wallContactTime(width_ - half - r.x, v.x), EventKind::RightWall);
-        // disks: moving ones first (a cheap quadratic each), which shrinks
-        // the horizon; then the stopped ones (a quartic each, most of them
-        // rejected by distance within that horizon), the last partner first:
-        // a disk hopping on a support finds its next contact there.
-        int partner = 0;
-        std::uint32_t partnerCount = 0;
-        auto take = [&](double tau, int j) {
-            if (tau < best) {
-                best = tau;
-                kind = EventKind::Disk;
-                partner = j;
-                partnerCount = disks_[j].count;
-            }
-        };
-        int stopped[kMaxNeighbours];
-        int nStopped = 0;
-        const int last = a.lastPartner;
-        forEachNear(a.cell, 1, [&](int j) {
-            const Disk& b = disks_[j];
-            if (j == i) return true;
-            if (!b.stopped) {
-                take(pairContactTime(r - positionNow(b), v - velocityNow(b), d_), j);
-            } else if (nStopped < kMaxNeighbours) {
-                stopped[nStopped++] = j;
-                if (j == last) std::swap(stopped[0], stopped[nStopped - 1]);
-            } else {
-                take(obstacleContactTime(r - b.r, v, d_, best), j);
-            }
-            return true;
-        });
-        const double speed = norm(v);
-        for (int k = 0; k < nStopped; ++k) {
-            const int j = stopped[k];
-            // within `best` the disk gets no nearer than |dr| - (|v| best + best^2/2)
-            const double reach = d_ + speed * best + 0.5 * best * best;
-            const Vec2 dr = r - disks_[j].r;
-            if (norm2(dr) <= reach * reach) take(obstacleContactTime(dr, v, d_, best), j);
-        }
-        a.kind = kind;
-        a.partner = partner;
-        a.partnerCount = partnerCount;
-        tree_.set(i, now_ + best);
+        const Vec2 r = positionNow(i), v = velocityNow(i);
+        Candidate c{kNever, EventKind::None};
+        ShellExit::predict(*this, i, r, v, c);  // always finite: bounds the rest
+        WallContact::predict(*this, i, r, v, c);
+        ObstacleContact::predictLast(*this, i, r, v, c);
+        PairContact::predict(*this, i, r, v, c);
+        ObstacleContact::predict(*this, i, r, v, c);
+        DiskState& a = state_[i];
+        a.kind = c.kind;
+        a.partner = c.partner;
+        a.partnerCount = c.kind == EventKind::PairContact || c.kind == EventKind::ObstacleContact
+                             ? state_[c.partner].count : 0;
+        tree_.set(i, now_ + c.time);
     }
 
-    // ---- events -----------------------------------------------------------
-    void execute(int i) {
-        Disk& a = disks_[i];
-        switch (a.kind) {
-            case EventKind::Disk: {
-                const int j = a.partner;
-                if (disks_[j].count != a.partnerCount) {  // the partner changed course
-                    ++stats_.stalePredictions;
-                    predict(i);
-                    return;
-                }
-                if (disks_[j].stopped) collideWithStopped(i, j); else collidePair(i, j);
-                return;
-            }
-            case EventKind::Floor: collideWithWall(i, {0, 1}, kFloorId); return;
-            case EventKind::LeftWall: collideWithWall(i, {1, 0}, kLeftWallId); return;
-            case EventKind::RightWall: collideWithWall(i, {-1, 0}, kRightWallId); return;
-            case EventKind::CrossLeft: crossCell(i, -1); return;
-            case EventKind::CrossRight: crossCell(i, +1); return;
-            case EventKind::CrossDown: crossCell(i, -nx_); return;
-            case EventKind::CrossUp: crossCell(i, +nx_); return;
-            case EventKind::None: break;
-        }
-        throw std::logic_error("settle: a disk without an event came up");
-    }
-
-    void crossCell(int i, int step) {
-        ++stats_.cellCrossings;
-        moveToCell(i, disks_[i].cell + step);
+    // A disk event whose partner changed course since it was predicted.
+    bool stale(int i) {
+        if (state_[state_[i].partner].count == state_[i].partnerCount) return false;
+        ++stats_.stalePredictions;
         predict(i);
+        return true;
+    }
+
+    void changeVelocity(int i, const Kick& k, bool first) {
+        Flight& f = flight_[i];
+        f.v += first ? k.dv1 : k.dv2;
+        f.w += first ? k.dw1 : k.dw2;
+        ++state_[i].count;
     }
 
     void noteOverlap(double overlap) { stats_.maxOverlap = std::max(stats_.maxOverlap, overlap); }
-
-    void collidePair(int i, int j) {
-        Disk& a = disks_[i];
-        Disk& b = disks_[j];
-        advance(a);
-        advance(b);
-        const Vec2 dr = a.r - b.r;
-        const double dist = norm(dr);
-        noteOverlap(d_ - dist);
-        const Vec2 n = (1.0 / dist) * dr;
-        const Kick k = collideDisks(grains_, d_, n, a.v, b.v, a.w, b.w);
-        a.v += k.dv1; a.w += k.dw1; ++a.count;
-        b.v += k.dv2; b.w += k.dw2; ++b.count;
-        ++stats_.diskCollisions;
-        afterCollision(i, j, false, n);
-        afterCollision(j, i, false, -n);
-        predict(i);
-        predict(j);
-    }
-
-    void collideWithStopped(int i, int j) {
-        Disk& a = disks_[i];
-        advance(a);
-        const Vec2 dr = a.r - disks_[j].r;
-        const double dist = norm(dr);
-        noteOverlap(d_ - dist);
-        const Vec2 n = (1.0 / dist) * dr;
-        const Kick k = collideWithImmovable(grains_, d_, n, a.v, a.w);
-        a.v += k.dv1; a.w += k.dw1; ++a.count;
-        ++stats_.obstacleCollisions;
-        afterCollision(i, j, true, n);
-        predict(i);
-    }
-
-    void collideWithWall(int i, Vec2 n, int wallId) {
-        Disk& a = disks_[i];
-        advance(a);
-        const double gap = wallId == kFloorId ? a.r.y : wallId == kLeftWallId ? a.r.x : width_ - a.r.x;
-        noteOverlap(0.5 * d_ - gap);
-        const Kick k = collideWithImmovable(grains_, d_, n, a.v, a.w);
-        a.v += k.dv1; a.w += k.dw1; ++a.count;
-        ++stats_.wallCollisions;
-        afterCollision(i, wallId, true, n);
-        predict(i);
-    }
 
     // ---- stopping rules ---------------------------------------------------
     // Called for each moving participant just after its collision with the
     // body `partner` (disk index or wall code); n points from that body into
     // disk i. The book decides (engine/StoppingRules.h); this carries it out.
     void afterCollision(int i, int partner, bool partnerImmovable, Vec2 n) {
-        Disk& a = disks_[i];
+        DiskState& a = state_[i];
+        Flight& f = flight_[i];
         a.lastPartner = partner;
-        const double eTrans = 0.5 * norm2(a.v), eRot = 0.5 * inertia_ * a.w * a.w;
+        const Body& b = body_[i];
+        const double eTrans = 0.5 * b.mass * norm2(f.v), eRot = 0.5 * b.inertia * f.w * f.w;
         switch (book_.afterCollision(i, now_, partner, partnerImmovable, eTrans, eRot)) {
             case StopAction::Continue: return;
             case StopAction::StopByEnergy: ++stats_.stoppedByEnergy; stop(i); return;
@@ -316,42 +383,41 @@ private:
             case StopAction::Detach:
                 if (detach(i, partner, n)) {
                     ++stats_.detachments;
-                    touched_[i] |= kDetached;
+                    a.touched |= kDetached;
                     return;
                 }
                 [[fallthrough]];  // no room to move: slow it down instead
             case StopAction::SlowDown:
                 ++stats_.zenoSlowdowns;
-                touched_[i] |= kSlowed;
-                slowDown(a);
+                a.touched |= kSlowed;
+                slowDown(i);
                 return;
             case StopAction::NetSlowDown:
                 ++stats_.netSlowdowns;
-                touched_[i] |= kNetSlowed;
-                slowDown(a);
+                a.touched |= kNetSlowed;
+                slowDown(i);
                 return;
         }
     }
 
-    static void slowDown(Disk& a) {
-        a.v *= 1.0 / 3.0;
-        a.w *= 1.0 / 3.0;
-        ++a.count;
+    void slowDown(int i) {
+        flight_[i].v *= 1.0 / 3.0;
+        flight_[i].w *= 1.0 / 3.0;
+        ++state_[i].count;
     }
 
-    // A stopped disk schedules nothing, so the moving disks around it, whose
+    // A stopped disk schedules nothing, so its moving neighbours, whose
     // predictions assumed it flies on, must look again: it is now an obstacle.
     void stop(int i) {
-        Disk& a = disks_[i];
-        a.v = {};
-        a.w = 0;
-        a.stopped = true;
-        ++a.count;
+        Flight& f = flight_[i];
+        f.v = {};
+        f.w = 0;
+        state_[i].stopped = true;
+        ++state_[i].count;
         book_.stopped(i);
-        forEachNear(a.cell, 1, [&](int j) {
-            if (j != i && !disks_[j].stopped) predict(j);
-            return true;
-        });
+        lists_.stop(i, f.r);
+        const int* moving = lists_.moving(i);
+        for (int k = 0; k < lists_.movingCount(i); ++k) predict(moving[k]);
     }
 
     // Moves disk i away from the immovable body along n by the largest s in
@@ -359,31 +425,30 @@ private:
     // gap to every other disk and wall is at least s (its gap to the body);
     // s is also limited so that the potential energy gained does not exceed
     // the translational kinetic energy, which pays for it. Returns false when
-    // no such move exists.
+    // no such move exists. A disk that moved takes a new list.
     bool detach(int i, int partner, Vec2 n) {
-        Disk& a = disks_[i];
-        const double eTrans = 0.5 * norm2(a.v);
-        double s = rules_.detachMove * d_;
-        if (n.y > 0) s = std::min(s, eTrans / n.y);
-        const double sMin = 1e-3 * rules_.detachMove * d_;
-        const double half = 0.5 * d_;
+        Flight& f = flight_[i];
+        const Body& b = body_[i];
+        const double eTrans = 0.5 * b.mass * norm2(f.v);
+        double s = rules_.detachMove * 2.0 * b.radius;
+        if (n.y > 0) s = std::min(s, eTrans / dyn_.potential(b.mass, n.y));
+        const double sMin = 1e-3 * rules_.detachMove * 2.0 * b.radius;
         for (; s >= sMin; s *= 0.5) {
-            const Vec2 r = a.r + s * n;
+            const Vec2 r = f.r + s * n;
             bool free = true;
-            if (partner != kFloorId && r.y - half < s) free = false;
-            if (partner != kLeftWallId && r.x - half < s) free = false;
-            if (partner != kRightWallId && width_ - half - r.x < s) free = false;
+            for (int w = 0; w < static_cast<int>(walls_.size()) && free; ++w)
+                if (wallCode(w) != partner && walls_[w].gap(r, b.radius) < s) free = false;
             if (free) {
-                forEachNear(cellOf(r), 2, [&](int j) {
-                    if (j != i && j != partner && norm(r - positionNow(disks_[j])) - d_ < s) free = false;
+                lists_.forEachNear(r, 2, [&](int j) {
+                    if (j != i && j != partner && norm(r - positionNow(j)) - b.radius - body_[j].radius < s) free = false;
                     return free;
                 });
             }
             if (!free) continue;
-            if (n.y > 0 && eTrans > 0) a.v *= std::sqrt(std::max(0.0, 1.0 - s * n.y / eTrans));
-            a.r = r;
-            ++a.count;
-            moveToCell(i, cellOf(r));
+            if (n.y > 0 && eTrans > 0) f.v *= std::sqrt(std::max(0.0, 1.0 - dyn_.potential(b.mass, s * n.y) / eTrans));
+            f.r = r;
+            ++state_[i].count;
+            lists_.rebuild(i, r, body_, state_);
             return true;
         }
         return false;
@@ -394,20 +459,17 @@ private:
         stats_.atRest = true;
         stats_.stillMoving = 0;
         for (int i = 0; i < n_; ++i) {
-            Disk& a = disks_[i];
-            if (!a.stopped) {
+            if (!state_[i].stopped) {
                 ++stats_.stillMoving;
                 stats_.atRest = false;
-                advance(a);
+                advance(i);
             }
-            set_.position[i] = a.r;
-            set_.velocity[i] = a.v;
-            set_.spin[i] = a.w;
-        }
-        for (const auto bits : touched_) {
-            stats_.detachedDisks += (bits & kDetached) ? 1 : 0;
-            stats_.slowedDisks += (bits & kSlowed) ? 1 : 0;
-            stats_.netSlowedDisks += (bits & kNetSlowed) ? 1 : 0;
+            set_.position[i] = flight_[i].r;
+            set_.velocity[i] = flight_[i].v;
+            set_.spin[i] = flight_[i].w;
+            stats_.detachedDisks += (state_[i].touched & kDetached) ? 1 : 0;
+            stats_.slowedDisks += (state_[i].touched & kSlowed) ? 1 : 0;
+            stats_.netSlowedDisks += (state_[i].touched & kNetSlowed) ? 1 : 0;
         }
         stats_.zenoRunCosts = book_.costs();
         stats_.duration = now_;
@@ -421,53 +483,56 @@ private:
         throw std::logic_error(s.str());
     }
 
-    // Brute force over all pairs: no overlap beyond 1e-9 d, and no contact
-    // earlier than the calendar's next event.
+    // Brute force over all pairs: no overlap beyond 1e-9 d, no contact
+    // earlier than the calendar's next event, every moving disk inside its
+    // square, every pair that could touch on each other's lists.
     void checkState() const {
-        const double tol = 1e-9 * d_;
         const double next = tree_.firstTime();
         const double horizon = next - now_;
         for (int i = 0; i < n_; ++i) {
-            const Disk& a = disks_[i];
-            const Vec2 r = positionNow(a), v = velocityNow(a);
-            if (!std::isfinite(r.x) || !std::isfinite(r.y) || !std::isfinite(v.x) ||
-                !std::isfinite(v.y) || !std::isfinite(a.w))
+            const DiskState& a = state_[i];
+            const Vec2 r = positionNow(i), v = velocityNow(i);
+            const double tol = 1e-9 * 2.0 * body_[i].radius;
+            if (!std::isfinite(r.x) || !std::isfinite(r.y) || !std::isfinite(v.x) || !std::isfinite(v.y) ||
+                !std::isfinite(flight_[i].w))
                 fail("disk " + std::to_string(i) + " is not finite");
-            if (r.y < 0.5 * d_ - tol || r.x < 0.5 * d_ - tol || r.x > width_ - 0.5 * d_ + tol)
-                fail("disk " + std::to_string(i) + " is outside the container");
-            const int cx = a.cell % nx_, cy = a.cell / nx_;
-            if ((cx > 0 && r.x < cx * cellSize_ - tol) || (cx < nx_ - 1 && r.x > (cx + 1) * cellSize_ + tol) ||
-                (cy > 0 && r.y < cy * cellSize_ - tol) || (cy < ny_ - 1 && r.y > (cy + 1) * cellSize_ + tol))
-                fail("disk " + std::to_string(i) + " is outside its cell");
+            for (const PlaneWall& w : walls_)
+                if (w.gap(r, body_[i].radius) < -tol) fail("disk " + std::to_string(i) + " is outside the container");
+            const Vec2 lo = lists_.lower(i), hi = lists_.upper(i);
+            if (r.x < lo.x - tol || r.y < lo.y - tol || r.x > hi.x + tol || r.y > hi.y + tol)
+                fail("disk " + std::to_string(i) + " is outside its neighbourhood");
             for (int j = i + 1; j < n_; ++j) {
-                const Disk& b = disks_[j];
-                const Vec2 rb = positionNow(b);
-                if (d_ - norm(r - rb) > tol)
+                const DiskState& b = state_[j];
+                const Vec2 rb = positionNow(j);
+                const double sigma = body_[i].radius + body_[j].radius;
+                if (sigma - norm(r - rb) > tol)
                     fail("disks " + std::to_string(i) + " and " + std::to_string(j) + " overlap by " +
-                         std::to_string((d_ - norm(r - rb)) / d_) + " d");
+                         std::to_string((sigma - norm(r - rb)) / sigma) + " d");
                 if (a.stopped && b.stopped) continue;
+                if (lists_.mayTouch(i, j, body_) && !(lists_.lists(i, j, b.stopped) && lists_.lists(j, i, a.stopped)))
+                    fail("disks " + std::to_string(i) + " and " + std::to_string(j) +
+                         " could touch but are not on each other's lists");
                 // A contact before the next event is a missed collision if
                 // the disks would then overlap by more than the tolerance
                 // (grazing contacts are ill-conditioned in time, not in space).
-                const Vec2 vb = velocityNow(b);
+                const Vec2 vb = velocityNow(j);
                 double tau;
-                if (!a.stopped && !b.stopped) tau = pairContactTime(r - rb, v - vb, d_);
-                else if (b.stopped) tau = obstacleContactTime(r - rb, v, d_, horizon);
-                else tau = obstacleContactTime(rb - r, vb, d_, horizon);
+                if (!a.stopped && !b.stopped) tau = Dynamics::pairContact(r - rb, v - vb, sigma);
+                else if (b.stopped) tau = dyn_.obstacleContact(r - rb, v, sigma, horizon);
+                else tau = dyn_.obstacleContact(rb - r, vb, sigma, horizon);
                 if (!(tau < horizon)) continue;
-                auto gravity = [](const Disk& c, double s) { return c.stopped ? 0.0 : 0.5 * s * s; };
                 double worst = 0;
                 for (int k = 0; k <= 16; ++k) {
                     const double s = tau + (horizon - tau) * k / 16.0;
-                    const Vec2 pa = r + s * v - Vec2{0, gravity(a, s)};
-                    const Vec2 pb = rb + s * vb - Vec2{0, gravity(b, s)};
-                    worst = std::max(worst, d_ - norm(pa - pb));
+                    const Vec2 pa = a.stopped ? r : dyn_.position(r, v, s);
+                    const Vec2 pb = b.stopped ? rb : dyn_.position(rb, vb, s);
+                    worst = std::max(worst, sigma - norm(pa - pb));
                 }
                 if (worst > tol) {
                     std::ostringstream m;
                     m.precision(17);
                     m << "disks " << i << " and " << j << " touch at +" << tau << " before the next event at +"
-                      << horizon << " and overlap by " << worst / d_ << " d (missed collision); stopped "
+                      << horizon << " and overlap by " << worst / sigma << " d (missed collision); stopped "
                       << a.stopped << b.stopped << ", events " << static_cast<int>(a.kind) << " "
                       << static_cast<int>(b.kind) << ", partners " << a.partner << " " << b.partner;
                     fail(m.str());
@@ -477,34 +542,127 @@ private:
     }
 
     DiskSet& set_;
-    const double d_, width_;
+    const std::vector<PlaneWall> walls_;
     const Grains grains_;
     const StoppingRules rules_;
-    const bool check_;
+    const Numerics numerics_;
+    const Dynamics dyn_{};
     const int n_;
-    double inertia_ = 0;
-    int nx_ = 1, ny_ = 1;
-    double cellSize_ = 1;
-    std::vector<int> head_;
-    std::vector<Disk> disks_;
-    // Which stopping paths touched each disk in this settling (kDetached ...).
-    std::vector<std::uint8_t> touched_;
+    std::vector<Flight> flight_;
+    const std::vector<Body> body_;
+    std::vector<DiskState> state_;
     StoppingBook book_;
+    Neighbourhoods lists_;
     EventTree tree_;
     double now_ = 0;
     SettleStats stats_;
 };
 
+// ---- ShellExit -------------------------------------------------------------
+void ShellExit::predict(const Settler& s, int i, Vec2 r, Vec2 v, Candidate& c) {
+    const double t = s.dyn_.boxExit(r, v, s.lists_.lower(i), s.lists_.upper(i));
+    if (t < c.time) c = {t, EventKind::ShellExit};
+}
+void ShellExit::execute(Settler& s, int i) {
+    ++s.stats_.shellExits;
+    s.lists_.rebuild(i, s.positionNow(i), s.body_, s.state_);
+    s.predict(i);
+}
+
+// ---- WallContact -----------------------------------------------------------
+void WallContact::predict(const Settler& s, int i, Vec2 r, Vec2 v, Candidate& c) {
+    const double radius = s.body_[i].radius;
+    for (unsigned near = s.lists_.nearWalls(i), w = 0; near; near >>= 1, ++w) {
+        if (!(near & 1u)) continue;  // out of reach without leaving its square
+        const double t = s.dyn_.wallContact(s.walls_[w], r, v, radius);
+        if (t < c.time) c = {t, EventKind::WallContact, static_cast<int>(w)};
+    }
+}
+void WallContact::execute(Settler& s, int i) {
+    const PlaneWall& w = s.walls_[s.state_[i].partner];
+    s.advance(i);
+    Flight& f = s.flight_[i];
+    s.noteOverlap(-w.gap(f.r, s.body_[i].radius));
+    s.changeVelocity(i, collideWithImmovable(s.grains_, w.n, f.v, f.w, s.body_[i]), true);
+    ++s.stats_.wallCollisions;
+    s.afterCollision(i, wallCode(s.state_[i].partner), true, w.n);
+    s.predict(i);
+}
+
+// ---- PairContact -----------------------------------------------------------
+void PairContact::predict(const Settler& s, int i, Vec2 r, Vec2 v, Candidate& c) {
+    const int* list = s.lists_.moving(i);
+    const double radius = s.body_[i].radius;
+    for (int k = 0; k < s.lists_.movingCount(i); ++k) {
+        const int j = list[k];
+        const Flight& f = s.flight_[j];  // moving, as every disk of this part of the list
+        const double dt = s.now_ - f.t;
+        const double t = Dynamics::pairContact(r - s.dyn_.position(f.r, f.v, dt), v - s.dyn_.velocity(f.v, dt),
+                                               radius + s.body_[j].radius);
+        if (t < c.time) c = {t, EventKind::PairContact, j};
+    }
+}
+void PairContact::execute(Settler& s, int i) {
+    if (s.stale(i)) return;
+    const int j = s.state_[i].partner;
+    s.advance(i);
+    s.advance(j);
+    Flight& a = s.flight_[i];
+    Flight& b = s.flight_[j];
+    const Vec2 dr = a.r - b.r;
+    const double dist = norm(dr);
+    s.noteOverlap(s.body_[i].radius + s.body_[j].radius - dist);
+    const Vec2 n = (1.0 / dist) * dr;
+    const Kick k = collideDisks(s.grains_, n, a.v, a.w, s.body_[i], b.v, b.w, s.body_[j]);
+    s.changeVelocity(i, k, true);
+    s.changeVelocity(j, k, false);
+    ++s.stats_.diskCollisions;
+    s.afterCollision(i, j, false, n);
+    s.afterCollision(j, i, false, -n);
+    s.predict(i);
+    s.predict(j);
+}
+
+// ---- ObstacleContact -------------------------------------------------------
+void ObstacleContact::predictLast(const Settler& s, int i, Vec2 r, Vec2 v, Candidate& c) {
+    const int last = s.state_[i].lastPartner;
+    if (last >= 0 && s.state_[last].stopped) consider(s, i, last, r, v, c);
+}
+void ObstacleContact::predict(const Settler& s, int i, Vec2 r, Vec2 v, Candidate& c) {
+    const int last = s.state_[i].lastPartner;
+    const int* list = s.lists_.stopped(i);
+    for (int k = 0; k < s.lists_.stoppedCount(i); ++k)
+        if (list[k] != last) consider(s, i, list[k], r, v, c);
+}
+void ObstacleContact::consider(const Settler& s, int i, int j, Vec2 r, Vec2 v, Candidate& c) {
+    const double t = s.dyn_.obstacleContact(r - s.flight_[j].r, v, s.body_[i].radius + s.body_[j].radius, c.time);
+    if (t < c.time) c = {t, EventKind::ObstacleContact, j};
+}
+void ObstacleContact::execute(Settler& s, int i) {
+    if (s.stale(i)) return;
+    const int j = s.state_[i].partner;
+    s.advance(i);
+    Flight& a = s.flight_[i];
+    const Vec2 dr = a.r - s.flight_[j].r;
+    const double dist = norm(dr);
+    s.noteOverlap(s.body_[i].radius + s.body_[j].radius - dist);
+    const Vec2 n = (1.0 / dist) * dr;
+    s.changeVelocity(i, collideWithImmovable(s.grains_, n, a.v, a.w, s.body_[i]), true);
+    ++s.stats_.obstacleCollisions;
+    s.afterCollision(i, j, true, n);
+    s.predict(i);
+}
+
 }  // namespace
 
-SettleStats settleUntilAtRest(DiskSet& disks, double d, const Container& box, const Grains& grains,
-                              const StoppingRules& rules, bool checkEveryEvent) {
+SettleStats settleUntilAtRest(DiskSet& disks, const Container& box, const Grains& grains,
+                              const StoppingRules& rules, const Numerics& numerics) {
     if (disks.size() == 0) {
         SettleStats s;
         s.atRest = true;
         return s;
     }
-    return Settler(disks, d, box, grains, rules, checkEveryEvent).run();
+    return Settler(disks, box, grains, rules, numerics).run();
 }
 
 }  // namespace tapsim

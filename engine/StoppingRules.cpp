@@ -10,7 +10,7 @@ constexpr double kNoInterval = std::numeric_limits<double>::infinity();
 
 StoppingBook::StoppingBook(int n, const StoppingRules& rules)
     : rules_(rules), history_(static_cast<std::size_t>(n)),
-      ringLength_(rules.zeno == ZenoRule::Model2 ? rules.zenoCollisions : rules.netCollisions) {
+      ringLength_(rules.netCollisions) {
     ring_.resize(static_cast<std::size_t>(n) * static_cast<std::size_t>(ringLength_));
 }
 
@@ -24,7 +24,6 @@ StopAction StoppingBook::afterCollision(int i, double now, int partner, bool imm
     History& h = history_[static_cast<std::size_t>(i)];
     const bool quiet = eTrans < rules_.energyTranslational && eRot < rules_.energyRotational;
     h.quiet = quiet ? h.quiet + 1 : 0;
-    if (rules_.zeno == ZenoRule::Model2) return model2(i, h, now, partner, immovable);
     const double interval = h.lastCollision >= 0 ? now - h.lastCollision : kNoInterval;
     return study(i, h, now, interval, partner, immovable);
 }
@@ -41,21 +40,6 @@ bool StoppingBook::ringSpansLess(int i, History& h, double now, int size, double
     h.ringSize = 0;
     h.ringHead = 0;
     return true;
-}
-
-// Model 2: a run ends at the first interval of at least zenoSpan; every
-// zenoCollisions collisions within zenoSpan slow the disk down (the first
-// time in a run, when they were all with one immovable body, detach it).
-StopAction StoppingBook::model2(int i, History& h, double now, int partner, bool immovable) {
-    if (h.lastCollision >= 0 && now - h.lastCollision >= rules_.zenoSpan) h.study.slowdowns = 0;
-    h.lastCollision = now;
-    h.samePartner = partner == h.lastPartner ? h.samePartner + 1 : 1;
-    h.lastPartner = partner;
-    if (h.quiet >= rules_.quietCollisions) return StopAction::StopByEnergy;
-    if (!ringSpansLess(i, h, now, rules_.zenoCollisions, rules_.zenoSpan)) return StopAction::Continue;
-    if (++h.study.slowdowns > rules_.maxSlowdowns) return StopAction::StopOutright;
-    if (h.study.slowdowns == 1 && immovable && h.samePartner >= rules_.zenoCollisions) return StopAction::Detach;
-    return StopAction::SlowDown;
 }
 
 // The study's rule. A chain is a run of consecutive collisions with one

@@ -1,5 +1,9 @@
 // When a disk counts as at rest, and how runs of collisions at vanishing
-// intervals (Zeno runs) are ended (data/README.md, "Zeno runs"), kept apart
+// intervals (Zeno runs) are ended (paper/model.md, "Stopping rules"): the
+// study's detachment rule, acting only on runs of more than detachCollisions
+// consecutive collisions with one immovable body at intervals below tau_tr,
+// plus a safety net with a much shorter span for the runs the study is
+// silent about (moving or alternating partners). Kept apart
 // from the event loop so that each can be read, tested and converged on its
 // own. The settler reports every collision of a moving
 // disk to a StoppingBook and carries out the action it returns.
@@ -12,22 +16,6 @@
 #include <vector>
 
 namespace tapsim {
-
-// Which rule ends Zeno runs; the model version of a scene selects it
-// (engine/ModelVersion.h).
-enum class ZenoRule : std::uint8_t {
-    // tapsim-model-2: any zenoCollisions collisions of a disk, whoever the
-    // partners, within zenoSpan slow it down by 3 (detached first when they
-    // were all with one immovable body). Kept so that model-2 runs stay
-    // reproducible; it drags disks that are still rolling into place.
-    Model2,
-    // tapsim-model-3: the study's detachment rule, acting only on runs of
-    // more than detachCollisions consecutive collisions with one immovable
-    // body at intervals below tau_tr, plus a safety net with a much shorter
-    // span for the runs the study is silent about (moving or alternating
-    // partners).
-    Study,
-};
 
 // How tau_tr, the study's threshold on the interval between two bounces, is read.
 enum class TauTrReading : std::uint8_t {
@@ -43,9 +31,7 @@ struct StoppingRules {
     double energyRotational = 1e-6;
     int quietCollisions = 10;
 
-    ZenoRule zeno = ZenoRule::Study;
-
-    // -- the study's detachment rule (ZenoRule::Study) --
+    // -- the study's detachment rule --
     TauTrReading tauTrReading = TauTrReading::RunningMean;
     double tauTr = 1e-3;        // sqrt(L/g), the Fixed reading
     double tauTrFactor = 0.1;   // the RunningMean reading's multiplier, in (0, 0.5]
@@ -56,15 +42,11 @@ struct StoppingRules {
     double netSpan = 1e-6;
     int netCollisions = 10;
 
-    // -- shared by both rules --
+    // -- shared by the rule and the net --
     double detachMove = 0.1414213562373095;  // sqrt(2)/10: the largest detachment move, in d
     // Slow-downs by 3 in one run after which a disk is stopped outright (the
     // study's last resort, "if that cannot be reached").
     int maxSlowdowns = 30;
-
-    // -- model 2's Zeno rule (ZenoRule::Model2) --
-    double zenoSpan = 1e-3;
-    int zenoCollisions = 10;
 
     // Settling gives up after this many events (a diagnosis, never a hang).
     std::int64_t eventBudget = 50'000'000;
@@ -75,9 +57,9 @@ enum class StopAction : std::uint8_t {
     Continue,        // nothing: the disk flies on
     StopByEnergy,    // energy rule: make it immovable
     Detach,          // move it away from the immovable body it hit; if there is no room, SlowDown
-    SlowDown,        // divide its velocity and spin by 3 (the study's rule; model 2's rule)
+    SlowDown,        // divide its velocity and spin by 3 (the study's rule)
     NetSlowDown,     // the same, by the safety net
-    StopOutright,    // the study's last resort (or model 2's): make it immovable
+    StopOutright,    // the study's last resort: make it immovable
     NetStopOutright, // the safety net's last resort
 };
 
@@ -124,15 +106,13 @@ private:
     struct History {
         double lastCollision = -1.0;
         int lastPartner = std::numeric_limits<int>::min();
-        int samePartner = 0;  // consecutive collisions with lastPartner (model 2)
         int quiet = 0;        // consecutive collisions below both energy thresholds
         int chain = 0;        // the study's rule: consecutive collisions with one immovable body at short intervals
-        EndingRun study;      // the study's rule (model 2: its slow-downs per run)
+        EndingRun study;      // the study's rule
         EndingRun net;        // the safety net
-        int ringSize = 0, ringHead = 0;  // the ring of collision times (net, model 2)
+        int ringSize = 0, ringHead = 0;  // the net's ring of collision times
     };
 
-    StopAction model2(int i, History& h, double now, int partner, bool immovable);
     StopAction study(int i, History& h, double now, double interval, int partner, bool immovable);
     // Pushes `now` into disk i's ring of the last `size` collision times;
     // true when the ring is full and spans less than `span`.

@@ -46,18 +46,21 @@ void dilate(DiskSet& disks, double xi) {
     for (auto& p : disks.position) p.y *= 1.0 + xi;
 }
 
-void randomKick(DiskSet& disks, double xi, double meanHeight, double d, RandomStream& rng) {
-    const double inertia = kInertiaFactor * 0.25 * d * d;
-    const double dEp = xi * meanHeight;  // m = g = 1
-    const double vT = std::sqrt(2.0 * dEp), wT = std::sqrt(2.0 * dEp / inertia);
-    Vec2 mean{};
+void randomKick(DiskSet& disks, double xi, double meanHeight, RandomStream& rng) {
+    const Dynamics dyn;
+    Vec2 momentum{};
+    double mass = 0;
     for (int i = 0; i < disks.size(); ++i) {
+        const Body& b = disks.body[i];
+        const double dEp = dyn.potential(b.mass, xi * meanHeight);
+        const double vT = std::sqrt(2.0 * dEp / b.mass), wT = std::sqrt(2.0 * dEp / b.inertia);
         disks.velocity[i].x = rng.uniform(-2.0 * vT, 2.0 * vT);
         disks.velocity[i].y = rng.uniform(-2.0 * vT, 2.0 * vT);
         disks.spin[i] = rng.uniform(-2.0 * wT, 2.0 * wT);
-        mean += disks.velocity[i];
+        momentum += b.mass * disks.velocity[i];
+        mass += b.mass;
     }
-    mean *= 1.0 / disks.size();
+    const Vec2 mean = (1.0 / mass) * momentum;
     for (auto& v : disks.velocity) v -= mean;
 }
 
@@ -68,20 +71,20 @@ double centreOfMassHeight(const std::vector<Vec2>& positions) {
 }
 
 SettleStats settleFromInsertion(DiskSet& disks, const Scene& scene, std::uint64_t seed,
-                                bool checkEveryEvent) {
+                                const Numerics& numerics) {
     RandomStream rng(seed, StreamPurpose::Insertion, 0);
-    disks = DiskSet(randomInsertion(scene, rng));
-    return settleUntilAtRest(disks, scene.d, scene.box, scene.grains, scene.stopping, checkEveryEvent);
+    disks = DiskSet(randomInsertion(scene, rng), scene.d);
+    return settleUntilAtRest(disks, scene.box, scene.grains, scene.stopping, numerics);
 }
 
 SettleStats applyTap(DiskSet& disks, const Scene& scene, std::uint64_t seed, int tap,
-                     bool checkEveryEvent) {
+                     const Numerics& numerics) {
     const double xi = scene.xiAt(tap);
     const double meanHeight = centreOfMassHeight(disks.position);
     dilate(disks, xi);
     RandomStream rng(seed, StreamPurpose::Kick, static_cast<std::uint64_t>(tap));
-    randomKick(disks, xi, meanHeight, scene.d, rng);
-    return settleUntilAtRest(disks, scene.d, scene.box, scene.grains, scene.stopping, checkEveryEvent);
+    randomKick(disks, xi, meanHeight, rng);
+    return settleUntilAtRest(disks, scene.box, scene.grains, scene.stopping, numerics);
 }
 
 }  // namespace tapsim

@@ -1,4 +1,4 @@
-// One tap = dilation, random kick, re-settling (MODEL.md, "One tap") and the
+// One tap = dilation, random kick, re-settling (paper/model.md, "One tap") and the
 // initial packing (random insertion, settling from rest).
 #pragma once
 
@@ -20,21 +20,22 @@ std::vector<Vec2> randomInsertion(const Scene& scene, RandomStream& rng);
 void dilate(DiskSet& disks, double xi);
 
 // The random kick of a tap, with <dEp> = m g xi <y> (<y>: mean height before
-// the dilation, passed as meanHeight): v_T = sqrt(2 <dEp>/m), w_T = sqrt(2 <dEp>/I);
-// for each disk in index order v_x, v_y in [-2 v_T, 2 v_T) and w in
-// [-2 w_T, 2 w_T) are drawn, then the mean linear velocity is subtracted.
-void randomKick(DiskSet& disks, double xi, double meanHeight, double d, RandomStream& rng);
+// the dilation, passed as meanHeight; m, I each disk's own):
+// v_T = sqrt(2 <dEp>/m), w_T = sqrt(2 <dEp>/I); for each disk in index order
+// v_x, v_y in [-2 v_T, 2 v_T) and w in [-2 w_T, 2 w_T) are drawn, then the
+// velocity of the centre of mass is subtracted.
+void randomKick(DiskSet& disks, double xi, double meanHeight, RandomStream& rng);
 
 // Mean height of the disk centres, L.
 double centreOfMassHeight(const std::vector<Vec2>& positions);
 
 // The initial packing of run seed `seed`: insertion, then settling from rest.
 SettleStats settleFromInsertion(DiskSet& disks, const Scene& scene, std::uint64_t seed,
-                                bool checkEveryEvent = false);
+                                const Numerics& numerics = {});
 
 // Tap `tap` (0 = the zero tap) of run seed `seed`, applied to the static
 // packing in `disks`: its random stream depends on (seed, tap) only.
 SettleStats applyTap(DiskSet& disks, const Scene& scene, std::uint64_t seed, int tap,
-                     bool checkEveryEvent = false);
+                     const Numerics& numerics = {});
 
 }  // namespace tapsim

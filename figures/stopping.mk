@@ -6,19 +6,24 @@
 # draws the same table for data/convergence (each scene of data/scenes with
 # one artificial threshold tightened by 10, or under model 2's rule, on the
 # same seeds and so the same kicks) as the page paper/convergence-$(SCALE).md,
-# with the fits of rho(t) beside it.
+# with the fits of rho(t) beside it; `make core-check` for data/core-check
+# (this engine against the previous model version's) as paper/core-check-$(SCALE).md.
 
 STOPPING := $(FIG_WORK)/stopping
-CONVERGENCE_PAGE := paper/convergence-$(SCALE).md
+CHECK_SET ?= convergence
+CONVERGENCE_PAGE := paper/$(CHECK_SET)-$(SCALE).md
+CHECK_TITLE_convergence := Convergence of the artificial rules at scale \`$(SCALE)\` (make convergence)
+CHECK_TITLE_core-check := This engine against the previous model version's at scale \`$(SCALE)\` (make core-check)
 # The scenes of the table: those of the report (one intensity each), or with
 # `make convergence` every scene of data/convergence.
 STOPPING_SCENES ?= $(sort $(REPORT_SCENES) $(ETR_SCENES))
 $(foreach s,$(filter-out $(REPORT_SCENES),$(STOPPING_SCENES)),$(eval $(call series_rule,$(s))))
 
 # Per tap, mean over the taps 1..T of every run (collect groups them all under
-# the scene's one xi): events and, for model 3, the disks each path touched.
+# the scene's one xi): events and, from model 3 on, the disks each path touched.
 PATHS_tapsim-model-2 := events,stopped_outright
 PATHS_tapsim-model-3 := events,stopped_outright,net_stopped,detached_disks,slowed_disks,net_slowed_disks
+PATHS_$(CURRENT_MODEL) := $(PATHS_tapsim-model-3)
 # model 2 has no other paths: NaN in their columns
 PAD_tapsim-model-2 := \tNaN\tNaN\tNaN\tNaN
 # the mean columns of collect --mean (x, then y and y_sem pairs, then rows)
@@ -53,10 +58,10 @@ $(FIG_OUT)/stopping.tsv: $(foreach s,$(STOPPING_SCENES),$(STOPPING)/$(s).tsv)
 
 STOPPING_TITLE = What the stopping rules did: rho at taps 10, 50 and the last (mean and standard error over runs); per tap (mean over taps 1 to the last and over runs) the events and the disks each path stopped or touched (model 2 counts only its outright stops); v0_pore of P(v) over the last fifth of taps (Fig. 7's estimator)
 
-.PHONY: convergence-table
-convergence-table: $(CONVERGENCE_PAGE)
-	@echo "convergence: $(words $(STOPPING_SCENES)) scenes of $(SCENES_DIR) at SCALE=$(SCALE): $(CONVERGENCE_PAGE)"
+.PHONY: check-table
+check-table: $(CONVERGENCE_PAGE)
+	@echo "$(CHECK_SET): $(words $(STOPPING_SCENES)) scenes of $(SCENES_DIR) at SCALE=$(SCALE): $(CONVERGENCE_PAGE)"
 $(CONVERGENCE_PAGE): $(FIG_OUT)/stopping.tsv $(call series,$(STOPPING_SCENES)) | $(BIN)/report
 	@$(BIN)/report --scale $(SCALE) --out $@ --fits $(SERIES) \
-	   --title "Convergence of the artificial rules at scale \`$(SCALE)\` (make convergence)" \
+	   --title "$(CHECK_TITLE_$(CHECK_SET))" \
 	   --tsv "$(STOPPING_TITLE)=$<" $(foreach s,$(STOPPING_SCENES),--scene $(s) $(call runs_of,$(s)))

@@ -5,11 +5,15 @@
 #include <string>
 
 #include "Cli.h"
+#include "Errors.h"
+#include "ModelVersion.h"
 #include "TapCycle.h"
 
 namespace tapsim {
 
 TapRecord runTap(DiskSet& disks, const Scene& scene, std::uint64_t seed, int tap) {
+    if (const std::string why = notSimulated(scene.model); !why.empty())
+        throw InputError("this scene is not simulated here: " + why);
     const double start = processCpuSeconds();
     TapRecord r;
     r.tap = tap;

@@ -163,9 +163,12 @@ int main(int argc, char** argv) {
                    runsDir = folderOption(cl, "runs-dir", true), archiveDir = folderOption(cl, "archive-dir", false);
         const std::string model = cl.option("model", tapsim::kModelVersion);
         cl.finish();
-        if (model != tapsim::kModelVersion && model != tapsim::kModel2Version)
-            throw tapsim::InputError("option --model: expected " + std::string(tapsim::kModel2Version) + " or " +
-                                     tapsim::kModelVersion + ", got \"" + model + "\"");
+        if (!tapsim::knownModel(model)) {
+            std::string known = tapsim::kModelVersion;
+            for (const auto& m : tapsim::kPastModels) known += std::string(", ") + m.version;
+            throw tapsim::InputError("option --model: expected one of " + known + " (engine/ModelVersion.h), got \"" +
+                                     model + "\"");
+        }
         if (!cl.positional().empty())
             throw tapsim::InputError("unexpected argument \"" + cl.positional().front() +
                                      "\" (a folder name with a space? see --help)");
@@ -261,8 +264,9 @@ int main(int argc, char** argv) {
                 const std::string stamp = (runsDir / (entry + ".analysed")).string();
                 const std::string label = "[" + std::to_string(++k) + "/" + std::to_string(total) + "] " + name +
                                           " run " + std::to_string(r + 1) + "/" + std::to_string(scene.runs);
-                rules << run << ": | $(SIMULATION_TOOLS)\n\t$(call simulate," << sceneFile.string() << "," << r
-                      << ",$@," << label << ")\n"
+                const std::string tools = "$(call simulation_tools," + scene.model + ")";
+                rules << run << ": | " << tools << "\n\t$(call simulate," << sceneFile.string() << "," << r
+                      << ",$@," << label << "," << scene.model << ")\n"
                       << stamp << ": | " << run << " $(ANALYSIS_TOOLS)\n\t$(call analyse_run," << sceneFile.string()
                       << "," << run << ",$@," << label << ")\n";
                 allRuns += " \\\n  " + run;
@@ -288,9 +292,9 @@ int main(int argc, char** argv) {
                 inputs << " \\\n  " << unpacked;
                 ready << " \\\n  " << unpacked;
                 rules << unpacked << ": " << xz << "\n\t$(call unpack,$<,$@)\n"
-                      << "verify-" << hash << ": " << xz << " | $(SIMULATION_TOOLS) $(ANALYSIS_TOOLS) $(ARCHIVE_TOOLS)"
+                      << "verify-" << hash << ": " << xz << " | " << tools << " $(ANALYSIS_TOOLS) $(ARCHIVE_TOOLS)"
                       << "\n\t$(call verify_run," << xz << "," << r << ",$(VERIFY_TAPS_" << hash << ")," << label
-                      << ")\n";
+                      << "," << scene.model << ")\n";
                 all += " verify-" + hash;
                 mk << "VERIFY_TAPS_" << hash << " = $(if $(filter all,$(VERIFY)),"
                    << scene.taps << "," << smokeTaps << ")\n";

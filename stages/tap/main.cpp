@@ -46,7 +46,7 @@ int main(int argc, char** argv) {
                                      "draw), not a run to continue; `make runs` re-simulates it");
         const int last = file.lastTap();
         if (last < 0) throw tapsim::InputError(file.path() + ": holds no zero tap; re-create it with settle");
-        tapsim::DiskSet disks(file.statePositions());
+        tapsim::DiskSet disks(file.statePositions(), file.scene().d);
         tapsim::TapProgress progress(last + 1, until);
         for (int t = last + 1; t <= until; ++t) {
             const auto record = tapsim::runTap(disks, scene, file.seed(), t);

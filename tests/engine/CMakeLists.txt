@@ -1,4 +1,4 @@
-foreach(t collision flight_times event_tree random settle stopping)
+foreach(t collision dynamics event_tree random settle stopping)
   tapsim_add_test(engine_${t} test_${t}.cpp LIBS tapsim_engine)
 endforeach()
 

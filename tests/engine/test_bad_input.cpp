@@ -157,11 +157,11 @@ TEST_CASE("F6: eps0 = 0 (perfectly plastic above v0) settles to a finite packing
     Grains g;
     g.eps0 = 0;
     // bodies that separate by roundoff get no impulse (it used to be NaN)
-    const Kick k = collideWithImmovable(g, 0.01784, {0, 1}, {0.3, 4.6e-16}, 2.0);
+    const Kick k = collideWithImmovable(g, {0, 1}, {0.3, 4.6e-16}, 2.0, Body::homogeneous(1, 0.00892));
     CHECK(k.dv1.x == 0.0);
     CHECK(k.dv1.y == 0.0);
     CHECK(k.dw1 == 0.0);
-    const Kick p = collideDisks(g, 0.01784, {1, 0}, {1e-16, 0.2}, {0, 0}, 0, 1);
+    const Kick p = collideDisks(g, {1, 0}, {1e-16, 0.2}, 0, Body::homogeneous(1, 0.00892), {0, 0}, 1, Body::homogeneous(1, 0.00892));
     CHECK((p.dv1.x == 0.0 && p.dv2.y == 0.0 && p.dw1 == 0.0));
     for (const std::string eps0 : {"0", "1e-300"}) {
         const Scene scene = parseScene(golden("\"eps0\": 0.6", "\"eps0\": " + eps0), "eps0.json");
@@ -182,10 +182,10 @@ TEST_CASE("F7: boxes and Zeno memories the engine cannot hold are refused up fro
     CHECK(contains(sceneError(golden({{"\"N\": 40", "\"N\": 200000, \"stopping\": {\"net_collisions\": 1000}"},
                                       {"\"fill_height\": 0.15", "\"fill_height\": 2000"}})),
                    "s.json: stopping.net_collisions: N x net_collisions = 200000 x 1000"));
-    CHECK(contains(sceneError(golden({{"\"N\": 40", "\"N\": 200000, \"model\": \"tapsim-model-2\", "
-                                                 "\"stopping\": {\"zeno_collisions\": 1000}"},
-                                      {"\"fill_height\": 0.15", "\"fill_height\": 2000"}})),
-                   "s.json: stopping.zeno_collisions: N x zeno_collisions = 200000 x 1000"));
+    // a past model's scene is read (not simulated), its own keys still checked
+    CHECK(contains(sceneError(golden("\"N\": 40", "\"N\": 40, \"model\": \"tapsim-model-2\", "
+                                                "\"stopping\": {\"zeno_collisions\": 1}")),
+                   "s.json: stopping.zeno_collisions: expected an integer in [2, 1000]"));
 }
 
 TEST_CASE("F8: a damaged stored state or snapshot is refused when read, naming what is wrong") {
@@ -251,7 +251,7 @@ TEST_CASE("Two processes appending taps to one run: the second stops, writes not
     const std::string path = scratch("two-writers");
     makeRun(path, 0);
     RunFile first(path), second(path);
-    DiskSet a(first.statePositions()), b(second.statePositions());
+    DiskSet a(first.statePositions(), first.scene().d), b(second.statePositions(), second.scene().d);
     first.appendTap(runTap(a, first.scene(), first.seed(), 1), a.position);
     const std::string before = first.resultsDigest();
     std::string message;

@@ -44,26 +44,49 @@ std::string makeRun(const std::string& path, int until, int runIndex = 0,
 
 void extendRun(const std::string& path, int until) {
     RunFile file(path);
-    DiskSet disks(file.statePositions());
+    DiskSet disks(file.statePositions(), file.scene().d);
     for (int t = file.lastTap() + 1; t <= until; ++t)
         file.appendTap(runTap(disks, file.scene(), file.seed(), t), disks.position);
 }
 
 }  // namespace
 
-TEST_CASE("the golden scene's results digest is pinned for each model (a change of physics needs a new version)") {
+TEST_CASE("the golden scene's results digest is pinned (a change of physics needs a new model version)") {
     const std::string digest = makeRun(scratch("golden"), 4);
     std::printf("golden digest %s (model %s)\n", digest.c_str(), kModelVersion);
-    CHECK(std::string(kModelVersion) == "tapsim-model-3");
-    CHECK(digest == "116f2c8e2911c93e0d5cacc297a3a49adcaca9f5db1e90d711bc9f960bedaa1b");
-    // model 2 is still run bit for bit as it was when it was current
-    const std::string path2 = scratch("golden-model-2");
-    CHECK(makeRun(path2, 4, 0, kModel2Version) == "55a30e056a63c52c5be1d1585e3c8c81050bf26b0fcd1c196ac8f40008ca0060");
-    // and a model-2 run file continues under model 2
-    extendRun(path2, 5);
-    const std::string whole = scratch("golden-model-2-whole");
-    CHECK(RunFile(path2).resultsDigest() == makeRun(whole, 5, 0, kModel2Version));
-    CHECK(RunFile(path2).modelVersion() == kModel2Version);
+    CHECK(std::string(kModelVersion) == "tapsim-model-4");
+    CHECK(digest == "039f1bf09a305f391c5777f2bfe23063bd784c781e7369c7b06a6cda2b6777da");
+}
+
+TEST_CASE("run files of past model versions are read as they were made, and refused for simulation") {
+    // The golden scene, taps 0..4, made by the engines of the past versions'
+    // commit (make engine MODEL=...), with the digests pinned when each was current.
+    const struct {
+        const char* file;
+        const char* model;
+        const char* digest;
+    } past[] = {{"golden-model-2.db", "tapsim-model-2", "55a30e056a63c52c5be1d1585e3c8c81050bf26b0fcd1c196ac8f40008ca0060"},
+                {"golden-model-3.db", "tapsim-model-3", "116f2c8e2911c93e0d5cacc297a3a49adcaca9f5db1e90d711bc9f960bedaa1b"}};
+    for (const auto& p : past) {
+        CAPTURE(p.model);
+        const std::string path = scratch(std::string("past-") + p.model);
+        std::filesystem::copy_file(std::string(TAPSIM_TEST_DATA "/") + p.file, path);
+        RunFile f(path);
+        CHECK(f.modelVersion() == p.model);
+        CHECK(f.lastTap() == 4);
+        CHECK(f.resultsDigest() == p.digest);
+        CHECK_FALSE(f.stoppingPaths().empty());
+        DiskSet disks(f.statePositions(), f.scene().d);
+        std::string message;
+        try {
+            runTap(disks, f.scene(), f.seed(), 5);
+        } catch (const InputError& e) {
+            message = e.what();
+        }
+        CHECK(message.find(std::string("make engine MODEL=") + p.model) != std::string::npos);
+        CHECK_THROWS_AS(RunFile::create(scratch("past-new"), f.scene(), 0, f.seed()), InputError);
+        CHECK(RunFile(path).resultsDigest() == p.digest);  // nothing was written
+    }
 }
 
 TEST_CASE("same scene and seed give identical results; another run index gives others") {

@@ -15,6 +15,8 @@ using namespace tapsim;
 
 namespace {
 
+const Numerics kChecked{.checkEveryEvent = true};
+
 Scene standardScene(int n) {
     Scene s;
     s.grains = {0.6, 0.4, 0.5, 0.02};
@@ -87,9 +89,28 @@ TEST_CASE("every event checked by brute force: no overlap, no missed collision (
         s.grains = g;
         DiskSet ds;
         const auto seed = runSeed(5, 1);
-        REQUIRE_NOTHROW(settleFromInsertion(ds, s, seed, true));
-        for (int tap = 0; tap < 3; ++tap) REQUIRE_NOTHROW(applyTap(ds, s, seed, tap, true));
+        REQUIRE_NOTHROW(settleFromInsertion(ds, s, seed, kChecked));
+        for (int tap = 0; tap < 3; ++tap) REQUIRE_NOTHROW(applyTap(ds, s, seed, tap, kChecked));
     }
+}
+
+TEST_CASE("two sizes and masses, every event checked by brute force (N = 62)") {
+    // every other disk smaller (0.7 d) and lighter (mass ~ area); the core
+    // takes each disk's own radius, mass and moment of inertia
+    Scene s = smallScene(62);
+    DiskSet ds;
+    const auto seed = runSeed(9, 2);
+    settleFromInsertion(ds, s, seed);
+    for (int i = 0; i < ds.size(); i += 2) ds.body[i] = Body::homogeneous(0.49, 0.35 * s.d);
+    SettleStats st;
+    for (int tap = 0; tap < 3; ++tap) REQUIRE_NOTHROW(st = applyTap(ds, s, seed, tap, kChecked));
+    CHECK(st.atRest);
+    CHECK(st.obstacleCollisions > 0);
+    CHECK(st.diskCollisions > 0);
+    CHECK(st.shellExits > 0);
+    for (int i = 0; i < ds.size(); ++i)
+        for (int j = i + 1; j < ds.size(); ++j)
+            REQUIRE(norm(ds.position[i] - ds.position[j]) >= (ds.body[i].radius + ds.body[j].radius) * (1 - 1e-9));
 }
 
 TEST_CASE("stiff and extreme cases: one parameter at a time from grains A") {
@@ -121,8 +142,8 @@ TEST_CASE("elastic smooth disks cannot come to rest: the budget ends settling, r
     Scene s = standardScene(1);
     s.grains = {1.0, 0.0, -1.0, 0.02};
     s.stopping.eventBudget = 10000;
-    DiskSet ds({{0.5, 0.5 * s.d + 1.5e-4}});  // impact speed 0.017: elastic, above the energy threshold
-    const SettleStats st = settleUntilAtRest(ds, s.d, s.box, s.grains, s.stopping);
+    DiskSet ds({{0.5, 0.5 * s.d + 1.5e-4}}, s.d);  // impact speed 0.017: elastic, above the energy threshold
+    const SettleStats st = settleUntilAtRest(ds, s.box, s.grains, s.stopping);
     CHECK_FALSE(st.atRest);
     CHECK(st.events == 10000);
     CHECK(st.stillMoving == 1);
@@ -131,8 +152,8 @@ TEST_CASE("elastic smooth disks cannot come to rest: the budget ends settling, r
 
 TEST_CASE("a disk at rest exactly on the floor stays there") {
     Scene s = standardScene(1);
-    DiskSet ds({{0.5, 0.5 * s.d}});
-    const SettleStats st = settleUntilAtRest(ds, s.d, s.box, s.grains, s.stopping, true);
+    DiskSet ds({{0.5, 0.5 * s.d}}, s.d);
+    const SettleStats st = settleUntilAtRest(ds, s.box, s.grains, s.stopping, kChecked);
     CHECK(st.atRest);
     CHECK(st.events <= 2 * s.stopping.quietCollisions);
     CHECK(ds.position[0].x == 0.5);
@@ -143,8 +164,8 @@ TEST_CASE("a vertical column of touching disks comes to rest where it stands") {
     Scene s = standardScene(20);
     std::vector<Vec2> column;
     for (int k = 0; k < 20; ++k) column.push_back({0.5, 0.5 * s.d + k * s.d});
-    DiskSet ds(column);
-    const SettleStats st = settleUntilAtRest(ds, s.d, s.box, s.grains, s.stopping, true);
+    DiskSet ds(column, s.d);
+    const SettleStats st = settleUntilAtRest(ds, s.box, s.grains, s.stopping, kChecked);
     CHECK(st.atRest);
     CHECK(st.events < 100 * 20);
     for (int k = 0; k < 20; ++k) {
@@ -163,10 +184,10 @@ TEST_CASE("a perfect hexagonal crystal on the floor, every disk in contact, tapp
             crystal.push_back({x, y});
     }
     s.N = static_cast<int>(crystal.size());
-    DiskSet ds(crystal);
+    DiskSet ds(crystal, s.d);
     const auto seed = runSeed(3, 0);
     SettleStats st;
-    REQUIRE_NOTHROW(st = applyTap(ds, s, seed, 0, false));
+    REQUIRE_NOTHROW(st = applyTap(ds, s, seed, 0));
     report("hexagonal crystal, xi = 1e-5", st, s.N);
     CHECK(st.atRest);
     CHECK(st.maxOverlap <= 1e-9 * s.d);
@@ -184,7 +205,7 @@ TEST_CASE("a perfect hexagonal crystal on the floor, every disk in contact, tapp
 TEST_CASE("the tap cycle: dilation keeps distances, the kick has zero momentum and bounded speeds") {
     Scene s = standardScene(300);
     RandomStream rng(1, StreamPurpose::Insertion, 0);
-    DiskSet ds(randomInsertion(s, rng));
+    DiskSet ds(randomInsertion(s, rng), s.d);
     CHECK(worstOverlap(ds, s) <= 0);
     for (const auto& p : ds.position) CHECK(p.y <= s.fillHeight - 0.5 * s.d);
     const double mean = centreOfMassHeight(ds.position);
@@ -196,7 +217,7 @@ TEST_CASE("the tap cycle: dilation keeps distances, the kick has zero momentum a
             REQUIRE(norm(ds.position[i] - ds.position[j]) >= norm(before.position[i] - before.position[j]));
     }
     RandomStream kick(1, StreamPurpose::Kick, 0);
-    randomKick(ds, 0.05, mean, s.d, kick);
+    randomKick(ds, 0.05, mean, kick);
     const double vT = std::sqrt(2 * 0.05 * mean), wT = vT / std::sqrt(kInertiaFactor * 0.25 * s.d * s.d);
     Vec2 p{};
     for (int i = 0; i < s.N; ++i) {

@@ -22,7 +22,6 @@ constexpr double kLoud = 1.0;  // a kinetic energy far above E_tr: the energy ru
 
 StoppingRules studyRules() {
     StoppingRules r;
-    r.zeno = ZenoRule::Study;
     r.tauTrReading = TauTrReading::Fixed;
     r.tauTr = 1e-3;
     r.netSpan = 1e-6;
@@ -126,23 +125,11 @@ TEST_CASE("the running-mean reading of tau_tr is not dragged down by a Zeno run"
     CHECK(a[10] == StopAction::Detach);
 }
 
-TEST_CASE("model 2's rule: ten collisions within its span, whoever the partners, slow a disk down") {
-    StoppingRules r;
-    r.zeno = ZenoRule::Model2;
-    StoppingBook book(1, r);
-    const auto a = feed(book, evenly(1.0, 1e-5, 10), 7, false);
-    for (int k = 0; k < 9; ++k) CHECK(a[k] == StopAction::Continue);
-    CHECK(a[9] == StopAction::SlowDown);
-    StoppingBook floor(1, r);
-    CHECK(feed(floor, evenly(1.0, 1e-5, 10), kFloor, true)[9] == StopAction::Detach);
-}
-
 TEST_CASE("a standard tap of grains A at 3 %: outright stops under 1 %, every disk stopped by a counted path") {
     Scene s;
     s.grains = {0.6, 0.4, 0.5, 0.02};
     s.intensity = {{0, 0.03}};
     s.stopping.eventBudget = 20'000'000;
-    REQUIRE(s.stopping.zeno == ZenoRule::Study);
     DiskSet disks;
     const auto seed = runSeed(106, 0);
     for (int tap = -1; tap <= 2; ++tap) {
@@ -176,7 +163,7 @@ TEST_CASE("a tap that once gave NaN: contacts that do not approach exchange no i
     s.intensity = {{0, 0.03}};
     s.stopping.tauTrReading = TauTrReading::Fixed;
     s.stopping.tauTr = 1e-4;
-    DiskSet disks(positions);
+    DiskSet disks(positions, s.d);
     const SettleStats st = applyTap(disks, s, doc.at("seed").get<std::uint64_t>(), 147);
     REQUIRE(st.atRest);
     CHECK(st.stoppedByEnergy + st.stoppedOutright + st.netStopped == s.N);

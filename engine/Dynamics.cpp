@@ -1,44 +1,10 @@
-#include "FlightTimes.h"
+#include "Dynamics.h"
 
 #include <algorithm>
 #include <array>
 #include <cmath>
 
 namespace tapsim {
-
-double pairContactTime(Vec2 dr, Vec2 dv, double d) {
-    const double b = dot(dr, dv);
-    if (b >= 0.0) return kNever;  // flying apart (or parallel)
-    const double c = norm2(dr) - d * d;
-    if (c <= 0.0) return 0.0;  // in contact or roundoff overlap, approaching: now
-    const double a = norm2(dv);
-    const double disc = b * b - a * c;
-    if (disc <= 0.0) return kNever;  // they miss each other
-    return c / (-b + std::sqrt(disc));
-}
-
-double fallTime(double gap, double vy) {
-    gap = std::max(gap, 0.0);
-    const double s = std::sqrt(vy * vy + 2.0 * gap);
-    return vy > 0.0 ? vy + s : (s > vy ? 2.0 * gap / (s - vy) : 0.0);
-}
-
-double riseTime(double rise, double vy) {
-    if (vy <= 0.0) return kNever;
-    const double disc = vy * vy - 2.0 * rise;
-    if (disc < 0.0) return kNever;  // the apex stays below
-    return 2.0 * std::max(rise, 0.0) / (vy + std::sqrt(disc));
-}
-
-double floorContactTime(double gap, double vy) {
-    if (gap <= 0.0) return vy > 0.0 ? 2.0 * vy : 0.0;  // in contact: hop, or now
-    return fallTime(gap, vy);
-}
-
-double wallContactTime(double gap, double u) {
-    if (u <= 0.0) return kNever;
-    return gap <= 0.0 ? 0.0 : gap / u;
-}
 
 namespace {
 
@@ -152,24 +118,35 @@ double firstDownCrossing(const Poly<D>& p, double horizon) {
     return kNever;
 }
 
+// Is c + b t + a t^2 > 0 on [0, h], for c > 0? (at h, and at the vertex if
+// it lies inside)
+bool positiveOn(double c, double b, double a, double h) {
+    if (!(c + (b + a * h) * h > 0.0)) return false;
+    if (a > 0.0 && b < 0.0 && -b < 2.0 * a * h) return 4.0 * a * c > b * b;
+    return true;
+}
+
 }  // namespace
 
-double obstacleContactTime(Vec2 dr, Vec2 dv, double d, double horizon) {
-    const double dist = norm(dr);
-    // Cheap rejection: |dr(t)| >= |dr| - |dv| t - t^2/2 stays above d.
-    const double speed = norm(dv);
-    if (dist - speed * horizon - 0.5 * horizon * horizon > d) return kNever;
-    const double f0 = norm2(dr) - d * d;
-    const double f1 = 2.0 * dot(dr, dv);
-    const double f2 = norm2(dv) - dr.y;
-    const double f3 = -dv.y;
-    const double f4 = 0.25;
-    if (f0 <= 1e-12 * d * d) {
+double Dynamics::obstacleRoot(Vec2 dr, Vec2 v, double sigma, double horizon) const {
+    const double vv = norm2(v);
+    const double f0 = norm2(dr) - sigma * sigma;
+    const double f1 = 2.0 * dot(dr, v);
+    const double f2 = vv - g * dr.y;
+    const double f3 = -g * v.y;
+    const double f4 = 0.25 * g * g;
+    // On [0, horizon], f4 t^4 >= 0 and f3 t^3 >= min(f3, 0) horizon t^2: a
+    // lower bound of f of one degree less (two for f/t) that stays positive
+    // proves no contact without the root search.
+    const double f2Low = f2 + std::min(f3, 0.0) * horizon;
+    if (f0 <= 1e-12 * sigma * sigma) {
         // In contact (or overlap by roundoff): work on f(t)/t, whose value
         // at 0 is f'(0), so that a tiny hop is resolved to full precision.
         if (f1 < 0.0 || (f1 == 0.0 && f2 < 0.0)) return 0.0;  // approaching: now
+        if (f1 > 0.0 && f1 + f2Low * horizon > 0.0) return kNever;
         return firstDownCrossing(Poly<3>{{f1, f2, f3, f4}}, horizon);
     }
+    if (positiveOn(f0, f1, f2Low, horizon)) return kNever;
     return firstDownCrossing(Poly<4>{{f0, f1, f2, f3, f4}}, horizon);
 }
 
