@@ -67,8 +67,11 @@ struct Numerics {
     // Each moving disk keeps the list of disks it could touch while both stay
     // in their neighbourhoods: squares of side `shell` x the largest diameter
     // around where they were when their lists were last built. Chosen by
-    // measurement (tests/bench/engine_bench.cpp --shell).
-    double shell = 0.25;
+    // measurement (engine_bench --shell, instructions per collision under
+    // callgrind, grains A at 3 % / B at 0.1 %): 0.05: 2495 / 2540; 0.1: 2412 /
+    // 2462; 0.15: 2414 / 2458; 0.25: 2434 / 2472. The middle of that flat
+    // optimum: smaller shells rebuild more often, larger ones list more disks.
+    double shell = 0.15;
     // For tests on small N: after every event verify by brute force over all
     // pairs that nothing overlaps by more than 1e-9 d, that no contact comes
     // before the calendar's next event, that every moving disk is inside its

@@ -40,19 +40,24 @@ double median(std::vector<double> v) {
 
 // Every event of the process, settlings from rest and zero taps included
 // (for instruction counts per event under a profiler).
-double gAllEvents = 0;
+double gAllEvents = 0, gAllCollisions = 0;
+
+void count(const SettleStats& st) {
+    gAllEvents += static_cast<double>(st.events);
+    gAllCollisions += static_cast<double>(st.collisions());
+}
 
 void bench(const std::string& name, const Scene& s, int taps, const Numerics& numerics) {
     DiskSet disks;
     const auto seed = runSeed(1, 0);
-    gAllEvents += static_cast<double>(settleFromInsertion(disks, s, seed, numerics).events);
+    count(settleFromInsertion(disks, s, seed, numerics));
     std::vector<double> seconds, events;
     double totalEvents = 0, totalSeconds = 0, outright = 0, collisions = 0;
     for (int t = 0; t <= taps; ++t) {
         const double start = processCpuSeconds();
         const SettleStats st = applyTap(disks, s, seed, t, numerics);
         const double sec = processCpuSeconds() - start;
-        gAllEvents += static_cast<double>(st.events);
+        count(st);
         if (t == 0) continue;  // the zero tap starts from the loose settled packing
         seconds.push_back(sec);
         events.push_back(static_cast<double>(st.events));
@@ -106,7 +111,7 @@ int main(int argc, char** argv) {
         }
         if (which != "b01") bench("grains A, xi = 3 %" + model, workload(a, 0.03), taps, numerics);
         if (which != "a3") bench("grains B, xi = 0.1 %" + model, workload(b, 0.001), taps, numerics);
-        std::printf("all settlings of this process: %.0f events\n", gAllEvents);
+        std::printf("all settlings of this process: %.0f events, %.0f collisions\n", gAllEvents, gAllCollisions);
         return 0;
     });
 }

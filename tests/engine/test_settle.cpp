@@ -89,8 +89,19 @@ TEST_CASE("every event checked by brute force: no overlap, no missed collision (
         s.grains = g;
         DiskSet ds;
         const auto seed = runSeed(5, 1);
-        REQUIRE_NOTHROW(settleFromInsertion(ds, s, seed, kChecked));
-        for (int tap = 0; tap < 3; ++tap) REQUIRE_NOTHROW(applyTap(ds, s, seed, tap, kChecked));
+        SettleStats all;
+        REQUIRE_NOTHROW(all = settleFromInsertion(ds, s, seed, kChecked));
+        for (int tap = 0; tap < 3; ++tap) {
+            SettleStats st;
+            REQUIRE_NOTHROW(st = applyTap(ds, s, seed, tap, kChecked));
+            all.diskCollisions += st.diskCollisions, all.obstacleCollisions += st.obstacleCollisions;
+            all.wallCollisions += st.wallCollisions, all.shellExits += st.shellExits;
+        }
+        // every kind of event was checked
+        CHECK(all.diskCollisions > 0);
+        CHECK(all.obstacleCollisions > 0);
+        CHECK(all.wallCollisions > 0);
+        CHECK(all.shellExits > 0);
     }
 }
 
@@ -107,6 +118,7 @@ TEST_CASE("two sizes and masses, every event checked by brute force (N = 62)") {
     CHECK(st.atRest);
     CHECK(st.obstacleCollisions > 0);
     CHECK(st.diskCollisions > 0);
+    CHECK(st.wallCollisions > 0);
     CHECK(st.shellExits > 0);
     for (int i = 0; i < ds.size(); ++i)
         for (int j = i + 1; j < ds.size(); ++j)
