@@ -1,5 +1,6 @@
 #include "TapCycle.h"
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -39,6 +40,13 @@ std::vector<Vec2> randomInsertion(const Scene& scene, RandomStream& rng) {
         first = static_cast<int>(placed.size());
         placed.push_back(p);
     }
+    // In rows of height d, each left to right: disks near in space are near
+    // in memory (the engine's arrays are indexed by disk), which keeps large
+    // N in the caches. A pure function of the positions.
+    std::sort(placed.begin(), placed.end(), [d](Vec2 a, Vec2 b) {
+        const double ra = std::floor(a.y / d), rb = std::floor(b.y / d);
+        return ra != rb ? ra < rb : a.x != b.x ? a.x < b.x : a.y < b.y;
+    });
     return placed;
 }
 

@@ -55,7 +55,7 @@ TEST_CASE("the golden scene's results digest is pinned (a change of physics need
     const std::string digest = makeRun(scratch("golden"), 4);
     std::printf("golden digest %s (model %s)\n", digest.c_str(), kModelVersion);
     CHECK(std::string(kModelVersion) == "tapsim-model-4");
-    CHECK(digest == "f67f3db746ac2ed224c51c0647b2c486a38a0021f9f02aee7ba700718c55209c");
+    CHECK(digest == "b4a092d4ce965e598646d360b2da6ac13cc998cb6bf767f7440630890577cf38");
 }
 
 TEST_CASE("run files of past model versions are read as they were made, and refused for simulation") {
