@@ -7,6 +7,9 @@ namespace tapsim {
 
 double restitution(const Grains& g, double v) {
     const double r = v / g.v0;
+    // r^(1/5) has no cheaper exact form: a fifth root by exponent split and
+    // four Newton steps measured 1.9 x slower than glibc's pow here (93
+    // against 50 ns) and 2e-8 off it.
     if (r <= 1.0) return 1.0 - (1.0 - g.eps0) * std::pow(r, 0.2);
     return g.eps0 / std::sqrt(std::sqrt(r));  // r^(-1/4), two correctly rounded roots
 }
