@@ -2,6 +2,7 @@
 #   make figures [SCALE=paper]  runs (or the archive), analyses, fits, Figures 1-11, the report (README: scales)
 #   make archive | verify       rebuild data/archive from the runs | check it, re-simulate archived runs (VERIFY=all)
 #   make test                   install missing Debian packages, build, run the test suite
+#   make test-fast              the fast tier of the tests (kernels, rules, fits, analysis on small inputs)
 #   make runs | analyses | report | figN | clean-figures   parts of the figure pipeline
 #   make convergence            the artificial stopping thresholds tightened by 10 (data/convergence)
 #   make bench | bench-lammps | bench-analyse | bench-fit  benchmarks (they print figures)
@@ -12,7 +13,7 @@ BUILD ?= build
 JOBS  ?= 2
 DEBIAN_PACKAGES := cmake g++ make libeigen3-dev libcgal-dev libgsl-dev \
                    nlohmann-json3-dev libsqlite3-dev doctest-dev gnuplot-nox \
-                   libmpfr-dev sqlite3 xz-utils
+                   libmpfr-dev sqlite3 xz-utils slurm-wlm munge
 
 .PHONY: all deps build test bench figures runs analyses clean
 
@@ -49,18 +50,11 @@ VERIFY_WORK       ?= $(BUILD)/verify/$(SCALE)
 
 all: build
 
-# Check first, install only what is missing (apt-get as root, else sudo).
+# Check first, install only what is missing (apt-get as root, else sudo),
+# Slurm and munge included: tests/pipeline/slurm_test.sh runs the pipeline on
+# a Slurm of its own, so deps.sh also leaves their system services stopped.
 deps:
-	@missing=$$(for p in $(DEBIAN_PACKAGES); do \
-	    dpkg-query -W -f='$${Status}\n' $$p 2>/dev/null | grep -q 'install ok installed' || echo $$p; \
-	  done); \
-	if [ -n "$$missing" ]; then \
-	  echo "deps: installing $$missing"; \
-	  if [ "$$(id -u)" -eq 0 ]; then SUDO=; else SUDO=sudo; fi; \
-	  $$SUDO apt-get update -qq && \
-	  DEBIAN_FRONTEND=noninteractive $$SUDO apt-get install -y -qq $$missing >/dev/null || \
-	  { echo "deps: could not install $$missing; install them and rerun" >&2; exit 1; }; \
-	fi
+	@./deps.sh $(DEBIAN_PACKAGES)
 
 build: deps
 	@cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release >/dev/null

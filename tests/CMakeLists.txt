@@ -34,7 +34,7 @@ add_test(NAME pipeline_paper_figures
 set_tests_properties(pipeline_paper_figures PROPERTIES SKIP_RETURN_CODE 77)
 # The pipeline through a one-node Slurm cluster of its own (tests/pipeline/slurm_test.sh);
 # skipped, with the reason, where slurm-wlm and munge are not installed
-# (tests/pipeline/slurm_setup.sh installs them; CI does).
+# (`make deps` installs them) or the test does not run as root.
 add_test(NAME pipeline_slurm COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/pipeline/slurm_test.sh ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR})
 set_tests_properties(pipeline_slurm PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 900)
 

@@ -11,13 +11,13 @@
 #     complete; the next make resumes it to the same digest.
 #  3. A failing run fails make with one line naming the run and its log.
 # Without the Slurm binaries it exits 77, which CTest reports as skipped;
-# tests/pipeline/slurm_setup.sh installs them (CI runs it).
+# `make deps` installs them (deps.sh).
 set -euo pipefail
 repo=$1 build=$2
 skip() { echo "SKIPPED: $*"; exit 77; }
 for tool in munged mungekey munge slurmctld slurmd srun sbatch squeue scancel scontrol sinfo; do
   command -v "$tool" > /dev/null ||
-    skip "no $tool on PATH: Slurm and munge are not installed (tests/pipeline/slurm_setup.sh installs Debian's slurm-wlm and munge)"
+    skip "no $tool on PATH: Slurm and munge are not installed (make deps installs Debian's slurm-wlm and munge)"
 done
 [ "$(id -u)" -eq 0 ] || skip "this test runs its Slurm daemons as root, and it runs as $(id -un)"
 

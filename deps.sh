@@ -1,22 +1,20 @@
 #!/usr/bin/env bash
-# Installs what tests/pipeline/slurm_test.sh needs, Debian's slurm-wlm and
-# munge, if they are missing (apt-get as root, else through sudo), and makes
-# sure no system munge or Slurm service runs: the test starts its own daemons
-# in a scratch folder. Only CI calls it (.ci/run); without it the test skips.
+# deps.sh PACKAGE...: what `make deps` runs (the Makefile lists the packages).
+# Installs the Debian packages that are missing (apt-get as root, else through
+# sudo), without starting any service they bring (policy-rc.d says no for the
+# time of the install, if the machine has no policy of its own), then makes
+# sure no system munge or Slurm service runs: tests/pipeline/slurm_test.sh
+# starts daemons of its own in a scratch folder, and a system one would clash.
 set -euo pipefail
-packages=(slurm-wlm munge)
 services=(slurmctld slurmd munge)
 if [ "$(id -u)" -eq 0 ]; then sudo=(); else sudo=(sudo); fi
-start=$(date +%s)
 
 missing=()
-for p in "${packages[@]}"; do
+for p in "$@"; do
   dpkg-query -W -f='${Status}\n' "$p" 2>/dev/null | grep -q 'install ok installed' || missing+=("$p")
 done
 if [ ${#missing[@]} -gt 0 ]; then
-  echo "slurm_setup: installing ${missing[*]}"
-  # Debian starts a package's service on install unless policy-rc.d says no:
-  # say no for the time of this install, if the machine has no policy of its own.
+  echo "deps: installing ${missing[*]}"
   policy=/usr/sbin/policy-rc.d own_policy=
   if [ ! -e "$policy" ]; then
     printf '#!/bin/sh\nexit 101\n' | "${sudo[@]}" tee "$policy" > /dev/null
@@ -24,10 +22,10 @@ if [ ${#missing[@]} -gt 0 ]; then
     own_policy=1
     trap '"${sudo[@]}" rm -f "$policy"' EXIT
   fi
-  "${sudo[@]}" apt-get update -qq
   log=$(mktemp)
-  DEBIAN_FRONTEND=noninteractive "${sudo[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}" > "$log" 2>&1 ||
-    { cat "$log"; rm -f "$log"; echo "slurm_setup: could not install ${missing[*]}" >&2; exit 1; }
+  { "${sudo[@]}" apt-get update -qq &&
+    DEBIAN_FRONTEND=noninteractive "${sudo[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}"; } > "$log" 2>&1 ||
+    { cat "$log"; rm -f "$log"; echo "deps: could not install ${missing[*]}; install them and rerun" >&2; exit 1; }
   rm -f "$log"
   if [ -n "$own_policy" ]; then "${sudo[@]}" rm -f "$policy"; trap - EXIT; fi
 fi
@@ -43,9 +41,7 @@ for s in "${services[@]}"; do
 done
 for pidfile in /run/munge/munged.pid /run/slurmctld.pid /run/slurmd.pid /run/slurm/slurmctld.pid /run/slurm/slurmd.pid; do
   if [ -s "$pidfile" ] && kill -0 "$(cat "$pidfile")" 2> /dev/null; then
-    echo "slurm_setup: a system daemon still runs (pid $(cat "$pidfile"), $pidfile); stop it" >&2
+    echo "deps: a system daemon still runs (pid $(cat "$pidfile"), $pidfile); stop it, then run make deps again" >&2
     exit 1
   fi
 done
-version() { dpkg-query -W -f='${Version}' "$1"; }
-echo "slurm_setup: slurm-wlm $(version slurm-wlm) and munge $(version munge) ready in $(( $(date +%s) - start )) s"
