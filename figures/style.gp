@@ -1,6 +1,7 @@
 # Shared look of the figures: loaded by every figure script after it has set
-# `out` (output path without extension). Each script plots once per terminal
-# through its `draw` macro: PDF for print, PNG for the web.
+# `out` (output path without extension). Each script then puts its plot
+# commands in the string `plotting` and loads figures/render.gp, which runs
+# them once per terminal: PNG for the web, PDF for print.
 set encoding utf8
 set style line 1 lc rgb '#1b9e77' lw 2
 set style line 2 lc rgb '#d95f02' lw 2
