@@ -293,8 +293,6 @@ $(REPORT): $(FIGURES) $(ERRORS)/runs.tsv $(FIG_OUT)/errors.png $(ERRORS)/thresho
 	   --tsv "$(STOPPING_TITLE)=$(FIG_OUT)/stopping.tsv" \
 	   --tsv "Steady-state tail constant v0_pore of P(v) (grains A, Fig. 7; maximum likelihood over the bulk triangles with v >= $(TAIL_FROM) of the runs and the last fifth of taps)=$(FIG_WORK)/fig7/v0.tsv" \
 	   $(foreach f,$(wildcard $(FIG_WORK)/fig2/*.power.json $(SERIES)/*.mu.json),--extra $(f)) \
-	   --provenance "source commit=$$(git describe --always 2>/dev/null || echo unknown)$$(git status --porcelain \
-	     --untracked-files=no -- . ':!paper/*.md' ':!figures/*' 2>/dev/null | grep -q . && echo ' with local changes')" \
 	   $(if $(wildcard $(ARCHIVE_DIR)/SHA256SUMS),--provenance "archive=$(ARCHIVE_DIR): $(ARCHIVED_RUNS) of $(words $(PLANNED_RUNS)) runs read from it; SHA-256 of its SHA256SUMS $$(sha256sum $(ARCHIVE_DIR)/SHA256SUMS | cut -c1-64)") \
 	   --include paper/choices.md \
 	   $(foreach s,$(REPORT_SCENES),--scene $(s) $(call runs_of,$(s)))

@@ -31,7 +31,7 @@ bootstrap errors), the number of runs, their taps and the CPU time the runs
 cost (sum of the run files' timings); then each --extra fit (power laws, the
 mobility fits: every parameter with its error); then each --tsv as a
 Markdown table and each --image embedded, under its title; a list of the
---provenance items (commit, archive checksum, ...); each --include file
+--provenance items (the archive's checksum, ...); each --include file
 verbatim (hand-written sections, such as where our choices differ from the
 study's); with --figures, the figures DIR/figN.png embedded. Every fit file
 must be a result of `fit` (NAME.ml.json one of the mittag-leffler law); any
