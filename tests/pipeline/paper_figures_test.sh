@@ -1,8 +1,10 @@
 #!/usr/bin/env bash
 # The committed paper-scale figures match the archive: on a copy of nothing
 # but the archive (no run files), make figures SCALE=paper draws every figure
-# without simulating, and each data file equals the committed one under
-# figures/paper/. Skipped (status 77) while the repository holds no archive.
+# without simulating, each data file equals the committed one under
+# figures/paper/, and the report equals paper/paper.md (but for where its
+# figures are: it holds nothing of the checkout, so a fresh clone's make
+# figures leaves git status clean). Skipped (status 77) while the repository holds no archive.
 set -euo pipefail
 repo=$1 build=$2
 archive="$repo/data/archive"
@@ -28,3 +30,7 @@ for f in "$work"/figures/*.tsv; do
 done
 [ "$n" -ge 11 ] || { echo "FAIL: only $n data files drawn"; exit 1; }
 echo "all $n committed data files of figures/paper equal those drawn from the archive"
+sed -e "s|](figures/|](../figures/paper/|" -e "s|\`$work/figures/|\`figures/paper/|" "$work/paper.md" > "$work/paper.mapped.md"
+cmp -s "$work/paper.mapped.md" "$repo/paper/paper.md" ||
+  { diff "$work/paper.mapped.md" "$repo/paper/paper.md" | head -20; echo "FAIL: the report drawn from the archive differs from paper/paper.md"; exit 1; }
+echo "the report drawn from the archive equals paper/paper.md"
