@@ -146,27 +146,21 @@ $(FIG_OUT)/fig6.png: $(call analysed,A-xi0.1) figures/fig6.gp $(FIGURE_SOURCES) 
 ARCHIVE_POSITIONS_A_xi0_1_0 := $(FIG6_TAPS)
 
 # ---- Figures 7 and 8 --------------------------------------------------------
-# The steady state of a scene: its last fifth of taps.
-steady = $(if $(TAPS_$(call var,$(1))),$(shell echo $$(( $(TAPS_$(call var,$(1))) * 4 / 5 ))):$(TAPS_$(call var,$(1))))
+# The steady state of a scene, FIRST:LAST (plan: its last fifth of taps).
+steady = $(STEADY_$(call var,$(1)))
 # pore_histogram(runs, taps, out): the mean bulk-triangle count per bin of v over runs and taps
 pore_histogram = $(COLLECT) --table analysis_pore_histogram --x v_lo --y count --where tap=$(2) --mean --out $(3) $(1)
-# pooled_v0(mean histogram, label): the maximum-likelihood tail constant of
-# P(v) ~ exp(-v/v0) from every bulk triangle with v >= TAIL_FROM pooled over
-# the rows (runs x taps) of a mean histogram (v_lo count count_sem rows; bins
-# 0.005 wide, taken at their centres): v0 = mean of v - TAIL_FROM, error
-# v0/sqrt(n). Pooling matters: a dense packing holds only a few tail triangles.
-TAIL_FROM := 0.25
-pooled_v0 = awk -F'\t' -v from=$(TAIL_FROM) -v label=$(2) 'NR > 1 && $$1 >= from - 1e-9 { w = $$2 * $$4; n += w; \
-  s += w * ($$1 + 0.0025 - from) } END { if (n > 0) printf "%s\t%.6g\t%.3g\t%d\n", label, s / n, s / n / sqrt(n), n; \
-  else printf "%s\tNaN\tNaN\t0\n", label }' $(1)
+# pooled_v0(runs, taps, out): the tail constant v0_pore of P(v) from the
+# histograms of those runs and taps pooled (collect tail --help).
+pooled_v0 = $(COLLECT) tail --taps $(2) --out $(3) $(1)
 FIG7_A := 1 2 3 5
 $(FIG_OUT)/fig7.png: $(call analysed,$(foreach x,$(FIG7_A),A-xi$(x))) figures/fig7.gp $(FIGURE_SOURCES) | $(FIGURE_TOOLS)
 	@$(call announce,7,steady-state P(v) of grains A at $(FIG7_A) %; inset v0_pore)
 	@mkdir -p $(FIG_WORK)/fig7 $(FIG_OUT)
 	@$(foreach x,$(FIG7_A),$(call pore_histogram,$(call runs_of,A-xi$(x)),$(call steady,A-xi$(x)),$(FIG_WORK)/fig7/$(x).tsv) && ) true
-	@{ printf 'xi\tv0_pore\tv0_pore_error\ttriangles\n'; \
-	   $(foreach x,$(FIG7_A),$(call pooled_v0,$(FIG_WORK)/fig7/$(x).tsv,$$(awk 'BEGIN { print $(x) / 100 }')) && ) true; } \
-	   > $(FIG_WORK)/fig7/v0.tsv
+	@$(foreach x,$(FIG7_A),$(call pooled_v0,$(call runs_of,A-xi$(x)),$(call steady,A-xi$(x)),$(FIG_WORK)/fig7/$(x).v0.tsv) && ) \
+	 { head -n 1 $(FIG_WORK)/fig7/$(firstword $(FIG7_A)).v0.tsv; for x in $(FIG7_A); do tail -n +2 $(FIG_WORK)/fig7/$$x.v0.tsv; done; } \
+	   > $(FIG_WORK)/fig7/v0.tsv.tmp && mv $(FIG_WORK)/fig7/v0.tsv.tmp $(FIG_WORK)/fig7/v0.tsv
 	@$(call blocks,$(FIG_OUT)/fig7.tsv,$(foreach x,$(FIG7_A),$(FIG_WORK)/fig7/$(x).tsv) $(FIG_WORK)/fig7/v0.tsv)
 	@gnuplot -e "data='$(FIG_OUT)/fig7.tsv'; out='$(FIG_OUT)/fig7'; labels='$(FIG7_A)'" figures/fig7.gp
 $(foreach x,$(FIG7_A),$(eval ARCHIVE_HISTOGRAMS_A_xi$(x) += $(call steady,A-xi$(x))))
@@ -177,9 +171,7 @@ $(FIG_OUT)/fig8.png: $(call analysed,A-xi3) figures/fig8.gp $(FIGURE_SOURCES) | 
 	@$(call announce,8,P(v) of grains A at 3 % at taps $(fig8_taps); inset v0_pore(t))
 	@mkdir -p $(FIG_WORK)/fig8 $(FIG_OUT)
 	@$(foreach t,$(fig8_taps),$(call pore_histogram,$(call runs_of,A-xi3),$(t),$(FIG_WORK)/fig8/$(t).tsv) && ) true
-	@{ printf 'tap\tv0_pore\tv0_pore_error\ttriangles\n'; for t in $$(seq 0 5 $(TAPS_A_xi3)); do \
-	   $(call pore_histogram,$(call runs_of,A-xi3),$$t,$(FIG_WORK)/fig8/h.tsv) && $(call pooled_v0,$(FIG_WORK)/fig8/h.tsv,$$t); \
-	   done; } > $(FIG_WORK)/fig8/v0.tsv
+	@$(COLLECT) tail --taps 0:$(TAPS_A_xi3) --every 5 --out $(FIG_WORK)/fig8/v0.tsv $(call runs_of,A-xi3)
 	@$(call blocks,$(FIG_OUT)/fig8.tsv,$(foreach t,$(fig8_taps),$(FIG_WORK)/fig8/$(t).tsv) $(FIG_WORK)/fig8/v0.tsv)
 	@gnuplot -e "data='$(FIG_OUT)/fig8.tsv'; out='$(FIG_OUT)/fig8'; labels='$(fig8_taps)'" figures/fig8.gp
 # Every tap up to 100 (the curves, and Fig. 11's A2, found there) and every
@@ -291,7 +283,7 @@ $(REPORT): $(FIGURES) $(ERRORS)/runs.tsv $(FIG_OUT)/errors.png $(ERRORS)/thresho
 	   --image "Relative errors against CPU time ($(ERR_SCENE))=$(FIG_OUT)/errors.png" \
 	   --tsv "The engine's trade: stopping thresholds E_tr against rho and cost (grains A, 3 %)=$(ERRORS)/thresholds.tsv" \
 	   --tsv "$(STOPPING_TITLE)=$(FIG_OUT)/stopping.tsv" \
-	   --tsv "Steady-state tail constant v0_pore of P(v) (grains A, Fig. 7; maximum likelihood over the bulk triangles with v >= $(TAIL_FROM) of the runs and the last fifth of taps)=$(FIG_WORK)/fig7/v0.tsv" \
+	   --tsv "Steady-state tail constant v0_pore of P(v) (grains A, Fig. 7; maximum likelihood over the bulk triangles with v >= the scenes' analysis.pores.tail_from, pooled over the runs and the last fifth of taps: collect tail)=$(FIG_WORK)/fig7/v0.tsv" \
 	   $(foreach f,$(wildcard $(FIG_WORK)/fig2/*.power.json $(SERIES)/*.mu.json),--extra $(f)) \
 	   $(if $(wildcard $(ARCHIVE_DIR)/SHA256SUMS),--provenance "archive=$(ARCHIVE_DIR): $(ARCHIVED_RUNS) of $(words $(PLANNED_RUNS)) runs read from it; SHA-256 of its SHA256SUMS $$(sha256sum $(ARCHIVE_DIR)/SHA256SUMS | cut -c1-64)") \
 	   --include paper/choices.md \

@@ -32,18 +32,22 @@ means_of = cut -f $(shell seq -s, 2 2 $$(( 2 * $(words $(subst $(comma), ,$(1)))
 rho_at = $(if $(shell [ $(2) -le $(TAPS_$(call var,$(1))) ] && echo y),$(COLLECT) --table analysis_rho --x tap --y rho \
   --where tap=$(2) --mean --out $(3) $(call runs_of,$(1)),printf 'tap\trho\trho_sem\trows\n$(2)\tNaN\tNaN\t0\n' > $(3))
 
+# stopping_v0(scene): its steady-state v0_pore (pooled_v0) in
+# $(STOPPING)/scene/v0.tsv; NaN where its analysis computes no pores.
+stopping_v0 = $(if $(filter pores,$(OBSERVABLES_$(call var,$(1)))),$(call pooled_v0,$(call runs_of,$(1)),$(call \
+  steady,$(1)),$(STOPPING)/$(1)/v0.tsv),printf 'xi\tv0_pore\tv0_pore_error\ttail triangles\nNaN\tNaN\tNaN\t0\n' > $(STOPPING)/$(1)/v0.tsv)
+
 define stopping_row
 $(STOPPING)/$(1).tsv: $(call analysed,$(1)) | $(FIGURE_TOOLS)
 	@mkdir -p $(STOPPING)/$(1)
 	@$(foreach t,10 50 $(TAPS_$(call var,$(1))),$(call rho_at,$(1),$(t),$(STOPPING)/$(1)/rho-$(t).tsv) && ) \
 	 $(COLLECT) --table taps --x xi --y $(PATHS_$(MODEL_$(call var,$(1)))) --where tap=1:$(TAPS_$(call var,$(1))) \
-	   --mean --out $(STOPPING)/$(1)/paths.tsv $(call runs_of,$(1)) && \
+	   --mean --out $(STOPPING)/$(1)/paths.tsv $(call runs_of,$(1)) && $$(call stopping_v0,$(1)) && \
 	 { printf '%s\t%s\t%s' $(1) $(MODEL_$(call var,$(1))) $(words $(call runs_of,$(1))); \
 	   for t in 10 50 $(TAPS_$(call var,$(1))); do printf '\t'; tail -n 1 $(STOPPING)/$(1)/rho-$$$$t.tsv | cut -f 2,3 | tr -d '\n'; done; \
 	   printf '\t'; tail -n 1 $(STOPPING)/$(1)/paths.tsv | $(call means_of,$(PATHS_$(MODEL_$(call var,$(1))))) | tr -d '\n'; \
 	   printf '$(PAD_$(MODEL_$(call var,$(1))))'; \
-	   printf '\t'; { $$(call pore_histogram,$(call runs_of,$(1)),$$(call steady,$(1)),$(STOPPING)/$(1)/pores.tsv) \
-	     2>/dev/null && $$(call pooled_v0,$(STOPPING)/$(1)/pores.tsv,v0) | cut -f 2,3 | tr -d '\n'; } || printf 'NaN\tNaN'; \
+	   printf '\t'; tail -n 1 $(STOPPING)/$(1)/v0.tsv | cut -f 2,3 | tr -d '\n'; \
 	   echo; } | awk -F'\t' -v OFS='\t' '{ for (i = 4; i <= NF; i++) if ($$$$i != "NaN") \
 	     $$$$i = $$$$i < 10 ? sprintf("%.4f", $$$$i) : sprintf("%.0f", $$$$i); print }' > $$@.tmp && mv $$@.tmp $$@
 endef

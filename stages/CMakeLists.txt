@@ -9,6 +9,7 @@ foreach(stage settle tap runinfo plan collect archtrack report)
   set_target_properties(${stage} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 endforeach()
 target_link_libraries(plan PRIVATE tapsim_analysis)  # checks the scenes' analysis settings
+target_link_libraries(collect PRIVATE tapsim_analysis)  # the v0_pore estimator (collect tail)
 target_link_libraries(report PRIVATE tapsim_fit)     # reads fit results
 add_subdirectory(analyse)
 add_subdirectory(fit)

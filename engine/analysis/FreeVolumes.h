@@ -42,6 +42,12 @@ struct ExponentialTail {
 };
 ExponentialTail exponentialTail(const std::vector<double>& values, double from, int minCount);
 
+// The same estimator over histograms pooled from many packings (runs x taps,
+// the figures' v0_pore): bin k holds count[k] values in [k w, (k + 1) w)
+// (w = kFreeVolumeBinWidth), each bin wholly at or above `from` counts its
+// values at its centre, the bins below `from` are left out.
+ExponentialTail exponentialTailOfBins(const std::vector<long long>& count, double from, int minCount);
+
 // The free volumes v of the bulk triangles, in the order of `triangles`.
 std::vector<double> bulkFreeVolumes(const std::vector<Vec2>& positions, double d, const Rect& window,
                                     const std::vector<std::array<int, 3>>& triangles);

@@ -1,21 +1,29 @@
 // collect: one column pair (or several) of a table, from many run files, as
 // the TSV data file of a figure: per run (for fits with a bootstrap over
-// runs) or as the mean over runs with its standard error (for plotting).
+// runs) or as the mean over runs with its standard error (for plotting);
+// `collect tail`: the tail constant v0_pore of P(v) pooled over runs and taps.
 #include <cmath>
+#include <cstdio>
+#include <functional>
 #include <map>
+#include <optional>
+#include <set>
 #include <sstream>
 #include <vector>
 
+#include <nlohmann/json.hpp>
 #include <sqlite3.h>
 
 #include "AtomicFile.h"
 #include "Cli.h"
 #include "Errors.h"
+#include "FreeVolumes.h"
 #include "RunFile.h"
 
 namespace {
 const char* kHelp = R"(usage: collect --table T --x COL --y COL[,COL...] [--where COL=VALUE]
                [--x-min X] [--x-max X] [--mean] --out FILE.tsv RUN.db...
+       collect tail --taps A:B [--every K] --out FILE.tsv RUN.db...   (collect tail --help)
 
 Reads table T of every run file and writes FILE.tsv (written whole, then
 renamed), a header line naming the columns, then one line per row:
@@ -40,6 +48,31 @@ row in range or whose rows in range are all NULL in a Y column, a value that
 is text, not a number).
 )";
 
+const char* kTailHelp = R"(usage: collect tail --taps A:B [--every K] --out FILE.tsv RUN.db...
+
+The tail constant v0_pore of P(v) ~ exp(-v / v0_pore) (paper/model.md,
+"Delaunay free volume"), by maximum likelihood from the pore histograms
+(analysis_pore_histogram) of every run and of the taps A..B pooled: the
+analyse stage's estimator (engine/analysis/FreeVolumes.h) over the bins
+wholly at or above tail_from, each at its centre. tail_from and
+tail_min_count are the runs' own analysis settings (analysis_settings, the
+scene's analysis.pores); every run must have been analysed with the same.
+Pooling matters: a dense packing holds only a few tail triangles.
+
+  --taps A:B   the taps pooled; every run must hold a histogram at each
+  --every K    one row per tap A, A + K, ... <= B (pooled over the runs),
+               instead of one row for all of them
+
+FILE.tsv (written whole, then renamed) has a header line and one row per
+group: xi (the runs' intensity at those taps; with --every: tap), v0_pore and
+its standard error v0_pore / sqrt(n) in units of the disk area v_d, and n, the
+tail triangles; NaN for v0_pore and its error where n < tail_min_count.
+
+Exit status: 0 done; 2 bad input (no histogram at a tap asked for, runs
+analysed with different tail settings, taps A..B at several intensities
+without --every).
+)";
+
 std::vector<std::string> split(const std::string& s) {
     std::vector<std::string> out;
     std::stringstream in(s);
@@ -61,10 +94,95 @@ std::string number(double x) {
     s << x;
     return s.str();
 }
+
+// A read-only query of one run file, each row handed to `row`.
+void query(const std::string& path, const std::string& sql, const std::function<void(sqlite3_stmt*)>& row) {
+    sqlite3* db = nullptr;
+    sqlite3_open_v2(path.c_str(), &db, SQLITE_OPEN_READONLY, nullptr);
+    sqlite3_stmt* st = nullptr;
+    if (sqlite3_prepare_v2(db, sql.c_str(), -1, &st, nullptr) != SQLITE_OK) {
+        const std::string msg = sqlite3_errmsg(db);
+        sqlite3_close(db);
+        throw tapsim::InputError(path + ": " + msg + " (has `analyse` computed the pores of this run?)");
+    }
+    while (sqlite3_step(st) == SQLITE_ROW) row(st);
+    sqlite3_finalize(st);
+    sqlite3_close(db);
+}
+
+int runTail(int argc, char** argv) {
+    tapsim::CommandLine cl(argc - 1, argv + 1, kTailHelp);
+    const std::string taps = cl.required("taps"), out = cl.required("out");
+    const auto every = cl.option("every");
+    cl.finish();
+    const auto colon = taps.find(':');
+    if (colon == std::string::npos) throw tapsim::InputError("option --taps: expected A:B, got \"" + taps + "\"");
+    const auto first = tapsim::parseInteger(taps.substr(0, colon), "option --taps", -1, 1LL << 40);
+    const auto last = tapsim::parseInteger(taps.substr(colon + 1), "option --taps", first, 1LL << 40);
+    const auto step = every ? tapsim::parseInteger(*every, "option --every", 1, 1LL << 40) : 0;
+    const auto& runs = cl.positional();
+    if (runs.empty()) throw tapsim::InputError("no run files given (see collect tail --help)");
+
+    // per group (the tap with --every, else one): the pooled bin counts
+    std::map<long long, std::vector<long long>> bins;
+    std::optional<std::string> settings;  // the runs' pore settings, canonical JSON
+    std::set<double> xis;
+    for (const auto& path : runs) {
+        const tapsim::RunFile file(path);  // checks that it is a run file
+        std::string own;
+        query(path, "SELECT settings FROM analysis_settings WHERE observable = 'pores'",
+              [&](sqlite3_stmt* st) { own = reinterpret_cast<const char*>(sqlite3_column_text(st, 0)); });
+        if (own.empty()) throw tapsim::InputError(path + ": no pores in analysis_settings (analyse it with the pores observable)");
+        if (settings && *settings != own)
+            throw tapsim::InputError(path + ": analysed with the pore settings " + own + ", " + runs.front() +
+                                     " with " + *settings + ": pool runs of one analysis only");
+        settings = own;
+        const std::string range = " WHERE tap >= " + std::to_string(first) + " AND tap <= " + std::to_string(last) +
+                                  (step ? " AND (tap - " + std::to_string(first) + ") % " + std::to_string(step) + " = 0" : "");
+        if (!step)
+            query(path, "SELECT DISTINCT xi FROM taps" + range, [&](sqlite3_stmt* st) { xis.insert(sqlite3_column_double(st, 0)); });
+        std::set<long long> seen;
+        query(path, "SELECT tap, bin, count FROM analysis_pore_histogram" + range, [&](sqlite3_stmt* st) {
+            const long long tap = sqlite3_column_int64(st, 0), bin = sqlite3_column_int64(st, 1);
+            if (bin < 0 || bin >= tapsim::kFreeVolumeBins)
+                throw tapsim::InputError(path + ": analysis_pore_histogram, tap " + std::to_string(tap) + ": bin " +
+                                         std::to_string(bin) + " outside 0.." + std::to_string(tapsim::kFreeVolumeBins - 1));
+            seen.insert(tap);
+            auto& b = bins[step ? tap : 0];
+            b.resize(tapsim::kFreeVolumeBins, 0);
+            b[static_cast<std::size_t>(bin)] += sqlite3_column_int64(st, 2);
+        });
+        for (long long t = first; t <= last; t += step ? step : 1)
+            if (!seen.count(t))
+                throw tapsim::InputError(path + ": no pore histogram at tap " + std::to_string(t) +
+                                         " (not kept or not analysed: data/README.md, analysis_pore_histogram)");
+    }
+    if (!step && xis.size() != 1)
+        throw tapsim::InputError("taps " + taps + " ran at " + std::to_string(xis.size()) +
+                                 " intensities: pool them per tap (--every) or narrow --taps");
+    const auto j = nlohmann::json::parse(*settings);
+    const double tailFrom = j.at("pores").at("tail_from").get<double>();
+    const int minCount = j.at("pores").at("tail_min_count").get<int>();
+    std::ostringstream tsv;
+    tsv << (step ? "tap" : "xi") << "\tv0_pore (v_d)\tv0_pore_error (v_d)\ttail triangles\n";
+    char line[128];
+    for (const auto& [key, count] : bins) {
+        const auto t = tapsim::exponentialTailOfBins(count, tailFrom, minCount);
+        tsv << (step ? std::to_string(key) : number(*xis.begin()));
+        if (t.v0)
+            std::snprintf(line, sizeof line, "\t%.6g\t%.3g\t%d\n", *t.v0, *t.error, t.count);
+        else
+            std::snprintf(line, sizeof line, "\tNaN\tNaN\t%d\n", t.count);
+        tsv << line;
+    }
+    tapsim::writeFileAtomically(out, tsv.str());
+    return 0;
+}
 }  // namespace
 
 int main(int argc, char** argv) {
     return tapsim::runMain("collect", [&] {
+        if (argc > 1 && std::string(argv[1]) == "tail") return runTail(argc, argv);
         tapsim::CommandLine cl(argc, argv, kHelp, {"mean"});
         const std::string table = cl.required("table"), x = cl.required("x"), out = cl.required("out");
         const std::string yList = cl.required("y");

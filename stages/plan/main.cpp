@@ -58,8 +58,10 @@ other character would be read by Make or the shell, and is refused; so are
 two scene names with the same VAR.
 
 Variables per scene (VAR: the scene name with . and - as _): SCENE_VAR,
-TAPS_VAR, MODEL_VAR, RUNS_VAR (the files the figures read), ANALYSED_VAR
-(what they wait for), ENTRIES_VAR; and
+TAPS_VAR, STEADY_VAR (the scene's steady state, FIRST:LAST: its last fifth
+of taps, the window of Fig. 7's P(v)), MODEL_VAR, OBSERVABLES_VAR (what
+its analysis settings compute), RUNS_VAR (the
+files the figures read), ANALYSED_VAR (what they wait for), ENTRIES_VAR; and
 PLANNED_SCENES, PLANNED_RUNS, PLANNED_ANALYSES (simulated run files and
 their stamps), PLANNED_ENTRIES, ARCHIVED_RUNS, VERIFY_SAMPLE (the first run
 of each archived scene, re-simulated up to the scene's smoke-scale taps) and
@@ -153,6 +155,9 @@ void checkEntry(const std::string& xz, const std::filesystem::path& archiveDir,
                                  ": the entry is damaged or was changed; restore it (git checkout -- " + xz +
                                  ") or delete it (it is then simulated)");
 }
+// The steady state of a run of `taps` taps, the taps its figures pool as
+// such: the last fifth, from tap 4 taps / 5 (rounded down) to the last.
+std::string steadyState(int taps) { return std::to_string(taps * 4 / 5) + ":" + std::to_string(taps); }
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -255,7 +260,10 @@ int main(int argc, char** argv) {
         for (const auto& [name, sceneFile, scene, smokeTaps] : planned) {
             const std::string var = makeName(name);
             mk << "# " << name << "\n" << "SCENE_" << var << " := " << sceneFile.string()
-               << "\nTAPS_" << var << " := " << scene.taps << "\nMODEL_" << var << " := " << scene.model << "\n";
+               << "\nTAPS_" << var << " := " << scene.taps << "\nSTEADY_" << var << " := " << steadyState(scene.taps)
+               << "\nMODEL_" << var << " := " << scene.model << "\nOBSERVABLES_" << var << " :=";
+            for (const auto& o : tapsim::readAnalysisSettings(scene.analysis, sceneFile.string()).observables) mk << " " << o;
+            mk << "\n";
             std::ostringstream inputs, ready, entries, rules;
             for (int r = 0; r < scene.runs; ++r) {
                 const std::string hash = tapsim::runName(scene, r),

@@ -171,6 +171,23 @@ TEST_CASE("exponential tail: the maximum-likelihood v0 recovers the scale of exp
     CHECK_FALSE(exponentialTail(v, 10.0, 20).v0.has_value());
 }
 
+TEST_CASE("exponential tail of pooled bins: each bin at its centre, the bins below the tail left out") {
+    // 10 values in [0.25, 0.255) and 30 in [0.30, 0.305), from = 0.25: the
+    // excesses at the bin centres are 0.0025 and 0.0525, so
+    // v0 = (10 x 0.0025 + 30 x 0.0525) / 40 = 0.04, error 0.04 / sqrt(40).
+    std::vector<long long> count(kFreeVolumeBins, 0);
+    count[10] = 1000;  // v in [0.05, 0.055): below the tail
+    count[50] = 10;
+    count[60] = 30;
+    const auto t = exponentialTailOfBins(count, 0.25, 20);
+    CHECK(t.count == 40);
+    CHECK(*t.v0 == doctest::Approx(0.04).epsilon(1e-12));
+    CHECK(*t.error == doctest::Approx(0.04 / std::sqrt(40.0)).epsilon(1e-12));
+    CHECK_FALSE(exponentialTailOfBins(count, 0.25, 41).v0.has_value());  // fewer than minCount
+    // a tail_from inside a bin: that bin is not wholly in the tail
+    CHECK(exponentialTailOfBins(count, 0.2525, 20).count == 30);
+}
+
 TEST_CASE("free-volume histogram: fixed bins, out-of-range values counted apart") {
     FreeVolumeHistogram h;
     for (double v : {-0.01, 0.0, 0.0049, 0.005, 0.1366, 1.999, 2.0, 5.0}) h.add(v);
