@@ -15,7 +15,9 @@ DEBIAN_PACKAGES := cmake g++ make libeigen3-dev libcgal-dev libgsl-dev \
                    nlohmann-json3-dev libsqlite3-dev doctest-dev gnuplot-nox \
                    libmpfr-dev sqlite3 xz-utils slurm-wlm munge
 
-.PHONY: all deps build test bench figures runs analyses clean
+.PHONY: all deps build test test-fast bench figures runs analyses clean
+# A recipe that fails leaves no target behind that looks complete.
+.DELETE_ON_ERROR:
 
 SCALE      ?= paper
 SCENES_DIR ?= data/scenes

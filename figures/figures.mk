@@ -19,8 +19,16 @@ FIGURE_SOURCES := figures/style.gp figures/render.gp figures/figures.mk
 var = $(subst .,_,$(subst -,_,$(1)))
 runs_of = $(RUNS_$(call var,$(1)))
 analysed = $(foreach s,$(1),$(ANALYSED_$(call var,$(s))))
-# A fitted value for gnuplot, NaN where the fit did not converge.
-param = $$($(FIT) param $(1) $(2) 2>/dev/null || echo NaN)
+# param(fit.json, name [--error]): a fitted value for gnuplot; NaN where the
+# fit did not converge or was not made (too few points: no fit.json); any
+# other failure of `fit param` is printed (and gnuplot then fails on the
+# missing value).
+param = $$(if [ -f $(1) ]; then l=$$(mktemp) && { $(FIT) param $(1) $(2) 2> $$l || \
+  { grep -q 'did not converge' $$l && echo NaN || cat $$l >&2; }; }; rm -f $$l; else echo NaN; fi)
+# run_fit(label, log, options): fit (with the cache) writing its messages to
+# `log`; a failure stops make with one line naming the fit and its log. (A fit
+# that does not converge is no failure: its result says so, param gives NaN.)
+run_fit = { $(FIT) $(FIT_CACHE_OPTIONS) $(3) 2> $(2) || { echo "fit      $(1)  FAILED, its log: $(2)" >&2; exit 1; }; }
 # blocks(out, files): the files as gnuplot index blocks, each headed by its name
 # (relative to FIG_WORK, so that the data file does not depend on where it was made).
 blocks = for f in $(2); do echo "\# $${f\#$(FIG_WORK)/}"; cat $$f; printf '\n\n'; done > $(1).tmp && mv $(1).tmp $(1)
@@ -38,15 +46,15 @@ BOOTSTRAP ?= $(BOOTSTRAP_$(SCALE))
 # (t >= 5) and its curve.
 rho_series = $(COLLECT) --table analysis_rho --x tap --y rho --out $(2).runs.tsv $(call runs_of,$(1)) && \
   $(COLLECT) --table analysis_rho --x tap --y rho --mean --out $(2).mean.tsv $(call runs_of,$(1)) && \
-  $(FIT) $(FIT_CACHE_OPTIONS) --model mittag-leffler --in $(2).runs.tsv --x tap --y rho --run run --out $(2).ml.json \
-         --curve $(2).ml.tsv --bootstrap $(BOOTSTRAP) 2>/dev/null
+  $(call run_fit,$(1): the Mittag-Leffler law of rho(t),$(2).ml.log,--model mittag-leffler --in $(2).runs.tsv --x tap --y rho \
+    --run run --out $(2).ml.json --curve $(2).ml.tsv --bootstrap $(BOOTSTRAP))
 
 # The rho(t) series and Mittag-Leffler fit of each scene, shared by the
 # figures that use it: $(SERIES)/<scene>.{runs,mean,ml}.tsv and .ml.json.
 SERIES := $(FIG_WORK)/series
 series = $(foreach s,$(1),$(SERIES)/$(s).ml.json)
 define series_rule
-$(SERIES)/$(1).ml.json: $(call analysed,$(1)) | $(FIGURE_TOOLS)
+$(SERIES)/$(1).ml.json: $(call analysed,$(1)) $(FIGURE_TOOLS)
 	@echo "fit      $(1): the Mittag-Leffler law of rho(t)"
 	@mkdir -p $(SERIES)
 	@$(call rho_series,$(1),$(SERIES)/$(1))
@@ -83,16 +91,16 @@ FIG2_B := 0.1 0.5 1 2 3 5
 FIG2_SCENES := $(foreach x,$(FIG2_A),A-xi$(x)) $(foreach x,$(FIG2_B),B-xi$(x))
 # fit_table(grains, xi list, series dir, out dir): xi, tau, alpha and their errors of the converged fits
 fit_table = { printf 'xi\ttau\ttau_error\talpha\talpha_error\n'; for x in $(2); do j=$(3)/$(1)-xi$$x.ml.json; \
-  t=$$($(FIT) param $$j tau 2>/dev/null) || continue; printf '%s\t%s\t%s\t%s\t%s\n' \
+  t=$(call param,$$j,tau); [ "$$t" != NaN ] || continue; printf '%s\t%s\t%s\t%s\t%s\n' \
   $$(awk "BEGIN{print $$x/100}") $$t $$($(FIT) param $$j tau --error) $$($(FIT) param $$j alpha) \
   $$($(FIT) param $$j alpha --error); done; } > $(4)/$(1).tsv
-$(FIG_OUT)/fig2.png: $(call series,$(FIG2_SCENES)) figures/fig2.gp $(FIGURE_SOURCES) | $(FIGURE_TOOLS)
+$(FIG_OUT)/fig2.png: $(call series,$(FIG2_SCENES)) figures/fig2.gp $(FIGURE_SOURCES) $(FIGURE_TOOLS)
 	@$(call announce,2,tau and alpha against xi^(1/2) for grains A and B)
 	@mkdir -p $(FIG_WORK)/fig2 $(FIG_OUT)
 	@$(call fit_table,A,$(FIG2_A),$(SERIES),$(FIG_WORK)/fig2) && $(call fit_table,B,$(FIG2_B),$(SERIES),$(FIG_WORK)/fig2)
-	@for g in A B; do $(FIT) $(FIT_CACHE_OPTIONS) --model power --in $(FIG_WORK)/fig2/$$g.tsv --x xi --y tau --sigma tau_error \
-	   --out $(FIG_WORK)/fig2/$$g.power.json --curve $(FIG_WORK)/fig2/$$g.power.tsv 2>/dev/null \
-	   || printf 'xi\ttau\n' > $(FIG_WORK)/fig2/$$g.power.tsv; done
+	@for g in A B; do w=$(FIG_WORK)/fig2/$$g; rm -f $$w.power.json; if [ $$(wc -l < $$w.tsv) -gt 1 ]; then \
+	   $(call run_fit,grains $$g: the power law of tau(xi),$$w.power.log,--model power --in $$w.tsv --x xi --y tau --sigma tau_error \
+	     --out $$w.power.json --curve $$w.power.tsv); else printf 'xi\ttau\n' > $$w.power.tsv; fi; done
 	@$(call blocks,$(FIG_OUT)/fig2.tsv,$(foreach f,A B A.power B.power,$(FIG_WORK)/fig2/$(f).tsv))
 	@gnuplot -e "data='$(FIG_OUT)/fig2.tsv'; out='$(FIG_OUT)/fig2'; \
 	   gA=$(call param,$(FIG_WORK)/fig2/A.power.json,gamma); gB=$(call param,$(FIG_WORK)/fig2/B.power.json,gamma)" \
@@ -105,11 +113,11 @@ FIG3_SCENES := A-xi0.5 A-xi3
 # tau and alpha of the Mittag-Leffler fit (an empty curve where that failed)
 mobility_series = $(COLLECT) --table analysis_mobility --x tap --y mobility --out $(2).mu.runs.tsv $(call runs_of,$(1)) && \
   $(COLLECT) --table analysis_mobility --x tap --y mobility --mean --out $(2).mu.mean.tsv $(call runs_of,$(1)) && \
-  { tau=$$($(FIT) param $(2).ml.json tau 2>/dev/null) && alpha=$$($(FIT) param $(2).ml.json alpha 2>/dev/null) && \
-    $(FIT) $(FIT_CACHE_OPTIONS) --model mobility --tau $$tau --alpha $$alpha --in $(2).mu.runs.tsv --x tap --y mobility --run run \
-      --out $(2).mu.json --curve $(2).mu.fit.tsv --bootstrap $(BOOTSTRAP) 2>/dev/null || \
-    printf 'tap\tmobility\n' > $(2).mu.fit.tsv; }
-$(FIG_OUT)/fig3.png: $(call series,$(FIG3_SCENES)) figures/fig3.gp $(FIGURE_SOURCES) | $(FIGURE_TOOLS)
+  { tau=$(call param,$(2).ml.json,tau); alpha=$(call param,$(2).ml.json,alpha); rm -f $(2).mu.json; \
+    if [ "$$tau" = NaN ] || [ "$$alpha" = NaN ]; then printf 'tap\tmobility\n' > $(2).mu.fit.tsv; else \
+    $(call run_fit,$(1): the mobility law (Eq. 13),$(2).mu.log,--model mobility --tau $$tau --alpha $$alpha --in $(2).mu.runs.tsv \
+      --x tap --y mobility --run run --out $(2).mu.json --curve $(2).mu.fit.tsv --bootstrap $(BOOTSTRAP)); fi; }
+$(FIG_OUT)/fig3.png: $(call series,$(FIG3_SCENES)) figures/fig3.gp $(FIGURE_SOURCES) $(FIGURE_TOOLS)
 	@$(call announce,3,mobility and packing fraction of grains A at 0.5 % and 3 %)
 	@mkdir -p $(FIG_WORK)/fig3 $(FIG_OUT)
 	@$(foreach s,$(FIG3_SCENES),$(call mobility_series,$(s),$(SERIES)/$(s)) && ) true
@@ -118,7 +126,7 @@ $(FIG_OUT)/fig3.png: $(call series,$(FIG3_SCENES)) figures/fig3.gp $(FIGURE_SOUR
 
 # ---- Figures 4 and 5 --------------------------------------------------------
 FIG4_CUTOFFS := 1.02 1.04 1.06
-$(FIG_OUT)/fig4.png: $(call analysed,A-xi3) figures/fig4.gp $(FIGURE_SOURCES) | $(FIGURE_TOOLS)
+$(FIG_OUT)/fig4.png: $(call analysed,A-xi3) figures/fig4.gp $(FIGURE_SOURCES) $(FIGURE_TOOLS)
 	@$(call announce,4,mean coordination number of grains A at 3 % for three contact cut-offs)
 	@mkdir -p $(FIG_WORK)/fig4 $(FIG_OUT)
 	@for c in $(FIG4_CUTOFFS); do $(COLLECT) --table analysis_contacts --x tap --y mean_coordination \
@@ -126,7 +134,7 @@ $(FIG_OUT)/fig4.png: $(call analysed,A-xi3) figures/fig4.gp $(FIGURE_SOURCES) | 
 	@$(call blocks,$(FIG_OUT)/fig4.tsv,$(foreach c,$(FIG4_CUTOFFS),$(FIG_WORK)/fig4/$(c).tsv))
 	@gnuplot -e "data='$(FIG_OUT)/fig4.tsv'; out='$(FIG_OUT)/fig4'; labels='$(FIG4_CUTOFFS)'" figures/fig4.gp
 
-$(FIG_OUT)/fig5.png: $(call analysed,A-xi3) figures/fig5.gp $(FIGURE_SOURCES) | $(FIGURE_TOOLS)
+$(FIG_OUT)/fig5.png: $(call analysed,A-xi3) figures/fig5.gp $(FIGURE_SOURCES) $(FIGURE_TOOLS)
 	@$(call announce,5,connectivity numbers of grains A at 3 %; d_c = 1.04 d)
 	@mkdir -p $(FIG_OUT)
 	@$(COLLECT) --table analysis_contacts --x tap --y n1,n2,n3,n4,n5,n6 --where cutoff=1.04 --mean \
@@ -136,7 +144,7 @@ $(FIG_OUT)/fig5.png: $(call analysed,A-xi3) figures/fig5.gp $(FIGURE_SOURCES) | 
 
 # ---- Figure 6 ---------------------------------------------------------------
 FIG6_TAPS := 48 58 68 78
-$(FIG_OUT)/fig6.png: $(call analysed,A-xi0.1) figures/fig6.gp $(FIGURE_SOURCES) | $(FIGURE_TOOLS)
+$(FIG_OUT)/fig6.png: $(call analysed,A-xi0.1) figures/fig6.gp $(FIGURE_SOURCES) $(FIGURE_TOOLS)
 	@$(call announce,6,one arch of grains A at 0.1 % followed through taps $(FIG6_TAPS))
 	@mkdir -p $(FIG_OUT)
 	@$(BIN)/archtrack --taps $(shell echo $(FIG6_TAPS) | tr ' ' ,) --out $(FIG_OUT)/fig6.tsv $(firstword $(call runs_of,A-xi0.1))
@@ -154,7 +162,7 @@ pore_histogram = $(COLLECT) --table analysis_pore_histogram --x v_lo --y count -
 # histograms of those runs and taps pooled (collect tail --help).
 pooled_v0 = $(COLLECT) tail --taps $(2) --out $(3) $(1)
 FIG7_A := 1 2 3 5
-$(FIG_OUT)/fig7.png: $(call analysed,$(foreach x,$(FIG7_A),A-xi$(x))) figures/fig7.gp $(FIGURE_SOURCES) | $(FIGURE_TOOLS)
+$(FIG_OUT)/fig7.png: $(call analysed,$(foreach x,$(FIG7_A),A-xi$(x))) figures/fig7.gp $(FIGURE_SOURCES) $(FIGURE_TOOLS)
 	@$(call announce,7,steady-state P(v) of grains A at $(FIG7_A) %; inset v0_pore)
 	@mkdir -p $(FIG_WORK)/fig7 $(FIG_OUT)
 	@$(foreach x,$(FIG7_A),$(call pore_histogram,$(call runs_of,A-xi$(x)),$(call steady,A-xi$(x)),$(FIG_WORK)/fig7/$(x).tsv) && ) true
@@ -167,7 +175,7 @@ $(foreach x,$(FIG7_A),$(eval ARCHIVE_HISTOGRAMS_A_xi$(x) += $(call steady,A-xi$(
 
 FIG8_TAPS := 5 10 20 30 40 100
 fig8_taps = $(foreach t,$(FIG8_TAPS),$(if $(shell [ $(t) -le $(TAPS_A_xi3) ] && echo y),$(t)))
-$(FIG_OUT)/fig8.png: $(call analysed,A-xi3) figures/fig8.gp $(FIGURE_SOURCES) | $(FIGURE_TOOLS)
+$(FIG_OUT)/fig8.png: $(call analysed,A-xi3) figures/fig8.gp $(FIGURE_SOURCES) $(FIGURE_TOOLS)
 	@$(call announce,8,P(v) of grains A at 3 % at taps $(fig8_taps); inset v0_pore(t))
 	@mkdir -p $(FIG_WORK)/fig8 $(FIG_OUT)
 	@$(foreach t,$(fig8_taps),$(call pore_histogram,$(call runs_of,A-xi3),$(t),$(FIG_WORK)/fig8/$(t).tsv) && ) true
@@ -186,7 +194,7 @@ MEMORY := $(FIG_WORK)/memory
 states = awk -F'\t' 'FNR == 1 { next } NR == FNR { if ($$1 == 30) a1 = $$2; next } \
   !done && $$2 >= a1 && a1 != "" { a2 = $$1; r2 = $$2; done = 1 } \
   END { printf "state\ttap\trho\nA1\t30\t%s\nA2\t%s\t%s\n", a1, done ? a2 : "NaN", done ? r2 : "NaN" }' $(1) $(2) > $(3)
-$(MEMORY)/states.stamp: $(call analysed,A-switch-3-to-0.5 A-switch-0.5-to-3 A-xi3 A-xi0.5) $(FIGURE_SOURCES) | $(FIGURE_TOOLS)
+$(MEMORY)/states.stamp: $(call analysed,A-switch-3-to-0.5 A-switch-0.5-to-3 A-xi3 A-xi0.5) $(FIGURE_SOURCES) $(FIGURE_TOOLS)
 	@mkdir -p $(MEMORY)
 	@$(foreach s,A-switch-3-to-0.5 A-switch-0.5-to-3 A-xi3 A-xi0.5,$(COLLECT) --table analysis_rho --x tap --y rho --mean \
 	   --out $(MEMORY)/$(s).tsv $(call runs_of,$(s)) && ) true
@@ -231,16 +239,16 @@ ERR_RUNS = $(words $(call runs_of,$(ERR_SCENE)))
 ERR_SUBSETS = $(foreach n,1 2 4 8 16 32 64 80,$(if $(shell [ $(n) -le $(ERR_RUNS) ] && echo y),$(n)))
 # One line per subset of the first n runs (each its own target, so that -j
 # fits them side by side): runs, their CPU seconds, tau and rho_inf with errors.
-$(ERRORS)/first-%.tsv: $(call analysed,$(ERR_SCENE)) | $(FIGURE_TOOLS)
+$(ERRORS)/first-%.tsv: $(call analysed,$(ERR_SCENE)) $(FIGURE_TOOLS)
 	@mkdir -p $(ERRORS)
 	@sub="$(wordlist 1,$*,$(call runs_of,$(ERR_SCENE)))"; \
 	 $(COLLECT) --table analysis_rho --x tap --y rho --out $(ERRORS)/first-$*.rho.tsv $$sub && \
 	 $(COLLECT) --table timings --x tap --y cpu_seconds --out $(ERRORS)/first-$*.cpu.tsv $$sub && \
-	 { $(FIT) $(FIT_CACHE_OPTIONS) --model mittag-leffler --in $(ERRORS)/first-$*.rho.tsv --x tap --y rho --run run --bootstrap 0 \
-	          --out $(ERRORS)/first-$*.json 2>/dev/null || true; } && \
+	 $(call run_fit,$(ERR_SCENE) first $* runs: the Mittag-Leffler law,$(ERRORS)/first-$*.log,--model mittag-leffler \
+	   --in $(ERRORS)/first-$*.rho.tsv --x tap --y rho --run run --bootstrap 0 --out $(ERRORS)/first-$*.json) && \
 	 printf '%s\t%s\t%s\t%s\t%s\t%s\n' $* $$(awk 'NR > 1 { s += $$3 } END { print s }' $(ERRORS)/first-$*.cpu.tsv) \
-	   $(call param,$(ERRORS)/first-$*.json,tau) $$($(FIT) param $(ERRORS)/first-$*.json tau --error 2>/dev/null || echo NaN) \
-	   $(call param,$(ERRORS)/first-$*.json,rho_inf) $$($(FIT) param $(ERRORS)/first-$*.json rho_inf --error 2>/dev/null || echo NaN) \
+	   $(call param,$(ERRORS)/first-$*.json,tau) $(call param,$(ERRORS)/first-$*.json,tau --error) \
+	   $(call param,$(ERRORS)/first-$*.json,rho_inf) $(call param,$(ERRORS)/first-$*.json,rho_inf --error) \
 	   > $@.tmp && mv $@.tmp $@
 $(ERRORS)/runs.tsv: $(foreach n,$(ERR_SUBSETS),$(ERRORS)/first-$(n).tsv)
 	@echo "errors   tau and rho_inf of $(ERR_SCENE) against the number of runs and their CPU time"
@@ -256,7 +264,7 @@ ETR_SCENES := A-xi3-Etr-low A-xi3 A-xi3-Etr-high
 ETR_TAPS = $(TAPS_A_xi3_Etr_low)
 ETR_RUNS = $(words $(call runs_of,A-xi3-Etr-low))
 etr_runs = $(wordlist 1,$(ETR_RUNS),$(call runs_of,$(1)))
-$(ERRORS)/thresholds.tsv: $(call analysed,$(ETR_SCENES)) | $(FIGURE_TOOLS)
+$(ERRORS)/thresholds.tsv: $(call analysed,$(ETR_SCENES)) $(FIGURE_TOOLS)
 	@echo "errors   rho and cost per tap against the stopping thresholds"
 	@mkdir -p $(ERRORS)
 	@printf 'E_tr factor\truns\trho at tap %s\tsem\tCPU ms per tap\tevents per tap\n' $(ETR_TAPS) > $@.tmp
@@ -275,7 +283,7 @@ REPORT_SCENES := $(sort $(FIG1_SCENES) $(FIG2_SCENES) $(FIG3_SCENES))
 .PHONY: report
 report: $(REPORT)
 $(REPORT): $(FIGURES) $(ERRORS)/runs.tsv $(FIG_OUT)/errors.png $(ERRORS)/thresholds.tsv $(FIG_OUT)/stopping.tsv \
-           paper/choices.md | $(BIN)/report
+           paper/choices.md $(BIN)/report
 	@echo "report: $@"
 	@mkdir -p $(dir $@)
 	@$(BIN)/report --scale $(SCALE) --out $@ --figures $(FIG_OUT) --fits $(SERIES) \

@@ -38,7 +38,7 @@ stopping_v0 = $(if $(filter pores,$(OBSERVABLES_$(call var,$(1)))),$(call pooled
   steady,$(1)),$(STOPPING)/$(1)/v0.tsv),printf 'xi\tv0_pore\tv0_pore_error\ttail triangles\nNaN\tNaN\tNaN\t0\n' > $(STOPPING)/$(1)/v0.tsv)
 
 define stopping_row
-$(STOPPING)/$(1).tsv: $(call analysed,$(1)) | $(FIGURE_TOOLS)
+$(STOPPING)/$(1).tsv: $(call analysed,$(1)) $(FIGURE_TOOLS)
 	@mkdir -p $(STOPPING)/$(1)
 	@$(foreach t,10 50 $(TAPS_$(call var,$(1))),$(call rho_at,$(1),$(t),$(STOPPING)/$(1)/rho-$(t).tsv) && ) \
 	 $(COLLECT) --table taps --x xi --y $(PATHS_$(MODEL_$(call var,$(1)))) --where tap=1:$(TAPS_$(call var,$(1))) \
@@ -65,7 +65,7 @@ STOPPING_TITLE = What the stopping rules did: rho at taps 10, 50 and the last (m
 .PHONY: check-table
 check-table: $(CONVERGENCE_PAGE)
 	@echo "$(CHECK_SET): $(words $(STOPPING_SCENES)) scenes of $(SCENES_DIR) at SCALE=$(SCALE): $(CONVERGENCE_PAGE)"
-$(CONVERGENCE_PAGE): $(FIG_OUT)/stopping.tsv $(call series,$(STOPPING_SCENES)) | $(BIN)/report
+$(CONVERGENCE_PAGE): $(FIG_OUT)/stopping.tsv $(call series,$(STOPPING_SCENES)) $(BIN)/report
 	@$(BIN)/report --scale $(SCALE) --out $@ --fits $(SERIES) \
 	   --title "$(CHECK_TITLE_$(CHECK_SET))" \
 	   --tsv "$(STOPPING_TITLE)=$<" $(foreach s,$(STOPPING_SCENES),--scene $(s) $(call runs_of,$(s)))

@@ -3,16 +3,20 @@
 # timestamps (a fresh clone) rerun nothing; one changed value in one scene
 # reruns that scene's runs only; a changed analysis setting reanalyses without
 # simulating; rebuilt binaries rerun nothing; every simulation goes through LAUNCH.
+# It runs its own copy of the binaries (BIN), so that "rebuilding" them (new
+# timestamps) does not touch the build the other tests run at the same time:
+# a newer collect or fit redraws their figures.
 set -euo pipefail
 repo=$1 build=$2
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 cp -r "$repo/tests/data/dag-scenes" "$work/scenes"
+cp -a "$build/bin" "$work/bin"
 printf '#!/bin/sh\necho launched >> %s/launch.log\nexec "$@"\n' "$work" > "$work/launch.sh"
 chmod +x "$work/launch.sh"
 step() {  # step NAME EXPECTED_RUNS EXPECTED_ANALYSES
   : > "$work/launch.log"
-  make -s -C "$repo" analyses SCALE=smoke BUILD="$build" SCENES_DIR="$work/scenes" RUNS_DIR="$work/runs" \
+  make -s -C "$repo" analyses SCALE=smoke BUILD="$build" BIN="$work/bin" SCENES_DIR="$work/scenes" RUNS_DIR="$work/runs" \
        PLAN_DIR="$work/plan" LAUNCH="$work/launch.sh" > "$work/out.log" 2>&1 || { cat "$work/out.log"; exit 1; }
   local runs analyses launched
   runs=$(grep -c '^run ' "$work/out.log" || true)
@@ -30,5 +34,5 @@ sed -i 's/"seed": 1,/"seed": 11,/' "$work/scenes/small-a.json"
 step "one value of one scene" 2 2
 sed -i 's/"observables": \[/"contacts": {"cutoffs": [1.03]}, "observables": [/' "$work/scenes/small-b.json"
 step "an analysis setting" 0 1
-touch "$build"/bin/*
+touch "$work"/bin/*
 step "rebuilt binaries" 0 0
