@@ -37,6 +37,17 @@ public:
         }
     }
 
+    // The generator with its raw xoshiro256** state (not all zero), for the
+    // known-answer tests against the reference implementation.
+    static RandomStream fromState(std::uint64_t s0, std::uint64_t s1, std::uint64_t s2, std::uint64_t s3) {
+        RandomStream r;
+        r.s_[0] = s0;
+        r.s_[1] = s1;
+        r.s_[2] = s2;
+        r.s_[3] = s3;
+        return r;
+    }
+
     std::uint64_t next() {
         const std::uint64_t result = rotl(s_[1] * 5, 7) * 9;
         const std::uint64_t t = s_[1] << 17;
@@ -55,10 +66,11 @@ public:
     double uniform(double lo, double hi) { return lo + (hi - lo) * uniform(); }
 
 private:
+    RandomStream() = default;
     static constexpr std::uint64_t rotl(std::uint64_t x, int k) {
         return (x << k) | (x >> (64 - k));
     }
-    std::uint64_t s_[4];
+    std::uint64_t s_[4] = {};
 };
 
 // The seed of run `runIndex` of a scene with base seed `baseSeed`.

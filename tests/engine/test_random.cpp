@@ -2,12 +2,36 @@
 #include <doctest/doctest.h>
 
 #include <cmath>
+#include <cstdint>
 #include <initializer_list>
 #include <vector>
 
 #include "Random.h"
 
 using namespace tapsim;
+
+TEST_CASE("known answers: SplitMix64 and xoshiro256** give the reference implementations' outputs") {
+    // SplitMix64 (Vigna, prng.di.unimi.it/splitmix64.c): the generator with
+    // state x returns splitMix64(x) and advances x by 0x9E3779B97F4A7C15. The
+    // published first outputs for the seed 1234567 (also Rosetta Code,
+    // "Pseudo-random numbers/Splitmix64") and for the seed 0:
+    const std::uint64_t golden = 0x9E3779B97F4A7C15ull;
+    const std::uint64_t from1234567[] = {6457827717110365317ull, 3203168211198807973ull, 9817491932198370423ull,
+                                         4593380528125082431ull, 16408922859458223821ull};
+    for (std::uint64_t k = 0; k < 5; ++k) CHECK(splitMix64(1234567 + k * golden) == from1234567[k]);
+    const std::uint64_t from0[] = {0xE220A8397B1DCDAFull, 0x6E789E6AA1B965F4ull, 0x06C45D188009454Full};
+    for (std::uint64_t k = 0; k < 3; ++k) CHECK(splitMix64(k * golden) == from0[k]);
+    // xoshiro256** 1.0 (Blackman & Vigna 2018, prng.di.unimi.it/xoshiro256starstar.c)
+    // from the state {1, 2, 3, 4}: the reference outputs.
+    auto r = RandomStream::fromState(1, 2, 3, 4);
+    const std::uint64_t reference[] = {11520ull, 0ull, 1509978240ull, 1215971899390074240ull,
+                                       1216172134540287360ull, 607988272756665600ull, 16172922978634559625ull,
+                                       8476171486693032832ull, 10595114339597558777ull, 2904607092377533576ull};
+    for (std::uint64_t want : reference) CHECK(r.next() == want);
+    // uniform() is the top 53 bits over 2^53: 11520 >> 11 = 5
+    auto u = RandomStream::fromState(1, 2, 3, 4);
+    CHECK(u.uniform() == 5 * 0x1.0p-53);
+}
 
 TEST_CASE("a stream is a pure function of (seed, purpose, index)") {
     RandomStream a(7, StreamPurpose::Kick, 12), b(7, StreamPurpose::Kick, 12);
