@@ -1,4 +1,4 @@
-// A scene: one simulation set (MODEL.md), read from a JSON file whose keys
+// A scene: one simulation set (paper/model.md), read from a JSON file whose keys
 // and units are documented in data/README.md. Everything that determines the
 // results of a run is here; a run adds only its index.
 #pragma once

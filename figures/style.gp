@@ -14,6 +14,6 @@ set key box opaque samplen 3 spacing 1.1
 set grid lc rgb '#dddddd'
 set tics nomirror
 set border 3
-# Lattice values of the Delaunay free volume (MODEL.md): hexagonal and square cells.
+# Lattice values of the Delaunay free volume (paper/model.md): hexagonal and square cells.
 v_hex = sqrt(3.0) / pi - 0.5
 v_square = 2.0 / pi - 0.5

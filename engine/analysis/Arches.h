@@ -1,4 +1,4 @@
-// Arches (bridges) in a static packing of disks under gravity (MODEL.md,
+// Arches (bridges) in a static packing of disks under gravity (paper/model.md,
 // "Arches"; after Pugnaloni & Barker, Physica A 337, 428 (2004)).
 //
 // Support rule (ours; the study leaves it open). A contact of disk i is a

@@ -1,4 +1,4 @@
-// Pairs of nearby disks and the contact statistics (MODEL.md, "Contacts").
+// Pairs of nearby disks and the contact statistics (paper/model.md, "Contacts").
 //
 // Two disks are in contact when their centre distance is below the cutoff
 // d_c (a multiple of d, in [1, 1.15]). For the bulk disks (centres in the

@@ -1,4 +1,4 @@
-// Delaunay free volumes (MODEL.md, "Delaunay free volume").
+// Delaunay free volumes (paper/model.md, "Delaunay free volume").
 //
 // The pore of a Delaunay triangle is the part of it that its three disks do
 // not cover. The three sectors of the disks at its corners have angles that

@@ -1,4 +1,4 @@
-// Mobility (MODEL.md, Eq. 10): mu(t) = -(1/N) sum_i [y_i(t+1) - y_i(t)] / d,
+// Mobility (paper/model.md, "Mobility"; Eq. 10): mu(t) = -(1/N) sum_i [y_i(t+1) - y_i(t)] / d,
 // in disk diameters per tap, for one run (the average over runs is taken
 // downstream). The sum over all disks is N times the change of the mean
 // centre height, so mu(t) = -(com(t+1) - com(t)) / d with com the run file's

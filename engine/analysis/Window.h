@@ -1,5 +1,5 @@
-// The bulk window and the packing fraction inside it (MODEL.md, "Measured
-// quantities": rho(t)).
+// The bulk window and the packing fraction inside it (paper/model.md, "Bulk
+// window and packing fraction").
 //
 // Geometry: floor at y = 0, side walls at x = 0 and x = width, open top;
 // lengths in L. The window is the rectangle
