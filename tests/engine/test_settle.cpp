@@ -66,7 +66,10 @@ void settleAndTap(const std::string& name, const Scene& s, bool mayRunOutOfBudge
     for (int tap : {-1, 0}) {
         const SettleStats st = tap < 0 ? settleFromInsertion(ds, s, seed) : applyTap(ds, s, seed, tap);
         report(name + (tap < 0 ? " (from rest)" : " (tap)"), st, s.N);
-        CHECK(st.events <= s.stopping.eventBudget);
+        // every event is of one kind, and a settling that came to rest did so
+        // before its budget ran out
+        CHECK(st.collisions() + st.shellExits + st.stalePredictions <= st.events);
+        if (st.atRest) CHECK(st.events < s.stopping.eventBudget);
         CHECK(st.maxOverlap <= 1e-9 * s.d);
         if (!mayRunOutOfBudget) REQUIRE(st.atRest);
         if (!st.atRest) {
