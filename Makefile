@@ -65,6 +65,10 @@ build: deps
 test: build
 	@ctest --test-dir $(BUILD) --output-on-failure -j $(JOBS)
 
+# The fast tier (CTest label `fast`, tests/CMakeLists.txt): under 30 s.
+test-fast: build
+	@ctest --test-dir $(BUILD) -L fast --output-on-failure -j $(JOBS)
+
 # bench: this engine beside the previous model version's (built once from its
 # commit), interleaved, about a minute (BENCH_LONG=1: 10 rounds); then the
 # scaling in N. bench-lammps: the tap cycle in LAMMPS beside ours (about 15 min).

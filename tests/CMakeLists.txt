@@ -4,17 +4,27 @@ find_package(doctest REQUIRED)
 add_library(tapsim_doctest_main STATIC doctest_main.cpp)
 target_link_libraries(tapsim_doctest_main PUBLIC doctest::doctest)
 
-# tapsim_add_test(NAME source... LIBS lib...): one doctest executable, one CTest test.
+# Tiers (CTest labels): `fast` (kernels, rules, fits, analysis on small
+# inputs: `make test-fast`, under 30 s), `validation` (physics statements with
+# their literature source), `regression` (one test per fixed defect); every
+# test, labelled or not, is in the full suite (`make test`).
+#
+# tapsim_add_test(NAME source... LIBS lib... [LABELS label...] [ARGS arg...]):
+# one doctest executable, one CTest test (run with ARGS).
 function(tapsim_add_test name)
-  cmake_parse_arguments(T "" "" "LIBS" ${ARGN})
+  cmake_parse_arguments(T "" "" "LIBS;LABELS;ARGS" ${ARGN})
   add_executable(${name} ${T_UNPARSED_ARGUMENTS})
   target_link_libraries(${name} PRIVATE tapsim_doctest_main ${T_LIBS})
-  add_test(NAME ${name} COMMAND ${name})
+  add_test(NAME ${name} COMMAND ${name} ${T_ARGS})
+  if(T_LABELS)
+    set_tests_properties(${name} PROPERTIES LABELS "${T_LABELS}")
+  endif()
 endfunction()
 
 add_subdirectory(engine)
 add_subdirectory(fit)
 add_subdirectory(analysis)
+add_subdirectory(validation)
 
 # Benchmarks print figures; they are not tests (`make bench` runs them).
 add_executable(engine_bench bench/engine_bench.cpp)

@@ -1,13 +1,13 @@
-# Tests of the analysis library and the analyse stage (tiers: unit tests on
-# exact geometry in a fraction of a second; integration tests on a settled
-# 1000-disk packing and on run files in about a second).
-tapsim_add_test(analysis_geometry test_geometry.cpp LIBS tapsim_analysis)
-tapsim_add_test(analysis_arches test_arches.cpp LIBS tapsim_analysis)
+# Tests of the analysis library and the analyse stage, all in the fast tier:
+# unit tests on exact geometry; integration tests on a settled 1000-disk
+# packing and on run files in about a second.
+tapsim_add_test(analysis_geometry test_geometry.cpp LIBS tapsim_analysis LABELS fast)
+tapsim_add_test(analysis_arches test_arches.cpp LIBS tapsim_analysis LABELS fast)
 
 # Benchmark (not a test): every observable of one settled 1000-disk packing.
 add_executable(analysis_bench analysis_bench.cpp)
 target_link_libraries(analysis_bench PRIVATE tapsim_analysis tapsim_cli)
-tapsim_add_test(analysis_packing test_packing.cpp LIBS tapsim_analysis)
-tapsim_add_test(analysis_stage test_stage.cpp LIBS tapsim_analysis tapsim_cli)
+tapsim_add_test(analysis_packing test_packing.cpp LIBS tapsim_analysis LABELS fast)
+tapsim_add_test(analysis_stage test_stage.cpp LIBS tapsim_analysis tapsim_cli LABELS fast)
 target_compile_definitions(analysis_stage PRIVATE TAPSIM_BIN="${CMAKE_BINARY_DIR}/bin")
 add_dependencies(analysis_stage analyse)

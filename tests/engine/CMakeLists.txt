@@ -1,4 +1,9 @@
-foreach(t collision dynamics event_tree random settle stopping)
+# Kernels and rules on hand-made inputs (the fast tier).
+foreach(t collision dynamics event_tree random)
+  tapsim_add_test(engine_${t} test_${t}.cpp LIBS tapsim_engine LABELS fast)
+endforeach()
+# Whole settlings and taps of up to 1000 disks (minutes: the full suite).
+foreach(t settle stopping)
   tapsim_add_test(engine_${t} test_${t}.cpp LIBS tapsim_engine)
 endforeach()
 
@@ -17,4 +22,5 @@ target_compile_definitions(engine_bad_input PRIVATE TAPSIM_TEST_DATA="${CMAKE_CU
 add_test(NAME engine_bad_input_stages
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/bad_input_stages.sh ${CMAKE_BINARY_DIR}/bin
                  ${CMAKE_CURRENT_SOURCE_DIR}/../data/golden_scene.json)
-set_tests_properties(engine_bad_input engine_bad_input_stages PROPERTIES LABELS regression)
+set_tests_properties(engine_bad_input_stages PROPERTIES LABELS regression)
+set_tests_properties(engine_bad_input PROPERTIES LABELS "regression;fast")

@@ -1,9 +1,12 @@
-# Tests of the fit library (tiers: unit tests of the special functions and of
-# the fits on synthetic data; all run in seconds).
-tapsim_add_test(fit_mittag_leffler test_mittag_leffler.cpp LIBS tapsim_fit)
+# Tests of the fit library: unit tests of the special functions and of the
+# fits on synthetic data, in seconds (the fast tier).
+tapsim_add_test(fit_mittag_leffler test_mittag_leffler.cpp LIBS tapsim_fit LABELS fast)
 target_compile_definitions(fit_mittag_leffler PRIVATE
   TAPSIM_MLF_REFERENCE="${PROJECT_SOURCE_DIR}/fit/reference/mlf_reference.tsv")
-tapsim_add_test(fit_laws test_laws.cpp LIBS tapsim_fit)
+# Its three slowest cases (4-7 s each: many refits) run in the full suite only.
+set(fit_laws_slow "degenerate data*,*pull distribution*,*noiseless exponential*")
+tapsim_add_test(fit_laws test_laws.cpp LIBS tapsim_fit LABELS fast ARGS "--test-case-exclude=${fit_laws_slow}")
+add_test(NAME fit_laws_slow COMMAND fit_laws "--test-case=${fit_laws_slow}")
 
 # Work-precision benchmark (prints numbers, never fails on time; not a test).
 add_executable(fit_bench fit_bench.cpp)
