@@ -4,7 +4,7 @@
 # Inset: the tail constant v0_pore of P(v) ~ exp(-v/v0_pore) against xi^(1/2).
 # Blocks 0-3: histograms (v_lo count count_sem rows); block 4: xi v0 sem rows.
 load 'figures/style.gp'
-bin = 0.005
+# bin: the bin width of the pore histograms (the make rule gives it: FREE_VOLUME_BIN_WIDTH)
 do for [i=0:3] { stats data index i using 2 nooutput; eval sprintf("m%d = STATS_max", i) }
 peak(i) = i == 0 ? m0 : i == 1 ? m1 : i == 2 ? m2 : m3
 plotting = "set multiplot; set origin 0,0; set size 1,1; set xrange [0:0.6]; set yrange [0:1.15]; \

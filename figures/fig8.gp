@@ -2,7 +2,7 @@
 # normalized by the maximum), arrows at the lattice values; inset v0_pore(t).
 # Blocks 0 .. n-1: histograms; block n: tap v0 v0_sem rows.
 load 'figures/style.gp'
-bin = 0.005
+# bin: the bin width of the pore histograms (the make rule gives it: FREE_VOLUME_BIN_WIDTH)
 n = words(labels)
 array peak[n]
 do for [i=0:n-1] { stats data index i using 2 nooutput; peak[i+1] = STATS_max }

@@ -170,7 +170,7 @@ $(FIG_OUT)/fig7.png: $(call analysed,$(foreach x,$(FIG7_A),A-xi$(x))) figures/fi
 	 { head -n 1 $(FIG_WORK)/fig7/$(firstword $(FIG7_A)).v0.tsv; for x in $(FIG7_A); do tail -n +2 $(FIG_WORK)/fig7/$$x.v0.tsv; done; } \
 	   > $(FIG_WORK)/fig7/v0.tsv.tmp && mv $(FIG_WORK)/fig7/v0.tsv.tmp $(FIG_WORK)/fig7/v0.tsv
 	@$(call blocks,$(FIG_OUT)/fig7.tsv,$(foreach x,$(FIG7_A),$(FIG_WORK)/fig7/$(x).tsv) $(FIG_WORK)/fig7/v0.tsv)
-	@gnuplot -e "data='$(FIG_OUT)/fig7.tsv'; out='$(FIG_OUT)/fig7'; labels='$(FIG7_A)'" figures/fig7.gp
+	@gnuplot -e "data='$(FIG_OUT)/fig7.tsv'; out='$(FIG_OUT)/fig7'; labels='$(FIG7_A)'; bin=$(FREE_VOLUME_BIN_WIDTH)" figures/fig7.gp
 $(foreach x,$(FIG7_A),$(eval ARCHIVE_HISTOGRAMS_A_xi$(x) += $(call steady,A-xi$(x))))
 
 FIG8_TAPS := 5 10 20 30 40 100
@@ -181,51 +181,54 @@ $(FIG_OUT)/fig8.png: $(call analysed,A-xi3) figures/fig8.gp $(FIGURE_SOURCES) $(
 	@$(foreach t,$(fig8_taps),$(call pore_histogram,$(call runs_of,A-xi3),$(t),$(FIG_WORK)/fig8/$(t).tsv) && ) true
 	@$(COLLECT) tail --taps 0:$(TAPS_A_xi3) --every 5 --out $(FIG_WORK)/fig8/v0.tsv $(call runs_of,A-xi3)
 	@$(call blocks,$(FIG_OUT)/fig8.tsv,$(foreach t,$(fig8_taps),$(FIG_WORK)/fig8/$(t).tsv) $(FIG_WORK)/fig8/v0.tsv)
-	@gnuplot -e "data='$(FIG_OUT)/fig8.tsv'; out='$(FIG_OUT)/fig8'; labels='$(fig8_taps)'" figures/fig8.gp
+	@gnuplot -e "data='$(FIG_OUT)/fig8.tsv'; out='$(FIG_OUT)/fig8'; labels='$(fig8_taps)'; bin=$(FREE_VOLUME_BIN_WIDTH)" figures/fig8.gp
 # Every tap up to 100 (the curves, and Fig. 11's A2, found there) and every
 # 5th (the inset).
 ARCHIVE_HISTOGRAMS_A_xi3 += 0:100 0:$(TAPS_A_xi3):5
 
 # ---- Figures 9, 10, 11: the memory effect -----------------------------------
-# For each switch the equal-density states: A1, the switched runs at t_w = 30;
-# A2, the constant-xi_2 runs at the first tap whose mean rho reaches rho(A1).
+# For each switch the equal-density states (collect states): A1, the switched
+# runs at their switch t_w (plan: SWITCH_VAR, from the scene's intensity
+# schedule); A2, the constant-xi_2 runs at the first tap whose mean rho
+# reaches rho(A1).
 MEMORY := $(FIG_WORK)/memory
-# states(switched mean, constant mean, out): "state tap rho" lines for A1 and A2
-states = awk -F'\t' 'FNR == 1 { next } NR == FNR { if ($$1 == 30) a1 = $$2; next } \
-  !done && $$2 >= a1 && a1 != "" { a2 = $$1; r2 = $$2; done = 1 } \
-  END { printf "state\ttap\trho\nA1\t30\t%s\nA2\t%s\t%s\n", a1, done ? a2 : "NaN", done ? r2 : "NaN" }' $(1) $(2) > $(3)
+TW_A := $(SWITCH_A_switch_3_to_0_5)
+TW_B := $(SWITCH_A_switch_0_5_to_3)
 $(MEMORY)/states.stamp: $(call analysed,A-switch-3-to-0.5 A-switch-0.5-to-3 A-xi3 A-xi0.5) $(FIGURE_SOURCES) $(FIGURE_TOOLS)
 	@mkdir -p $(MEMORY)
 	@$(foreach s,A-switch-3-to-0.5 A-switch-0.5-to-3 A-xi3 A-xi0.5,$(COLLECT) --table analysis_rho --x tap --y rho --mean \
 	   --out $(MEMORY)/$(s).tsv $(call runs_of,$(s)) && ) true
-	@$(call states,$(MEMORY)/A-switch-3-to-0.5.tsv,$(MEMORY)/A-xi0.5.tsv,$(MEMORY)/a.states.tsv)
-	@$(call states,$(MEMORY)/A-switch-0.5-to-3.tsv,$(MEMORY)/A-xi3.tsv,$(MEMORY)/b.states.tsv)
+	@$(COLLECT) states --tw $(TW_A) --switched $(MEMORY)/A-switch-3-to-0.5.tsv --constant $(MEMORY)/A-xi0.5.tsv \
+	   --out $(MEMORY)/a.states.tsv
+	@$(COLLECT) states --tw $(TW_B) --switched $(MEMORY)/A-switch-0.5-to-3.tsv --constant $(MEMORY)/A-xi3.tsv \
+	   --out $(MEMORY)/b.states.tsv
 	@touch $@
-A2_TAP = $$(awk '$$1 == "A2" { print $$2 }' $(MEMORY)/b.states.tsv)
+A2_TAP = $$(grep '^A2' $(MEMORY)/b.states.tsv | cut -f 2)
 
 $(FIG_OUT)/fig9.png: $(MEMORY)/states.stamp figures/fig9.gp $(FIGURE_SOURCES)
-	@$(call announce,9,rho(t) when xi switches at t_w = 30; the equal-density states A1 and A2)
+	@$(call announce,9,rho(t) when xi switches at t_w = $(if $(filter $(TW_A),$(TW_B)),$(TW_A),$(TW_A) and $(TW_B)); the equal-density states A1 and A2)
 	@mkdir -p $(FIG_OUT)
 	@$(call blocks,$(FIG_OUT)/fig9.tsv,$(foreach f,A-switch-3-to-0.5 A-xi3 A-xi0.5 a.states A-switch-0.5-to-3 b.states,$(MEMORY)/$(f).tsv))
-	@gnuplot -e "data='$(FIG_OUT)/fig9.tsv'; out='$(FIG_OUT)/fig9'" figures/fig9.gp
+	@gnuplot -e "data='$(FIG_OUT)/fig9.tsv'; out='$(FIG_OUT)/fig9'; twa=$(TW_A); twb=$(TW_B)" figures/fig9.gp
 
 $(FIG_OUT)/fig10.png: $(MEMORY)/states.stamp figures/fig10.gp figures/fig5.gp $(FIGURE_SOURCES)
 	@$(call announce,10,connectivity numbers for the switch 0.5 % -> 3 %; d_c = 1.02 d)
 	@mkdir -p $(FIG_OUT)
 	@$(COLLECT) --table analysis_contacts --x tap --y n1,n2,n3,n4,n5,n6 --where cutoff=1.02 --mean \
 	   --out $(FIG_OUT)/fig10.tsv $(call runs_of,A-switch-0.5-to-3)
-	@gnuplot -e "data='$(FIG_OUT)/fig10.tsv'; out='$(FIG_OUT)/fig10'; a2=$(A2_TAP); \
-	   title='grains A, {/Symbol x}: 0.5 % {/Symbol \256} 3 % at t_w = 30, d_c = 1.02 d'" figures/fig10.gp
+	@gnuplot -e "data='$(FIG_OUT)/fig10.tsv'; out='$(FIG_OUT)/fig10'; a1=$(TW_B); a2=$(A2_TAP); \
+	   title='grains A, {/Symbol x}: 0.5 % {/Symbol \256} 3 % at t_w = $(TW_B), d_c = 1.02 d'" figures/fig10.gp
 
 $(FIG_OUT)/fig11.png: $(MEMORY)/states.stamp figures/fig11.gp $(FIGURE_SOURCES)
 	@$(call announce,11,P(v) of the equal-density states A1 and A2)
 	@mkdir -p $(FIG_WORK)/fig11 $(FIG_OUT)
-	@$(call pore_histogram,$(call runs_of,A-switch-0.5-to-3),30,$(FIG_WORK)/fig11/A1.tsv)
+	@$(call pore_histogram,$(call runs_of,A-switch-0.5-to-3),$(TW_B),$(FIG_WORK)/fig11/A1.tsv)
 	@a2=$(A2_TAP); if [ "$$a2" = NaN ]; then printf 'v_lo\tcount\n' > $(FIG_WORK)/fig11/A2.tsv; \
 	   else $(call pore_histogram,$(call runs_of,A-xi3),$$a2,$(FIG_WORK)/fig11/A2.tsv); fi
 	@$(call blocks,$(FIG_OUT)/fig11.tsv,$(FIG_WORK)/fig11/A1.tsv $(FIG_WORK)/fig11/A2.tsv)
-	@gnuplot -e "data='$(FIG_OUT)/fig11.tsv'; out='$(FIG_OUT)/fig11'; a2='$(A2_TAP)'" figures/fig11.gp
-ARCHIVE_HISTOGRAMS_A_switch_0_5_to_3 += 30
+	@gnuplot -e "data='$(FIG_OUT)/fig11.tsv'; out='$(FIG_OUT)/fig11'; a1='$(TW_B)'; a2='$(A2_TAP)'; bin=$(FREE_VOLUME_BIN_WIDTH)" \
+	   figures/fig11.gp
+ARCHIVE_HISTOGRAMS_A_switch_0_5_to_3 += $(TW_B)
 
 # ---- the shared rho(t) fits -------------------------------------------------
 $(foreach s,$(sort $(FIG1_SCENES) $(FIG2_SCENES) $(FIG3_SCENES)),$(eval $(call series_rule,$(s))))

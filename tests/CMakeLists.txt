@@ -30,6 +30,11 @@ add_subdirectory(validation)
 add_executable(engine_bench bench/engine_bench.cpp)
 target_link_libraries(engine_bench PRIVATE tapsim_cli)
 
+# collect's derived numbers of the figures (v0_pore pooled, A1 and A2) on known inputs.
+add_test(NAME collect_cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/pipeline/collect_test.sh ${CMAKE_BINARY_DIR}/bin
+                                  ${CMAKE_CURRENT_SOURCE_DIR}/data/golden_scene.json)
+set_tests_properties(collect_cli PROPERTIES LABELS fast)
+
 # The pipeline's DAG: reruns decided by content (tests/pipeline/dag_test.sh).
 add_test(NAME pipeline_dag COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/pipeline/dag_test.sh ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR})
 add_test(NAME pipeline_smoke_figures

@@ -1,7 +1,8 @@
 // collect: one column pair (or several) of a table, from many run files, as
 // the TSV data file of a figure: per run (for fits with a bootstrap over
 // runs) or as the mean over runs with its standard error (for plotting);
-// `collect tail`: the tail constant v0_pore of P(v) pooled over runs and taps.
+// `collect tail`: the tail constant v0_pore of P(v) pooled over runs and taps;
+// `collect states`: the equal-density states A1 and A2 of the memory effect.
 #include <cmath>
 #include <cstdio>
 #include <functional>
@@ -24,6 +25,7 @@ namespace {
 const char* kHelp = R"(usage: collect --table T --x COL --y COL[,COL...] [--where COL=VALUE]
                [--x-min X] [--x-max X] [--mean] --out FILE.tsv RUN.db...
        collect tail --taps A:B [--every K] --out FILE.tsv RUN.db...   (collect tail --help)
+       collect states --tw T --switched MEAN.tsv --constant MEAN.tsv --out FILE.tsv   (collect states --help)
 
 Reads table T of every run file and writes FILE.tsv (written whole, then
 renamed), a header line naming the columns, then one line per row:
@@ -93,6 +95,64 @@ std::string number(double x) {
     s.precision(12);
     s << x;
     return s.str();
+}
+
+const char* kStatesHelp = R"(usage: collect states --tw T --switched MEAN.tsv --constant MEAN.tsv --out FILE.tsv
+
+The equal-density states of the memory effect (paper/model.md, "Memory
+effect protocol"): A1, the switched runs at the switch t_w = T (their last
+tap at the first intensity); A2, the runs at constant xi_2 at the first tap
+whose mean rho reaches rho(A1). Both inputs are mean rho(t) over runs as
+`collect --mean` writes them (columns tap, rho, ...).
+
+FILE.tsv (written whole, then renamed): a header `state tap rho` and the rows
+A1 and A2 (tap in taps, rho dimensionless); A2 is NaN NaN when the constant
+runs never reach rho(A1).
+
+Exit status: 0 done; 2 bad input (a file that is not such a table, no tap T
+in the switched runs).
+)";
+
+// The first two columns (tap, mean rho) of a table written by collect --mean.
+std::vector<std::pair<double, double>> readMeanRho(const std::string& path) {
+    std::istringstream in(tapsim::readWholeFile(path));
+    std::string line;
+    if (!std::getline(in, line) || line.rfind("tap\trho\t", 0) != 0)
+        throw tapsim::InputError(path + ": expected the header of collect --mean --x tap --y rho (tap, rho, rho_sem, rows)");
+    std::vector<std::pair<double, double>> rows;
+    for (int n = 2; std::getline(in, line); ++n) {
+        std::istringstream cells(line);
+        std::string tap, rho;
+        std::getline(cells, tap, '\t');
+        std::getline(cells, rho, '\t');
+        const std::string at = path + ", line " + std::to_string(n);
+        rows.emplace_back(tapsim::parseNumber(tap, at + ": tap", -1, 1e300), tapsim::parseNumber(rho, at + ": rho", 0, 1));
+    }
+    return rows;
+}
+
+int runStates(int argc, char** argv) {
+    tapsim::CommandLine cl(argc - 1, argv + 1, kStatesHelp);
+    const auto tw = cl.integer("tw", 0, 1LL << 40, -1);
+    const std::string switched = cl.required("switched"), constant = cl.required("constant"), out = cl.required("out");
+    cl.finish();
+    if (tw < 0) throw tapsim::InputError("option --tw is required: the switch t_w, in taps");
+    std::optional<double> a1;
+    for (const auto& [tap, rho] : readMeanRho(switched))
+        if (tap == static_cast<double>(tw)) a1 = rho;
+    if (!a1) throw tapsim::InputError(switched + ": no tap " + std::to_string(tw) + " (t_w) in the switched runs");
+    std::ostringstream tsv;
+    tsv << "state\ttap\trho\nA1\t" << tw << "\t" << number(*a1) << "\nA2\t";
+    bool reached = false;
+    for (const auto& [tap, rho] : readMeanRho(constant))
+        if (rho >= *a1) {
+            tsv << number(tap) << "\t" << number(rho) << "\n";
+            reached = true;
+            break;
+        }
+    if (!reached) tsv << "NaN\tNaN\n";
+    tapsim::writeFileAtomically(out, tsv.str());
+    return 0;
 }
 
 // A read-only query of one run file, each row handed to `row`.
@@ -183,6 +243,7 @@ int runTail(int argc, char** argv) {
 int main(int argc, char** argv) {
     return tapsim::runMain("collect", [&] {
         if (argc > 1 && std::string(argv[1]) == "tail") return runTail(argc, argv);
+        if (argc > 1 && std::string(argv[1]) == "states") return runStates(argc, argv);
         tapsim::CommandLine cl(argc, argv, kHelp, {"mean"});
         const std::string table = cl.required("table"), x = cl.required("x"), out = cl.required("out");
         const std::string yList = cl.required("y");

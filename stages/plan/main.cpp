@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "AnalysisSettings.h"
+#include "FreeVolumes.h"
 #include "AtomicFile.h"
 #include "Cli.h"
 #include "Errors.h"
@@ -59,13 +60,15 @@ two scene names with the same VAR.
 
 Variables per scene (VAR: the scene name with . and - as _): SCENE_VAR,
 TAPS_VAR, STEADY_VAR (the scene's steady state, FIRST:LAST: its last fifth
-of taps, the window of Fig. 7's P(v)), MODEL_VAR, OBSERVABLES_VAR (what
-its analysis settings compute), RUNS_VAR (the
+of taps, the window of Fig. 7's P(v)), SWITCH_VAR (for a scene whose
+intensity changes: its last tap at the first intensity, t_w), MODEL_VAR,
+OBSERVABLES_VAR (what its analysis settings compute), RUNS_VAR (the
 files the figures read), ANALYSED_VAR (what they wait for), ENTRIES_VAR; and
 PLANNED_SCENES, PLANNED_RUNS, PLANNED_ANALYSES (simulated run files and
 their stamps), PLANNED_ENTRIES, ARCHIVED_RUNS, VERIFY_SAMPLE (the first run
 of each archived scene, re-simulated up to the scene's smoke-scale taps) and
-VERIFY_ALL (every archived run in full).
+VERIFY_ALL (every archived run in full); FREE_VOLUME_BIN_WIDTH, the bin
+width of the pore histograms (for the figures).
 
   --scale NAME       smoke, quick or paper
   --scenes DIR       folder of scene files (data/scenes)
@@ -261,6 +264,8 @@ int main(int argc, char** argv) {
             const std::string var = makeName(name);
             mk << "# " << name << "\n" << "SCENE_" << var << " := " << sceneFile.string()
                << "\nTAPS_" << var << " := " << scene.taps << "\nSTEADY_" << var << " := " << steadyState(scene.taps)
+               << "\nSWITCH_" << var << " :="
+               << (scene.intensity.size() > 1 ? " " + std::to_string(scene.intensity[1].fromTap - 1) : "")
                << "\nMODEL_" << var << " := " << scene.model << "\nOBSERVABLES_" << var << " :=";
             for (const auto& o : tapsim::readAnalysisSettings(scene.analysis, sceneFile.string()).observables) mk << " " << o;
             mk << "\n";
@@ -313,6 +318,7 @@ int main(int argc, char** argv) {
             allScenes += " " + name;
             allEntries += " $(ENTRIES_" + var + ")";
         }
+        mk << "FREE_VOLUME_BIN_WIDTH := " << tapsim::kFreeVolumeBinWidth << "\n";  // engine/analysis/FreeVolumes.h
         mk << "PLANNED_SCENES :=" << allScenes << "\nPLANNED_RUNS :=" << allRuns << "\nPLANNED_ANALYSES :="
            << allStamps << "\nPLANNED_ENTRIES :=" << allEntries << "\nARCHIVED_RUNS := " << archived
            << "\nVERIFY_SAMPLE :=" << sample << "\nVERIFY_ALL :=" << all << "\n.PHONY:" << all << "\n";
