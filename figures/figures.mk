@@ -89,11 +89,11 @@ $(FIG_OUT)/fig1.png: $(call series,$(FIG1_SCENES)) figures/fig1.gp $(FIGURE_SOUR
 FIG2_A := 0.1 0.5 0.7 1 2 3 5
 FIG2_B := 0.1 0.5 1 2 3 5
 FIG2_SCENES := $(foreach x,$(FIG2_A),A-xi$(x)) $(foreach x,$(FIG2_B),B-xi$(x))
-# fit_table(grains, xi list, series dir, out dir): xi, tau, alpha and their errors of the converged fits
-fit_table = { printf 'xi\ttau\ttau_error\talpha\talpha_error\n'; for x in $(2); do j=$(3)/$(1)-xi$$x.ml.json; \
-  t=$(call param,$$j,tau); [ "$$t" != NaN ] || continue; printf '%s\t%s\t%s\t%s\t%s\n' \
-  $$(awk "BEGIN{print $$x/100}") $$t $$($(FIT) param $$j tau --error) $$($(FIT) param $$j alpha) \
-  $$($(FIT) param $$j alpha --error); done; } > $(4)/$(1).tsv
+# fit_table(grains, xi list, series dir, out dir): xi (the scene's own, plan:
+# XI_VAR), tau, alpha and their errors of the converged fits
+fit_table = { printf 'xi\ttau\ttau_error\talpha\talpha_error\n'; $(foreach x,$(2),j=$(3)/$(1)-xi$(x).ml.json; \
+  t=$(call param,$$j,tau); [ "$$t" = NaN ] || printf '%s\t%s\t%s\t%s\t%s\n' $(XI_$(call var,$(1)-xi$(x))) \
+  $$t $$($(FIT) param $$j tau --error) $$($(FIT) param $$j alpha) $$($(FIT) param $$j alpha --error);) } > $(4)/$(1).tsv
 $(FIG_OUT)/fig2.png: $(call series,$(FIG2_SCENES)) figures/fig2.gp $(FIGURE_SOURCES) $(FIGURE_TOOLS)
 	@$(call announce,2,tau and alpha against xi^(1/2) for grains A and B)
 	@mkdir -p $(FIG_WORK)/fig2 $(FIG_OUT)

@@ -61,7 +61,8 @@ two scene names with the same VAR.
 Variables per scene (VAR: the scene name with . and - as _): SCENE_VAR,
 TAPS_VAR, STEADY_VAR (the scene's steady state, FIRST:LAST: its last fifth
 of taps, the window of Fig. 7's P(v)), SWITCH_VAR (for a scene whose
-intensity changes: its last tap at the first intensity, t_w), MODEL_VAR,
+intensity changes: its last tap at the first intensity, t_w), XI_VAR (for
+a scene whose intensity does not change: that intensity), MODEL_VAR,
 OBSERVABLES_VAR (what its analysis settings compute), RUNS_VAR (the
 files the figures read), ANALYSED_VAR (what they wait for), ENTRIES_VAR; and
 PLANNED_SCENES, PLANNED_RUNS, PLANNED_ANALYSES (simulated run files and
@@ -158,6 +159,13 @@ void checkEntry(const std::string& xz, const std::filesystem::path& archiveDir,
                                  ": the entry is damaged or was changed; restore it (git checkout -- " + xz +
                                  ") or delete it (it is then simulated)");
 }
+// A number as the scene gives it (6 significant digits are more than any scene's xi).
+std::string shortest(double x) {
+    std::ostringstream s;
+    s << x;
+    return s.str();
+}
+
 // The steady state of a run of `taps` taps, the taps its figures pool as
 // such: the last fifth, from tap 4 taps / 5 (rounded down) to the last.
 std::string steadyState(int taps) { return std::to_string(taps * 4 / 5) + ":" + std::to_string(taps); }
@@ -264,6 +272,7 @@ int main(int argc, char** argv) {
             const std::string var = makeName(name);
             mk << "# " << name << "\n" << "SCENE_" << var << " := " << sceneFile.string()
                << "\nTAPS_" << var << " := " << scene.taps << "\nSTEADY_" << var << " := " << steadyState(scene.taps)
+               << "\nXI_" << var << " :=" << (scene.intensity.size() == 1 ? " " + shortest(scene.intensity[0].xi) : "")
                << "\nSWITCH_" << var << " :="
                << (scene.intensity.size() > 1 ? " " + std::to_string(scene.intensity[1].fromTap - 1) : "")
                << "\nMODEL_" << var << " := " << scene.model << "\nOBSERVABLES_" << var << " :=";
