@@ -155,20 +155,31 @@ int runStates(int argc, char** argv) {
     return 0;
 }
 
-// A read-only query of one run file, each row handed to `row`.
-void query(const std::string& path, const std::string& sql, const std::function<void(sqlite3_stmt*)>& row) {
+// A read-only query of one run file: `bind` sets its parameters, each row is
+// handed to `row`; an SQL error names the file and `hint` (what may be missing).
+void query(const std::string& path, const std::string& sql, const std::string& hint,
+           const std::function<void(sqlite3_stmt*)>& row, const std::function<void(sqlite3_stmt*)>& bind = {}) {
     sqlite3* db = nullptr;
     sqlite3_open_v2(path.c_str(), &db, SQLITE_OPEN_READONLY, nullptr);
     sqlite3_stmt* st = nullptr;
     if (sqlite3_prepare_v2(db, sql.c_str(), -1, &st, nullptr) != SQLITE_OK) {
         const std::string msg = sqlite3_errmsg(db);
         sqlite3_close(db);
-        throw tapsim::InputError(path + ": " + msg + " (has `analyse` computed the pores of this run?)");
+        throw tapsim::InputError(path + ": " + msg + " (" + hint + ")");
     }
+    struct Close {  // also when `row` throws
+        sqlite3* db;
+        sqlite3_stmt* st;
+        ~Close() {
+            sqlite3_finalize(st);
+            sqlite3_close(db);
+        }
+    } close{db, st};
+    if (bind) bind(st);
     while (sqlite3_step(st) == SQLITE_ROW) row(st);
-    sqlite3_finalize(st);
-    sqlite3_close(db);
 }
+
+const char* kPoresHint = "has `analyse` computed the pores of this run?";
 
 int runTail(int argc, char** argv) {
     tapsim::CommandLine cl(argc - 1, argv + 1, kTailHelp);
@@ -190,7 +201,7 @@ int runTail(int argc, char** argv) {
     for (const auto& path : runs) {
         const tapsim::RunFile file(path);  // checks that it is a run file
         std::string own;
-        query(path, "SELECT settings FROM analysis_settings WHERE observable = 'pores'",
+        query(path, "SELECT settings FROM analysis_settings WHERE observable = 'pores'", kPoresHint,
               [&](sqlite3_stmt* st) { own = reinterpret_cast<const char*>(sqlite3_column_text(st, 0)); });
         if (own.empty()) throw tapsim::InputError(path + ": no pores in analysis_settings (analyse it with the pores observable)");
         if (settings && *settings != own)
@@ -200,9 +211,9 @@ int runTail(int argc, char** argv) {
         const std::string range = " WHERE tap >= " + std::to_string(first) + " AND tap <= " + std::to_string(last) +
                                   (step ? " AND (tap - " + std::to_string(first) + ") % " + std::to_string(step) + " = 0" : "");
         if (!step)
-            query(path, "SELECT DISTINCT xi FROM taps" + range, [&](sqlite3_stmt* st) { xis.insert(sqlite3_column_double(st, 0)); });
+            query(path, "SELECT DISTINCT xi FROM taps" + range, kPoresHint, [&](sqlite3_stmt* st) { xis.insert(sqlite3_column_double(st, 0)); });
         std::set<long long> seen;
-        query(path, "SELECT tap, bin, count FROM analysis_pore_histogram" + range, [&](sqlite3_stmt* st) {
+        query(path, "SELECT tap, bin, count FROM analysis_pore_histogram" + range, kPoresHint, [&](sqlite3_stmt* st) {
             const long long tap = sqlite3_column_int64(st, 0), bin = sqlite3_column_int64(st, 1);
             if (bin < 0 || bin >= tapsim::kFreeVolumeBins)
                 throw tapsim::InputError(path + ": analysis_pore_histogram, tap " + std::to_string(tap) + ": bin " +
@@ -292,20 +303,8 @@ int main(int argc, char** argv) {
         }
         for (const auto& path : runs) {
             const tapsim::RunFile file(path);  // checks that it is a run file
-            sqlite3* db = nullptr;
-            sqlite3_open_v2(path.c_str(), &db, SQLITE_OPEN_READONLY, nullptr);
-            sqlite3_stmt* st = nullptr;
-            if (sqlite3_prepare_v2(db, sql.c_str(), -1, &st, nullptr) != SQLITE_OK) {
-                const std::string msg = sqlite3_errmsg(db);
-                sqlite3_close(db);
-                throw tapsim::InputError(path + ": " + msg + " (has `analyse` made table " + table + "?)");
-            }
-            if (where) {
-                sqlite3_bind_double(st, 1, whereLo);
-                sqlite3_bind_double(st, 2, whereHi);
-            }
             int matched = 0, complete = 0;  // rows in range; those without a NULL value
-            auto value = [&](int column, const std::string& name) {
+            auto value = [&](sqlite3_stmt* st, int column, const std::string& name) {
                 const int type = sqlite3_column_type(st, column);
                 if (type == SQLITE_TEXT || type == SQLITE_BLOB)
                     throw tapsim::InputError(path + ": table " + table + ", column " + name + ": expected a number, got " +
@@ -314,19 +313,19 @@ int main(int argc, char** argv) {
                                                                   : std::string("a blob")));
                 return sqlite3_column_double(st, column);
             };
-            while (sqlite3_step(st) == SQLITE_ROW) {
-                if (sqlite3_column_type(st, 0) == SQLITE_NULL) continue;
-                const double xv = value(0, x);
-                if (xv < xMin || xv > xMax) continue;
+            auto row = [&](sqlite3_stmt* st) {
+                if (sqlite3_column_type(st, 0) == SQLITE_NULL) return;
+                const double xv = value(st, 0, x);
+                if (xv < xMin || xv > xMax) return;
                 ++matched;
                 std::vector<double> v;
                 bool null = false;
                 for (std::size_t k = 0; k < ys.size(); ++k) {
                     const int column = static_cast<int>(k) + 1;
                     null = null || sqlite3_column_type(st, column) == SQLITE_NULL;
-                    v.push_back(null ? 0.0 : value(column, ys[k]));
+                    v.push_back(null ? 0.0 : value(st, column, ys[k]));
                 }
-                if (null) continue;  // e.g. v0_pore where too few pores
+                if (null) return;  // e.g. v0_pore where too few pores
                 ++complete;
                 if (mean) {
                     byX[xv].push_back(v);
@@ -335,9 +334,12 @@ int main(int argc, char** argv) {
                     for (double y : v) tsv << "\t" << number(y);
                     tsv << "\n";
                 }
-            }
-            sqlite3_finalize(st);
-            sqlite3_close(db);
+            };
+            query(path, sql, "has `analyse` made table " + table + "?", row, [&](sqlite3_stmt* st) {
+                if (!where) return;
+                sqlite3_bind_double(st, 1, whereLo);
+                sqlite3_bind_double(st, 2, whereHi);
+            });
             if (matched == 0)
                 throw tapsim::InputError(path + ": table " + table + " has no rows in the range asked for");
             if (complete == 0)
