@@ -205,7 +205,7 @@ echo "all $runs run files have the local results digest; $(ls "$work"/local/figu
 # ---- 2. a run cancelled mid-way ---------------------------------------------------
 # The longest run of the smoke scale, made anew through srun from the login node.
 runs_dir=$work/slurm/runs
-label_of() { grep -A1 -F "$1: " "$work/slurm/plan/plan.mk" | sed -n 's/.*simulate,.*,\$@,\(.*\))$/\1/p'; }
+label_of() { grep -A1 -F "$1: " "$work/slurm/plan/plan.mk" | sed -n 's/.*simulate,.*,\$@,\([^,)]*\).*$/\1/p'; }
 longest=$(sed -n 's/^TAPS_\(.*\) := \([0-9]*\)$/\2 \1/p' "$work/slurm/plan/plan.mk" | sort -n | tail -1)
 taps=${longest%% *}
 run=$(sed -n "/^RUNS_${longest#* } :=/{n;p}" "$work/slurm/plan/plan.mk" | tr -d ' \\')
