@@ -54,9 +54,9 @@ all: build
 
 # Check first, install only what is missing (apt-get as root, else sudo),
 # Slurm and munge included: tests/pipeline/slurm_test.sh runs the pipeline on
-# a Slurm of its own, so deps.sh also leaves their system services stopped.
+# a Slurm of its own, so .ci/deps.sh also leaves their system services stopped.
 deps:
-	@./deps.sh $(DEBIAN_PACKAGES)
+	@.ci/deps.sh $(DEBIAN_PACKAGES)
 
 build: deps
 	@cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release >/dev/null

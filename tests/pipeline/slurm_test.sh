@@ -11,7 +11,7 @@
 #     complete; the next make resumes it to the same digest.
 #  3. A failing run fails make with one line naming the run and its log.
 # Without the Slurm binaries it exits 77, which CTest reports as skipped;
-# `make deps` installs them (deps.sh).
+# `make deps` installs them (.ci/deps.sh).
 set -euo pipefail
 repo=$1 build=$2
 skip() { echo "SKIPPED: $*"; exit 77; }
