@@ -31,6 +31,10 @@ inline constexpr PastModel kPastModels[] = {
     {"tapsim-model-3", "1d81d26baeaa784a57906d38d0e70ca7d8bc7796", "the study's detachment rule, on the cell-list core"},
 };
 
+// The one past version with stopping keys and a taps schema of its own
+// (engine/Scene.cpp, engine/RunFile.cpp read them).
+inline constexpr const char* kModel2Version = "tapsim-model-2";
+
 // The past model of that name, or nullptr.
 inline const PastModel* pastModel(const std::string& version) {
     for (const PastModel& m : kPastModels)

@@ -61,7 +61,7 @@ CREATE TABLE state (id INTEGER PRIMARY KEY CHECK (id = 0), tap INTEGER NOT NULL,
 CREATE TABLE timings (tap INTEGER PRIMARY KEY, cpu_seconds REAL NOT NULL, host TEXT NOT NULL);
 )sql";
 
-bool countsPaths(const std::string& model) { return model != "tapsim-model-2"; }
+bool countsPaths(const std::string& model) { return model != kModel2Version; }
 
 // The schema of the run files this engine makes (of the current model version).
 std::string schema() {

@@ -23,7 +23,6 @@ std::string canonicalJson(const nlohmann::json& j) { return j.dump(); }
 
 namespace {
 
-constexpr const char* kModel2 = "tapsim-model-2";  // the one past version with stopping keys of its own
 
 constexpr int kMaxTaps = 10'000'000;
 // Memory limits (data/README.md): cells of side d in the insertion box (the
@@ -52,9 +51,9 @@ void readStopping(JsonReader r, StoppingRules& s, const std::string& model) {
     const char* model2Keys[] = {"zeno_span", "zeno_collisions"};
     const char* studyKeys[] = {"tau_tr", "tau_tr_reading", "tau_tr_factor", "detach_collisions", "net_span",
                                "net_collisions"};
-    if (model == kModel2) {
+    if (model == kModel2Version) {
         for (const char* k : studyKeys)
-            if (r.has(k)) r.fail(k, std::string("is a key of the study's rule, not of ") + kModel2);
+            if (r.has(k)) r.fail(k, std::string("is a key of the study's rule, not of ") + kModel2Version);
         r.number("zeno_span", 1e-12, 1.0, 1e-3);
         r.integer("zeno_collisions", 2, 1000, 10);
         r.finish();
@@ -62,7 +61,7 @@ void readStopping(JsonReader r, StoppingRules& s, const std::string& model) {
     }
     for (const char* k : model2Keys)
         if (r.has(k))
-            r.fail(k, std::string("is a key of ") + kModel2 + "; under " + model +
+            r.fail(k, std::string("is a key of ") + kModel2Version + "; under " + model +
                           " the study's rule has tau_tr and the safety net net_span, net_collisions");
     const std::string reading = r.choice("tau_tr_reading", {"fixed", "running_mean"},
                                          s.tauTrReading == TauTrReading::Fixed ? "fixed" : "running_mean");
