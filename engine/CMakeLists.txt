@@ -13,5 +13,6 @@ add_library(tapsim_engine STATIC
   TapCycle.cpp
 )
 target_include_directories(tapsim_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(tapsim_engine PUBLIC nlohmann_json::nlohmann_json SQLite::SQLite3)
+target_link_libraries(tapsim_engine PUBLIC nlohmann_json::nlohmann_json SQLite::SQLite3 PRIVATE ${NETTLE_LIBRARY})
+target_include_directories(tapsim_engine PRIVATE ${NETTLE_INCLUDE_DIR})
 add_subdirectory(analysis)

@@ -1,26 +1,31 @@
-// SHA-256 (FIPS 180-4), for the results digest of a run file.
+// SHA-256 (FIPS 180-4), for the results digest of a run file, the names of
+// run files and fit results, and the archive's checksums. The hashing is
+// nettle's (Debian's nettle-dev); this class only gives it the interface the
+// callers use and keeps nettle out of their headers.
 #pragma once
 
-#include <array>
-#include <cstdint>
+#include <cstddef>
+#include <memory>
 #include <string>
+
+struct sha256_ctx;
 
 namespace tapsim {
 
 class Sha256 {
 public:
     Sha256();
+    ~Sha256();
+    Sha256(const Sha256&) = delete;
+    Sha256& operator=(const Sha256&) = delete;
     void update(const void* data, std::size_t size);
     void update(const std::string& s) { update(s.data(), s.size()); }
-    // Lower-case hex of the digest; the object is finished afterwards.
+    // Lower-case hex of the digest of everything updated since construction;
+    // the object is finished afterwards.
     std::string hexDigest();
 
 private:
-    void block(const std::uint8_t* p);
-    std::array<std::uint32_t, 8> h_;
-    std::array<std::uint8_t, 64> buffer_{};
-    std::size_t used_ = 0;
-    std::uint64_t bytes_ = 0;
+    std::unique_ptr<sha256_ctx> ctx_;
 };
 
 }  // namespace tapsim

@@ -1,5 +1,5 @@
 # Kernels and rules on hand-made inputs (the fast tier).
-foreach(t collision dynamics event_tree random)
+foreach(t collision dynamics event_tree random sha256)
   tapsim_add_test(engine_${t} test_${t}.cpp LIBS tapsim_engine LABELS fast)
 endforeach()
 # Whole settlings and taps of up to 1000 disks (minutes: the full suite).
