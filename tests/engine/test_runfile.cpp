@@ -15,6 +15,7 @@
 #include "RunFile.h"
 #include "Scene.h"
 #include "SceneError.h"
+#include "Sqlite.h"
 
 using namespace tapsim;
 
@@ -116,6 +117,24 @@ TEST_CASE("creating over an existing run is refused; a file that is not a run is
     writeFileAtomically(garbage, "this is not SQLite");
     CHECK_THROWS_AS(RunFile{garbage}, InputError);
     CHECK_THROWS_AS(RunFile{scratch("missing")}, InputError);
+}
+
+TEST_CASE("a moved run file keeps everything it read, its archive record too") {
+    const std::string path = scratch("archive-entry");
+    makeRun(path, 1);
+    {
+        Database db(path, Database::Mode::ReadWrite);
+        db.exec("INSERT INTO run (key, value) VALUES ('archive', '{\"format\":\"tapsim-archive/1\"}')");
+    }
+    RunFile opened(path);
+    REQUIRE(opened.archiveRecord() == "{\"format\":\"tapsim-archive/1\"}");
+    const std::string digest = opened.resultsDigest();
+    const RunFile moved(std::move(opened));
+    CHECK(moved.archiveRecord() == "{\"format\":\"tapsim-archive/1\"}");
+    CHECK(moved.path() == path);
+    CHECK(moved.runIndex() == 0);
+    CHECK(moved.lastTap() == 1);
+    CHECK(moved.resultsDigest() == digest);
 }
 
 TEST_CASE("scene validation names the key, the expected range and the value") {
