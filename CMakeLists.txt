@@ -15,7 +15,7 @@ add_compile_options(-ffp-contract=off -fno-fast-math -Wall -Wextra -Wpedantic
 
 find_package(SQLite3 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
-# SHA-256 (engine/Sha256.cpp): nettle, Debian's nettle-dev.
+# SHA-256 (engine/io/Sha256.cpp): nettle, Debian's nettle-dev.
 find_path(NETTLE_INCLUDE_DIR nettle/sha2.h REQUIRED)
 find_library(NETTLE_LIBRARY nettle REQUIRED)
 

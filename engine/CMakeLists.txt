@@ -1,18 +1,17 @@
-# The physics library: scenes, the event-driven engine, the tap cycle, run files.
-add_library(tapsim_engine STATIC
-  AtomicFile.cpp
+# The physics library: the event-driven engine, its stopping rules, the tap
+# cycle and the plain scene they run (Scene.h). No files, JSON or SQLite:
+# engine/store reads and writes scenes and runs.
+add_library(tapsim_physics STATIC
   Dynamics.cpp
   Grains.cpp
-  JsonReader.cpp
-  RunFile.cpp
   Scene.cpp
   Settler.cpp
-  Sha256.cpp
-  Sqlite.cpp
   StoppingRules.cpp
   TapCycle.cpp
 )
-target_include_directories(tapsim_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(tapsim_engine PUBLIC nlohmann_json::nlohmann_json SQLite::SQLite3 PRIVATE ${NETTLE_LIBRARY})
-target_include_directories(tapsim_engine PRIVATE ${NETTLE_INCLUDE_DIR})
+target_include_directories(tapsim_physics PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+# TapCycle.cpp throws InputError (io/Errors.h, a header only): nothing of io is linked.
+target_include_directories(tapsim_physics PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/io)
+add_subdirectory(io)
+add_subdirectory(store)
 add_subdirectory(analysis)

@@ -10,7 +10,7 @@ add_library(tapsim_fit STATIC
   MittagLeffler.cpp
 )
 target_include_directories(tapsim_fit PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(tapsim_fit PUBLIC GSL::gsl tapsim_engine)
+target_link_libraries(tapsim_fit PUBLIC GSL::gsl tapsim_io PRIVATE SQLite::SQLite3)
 
 # The MPFR reference table of E_{alpha,beta}(-x) (not part of the default build):
 #   cmake --build build --target mlf_reference_table

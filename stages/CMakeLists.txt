@@ -1,16 +1,23 @@
 # The executables. Each stage is thin: parse options, call a library, write results.
-add_library(tapsim_cli STATIC common/Cli.cpp common/RunDriver.cpp common/RunName.cpp)
+# tapsim_cli: options, --help, exit statuses (common/Cli); tapsim_runs: running
+# taps and naming runs (common/RunDriver, common/RunName), on the run files.
+add_library(tapsim_cli STATIC common/Cli.cpp)
 target_include_directories(tapsim_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/common)
-target_link_libraries(tapsim_cli PUBLIC tapsim_engine)
+target_link_libraries(tapsim_cli PUBLIC tapsim_io)
+add_library(tapsim_runs STATIC common/RunDriver.cpp common/RunName.cpp)
+target_link_libraries(tapsim_runs PUBLIC tapsim_cli tapsim_store)
 
 foreach(stage settle tap runinfo plan collect archtrack report)
   add_executable(${stage} ${stage}/main.cpp)
-  target_link_libraries(${stage} PRIVATE tapsim_cli)
   set_target_properties(${stage} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 endforeach()
-target_link_libraries(plan PRIVATE tapsim_analysis)  # checks the scenes' analysis settings
-target_link_libraries(collect PRIVATE tapsim_analysis)  # the v0_pore estimator (collect tail)
-target_link_libraries(report PRIVATE tapsim_fit)     # reads fit results
+target_link_libraries(settle PRIVATE tapsim_runs)
+target_link_libraries(tap PRIVATE tapsim_runs)
+target_link_libraries(runinfo PRIVATE tapsim_runs)
+target_link_libraries(plan PRIVATE tapsim_runs tapsim_analysis)  # checks the scenes' analysis settings
+target_link_libraries(collect PRIVATE tapsim_cli tapsim_store tapsim_analysis SQLite::SQLite3)  # tapsim_analysis: the v0_pore estimator (collect tail)
+target_link_libraries(archtrack PRIVATE tapsim_cli tapsim_store SQLite::SQLite3)
+target_link_libraries(report PRIVATE tapsim_cli tapsim_store tapsim_fit)  # reads run files and fit results
 add_subdirectory(analyse)
 add_subdirectory(fit)
 add_subdirectory(archive)

@@ -28,7 +28,7 @@ add_subdirectory(validation)
 
 # Benchmarks print figures; they are not tests (`make bench` runs them).
 add_executable(engine_bench bench/engine_bench.cpp)
-target_link_libraries(engine_bench PRIVATE tapsim_cli)
+target_link_libraries(engine_bench PRIVATE tapsim_cli tapsim_physics)
 
 # collect's derived numbers of the figures (v0_pore pooled, A1 and A2) on known inputs.
 add_test(NAME collect_cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/pipeline/collect_test.sh ${CMAKE_BINARY_DIR}/bin

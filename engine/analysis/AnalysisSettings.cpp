@@ -6,7 +6,6 @@
 #include "Contacts.h"
 #include "Errors.h"
 #include "JsonReader.h"
-#include "Scene.h"
 
 namespace tapsim {
 

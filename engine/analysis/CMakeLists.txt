@@ -14,4 +14,4 @@ add_library(tapsim_analysis STATIC
   Window.cpp
 )
 target_include_directories(tapsim_analysis PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(tapsim_analysis PUBLIC tapsim_engine PRIVATE CGAL::CGAL)
+target_link_libraries(tapsim_analysis PUBLIC tapsim_physics tapsim_io PRIVATE CGAL::CGAL SQLite::SQLite3)

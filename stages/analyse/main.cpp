@@ -5,8 +5,9 @@
 #include "AnalysisStore.h"
 #include "Cli.h"
 #include "Errors.h"
+#include "JsonReader.h"
 #include "RunFile.h"
-#include "Scene.h"
+#include "SceneFile.h"
 
 namespace {
 const char* kHelp = R"help(usage: analyse RUN.db [--scene SCENE.json] [--observables LIST] | RUN.db --digest
@@ -58,7 +59,7 @@ int main(int argc, char** argv) {
         }
         tapsim::AnalysisSettings settings = tapsim::readAnalysisSettings(nlohmann::json::object(), "defaults");
         if (scenePath) {
-            const tapsim::Scene scene = tapsim::readScene(*scenePath);
+            const tapsim::SceneFile scene = tapsim::readScene(*scenePath);
             if (tapsim::canonicalJson(scene.simulation) != tapsim::canonicalJson(run.scene().simulation))
                 throw tapsim::InputError("option --scene: " + *scenePath + " is not the scene of " + runPath +
                                          " (its simulation keys differ from the stored scene; see runinfo)");

@@ -19,8 +19,9 @@
 #include "AtomicFile.h"
 #include "Cli.h"
 #include "Errors.h"
+#include "JsonReader.h"
 #include "RunFile.h"
-#include "Scene.h"
+#include "SceneFile.h"
 #include "Sha256.h"
 #include "Sqlite.h"
 
@@ -251,7 +252,7 @@ int pack(tapsim::CommandLine& cl) {
 
     const tapsim::RunFile run(runPath);
     if (!run.archiveRecord().empty()) throw tapsim::InputError(runPath + ": is an archive entry already");
-    const tapsim::Scene scene = tapsim::readScene(scenePath);
+    const tapsim::SceneFile scene = tapsim::readScene(scenePath);
     if (tapsim::canonicalJson(scene.simulation) != tapsim::canonicalJson(run.scene().simulation) ||
         scene.model != run.scene().model)
         throw tapsim::InputError("option --scene: " + scenePath + " is not the scene of " + runPath);
@@ -489,13 +490,13 @@ public:
     // analysis settings) hashes to its name and holds every tap of its scene.
     void entriesAgainstScenes() {
         std::map<std::string, std::pair<std::string, int>> expected;  // entry -> scene, run index
-        std::map<std::string, tapsim::Scene> scenes;
+        std::map<std::string, tapsim::SceneFile> scenes;
         if (std::filesystem::is_directory(dir_ / "scenes"))
             for (const auto& e : std::filesystem::directory_iterator(dir_ / "scenes")) {
                 if (e.path().extension() != ".json") continue;
                 const std::string name = e.path().stem().string();
                 try {
-                    const tapsim::Scene scene = tapsim::readScene(e.path().string(), model_);
+                    const tapsim::SceneFile scene = tapsim::readScene(e.path().string(), model_);
                     for (int r = 0; r < scene.runs; ++r) {
                         const std::string run = tapsim::runName(scene, r);
                         expected[run + "." + tapsim::analysisName(run, scene.analysis) + ".db.xz"] = {name, r};

@@ -1,11 +1,12 @@
 #include "RunName.h"
 
+#include "JsonReader.h"
 #include "ModelVersion.h"
 #include "Sha256.h"
 
 namespace tapsim {
 
-std::string runName(const Scene& scene, int index) {
+std::string runName(const SceneFile& scene, int index) {
     Sha256 h;
     h.update(scene.model + '\n' + canonicalJson(scene.simulation) + '\n' + std::to_string(index));
     return h.hexDigest().substr(0, 20);

@@ -6,13 +6,13 @@
 
 #include <nlohmann/json.hpp>
 
-#include "Scene.h"
+#include "SceneFile.h"
 
 namespace tapsim {
 
 // Run `index` of a scene: the first 20 hex digits of the SHA-256 of the
 // scene's model version, its simulation part and the index.
-std::string runName(const Scene& scene, int index);
+std::string runName(const SceneFile& scene, int index);
 
 // The analysis of a run: the first 12 hex digits of the SHA-256 of the
 // analysis version, the scene's analysis settings and the run's name.

@@ -23,7 +23,7 @@
 #include "JsonReader.h"
 #include "ModelVersion.h"
 #include "RunName.h"
-#include "Scene.h"
+#include "SceneFile.h"
 #include "Sha256.h"
 
 namespace {
@@ -218,7 +218,7 @@ int main(int argc, char** argv) {
         struct Planned {
             std::string name;
             std::filesystem::path file;
-            tapsim::Scene scene;
+            tapsim::SceneFile scene;
             int smokeTaps;  // the taps of the smoke scale: how far `make verify` re-simulates a sample
         };
         std::vector<Planned> planned;
@@ -240,7 +240,7 @@ int main(int argc, char** argv) {
             // Every scale's scene is checked, not only the one planned.
             std::string text;
             int smokeTaps = 0;
-            tapsim::Scene atScale;
+            tapsim::SceneFile atScale;
             for (const auto& s : scales) {
                 const std::string at = f.string() + " (scale " + s + ")";
                 if (!j["scales"].contains(s) || !j["scales"][s].is_object())
@@ -250,7 +250,7 @@ int main(int argc, char** argv) {
                 scaled.merge_patch(j["scales"][s]);
                 if (!scaled.contains("model")) scaled["model"] = model;
                 const std::string t = scaled.dump(2) + "\n";
-                tapsim::Scene sc = tapsim::parseScene(t, at);
+                tapsim::SceneFile sc = tapsim::parseScene(t, at);
                 tapsim::readAnalysisSettings(sc.analysis, at);  // refuse bad settings now, not mid-way
                 if (s == "smoke") smokeTaps = sc.taps;
                 if (s == scale) {

@@ -7,7 +7,7 @@
 #include "Random.h"
 #include "RunDriver.h"
 #include "RunFile.h"
-#include "Scene.h"
+#include "SceneFile.h"
 
 namespace {
 const char* kHelp = R"(usage: settle --scene SCENE.json --run R --out RUN.db
@@ -40,7 +40,7 @@ int main(int argc, char** argv) {
         const auto runIndex = cl.integer("run", 0, 1'000'000, -1);
         cl.finish();
         if (!cl.positional().empty()) throw tapsim::InputError("unexpected argument " + cl.positional()[0]);
-        const tapsim::Scene scene = tapsim::readScene(scenePath);
+        const tapsim::SceneFile scene = tapsim::readScene(scenePath);
         if (runIndex < 0 || runIndex >= scene.runs)
             throw tapsim::InputError("option --run: expected a run index in [0, " + std::to_string(scene.runs - 1) +
                                      "] (the scene's \"runs\"), got " + std::to_string(runIndex));

@@ -8,6 +8,6 @@ tapsim_add_test(analysis_arches test_arches.cpp LIBS tapsim_analysis LABELS fast
 add_executable(analysis_bench analysis_bench.cpp)
 target_link_libraries(analysis_bench PRIVATE tapsim_analysis tapsim_cli)
 tapsim_add_test(analysis_packing test_packing.cpp LIBS tapsim_analysis LABELS fast)
-tapsim_add_test(analysis_stage test_stage.cpp LIBS tapsim_analysis tapsim_cli LABELS fast)
+tapsim_add_test(analysis_stage test_stage.cpp LIBS tapsim_analysis tapsim_runs LABELS fast)
 target_compile_definitions(analysis_stage PRIVATE TAPSIM_BIN="${CMAKE_BINARY_DIR}/bin")
 add_dependencies(analysis_stage analyse)

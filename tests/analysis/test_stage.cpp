@@ -15,7 +15,7 @@
 #include "Random.h"
 #include "RunDriver.h"
 #include "RunFile.h"
-#include "Scene.h"
+#include "SceneFile.h"
 
 using namespace tapsim;
 
@@ -33,7 +33,7 @@ std::string makeRun(const std::string& name, const std::string& keep) {
     const std::string path = "analysis_test_" + name + ".db";
     std::remove(path.c_str());
     writeFileAtomically(path + ".json", sceneText(keep));
-    const Scene scene = readScene(path + ".json");
+    const SceneFile scene = readScene(path + ".json");
     const auto seed = runSeed(scene.seed, 0);
     auto file = RunFile::create(path, scene, 0, seed);
     DiskSet disks;

@@ -1,15 +1,15 @@
 # Kernels and rules on hand-made inputs (the fast tier).
-foreach(t collision dynamics event_tree random sha256)
-  tapsim_add_test(engine_${t} test_${t}.cpp LIBS tapsim_engine LABELS fast)
+foreach(t collision dynamics event_tree random)
+  tapsim_add_test(engine_${t} test_${t}.cpp LIBS tapsim_physics LABELS fast)
 endforeach()
+tapsim_add_test(engine_sha256 test_sha256.cpp LIBS tapsim_io LABELS fast)
 # Whole settlings and taps of up to 1000 disks (minutes: the full suite).
-foreach(t settle stopping)
-  tapsim_add_test(engine_${t} test_${t}.cpp LIBS tapsim_engine)
-endforeach()
+tapsim_add_test(engine_settle test_settle.cpp LIBS tapsim_physics)
+tapsim_add_test(engine_stopping test_stopping.cpp LIBS tapsim_physics tapsim_io)
 
 target_compile_definitions(engine_stopping PRIVATE TAPSIM_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/../data")
 
-tapsim_add_test(engine_runfile test_runfile.cpp LIBS tapsim_cli)
+tapsim_add_test(engine_runfile test_runfile.cpp LIBS tapsim_runs)
 target_compile_definitions(engine_runfile PRIVATE TAPSIM_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/../data")
 
 add_test(NAME engine_kill_resume
@@ -17,7 +17,7 @@ add_test(NAME engine_kill_resume
                  ${CMAKE_CURRENT_SOURCE_DIR}/../data/kill_scene.json)
 
 # Regression tests of issue 16 (bad input, damaged run files, faults).
-tapsim_add_test(engine_bad_input test_bad_input.cpp LIBS tapsim_cli)
+tapsim_add_test(engine_bad_input test_bad_input.cpp LIBS tapsim_runs)
 target_compile_definitions(engine_bad_input PRIVATE TAPSIM_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/../data")
 add_test(NAME engine_bad_input_stages
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/bad_input_stages.sh ${CMAKE_BINARY_DIR}/bin

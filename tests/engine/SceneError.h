@@ -5,7 +5,7 @@
 #include <string>
 
 #include "Errors.h"
-#include "Scene.h"
+#include "SceneFile.h"
 
 namespace tapsim {
 

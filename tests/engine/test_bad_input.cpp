@@ -19,7 +19,7 @@
 #include "Random.h"
 #include "RunDriver.h"
 #include "RunFile.h"
-#include "Scene.h"
+#include "SceneFile.h"
 #include "TapCycle.h"
 #include "SceneError.h"
 
@@ -54,7 +54,7 @@ bool contains(const std::string& s, const std::string& part) { return s.find(par
 
 // A run of the golden scene up to tap `until`.
 void makeRun(const std::string& path, int until) {
-    const Scene scene = readScene(kGolden);
+    const SceneFile scene = readScene(kGolden);
     const auto seed = runSeed(scene.seed, 0);
     auto file = RunFile::create(path, scene, 0, seed);
     DiskSet disks;
@@ -164,7 +164,7 @@ TEST_CASE("F6: eps0 = 0 (perfectly plastic above v0) settles to a finite packing
     const Kick p = collideDisks(g, {1, 0}, {1e-16, 0.2}, 0, Body::homogeneous(1, 0.00892), {0, 0}, 1, Body::homogeneous(1, 0.00892));
     CHECK((p.dv1.x == 0.0 && p.dv2.y == 0.0 && p.dw1 == 0.0));
     for (const std::string eps0 : {"0", "1e-300"}) {
-        const Scene scene = parseScene(golden("\"eps0\": 0.6", "\"eps0\": " + eps0), "eps0.json");
+        const SceneFile scene = parseScene(golden("\"eps0\": 0.6", "\"eps0\": " + eps0), "eps0.json");
         DiskSet disks;
         for (int t = -1; t <= 2; ++t) {
             const TapRecord r = runTap(disks, scene, 1, t);
@@ -218,7 +218,7 @@ TEST_CASE("F12: damaged run keys and tables are refused, not misread") {
 
 TEST_CASE("F17: a write that fails for want of space says so and leaves no half-made run") {
     const std::string path = scratch("full");
-    const Scene scene = readScene(kGolden);
+    const SceneFile scene = readScene(kGolden);
     rlimit old{};
     REQUIRE(getrlimit(RLIMIT_FSIZE, &old) == 0);
     auto* oldHandler = std::signal(SIGXFSZ, SIG_IGN);  // writes past the limit fail with EFBIG instead
@@ -268,7 +268,7 @@ TEST_CASE("Two processes appending taps to one run: the second stops, writes not
 
 TEST_CASE("Two settles of one run: the second is refused while the first creates it; a stale .tmp is replaced") {
     const std::string path = scratch("two-settles");
-    const Scene scene = readScene(kGolden);
+    const SceneFile scene = readScene(kGolden);
     const auto seed = runSeed(scene.seed, 0);
     auto first = RunFile::create(path, scene, 0, seed);
     std::string message;

@@ -13,7 +13,7 @@
 #include "Random.h"
 #include "RunDriver.h"
 #include "RunFile.h"
-#include "Scene.h"
+#include "SceneFile.h"
 #include "SceneError.h"
 #include "Sqlite.h"
 
@@ -34,7 +34,7 @@ std::string scratch(const std::string& name) {
 // settle (taps -1, 0) then taps 1..until, in one process.
 std::string makeRun(const std::string& path, int until, int runIndex = 0,
                     const std::string& model = kModelVersion) {
-    const Scene scene = readScene(kGolden, model);
+    const SceneFile scene = readScene(kGolden, model);
     const auto seed = runSeed(scene.seed, static_cast<std::uint64_t>(runIndex));
     auto file = RunFile::create(path, scene, runIndex, seed);
     DiskSet disks;

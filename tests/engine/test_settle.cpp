@@ -4,6 +4,7 @@
 // column, a disk at rest on the floor).
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <initializer_list>
 #include <cstdio>

@@ -223,4 +223,6 @@ nlohmann::json parseJson(const std::string& text, const std::string& where) {
     return builder.take();
 }
 
+std::string canonicalJson(const nlohmann::json& j) { return j.dump(); }
+
 }  // namespace tapsim

@@ -20,13 +20,13 @@
 #include <string>
 #include <vector>
 
-#include "Scene.h"
+#include "SceneFile.h"
 #include "Settler.h"
-#include "Sqlite.h"
 #include "Vec2.h"
 
-
 namespace tapsim {
+
+class Database;
 
 inline constexpr const char* kRunFormat = "tapsim-run/1";
 
@@ -51,11 +51,11 @@ public:
 
     // Starts a new run at `path`: everything goes to "<path>.tmp" until
     // publish() renames it. InputError if `path` exists already.
-    static RunFile create(const std::string& path, const Scene& scene, int runIndex, std::uint64_t seed);
+    static RunFile create(const std::string& path, const SceneFile& scene, int runIndex, std::uint64_t seed);
     void publish();
 
     const std::string& path() const { return path_; }
-    const Scene& scene() const { return scene_; }
+    const SceneFile& scene() const { return scene_; }
     int runIndex() const { return runIndex_; }
     std::uint64_t seed() const { return seed_; }
     std::string modelVersion() const;
@@ -99,7 +99,7 @@ private:
     std::string path_;      // the name it is known by
     std::string openPath_;  // the file open now (path_ or its .tmp)
     std::unique_ptr<Database> db_;
-    Scene scene_;
+    SceneFile scene_;
     int runIndex_ = 0;
     std::uint64_t seed_ = 0;
     std::string archive_;

@@ -58,4 +58,8 @@ private:
 // Parses JSON text; InputError naming `where` and the position on a syntax error.
 nlohmann::json parseJson(const std::string& text, const std::string& where);
 
+// JSON as canonical text: keys sorted, no spaces, numbers in shortest
+// round-trip form. Equal values give equal bytes.
+std::string canonicalJson(const nlohmann::json& j);
+
 }  // namespace tapsim

@@ -15,6 +15,7 @@
 #include <sqlite3.h>
 
 #include "Errors.h"
+#include "JsonReader.h"
 #include "ModelVersion.h"
 #include "Random.h"
 #include "Sha256.h"
@@ -227,7 +228,7 @@ std::string RunFile::metaValue(const std::string& key) const {
 
 std::string RunFile::modelVersion() const { return metaValue("model_version"); }
 
-RunFile RunFile::create(const std::string& path, const Scene& scene, int runIndex, std::uint64_t seed) {
+RunFile RunFile::create(const std::string& path, const SceneFile& scene, int runIndex, std::uint64_t seed) {
     if (fileExists(path)) throw InputError(path + ": exists already; remove it or choose another name");
     const std::string tmp = path + ".tmp";
     if (fileExists(tmp) && tmpIsLocked(tmp))
