@@ -18,6 +18,8 @@ find_package(nlohmann_json 3 REQUIRED)
 # SHA-256 (engine/io/Sha256.cpp): nettle, Debian's nettle-dev.
 find_path(NETTLE_INCLUDE_DIR nettle/sha2.h REQUIRED)
 find_library(NETTLE_LIBRARY nettle REQUIRED)
+# Options and --help of every stage (stages/common/Cli.h): CLI11, Debian's libcli11-dev.
+find_package(CLI11 2 CONFIG REQUIRED)
 
 enable_testing()
 add_subdirectory(engine)

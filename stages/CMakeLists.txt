@@ -1,9 +1,9 @@
 # The executables. Each stage is thin: parse options, call a library, write results.
-# tapsim_cli: options, --help, exit statuses (common/Cli); tapsim_runs: running
+# tapsim_cli: options and --help (CLI11), exit statuses (common/Cli); tapsim_runs: running
 # taps and naming runs (common/RunDriver, common/RunName), on the run files.
 add_library(tapsim_cli STATIC common/Cli.cpp)
 target_include_directories(tapsim_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/common)
-target_link_libraries(tapsim_cli PUBLIC tapsim_io)
+target_link_libraries(tapsim_cli PUBLIC tapsim_io CLI11::CLI11)
 add_library(tapsim_runs STATIC common/RunDriver.cpp common/RunName.cpp)
 target_link_libraries(tapsim_runs PUBLIC tapsim_cli tapsim_store)
 

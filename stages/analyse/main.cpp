@@ -10,9 +10,7 @@
 #include "SceneFile.h"
 
 namespace {
-const char* kHelp = R"help(usage: analyse RUN.db [--scene SCENE.json] [--observables LIST] | RUN.db --digest
-
-Computes observables of a run and stores them in the run file as tables
+const char* kAbout = R"help(Computes observables of a run and stores them in the run file as tables
 analysis_* (columns and units: data/README.md, "Observables (analyse)"):
 
   rho       packing fraction in the bulk window (exact disk areas), the
@@ -26,29 +24,32 @@ Position-based observables are computed at the taps whose positions the run
 keeps. Each invocation replaces exactly the tables of the observables it
 computes, in one transaction: the file holds either the old or the new
 tables. The same run and settings give identical tables (see --digest).
+)help";
 
-  --scene FILE        the scene whose "analysis" object gives the settings
-                      (defaults without it); its simulation part must be the
-                      run's stored scene
-  --observables LIST  comma-separated, overrides the scene's list
-                      (default: rho,mobility,contacts,pores,arches)
-  --digest            print the SHA-256 of the analysis tables and exit
-
-Exit status: 0 done; 2 bad input (the message names the file, key or option;
+const char* kExit = R"(Exit status: 0 done; 2 bad input (the message names the file, key or option;
 also a damaged run file: kept positions that are not a packing, heights that
 are not numbers), and then the run file is left as it was.
-)help";
+)";
 }  // namespace
 
 int main(int argc, char** argv) {
     return tapsim::runMain("analyse", [&] {
-        tapsim::CommandLine cl(argc, argv, kHelp, {"digest"});
-        if (cl.positional().size() != 1) throw tapsim::InputError("expected one run file (see --help)");
-        const std::string runPath = cl.positional()[0];
-        const bool digest = cl.flag("digest");
-        const auto scenePath = cl.option("scene");
-        const auto observables = cl.option("observables");
-        cl.finish();
+        CLI::App app{kAbout, "analyse"};
+        app.footer(kExit);
+        std::string runPath, scenePath, observables;
+        bool digest = false;
+        app.add_option("RUN.db", runPath, "the run file")->type_name("")->required();
+        const auto* sceneOption = app.add_option("--scene", scenePath,
+                                                 "the scene whose \"analysis\" object gives the settings\n"
+                                                 "(defaults without it); its simulation part must be the\n"
+                                                 "run's stored scene")
+                                      ->type_name("FILE");
+        const auto* observablesOption = app.add_option("--observables", observables,
+                                                       "comma-separated, overrides the scene's list\n"
+                                                       "(default: rho,mobility,contacts,pores,arches)")
+                                            ->type_name("LIST");
+        app.add_flag("--digest", digest, "print the SHA-256 of the analysis tables and exit");
+        tapsim::parseOptions(app, argc, argv);
         const tapsim::RunFile run(runPath);
         if (!run.archiveRecord().empty())
             throw tapsim::InputError(runPath + ": is an archive entry, already analysed, with positions only at "
@@ -58,14 +59,15 @@ int main(int argc, char** argv) {
             return 0;
         }
         tapsim::AnalysisSettings settings = tapsim::readAnalysisSettings(nlohmann::json::object(), "defaults");
-        if (scenePath) {
-            const tapsim::SceneFile scene = tapsim::readScene(*scenePath);
+        if (sceneOption->count() > 0) {
+            const tapsim::SceneFile scene = tapsim::readScene(scenePath);
             if (tapsim::canonicalJson(scene.simulation) != tapsim::canonicalJson(run.scene().simulation))
-                throw tapsim::InputError("option --scene: " + *scenePath + " is not the scene of " + runPath +
+                throw tapsim::InputError("option --scene: " + scenePath + " is not the scene of " + runPath +
                                          " (its simulation keys differ from the stored scene; see runinfo)");
-            settings = tapsim::readAnalysisSettings(scene.analysis, *scenePath);
+            settings = tapsim::readAnalysisSettings(scene.analysis, scenePath);
         }
-        if (observables) settings.observables = tapsim::parseObservableList(*observables, "option --observables");
+        if (observablesOption->count() > 0)
+            settings.observables = tapsim::parseObservableList(observables, "option --observables");
 
         const tapsim::Scene& scene = run.scene();
         const tapsim::Box box{scene.d, scene.box.width, scene.grains.mu};

@@ -30,14 +30,7 @@
 #include "RunName.h"
 
 namespace {
-const char* kHelp = R"(usage: archive pack RUN.db --scene SCENE.json --out ENTRY.db
-                    [--histogram-taps LIST] [--position-taps LIST]
-       archive scene ENTRY.db --out SCENE.json
-       archive compare ENTRY.db RUN.db
-       archive metadata --out-dir DIR --commit ID --date YYYY-MM-DD --entries DIR ENTRY.db...
-       archive check DIR [--model VERSION]
-
-An archive entry (format tapsim-archive/1, data/archive/README.md) is an
+const char* kAbout = R"(An archive entry (format tapsim-archive/1, data/archive/README.md) is an
 analysed run reduced to what the figures and a reader of the dataset need:
 the per-tap observables of every tap (table columns listed in the README),
 pore histograms only at the taps in --histogram-taps, positions and arch
@@ -46,31 +39,31 @@ and analysis digest are recorded in run key "archive". The entry is itself
 an SQLite file with the run file's table and column names, so the pipeline's
 tools (collect, archtrack, report) read it like a run file.
 
-  pack      writes ENTRY.db (whole, then renamed) from an analysed RUN.db
-            whose analysis matches SCENE.json (the planned scene)
-  scene     writes the scene an entry was simulated and analysed with, to
-            re-simulate it (settle --run INDEX, tap --until, analyse); its
-            "runs" is the entry's run index + 1 (the entry does not record
-            how many runs its scene has, and that does not change a run)
-  compare   compares a re-simulated, analysed RUN.db (it may stop early:
-            tap --until) with ENTRY.db, bit for bit, at every archived row
-            up to RUN.db's last tap; a run of full length is also compared by
-            its results and analysis digests
-  metadata  writes DIR/datacite.json and DIR/ro-crate-metadata.json for the
-            entries (compressed copies in --entries DIR, named ENTRY.db.xz)
-  check     checks an archive folder without re-simulating it (make verify):
-            SHA256SUMS lists every file but itself, each with its SHA-256; the
-            RO-Crate's SHA-256 and size of each entry; every run of every
-            scene in DIR/scenes is an entry, every entry is one of them, and
-            each entry's content (model version, scene, run index, analysis
-            settings) hashes to its name and holds every tap of its scene.
-            Scenes without the key "model" are read under --model (default:
-            the engine's current version). Prints one line per check and
-            one per problem found
+`archive SUBCOMMAND --help` explains each subcommand.
+)";
 
-LIST: comma-separated taps T, ranges A:B or strided ranges A:B:S (inclusive).
+const char* kPack = "Writes ENTRY.db (whole, then renamed) from an analysed RUN.db whose analysis\n"
+                    "matches SCENE.json (the planned scene).\n";
+const char* kScene = R"(Writes the scene an entry was simulated and analysed with, to re-simulate it
+(settle --run INDEX, tap --until, analyse); its "runs" is the entry's run
+index + 1 (the entry does not record how many runs its scene has, and that
+does not change a run).
+)";
+const char* kCompare = R"(Compares a re-simulated, analysed RUN.db (it may stop early: tap --until)
+with ENTRY.db, bit for bit, at every archived row up to RUN.db's last tap; a
+run of full length is also compared by its results and analysis digests.
+)";
+const char* kMetadata = "Writes DIR/datacite.json and DIR/ro-crate-metadata.json for the entries\n"
+                        "(compressed copies in --entries DIR, named ENTRY.db.xz).\n";
+const char* kCheck = R"(Checks an archive folder without re-simulating it (make verify): SHA256SUMS
+lists every file but itself, each with its SHA-256; the RO-Crate's SHA-256
+and size of each entry; every run of every scene in DIR/scenes is an entry,
+every entry is one of them, and each entry's content (model version, scene,
+run index, analysis settings) hashes to its name and holds every tap of its
+scene. Prints one line per check and one per problem found.
+)";
 
-Exit status: 0 done (compare: identical; check: no problem); 1 compare found
+const char* kExit = R"(Exit status: 0 done (compare: identical; check: no problem); 1 compare found
 a difference, check a problem; 2 bad input (the message names the file, key
 or option).
 )";
@@ -242,11 +235,8 @@ double totalCpuSeconds(tapsim::Database& db, const std::string& schema) {
     return s.number(0);
 }
 
-int pack(tapsim::CommandLine& cl) {
-    if (cl.positional().size() != 2) throw tapsim::InputError("archive pack: expected one run file (see --help)");
-    const std::string runPath = cl.positional()[1], scenePath = cl.required("scene"), out = cl.required("out");
-    const std::string histogramList = cl.option("histogram-taps", ""), positionList = cl.option("position-taps", "");
-    cl.finish();
+int pack(const std::string& runPath, const std::string& scenePath, const std::string& out,
+         const std::string& histogramList, const std::string& positionList) {
     const std::string histogramTaps = tapCondition(histogramList, "option --histogram-taps");
     const std::string positionTaps = tapCondition(positionList, "option --position-taps");
 
@@ -318,10 +308,7 @@ nlohmann::json recordOf(const std::string& entryPath) {
     return nlohmann::json::parse(entry.archiveRecord());
 }
 
-int scene(tapsim::CommandLine& cl) {
-    if (cl.positional().size() != 2) throw tapsim::InputError("archive scene: expected one entry (see --help)");
-    const std::string entryPath = cl.positional()[1], out = cl.required("out");
-    cl.finish();
+int scene(const std::string& entryPath, const std::string& out) {
     const auto record = recordOf(entryPath);
     const tapsim::RunFile entry(entryPath);
     nlohmann::json s = entry.scene().simulation;
@@ -361,11 +348,7 @@ std::string rowsDigest(tapsim::Database& db, const std::string& schema, const st
     return h.hexDigest();
 }
 
-int compare(tapsim::CommandLine& cl) {
-    if (cl.positional().size() != 3)
-        throw tapsim::InputError("archive compare: expected an entry and a run file (see --help)");
-    const std::string entryPath = cl.positional()[1], runPath = cl.positional()[2];
-    cl.finish();
+int compare(const std::string& entryPath, const std::string& runPath) {
     const auto record = recordOf(entryPath);
     const tapsim::RunFile run(runPath);
     if (!run.archiveRecord().empty()) throw tapsim::InputError(runPath + ": is an archive entry, not a run");
@@ -604,24 +587,18 @@ private:
     std::vector<std::string> problems_, reports_;
 };
 
-int check(tapsim::CommandLine& cl) {
-    if (cl.positional().size() != 2) throw tapsim::InputError("archive check: expected one archive folder (see --help)");
-    const std::string model = cl.option("model", tapsim::kModelVersion);
-    cl.finish();
-    ArchiveCheck c(cl.positional()[1], model);
+int check(const std::string& dir, const std::string& model) {
+    ArchiveCheck c(dir, model);
     c.checksums();
     c.roCrate();
     c.entriesAgainstScenes();
     return c.finish();
 }
 
-int metadata(tapsim::CommandLine& cl) {
-    const std::string outDir = cl.required("out-dir"), commit = cl.required("commit"), date = cl.required("date"),
-                      entriesDir = cl.required("entries");
-    cl.finish();
+int metadata(const std::string& outDir, const std::string& commit, const std::string& date,
+             const std::string& entriesDir, const std::vector<std::string>& paths) {
     std::vector<tapsim::EntrySummary> entries;
-    for (std::size_t k = 1; k < cl.positional().size(); ++k) {
-        const std::string path = cl.positional()[k];
+    for (const auto& path : paths) {
         const auto record = recordOf(path);
         const tapsim::RunFile entry(path);
         tapsim::EntrySummary e;
@@ -637,7 +614,6 @@ int metadata(tapsim::CommandLine& cl) {
         e.modelVersion = entry.modelVersion();
         entries.push_back(e);
     }
-    if (entries.empty()) throw tapsim::InputError("archive metadata: expected entries (see --help)");
     tapsim::writeDatasetMetadata(outDir, commit, date, entries);
     return 0;
 }
@@ -645,13 +621,52 @@ int metadata(tapsim::CommandLine& cl) {
 
 int main(int argc, char** argv) {
     return tapsim::runMain("archive", [&] {
-        tapsim::CommandLine cl(argc, argv, kHelp);
-        const std::string verb = cl.positional().empty() ? "" : cl.positional()[0];
-        if (verb == "pack") return pack(cl);
-        if (verb == "scene") return scene(cl);
-        if (verb == "compare") return compare(cl);
-        if (verb == "metadata") return metadata(cl);
-        if (verb == "check") return check(cl);
-        throw tapsim::InputError("expected pack, scene, compare, metadata or check (see --help), got \"" + verb + "\"");
+        CLI::App app{kAbout, "archive"};
+        app.footer(kExit);
+        app.require_subcommand(1);
+        std::string run, entry, sceneFile, out, histogramTaps, positionTaps, outDir, commit, date, entriesDir, dir,
+            model = tapsim::kModelVersion;
+        std::vector<std::string> entries;
+        const char* list = "\n(LIST: comma-separated taps T, ranges A:B or strided ranges A:B:S, inclusive)";
+
+        auto* packing = app.add_subcommand("pack", "an archive entry from an analysed run")->description(kPack);
+        packing->add_option("RUN.db", run, "the analysed run file")->type_name("")->required();
+        packing->add_option("--scene", sceneFile, "the planned scene of the run")->type_name("SCENE.json")->required();
+        packing->add_option("--out", out, "the entry to write")->type_name("ENTRY.db")->required();
+        packing->add_option("--histogram-taps", histogramTaps, std::string("the taps whose pore histograms are kept") + list)
+            ->type_name("LIST");
+        packing->add_option("--position-taps", positionTaps,
+                            std::string("the taps whose positions and arch members are kept") + list)
+            ->type_name("LIST");
+
+        auto* scening = app.add_subcommand("scene", "the scene to re-simulate an entry with")->description(kScene);
+        scening->add_option("ENTRY.db", entry, "the (decompressed) entry")->type_name("")->required();
+        scening->add_option("--out", out, "the scene to write")->type_name("SCENE.json")->required();
+
+        auto* comparing = app.add_subcommand("compare", "an entry against its re-simulated run")->description(kCompare);
+        comparing->add_option("ENTRY.db", entry, "the (decompressed) entry")->type_name("")->required();
+        comparing->add_option("RUN.db", run, "the re-simulated, analysed run")->type_name("")->required();
+
+        auto* describing =
+            app.add_subcommand("metadata", "DataCite and RO-Crate records of the entries")->description(kMetadata);
+        describing->add_option("--out-dir", outDir, "where the records go")->type_name("DIR")->required();
+        describing->add_option("--commit", commit, "the source commit")->type_name("ID")->required();
+        describing->add_option("--date", date, "the publication date")->type_name("YYYY-MM-DD")->required();
+        describing->add_option("--entries", entriesDir, "the folder of the compressed entries")->type_name("DIR")->required();
+        describing->add_option("ENTRY.db", entries, "the (decompressed) entries")->type_name("")->required();
+
+        auto* checking = app.add_subcommand("check", "an archive folder, without re-simulating it")->description(kCheck);
+        checking->add_option("DIR", dir, "the archive folder")->type_name("")->required();
+        checking->add_option("--model", model,
+                             "the model version of the scenes in DIR/scenes without the\n"
+                             "key \"model\" (default: the engine's current version)")
+            ->type_name("VERSION");
+
+        tapsim::parseOptions(app, argc, argv);
+        if (packing->parsed()) return pack(run, sceneFile, out, histogramTaps, positionTaps);
+        if (scening->parsed()) return scene(entry, out);
+        if (comparing->parsed()) return compare(entry, run);
+        if (describing->parsed()) return metadata(outDir, commit, date, entriesDir, entries);
+        return check(dir, model);
     });
 }

@@ -14,9 +14,7 @@
 #include "RunFile.h"
 
 namespace {
-const char* kHelp = R"(usage: archtrack --taps T1,T2,... --out FILE.tsv RUN.db
-
-Follows one arch through the kept snapshots T1, T2, ... of an analysed run
+const char* kAbout = R"(Follows one arch through the kept snapshots T1, T2, ... of an analysed run
 (tables snapshots and analysis_arch_members): at T1 the largest arch; at each
 later tap the arch that shares most disks with the one followed before (ties:
 the larger). The window is a square of side 14 d centred on the arch at T1.
@@ -25,9 +23,9 @@ FILE.tsv holds, per tap k, four gnuplot index blocks (units L):
   4k+1  segments joining mutually stable disks of every arch: x y dx dy
   4k+2  the followed arch's segments at the previous snapshot (NaN at T1)
   4k+3  ... at the next snapshot (NaN at the last)
-
-Exit status: 0 done; 2 bad input (tap not kept or not analysed for arches).
 )";
+
+const char* kExit = "Exit status: 0 done; 2 bad input (tap not kept or not analysed for arches).\n";
 
 struct Member {
     int arch, left, right;
@@ -100,11 +98,15 @@ void segments(std::ostringstream& out, const Snapshot& of, const std::set<int>& 
 
 int main(int argc, char** argv) {
     return tapsim::runMain("archtrack", [&] {
-        tapsim::CommandLine cl(argc, argv, kHelp);
-        const std::string tapList = cl.required("taps"), out = cl.required("out");
-        cl.finish();
-        if (cl.positional().size() != 1) throw tapsim::InputError("expected one run file (see --help)");
-        const std::string path = cl.positional()[0];
+        CLI::App app{kAbout, "archtrack"};
+        app.footer(kExit);
+        std::string tapList, out, path;
+        app.add_option("--taps", tapList, "the kept snapshots to follow the arch through, in order")
+            ->type_name("T1,T2,...")
+            ->required();
+        app.add_option("--out", out, "the TSV file to write")->type_name("FILE.tsv")->required();
+        app.add_option("RUN.db", path, "the analysed run file")->type_name("")->required();
+        tapsim::parseOptions(app, argc, argv);
         const tapsim::RunFile file(path);
         std::vector<Snapshot> snaps;
         std::stringstream list(tapList);

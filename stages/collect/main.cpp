@@ -22,37 +22,26 @@
 #include "RunFile.h"
 
 namespace {
-const char* kHelp = R"(usage: collect --table T --x COL --y COL[,COL...] [--where COL=VALUE]
-               [--x-min X] [--x-max X] [--mean] --out FILE.tsv RUN.db...
-       collect tail --taps A:B [--every K] --out FILE.tsv RUN.db...   (collect tail --help)
-       collect states --tw T --switched MEAN.tsv --constant MEAN.tsv --out FILE.tsv   (collect states --help)
-
-Reads table T of every run file and writes FILE.tsv (written whole, then
+const char* kAbout = R"(Reads table T of every run file and writes FILE.tsv (written whole, then
 renamed), a header line naming the columns, then one line per row:
 
   without --mean   run  X  Y1 Y2 ...     (run = the run file's run index)
   with --mean      X  Y1 Y1_sem ...  rows (mean over the rows that have X,
                                            standard error of that mean)
 
-  --table T        e.g. analysis_rho, analysis_contacts, taps
-  --x COL          the abscissa column (e.g. tap)
-  --y COLS         comma-separated ordinate columns
-  --where COL=V    keep the rows whose COL equals the number V (e.g. cutoff=1.04)
-  --where COL=A:B  ... or lies in [A, B] (e.g. tap=80:100: with --mean the
-                   average then runs over those rows of every run)
-  --x-min, --x-max keep X in this range
+Subcommands (each with its own --help), given first: `collect tail` (the
+pooled v0_pore of P(v)) and `collect states` (the states A1 and A2).
 
 Numbers must be whole numbers of the text ("5abc" is refused). Rows with a
 NULL in a Y column are left out (e.g. v0_pore where there are too few pores).
+)";
 
-Exit status: 0 done; 2 bad input (a missing table or column, a run without a
+const char* kExit = R"(Exit status: 0 done; 2 bad input (a missing table or column, a run without a
 row in range or whose rows in range are all NULL in a Y column, a value that
 is text, not a number).
 )";
 
-const char* kTailHelp = R"(usage: collect tail --taps A:B [--every K] --out FILE.tsv RUN.db...
-
-The tail constant v0_pore of P(v) ~ exp(-v / v0_pore) (paper/model.md,
+const char* kTailAbout = R"(The tail constant v0_pore of P(v) ~ exp(-v / v0_pore) (paper/model.md,
 "Delaunay free volume"), by maximum likelihood from the pore histograms
 (analysis_pore_histogram) of every run and of the taps A..B pooled: the
 analyse stage's estimator (engine/analysis/FreeVolumes.h) over the bins
@@ -61,16 +50,13 @@ tail_min_count are the runs' own analysis settings (analysis_settings, the
 scene's analysis.pores); every run must have been analysed with the same.
 Pooling matters: a dense packing holds only a few tail triangles.
 
-  --taps A:B   the taps pooled; every run must hold a histogram at each
-  --every K    one row per tap A, A + K, ... <= B (pooled over the runs),
-               instead of one row for all of them
-
 FILE.tsv (written whole, then renamed) has a header line and one row per
 group: xi (the runs' intensity at those taps; with --every: tap), v0_pore and
 its standard error v0_pore / sqrt(n) in units of the disk area v_d, and n, the
 tail triangles; NaN for v0_pore and its error where n < tail_min_count.
+)";
 
-Exit status: 0 done; 2 bad input (no histogram at a tap asked for, runs
+const char* kTailExit = R"(Exit status: 0 done; 2 bad input (no histogram at a tap asked for, runs
 analysed with different tail settings, taps A..B at several intensities
 without --every).
 )";
@@ -97,9 +83,7 @@ std::string number(double x) {
     return s.str();
 }
 
-const char* kStatesHelp = R"(usage: collect states --tw T --switched MEAN.tsv --constant MEAN.tsv --out FILE.tsv
-
-The equal-density states of the memory effect (paper/model.md, "Memory
+const char* kStatesAbout = R"(The equal-density states of the memory effect (paper/model.md, "Memory
 effect protocol"): A1, the switched runs at the switch t_w = T (their last
 tap at the first intensity); A2, the runs at constant xi_2 at the first tap
 whose mean rho reaches rho(A1). Both inputs are mean rho(t) over runs as
@@ -108,8 +92,9 @@ whose mean rho reaches rho(A1). Both inputs are mean rho(t) over runs as
 FILE.tsv (written whole, then renamed): a header `state tap rho` and the rows
 A1 and A2 (tap in taps, rho dimensionless); A2 is NaN NaN when the constant
 runs never reach rho(A1).
+)";
 
-Exit status: 0 done; 2 bad input (a file that is not such a table, no tap T
+const char* kStatesExit = R"(Exit status: 0 done; 2 bad input (a file that is not such a table, no tap T
 in the switched runs).
 )";
 
@@ -132,11 +117,15 @@ std::vector<std::pair<double, double>> readMeanRho(const std::string& path) {
 }
 
 int runStates(int argc, char** argv) {
-    tapsim::CommandLine cl(argc - 1, argv + 1, kStatesHelp);
-    const auto tw = cl.integer("tw", 0, 1LL << 40, -1);
-    const std::string switched = cl.required("switched"), constant = cl.required("constant"), out = cl.required("out");
-    cl.finish();
-    if (tw < 0) throw tapsim::InputError("option --tw is required: the switch t_w, in taps");
+    CLI::App app{kStatesAbout, "collect states"};
+    app.footer(kStatesExit);
+    long long tw = -1;
+    std::string switched, constant, out;
+    tapsim::addInteger(app, "--tw", tw, 0, 1LL << 40, "the switch t_w, in taps")->type_name("T")->required();
+    app.add_option("--switched", switched, "mean rho(t) of the switched runs (collect --mean)")->type_name("MEAN.tsv")->required();
+    app.add_option("--constant", constant, "mean rho(t) of the runs at constant xi_2")->type_name("MEAN.tsv")->required();
+    app.add_option("--out", out, "the TSV file to write")->type_name("FILE.tsv")->required();
+    tapsim::parseOptions(app, argc - 1, argv + 1);
     std::optional<double> a1;
     for (const auto& [tap, rho] : readMeanRho(switched))
         if (tap == static_cast<double>(tw)) a1 = rho;
@@ -182,17 +171,22 @@ void query(const std::string& path, const std::string& sql, const std::string& h
 const char* kPoresHint = "has `analyse` computed the pores of this run?";
 
 int runTail(int argc, char** argv) {
-    tapsim::CommandLine cl(argc - 1, argv + 1, kTailHelp);
-    const std::string taps = cl.required("taps"), out = cl.required("out");
-    const auto every = cl.option("every");
-    cl.finish();
+    CLI::App app{kTailAbout, "collect tail"};
+    app.footer(kTailExit);
+    std::string taps, out;
+    long long step = 0;
+    std::vector<std::string> runs;
+    app.add_option("--taps", taps, "the taps pooled; every run must hold a histogram at each")->type_name("A:B")->required();
+    tapsim::addInteger(app, "--every", step, 1, 1LL << 40,
+                       "one row per tap A, A + K, ... <= B (pooled over the runs), instead of one row for all of them")
+        ->type_name("K");
+    app.add_option("--out", out, "the TSV file to write")->type_name("FILE.tsv")->required();
+    app.add_option("RUN.db", runs, "the run files")->type_name("")->required();
+    tapsim::parseOptions(app, argc - 1, argv + 1);
     const auto colon = taps.find(':');
     if (colon == std::string::npos) throw tapsim::InputError("option --taps: expected A:B, got \"" + taps + "\"");
     const auto first = tapsim::parseInteger(taps.substr(0, colon), "option --taps", -1, 1LL << 40);
     const auto last = tapsim::parseInteger(taps.substr(colon + 1), "option --taps", first, 1LL << 40);
-    const auto step = every ? tapsim::parseInteger(*every, "option --every", 1, 1LL << 40) : 0;
-    const auto& runs = cl.positional();
-    if (runs.empty()) throw tapsim::InputError("no run files given (see collect tail --help)");
 
     // per group (the tap with --every, else one): the pooled bin counts
     std::map<long long, std::vector<long long>> bins;
@@ -255,18 +249,29 @@ int main(int argc, char** argv) {
     return tapsim::runMain("collect", [&] {
         if (argc > 1 && std::string(argv[1]) == "tail") return runTail(argc, argv);
         if (argc > 1 && std::string(argv[1]) == "states") return runStates(argc, argv);
-        tapsim::CommandLine cl(argc, argv, kHelp, {"mean"});
-        const std::string table = cl.required("table"), x = cl.required("x"), out = cl.required("out");
-        const std::string yList = cl.required("y");
+        CLI::App app{kAbout, "collect"};
+        app.footer(kExit);
+        std::string table, x, yList, whereText, out;
+        double xMin = -1e300, xMax = 1e300;
+        bool mean = false;
+        std::vector<std::string> runs;
+        app.add_option("--table", table, "e.g. analysis_rho, analysis_contacts, taps")->type_name("T")->required();
+        app.add_option("--x", x, "the abscissa column (e.g. tap)")->type_name("COL")->required();
+        app.add_option("--y", yList, "comma-separated ordinate columns")->type_name("COL[,COL...]")->required();
+        const auto* whereOption = app.add_option("--where", whereText,
+                                                 "keep the rows whose COL equals the number V (e.g. cutoff=1.04),\n"
+                                                 "or, as COL=A:B, whose COL lies in [A, B] (e.g. tap=80:100:\n"
+                                                 "with --mean the average then runs over those rows of every run)")
+                                      ->type_name("COL=V|COL=A:B");
+        tapsim::addNumber(app, "--x-min", xMin, -1e300, 1e300, "keep X >= this");
+        tapsim::addNumber(app, "--x-max", xMax, -1e300, 1e300, "keep X <= this");
+        app.add_flag("--mean", mean, "the mean over runs with its standard error (above)");
+        app.add_option("--out", out, "the TSV file to write")->type_name("FILE.tsv")->required();
+        app.add_option("RUN.db", runs, "the run files")->type_name("")->required();
+        tapsim::parseOptions(app, argc, argv);
+        const std::optional<std::string> where = whereOption->count() ? std::optional<std::string>(whereText) : std::nullopt;
         const auto ys = split(yList);
-        const auto where = cl.option("where");
-        const double xMin = cl.number("x-min", -1e300, 1e300, -1e300);
-        const double xMax = cl.number("x-max", -1e300, 1e300, 1e300);
-        const bool mean = cl.flag("mean");
-        cl.finish();
         if (xMax < xMin) throw tapsim::InputError("options --x-min and --x-max: an empty range");
-        const auto& runs = cl.positional();
-        if (runs.empty()) throw tapsim::InputError("no run files given (see --help)");
         if (ys.empty()) throw tapsim::InputError("option --y: expected one or more column names");
         std::string sql = "SELECT " + x;
         for (const auto& y : ys) sql += ", " + y;

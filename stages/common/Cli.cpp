@@ -13,80 +13,33 @@
 
 namespace tapsim {
 
-CommandLine::CommandLine(int argc, char** argv, const std::string& help,
-                         const std::vector<std::string>& flags) {
-    auto isFlag = [&](const std::string& n) {
-        for (const auto& f : flags)
-            if (f == n) return true;
-        return false;
-    };
-    for (int i = 1; i < argc; ++i) {
-        std::string a = argv[i];
-        if (a == "--help" || a == "-h") {
-            std::cout << help;
-            std::exit(0);
-        }
-        if (a.rfind("--", 0) != 0 || a.size() == 2) {
-            positional_.push_back(a);
-            continue;
-        }
-        std::string name = a.substr(2), value;
-        auto eq = name.find('=');
-        if (eq != std::string::npos) {
-            value = name.substr(eq + 1);
-            name = name.substr(0, eq);
-        } else if (isFlag(name)) {
-            value = "1";
-        } else {
-            if (i + 1 >= argc) throw InputError("option --" + name + " needs a value (see --help)");
-            value = argv[++i];
-        }
-        if (options_.count(name)) throw InputError("option --" + name + " given twice");
-        options_[name] = value;
-        used_[name] = false;
+void parseOptions(CLI::App& app, int argc, char** argv) {
+    try {
+        app.parse(argc, argv);
+    } catch (const CLI::CallForHelp&) {
+        std::cout << app.help();  // of the subcommand given, if any
+        std::exit(0);
+    } catch (const CLI::ExtrasError&) {
+        const auto extras = app.remaining(true);
+        const std::string extra = extras.empty() ? "" : extras.front();
+        throw InputError((extra.rfind('-', 0) == 0 ? "unknown option " + extra : "unexpected argument \"" + extra + "\"") +
+                         " (see --help)");
+    } catch (const CLI::ParseError& e) {
+        throw InputError(std::string(e.what()) + " (see --help)");
     }
 }
 
-bool CommandLine::flag(const std::string& name) {
-    auto it = options_.find(name);
-    if (it == options_.end()) return false;
-    used_[name] = true;
-    if (it->second != "1") throw InputError("option --" + name + " takes no value");
-    return true;
+CLI::Option* addParsed(CLI::App& app, const std::string& name, const std::function<void(const std::string&)>& read,
+                       const std::string& description) {
+    return app.add_option_function<std::string>(name, read, description);
 }
 
-std::optional<std::string> CommandLine::option(const std::string& name) {
-    auto it = options_.find(name);
-    if (it == options_.end()) return std::nullopt;
-    used_[name] = true;
-    return it->second;
-}
-
-std::string CommandLine::option(const std::string& name, const std::string& fallback) {
-    auto v = option(name);
-    return v ? *v : fallback;
-}
-
-std::string CommandLine::required(const std::string& name) {
-    auto v = option(name);
-    if (!v) throw InputError("option --" + name + " is required (see --help)");
-    return *v;
-}
-
-double CommandLine::number(const std::string& name, double lo, double hi, double fallback) {
-    auto v = option(name);
-    return v ? parseNumber(*v, "option --" + name, lo, hi) : fallback;
-}
-
-std::int64_t CommandLine::integer(const std::string& name, std::int64_t lo, std::int64_t hi,
-                                  std::int64_t fallback) {
-    auto v = option(name);
-    return v ? parseInteger(*v, "option --" + name, lo, hi) : fallback;
-}
-
-void CommandLine::finish() const {
-    for (const auto& [name, used] : used_)
-        if (!used) throw InputError("unknown option --" + name + " (see --help)");
+CLI::Option* addNumber(CLI::App& app, const std::string& name, double& value, double lo, double hi,
+                       const std::string& description) {
+    const auto read = [&value, name, lo, hi](const std::string& text) {
+        value = parseNumber(text, "option " + name, lo, hi);
+    };
+    return addParsed(app, name, read, description)->type_name("X");
 }
 
 namespace {

@@ -1,48 +1,51 @@
-// What every stage's main shares: option parsing, --help, exit statuses and
-// terminal progress.
+// What every stage's main shares: options (CLI11, which generates --help),
+// exit statuses and terminal progress.
 //
-// Exit statuses: 0 success; 2 bad input (InputError: a file, key or option is
-// wrong, the message says which and what was expected); 1 anything else.
+// Exit statuses: 0 success (also --help); 2 bad input (InputError: a file,
+// key or option is wrong, the message says which and what was expected);
+// 1 anything else.
 #pragma once
 
 #include <cstdint>
 #include <functional>
-#include <map>
-#include <optional>
 #include <string>
-#include <vector>
+
+#include <CLI/CLI.hpp>
 
 namespace tapsim {
 
-class CommandLine {
-public:
-    // Options are "--name value" or "--name=value"; flags are "--name".
-    // `flags` lists the options that take no value. --help prints `help` and exits 0.
-    CommandLine(int argc, char** argv, const std::string& help,
-                const std::vector<std::string>& flags = {});
-
-    bool flag(const std::string& name);
-    std::optional<std::string> option(const std::string& name);
-    std::string option(const std::string& name, const std::string& fallback);
-    std::string required(const std::string& name);
-    double number(const std::string& name, double lo, double hi, double fallback);
-    std::int64_t integer(const std::string& name, std::int64_t lo, std::int64_t hi,
-                         std::int64_t fallback);
-    const std::vector<std::string>& positional() const { return positional_; }
-    // Rejects options no accessor asked for.
-    void finish() const;
-
-private:
-    std::map<std::string, std::string> options_;
-    std::map<std::string, bool> used_;
-    std::vector<std::string> positional_;
-};
+// Parses the command line into the options of `app` (and of its
+// subcommands). --help (-h) prints the help of the command or subcommand
+// given and exits with status 0. A command line that does not fit (an
+// unknown option, a missing value, an option given twice, a stray argument)
+// is an InputError naming the option or argument and what was expected.
+void parseOptions(CLI::App& app, int argc, char** argv);
 
 // The whole of `text` as a number (an integer) in [lo, hi]: "10abc", " 5",
 // "", "nan" and "inf" are refused. InputError "<what>: expected ..., got
 // "<text>"" otherwise. Every number of a command line is read by these.
 double parseNumber(const std::string& text, const std::string& what, double lo, double hi);
 std::int64_t parseInteger(const std::string& text, const std::string& what, std::int64_t lo, std::int64_t hi);
+
+// An option whose text `read` takes (and checks, throwing InputError) when
+// the command line is parsed.
+CLI::Option* addParsed(CLI::App& app, const std::string& name, const std::function<void(const std::string&)>& read,
+                       const std::string& description);
+
+// An option holding a number in [lo, hi], read by parseNumber into `value`
+// (which keeps its default when the option is not given).
+CLI::Option* addNumber(CLI::App& app, const std::string& name, double& value, double lo, double hi,
+                       const std::string& description);
+
+// The same for an integer, read by parseInteger.
+template <typename Integer>
+CLI::Option* addInteger(CLI::App& app, const std::string& name, Integer& value, std::int64_t lo, std::int64_t hi,
+                        const std::string& description) {
+    const auto read = [&value, name, lo, hi](const std::string& text) {
+        value = static_cast<Integer>(parseInteger(text, "option " + name, lo, hi));
+    };
+    return addParsed(app, name, read, description)->type_name("N");
+}
 
 // Runs body(); maps InputError to status 2 and other exceptions to status 1,
 // printing "<program>: <message>" on standard error.

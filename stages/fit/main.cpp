@@ -20,13 +20,10 @@
 
 namespace {
 
-const char* help = R"(fit: fit a law of the study to data, or print Mittag-Leffler values.
+const char* kAbout = R"(Fits a law of the study to data, or prints Mittag-Leffler values (fit mlf), or
+one fitted value (fit param).
 
-Usage:
   fit --model MODEL --in FILE --out FILE.json --x COLUMN --y COLUMN [options]
-  fit mlf --alpha A [--beta B] Z...      (or Z values one per line on standard input)
-  fit param FILE.json NAME [--error]     one fitted value (or its error; NaN for a
-                                         fixed parameter), 17 digits
 
 Models (fit/README.md gives the formulas, units and the JSON output):
   mittag-leffler    rho(t) = rho_inf - (rho_inf - rho_0) E_alpha[-(t/tau)^alpha]  (Eq. 6)
@@ -38,36 +35,12 @@ Models (fit/README.md gives the formulas, units and the JSON output):
                     alpha_eff = 1/(m - 1) (Eq. 18: m = 1 + 1/alpha)
   tail              P(v) = A exp(-v/v0) over the tail of P(v)
 
-Input (--in):
-  FILE.tsv or any text file: tab-separated, a header line naming the columns.
-  FILE.db / .sqlite / .sqlite3: an SQLite file; --table NAME names the table.
-  --x COLUMN        abscissa (t in taps, xi, rho~ or v, by model)
-  --y COLUMN        ordinate (rho, tau, mu or P)
-  --run COLUMN      run identifier: the fit is made to the mean over runs,
-                    weighted by its standard error, plus a bootstrap over runs
-  --sigma COLUMN    standard error of each y (not with --run)
+Input (--in): FILE.tsv or any text file: tab-separated, a header line naming
+the columns; FILE.db / .sqlite / .sqlite3: an SQLite file, --table NAME names
+the table.
+)";
 
-Options:
-  --out FILE.json   the result (written whole or not at all)
-  --curve FILE.tsv  also the fitted law at every x of the fit range, as
-                    columns x and the y column's name (for plotting); written
-                    with --out: both or neither
-  --x-min X         lower end of the fit range (default 5 for mittag-leffler,
-                    stretched and mobility: skips the transient; for tail: where
-                    P has fallen to half its maximum right of the peak)
-  --x-max X         upper end of the fit range (default: no limit)
-  --tau T --alpha A the Mittag-Leffler tau (taps) and alpha, for --model mobility
-  --bootstrap N     bootstrap replicas over runs (default 200; 0 = none; needs --run)
-  --seed S          seed of the bootstrap's random stream (default 1; needs --run)
-  --cache DIR       reuse a result of the same fit: named by the SHA-256 of the
-                    fit code, the options and the input's bytes, looked up in
-                    --cache-from DIR (read only, may be missing) and in DIR,
-                    and stored in DIR when it is computed
-
-fit mlf prints E_{alpha,beta}(Z) for each Z <= 0 with 17 significant digits
-(0 < alpha <= 1, 0 <= beta <= 2, default beta = 1).
-
-Exit status: 0 success (also when the fit did not converge: see "converged"
+const char* kExit = R"(Exit status: 0 success (also when the fit did not converge: see "converged"
 and "message" in the output); 2 bad input, with a message naming it; 1 other.
 )";
 
@@ -77,19 +50,19 @@ bool endsWith(const std::string& s, const std::string& tail) {
 
 double parseZ(const std::string& text) { return tapsim::parseNumber(text, "mlf: Z", -1e300, 0.0); }
 
-int runMlf(tapsim::CommandLine& cli) {
-    const double alpha = cli.number("alpha", 1e-300, 1.0, -1.0);
-    if (alpha <= 0.0) throw tapsim::InputError("mlf: option --alpha is required, in (0, 1]");
-    const double beta = cli.number("beta", 0.0, 2.0, 1.0);
-    cli.finish();
-    const tapsim::MittagLeffler e(alpha, beta);
+// fit mlf: E_{alpha,beta}(Z) of each Z, 17 significant digits.
+struct MlfOptions {
+    double alpha = 0, beta = 1;
+    std::vector<std::string> z;
+};
+
+int runMlf(const MlfOptions& o) {
+    const tapsim::MittagLeffler e(o.alpha, o.beta);
     auto print = [&](const std::string& text) {
         std::printf("%.17g\n", e(parseZ(text)));
     };
-    const auto& args = cli.positional();
-    if (args.size() > 1) {
-        for (std::size_t i = 1; i < args.size(); ++i)
-            if (args[i] != "--") print(args[i]);
+    if (!o.z.empty()) {
+        for (const auto& z : o.z) print(z);
     } else {
         std::string line;
         while (std::getline(std::cin, line))
@@ -98,18 +71,20 @@ int runMlf(tapsim::CommandLine& cli) {
     return 0;
 }
 
-int runParam(tapsim::CommandLine& cli) {
-    const bool error = cli.flag("error");
-    cli.finish();
-    const auto& args = cli.positional();
-    if (args.size() != 3) throw tapsim::InputError("param: expected FILE.json NAME (see --help)");
-    const auto j = tapsim::readFitResult(args[1]);
+// fit param: one fitted value (or its error) of a fit result.
+struct ParamOptions {
+    std::string file, name;
+    bool error = false;
+};
+
+int runParam(const ParamOptions& o) {
+    const auto j = tapsim::readFitResult(o.file);
     if (!j["converged"].get<bool>())
-        throw tapsim::InputError(args[1] + ": the fit did not converge: " + j["message"].get<std::string>());
+        throw tapsim::InputError(o.file + ": the fit did not converge: " + j["message"].get<std::string>());
     const auto& p = j["parameters"];
-    if (!p.contains(args[2])) throw tapsim::InputError(args[1] + ": no parameter \"" + args[2] + "\"");
-    std::printf("%.17g\n", tapsim::fitParameter(p[args[2]], error ? "error" : "value",
-                                                 args[1] + ": parameter " + args[2]));
+    if (!p.contains(o.name)) throw tapsim::InputError(o.file + ": no parameter \"" + o.name + "\"");
+    std::printf("%.17g\n", tapsim::fitParameter(p[o.name], o.error ? "error" : "value",
+                                                 o.file + ": parameter " + o.name));
     return 0;
 }
 
@@ -122,21 +97,34 @@ void writeResult(const std::string& out, const nlohmann::json& j, const std::opt
     tapsim::writeFilesAtomically(files);
 }
 
-int runFit(tapsim::CommandLine& cli) {
-    const std::string model = cli.required("model");
+// fit --model ...: the options as given (`app` says which were).
+struct FitCommand {
+    std::string model, in, out, x, y, run, sigma, table, curve, cache, cacheFrom;
+    double xMin = 0, xMax = 0, tau = -1, alpha = -1;
+    int bootstrap = 200;
+    std::uint64_t seed = 1;
+};
+
+int runFit(const CLI::App& app, const FitCommand& c) {
+    const auto given = [&](const std::string& option, const std::string& value) {
+        return app.count(option) > 0 ? std::optional(value) : std::nullopt;
+    };
+    for (const char* option : {"--model", "--in", "--out", "--x", "--y"})
+        if (app.count(option) == 0) throw tapsim::InputError(std::string(option) + " is required (see --help)");
+    const std::string& model = c.model;
     bool known = false;
     for (const auto& n : tapsim::lawNames()) known = known || n == model;
     if (!known) throw tapsim::InputError("option --model: unknown model \"" + model + "\" (see --help)");
-    const std::string in = cli.required("in"), out = cli.required("out");
-    tapsim::ColumnChoice columns{cli.required("x"), cli.required("y"), cli.option("run"), cli.option("sigma")};
-    const auto table = cli.option("table");
+    const std::string& in = c.in;
+    const std::string& out = c.out;
+    tapsim::ColumnChoice columns{c.x, c.y, given("--run", c.run), given("--sigma", c.sigma)};
+    const auto table = given("--table", c.table);
     tapsim::FitOptions o;
     const bool transient = model == "mittag-leffler" || model == "stretched" || model == "mobility";
-    o.xMin = cli.number("x-min", -1e300, 1e300, transient ? 5.0 : o.xMin);
-    o.xMax = cli.number("x-max", -1e300, 1e300, o.xMax);
+    if (app.count("--x-min") > 0) o.xMin = c.xMin; else if (transient) o.xMin = 5.0;
+    if (app.count("--x-max") > 0) o.xMax = c.xMax;
     if (o.xMax < o.xMin) throw tapsim::InputError("options --x-min and --x-max: empty range");
-    const double tau = cli.number("tau", 1e-300, 1e300, -1.0);
-    const double alpha = cli.number("alpha", 1e-300, 1.0, -1.0);
+    const double tau = c.tau, alpha = c.alpha;
     if (model == "mobility") {
         if (tau < 0 || alpha < 0) throw tapsim::InputError("--model mobility needs --tau T and --alpha A");
         o.tau = tau;
@@ -144,18 +132,17 @@ int runFit(tapsim::CommandLine& cli) {
     } else if (tau >= 0 || alpha >= 0) {
         throw tapsim::InputError("options --tau and --alpha apply to --model mobility only");
     }
-    o.bootstrapReplicas = static_cast<int>(cli.integer("bootstrap", 0, 100000, 200));
-    o.seed = static_cast<std::uint64_t>(cli.integer("seed", 0, 1LL << 62, 1));
+    o.bootstrapReplicas = c.bootstrap;
+    o.seed = c.seed;
     if (columns.run && columns.sigma)
         throw tapsim::InputError("options --run and --sigma: not together (with --run the errors are those of the "
                                  "mean over runs)");
     for (const char* name : {"bootstrap", "seed"})
-        if (!columns.run && cli.option(name))
+        if (!columns.run && app.count(std::string("--") + name) > 0)
             throw tapsim::InputError(std::string("option --") + name + ": the bootstrap is over runs; it needs --run");
-    const auto curve = cli.option("curve");
-    const auto cache = cli.option("cache");
-    const auto cacheFrom = cli.option("cache-from");
-    cli.finish();
+    const auto curve = given("--curve", c.curve);
+    const auto cache = given("--cache", c.cache);
+    const auto cacheFrom = given("--cache-from", c.cacheFrom);
     if (cacheFrom && !cache) throw tapsim::InputError("option --cache-from needs --cache DIR");
 
     // The name of this fit's result: code, options and input, not file names.
@@ -228,11 +215,69 @@ int runFit(tapsim::CommandLine& cli) {
 
 int main(int argc, char** argv) {
     return tapsim::runMain("fit", [&] {
-        tapsim::CommandLine cli(argc, argv, help, {"error"});
-        if (!cli.positional().empty() && cli.positional().front() == "mlf") return runMlf(cli);
-        if (!cli.positional().empty() && cli.positional().front() == "param") return runParam(cli);
-        if (!cli.positional().empty())
-            throw tapsim::InputError("unexpected argument \"" + cli.positional().front() + "\" (see --help)");
-        return runFit(cli);
+        CLI::App app{kAbout, "fit"};
+        app.footer(kExit);
+        FitCommand c;
+        app.add_option("--model", c.model, "the law to fit (above); required for a fit")->type_name("MODEL");
+        app.add_option("--in", c.in, "the data (above)")->type_name("FILE");
+        app.add_option("--out", c.out, "the result (written whole or not at all)")->type_name("FILE.json");
+        app.add_option("--x", c.x, "abscissa (t in taps, xi, rho~ or v, by model)")->type_name("COLUMN");
+        app.add_option("--y", c.y, "ordinate (rho, tau, mu or P)")->type_name("COLUMN");
+        app.add_option("--table", c.table, "the table of an SQLite input")->type_name("NAME");
+        app.add_option("--run", c.run,
+                       "run identifier: the fit is made to the mean over runs,\n"
+                       "weighted by its standard error, plus a bootstrap over runs")
+            ->type_name("COLUMN");
+        app.add_option("--sigma", c.sigma, "standard error of each y (not with --run)")->type_name("COLUMN");
+        app.add_option("--curve", c.curve,
+                       "also the fitted law at every x of the fit range, as\n"
+                       "columns x and the y column's name (for plotting); written\n"
+                       "with --out: both or neither")
+            ->type_name("FILE.tsv");
+        tapsim::addNumber(app, "--x-min", c.xMin, -1e300, 1e300,
+                          "lower end of the fit range (default 5 for mittag-leffler,\n"
+                          "stretched and mobility: skips the transient; for tail: where\n"
+                          "P has fallen to half its maximum right of the peak)");
+        tapsim::addNumber(app, "--x-max", c.xMax, -1e300, 1e300, "upper end of the fit range (default: no limit)");
+        tapsim::addNumber(app, "--tau", c.tau, 1e-300, 1e300, "the Mittag-Leffler tau (taps), for --model mobility")
+            ->type_name("T");
+        tapsim::addNumber(app, "--alpha", c.alpha, 1e-300, 1.0, "the Mittag-Leffler alpha, for --model mobility")
+            ->type_name("A");
+        tapsim::addInteger(app, "--bootstrap", c.bootstrap, 0, 100000,
+                           "bootstrap replicas over runs (default 200; 0 = none; needs --run)");
+        tapsim::addInteger(app, "--seed", c.seed, 0, 1LL << 62,
+                           "seed of the bootstrap's random stream (default 1; needs --run)")
+            ->type_name("S");
+        app.add_option("--cache", c.cache,
+                       "reuse a result of the same fit: named by the SHA-256 of the\n"
+                       "fit code, the options and the input's bytes, looked up in\n"
+                       "--cache-from DIR (read only, may be missing) and in DIR,\n"
+                       "and stored in DIR when it is computed")
+            ->type_name("DIR");
+        app.add_option("--cache-from", c.cacheFrom, "see --cache")->type_name("DIR");
+
+        auto* mlf = app.add_subcommand("mlf", "print E_{alpha,beta}(Z) for each Z <= 0 with 17 significant digits");
+        mlf->description(
+            "Prints E_{alpha,beta}(Z) for each Z <= 0 with 17 significant digits\n"
+            "(0 < alpha <= 1, 0 <= beta <= 2, default beta = 1); the Z values are\n"
+            "the arguments or, without them, one per line on standard input.\n");
+        MlfOptions m;
+        tapsim::addNumber(*mlf, "--alpha", m.alpha, 1e-300, 1.0, "alpha, in (0, 1]")->type_name("A")->required();
+        tapsim::addNumber(*mlf, "--beta", m.beta, 0.0, 2.0, "beta, in [0, 2] (default 1)")->type_name("B");
+        mlf->add_option("Z", m.z, "the arguments, each <= 0")->type_name("");
+
+        auto* param = app.add_subcommand("param", "print one fitted value (or its error) of a fit result");
+        param->description(
+            "Prints one fitted value of FILE.json (or, with --error, its error; NaN\n"
+            "for a fixed parameter) with 17 significant digits.\n");
+        ParamOptions p;
+        param->add_option("FILE.json", p.file, "a result of fit")->type_name("")->required();
+        param->add_option("NAME", p.name, "the parameter")->type_name("")->required();
+        param->add_flag("--error", p.error, "its error instead of its value");
+
+        tapsim::parseOptions(app, argc, argv);
+        if (mlf->parsed()) return runMlf(m);
+        if (param->parsed()) return runParam(p);
+        return runFit(app, c);
     });
 }

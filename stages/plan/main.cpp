@@ -27,10 +27,7 @@
 #include "Sha256.h"
 
 namespace {
-const char* kHelp = R"(usage: plan --scale smoke|quick|paper --scenes DIR --out-dir DIR --runs-dir DIR
-            [--archive-dir DIR] [--model VERSION]
-
-Reads every DIR/*.json scene file (one holding "extends": "PATH" is the
+const char* kAbout = R"(Reads every DIR/*.json scene file (one holding "extends": "PATH" is the
 scene file PATH, relative to its folder, with the rest of it applied as a
 JSON merge patch), applies each of its "scales" patches (smoke, quick and
 paper, each required) and checks every result as a scene, writes the one
@@ -70,17 +67,9 @@ their stamps), PLANNED_ENTRIES, ARCHIVED_RUNS, VERIFY_SAMPLE (the first run
 of each archived scene, re-simulated up to the scene's smoke-scale taps) and
 VERIFY_ALL (every archived run in full); FREE_VOLUME_BIN_WIDTH, the bin
 width of the pore histograms (for the figures).
+)";
 
-  --scale NAME       smoke, quick or paper
-  --scenes DIR       folder of scene files (data/scenes)
-  --out-dir DIR      where the scale's scenes and plan.mk go
-  --runs-dir DIR     where run files live (data/runs)
-  --archive-dir DIR  the archive of this scale (data/archive for paper)
-  --model VERSION    the model version of the scenes that do not name one
-                     with their key "model" (default: the engine's current
-                     one); written into each scale's scene file
-
-Exit status: 0 done; 2 a scene file, a name, an option or an archive entry is
+const char* kExit = R"(Exit status: 0 done; 2 a scene file, a name, an option or an archive entry is
 wrong (the message names the file, key or option and what to do).
 )";
 
@@ -98,12 +87,20 @@ bool isSafe(const std::string& s, bool folder) {
     return true;
 }
 
-std::filesystem::path folderOption(tapsim::CommandLine& cl, const std::string& name, bool required) {
-    const std::string dir = required ? cl.required(name) : cl.option(name, "");
+// A folder option's value, refused if Make or the shell would read a character of it.
+std::filesystem::path safeFolder(const std::string& option, const std::string& dir) {
     if (!dir.empty() && !isSafe(dir, true))
-        throw tapsim::InputError("option --" + name + ": \"" + dir + "\" holds a character Make or the shell would "
+        throw tapsim::InputError("option " + option + ": \"" + dir + "\" holds a character Make or the shell would "
                                  "read (folders are limited to letters, digits and . _ - / +); use another folder");
     return dir;
+}
+
+// An option naming a folder, checked by safeFolder.
+CLI::Option* addFolder(CLI::App& app, const std::string& name, std::filesystem::path& dir,
+                       const std::string& description) {
+    return tapsim::addParsed(app, name, [&dir, name](const std::string& text) { dir = safeFolder(name, text); },
+                             description)
+        ->type_name("DIR");
 }
 
 // A scene file as JSON; one that holds "extends": "PATH" (relative to its
@@ -173,21 +170,27 @@ std::string steadyState(int taps) { return std::to_string(taps * 4 / 5) + ":" + 
 
 int main(int argc, char** argv) {
     return tapsim::runMain("plan", [&] {
-        tapsim::CommandLine cl(argc, argv, kHelp);
-        const std::string scale = cl.required("scale");
-        const auto scenes = folderOption(cl, "scenes", true), outDir = folderOption(cl, "out-dir", true),
-                   runsDir = folderOption(cl, "runs-dir", true), archiveDir = folderOption(cl, "archive-dir", false);
-        const std::string model = cl.option("model", tapsim::kModelVersion);
-        cl.finish();
+        CLI::App app{kAbout, "plan"};
+        app.footer(kExit);
+        std::string scale, model = tapsim::kModelVersion;
+        std::filesystem::path scenes, outDir, runsDir, archiveDir;
+        app.add_option("--scale", scale, "smoke, quick or paper")->type_name("NAME")->required();
+        addFolder(app, "--scenes", scenes, "folder of scene files (data/scenes)")->required();
+        addFolder(app, "--out-dir", outDir, "where the scale's scenes and plan.mk go")->required();
+        addFolder(app, "--runs-dir", runsDir, "where run files live (data/runs)")->required();
+        addFolder(app, "--archive-dir", archiveDir, "the archive of this scale (data/archive for paper)");
+        app.add_option("--model", model,
+                       "the model version of the scenes that do not name one\n"
+                       "with their key \"model\" (default: the engine's current\n"
+                       "one); written into each scale's scene file")
+            ->type_name("VERSION");
+        tapsim::parseOptions(app, argc, argv);
         if (!tapsim::knownModel(model)) {
             std::string known = tapsim::kModelVersion;
             for (const auto& m : tapsim::kPastModels) known += std::string(", ") + m.version;
             throw tapsim::InputError("option --model: expected one of " + known + " (engine/ModelVersion.h), got \"" +
                                      model + "\"");
         }
-        if (!cl.positional().empty())
-            throw tapsim::InputError("unexpected argument \"" + cl.positional().front() +
-                                     "\" (a folder name with a space? see --help)");
         const std::vector<std::string> scales{"smoke", "quick", "paper"};
         if (std::find(scales.begin(), scales.end(), scale) == scales.end())
             throw tapsim::InputError("option --scale: expected smoke, quick or paper, got \"" + scale + "\"");

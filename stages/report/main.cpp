@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <map>
+#include <optional>
 #include <sstream>
 #include <vector>
 
@@ -18,12 +19,7 @@
 #include "Sqlite.h"
 
 namespace {
-const char* kHelp = R"(usage: report --scale S --out FILE.md [--figures DIR] --fits DIR [--title TEXT] [--extra FIT.json...]
-              [--tsv 'TITLE=FILE.tsv'...] [--image 'TITLE=FILE.png'...]
-              [--provenance 'WHAT=VALUE'...] [--include FILE.md...]
-              --scene NAME RUN.db... [--scene NAME RUN.db...]
-
-Writes FILE.md (whole, then renamed), headed by --title (default: the
+const char* kAbout = R"(Writes FILE.md (whole, then renamed), headed by --title (default: the
 reproduction at scale S) and the model versions of the runs: a table of
 every fitted quantity: for each --scene the Mittag-Leffler fit
 DIR/NAME.ml.json (rho_inf, rho_0, tau, alpha with standard errors and
@@ -36,9 +32,9 @@ verbatim (hand-written sections, such as where our choices differ from the
 study's); with --figures, the figures DIR/figN.png embedded. Every fit file
 must be a result of `fit` (NAME.ml.json one of the mittag-leffler law); any
 other JSON is refused.
-
-Exit status: 0 done; 2 bad input (the message names the file and what is wrong).
 )";
+
+const char* kExit = "Exit status: 0 done; 2 bad input (the message names the file and what is wrong).\n";
 
 struct SceneRuns {
     std::string name;
@@ -87,48 +83,46 @@ std::string chi2PerDof(const nlohmann::json& fit) {
 
 int main(int argc, char** argv) {
     return tapsim::runMain("report", [&] {
-        // --scene and --extra repeat, so they are read here, not by CommandLine
-        std::vector<SceneRuns> scenes;
-        std::vector<std::string> extras, rest{argv[0]};
-        std::vector<std::pair<std::string, std::string>> tables, images, provenance;  // title, file or value
-        std::vector<std::string> includes;
-        auto titled = [](const std::string& arg, const char* option) {
-            const auto eq = arg.rfind('=');  // the title may hold '=', the file name does not
-            if (eq == std::string::npos)
-                throw tapsim::InputError(std::string("option ") + option + ": expected 'TITLE=FILE', got \"" + arg + "\"");
-            return std::pair{arg.substr(0, eq), arg.substr(eq + 1)};
-        };
-        for (int i = 1; i < argc; ++i) {
-            const std::string a = argv[i];
-            if (a == "--scene" && i + 1 < argc) {
-                scenes.push_back({argv[++i], {}});
-            } else if (a == "--extra" && i + 1 < argc) {
-                extras.push_back(argv[++i]);
-            } else if (a == "--tsv" && i + 1 < argc) {
-                tables.push_back(titled(argv[++i], "--tsv"));
-            } else if (a == "--image" && i + 1 < argc) {
-                images.push_back(titled(argv[++i], "--image"));
-            } else if (a == "--provenance" && i + 1 < argc) {
-                provenance.push_back(titled(argv[++i], "--provenance"));
-            } else if (a == "--include" && i + 1 < argc) {
-                includes.push_back(argv[++i]);
-            } else if (a.rfind("--", 0) == 0) {
-                rest.push_back(a);  // an option of CommandLine, with its value
-                if (a.find('=') == std::string::npos && a != "--help" && i + 1 < argc) rest.push_back(argv[++i]);
-            } else if (!scenes.empty()) {
-                scenes.back().runs.push_back(a);
-            } else {
-                throw tapsim::InputError("run file " + a + " before any --scene NAME (see --help)");
+        CLI::App app{kAbout, "report"};
+        app.footer(kExit);
+        std::string scale, out, figureDir, fitDir, titleArg;
+        std::vector<std::string> extras, includes, tableArgs, imageArgs, provenanceArgs;
+        std::vector<std::vector<std::string>> sceneArgs;  // NAME RUN.db... per --scene
+        app.add_option("--scale", scale, "the scale the page reports")->type_name("S")->required();
+        app.add_option("--out", out, "the Markdown page to write")->type_name("FILE.md")->required();
+        const auto* figuresOption =
+            app.add_option("--figures", figureDir, "embed the figures DIR/figN.png")->type_name("DIR");
+        app.add_option("--fits", fitDir, "the folder of the NAME.ml.json fits")->type_name("DIR")->required();
+        const auto* titleOption =
+            app.add_option("--title", titleArg, "the page title (default: the reproduction at scale S)")->type_name("TEXT");
+        app.add_option("--extra", extras, "fit results to tabulate with every parameter")->type_name("FIT.json");
+        app.add_option("--tsv", tableArgs, "a TSV file as a Markdown table, under TITLE")->type_name("'TITLE=FILE.tsv'");
+        app.add_option("--image", imageArgs, "an image embedded under TITLE")->type_name("'TITLE=FILE.png'");
+        app.add_option("--provenance", provenanceArgs, "an item of the provenance list")->type_name("'WHAT=VALUE'");
+        app.add_option("--include", includes, "a Markdown file included verbatim")->type_name("FILE.md");
+        app.add_option("--scene", sceneArgs, "a scene's name (its fit: DIR/NAME.ml.json) and its run files")
+            ->type_name("NAME RUN.db...")
+            ->expected(1, CLI::detail::expected_max_vector_size);
+        tapsim::parseOptions(app, argc, argv);
+        const auto titled = [](const std::vector<std::string>& args, const char* option) {
+            std::vector<std::pair<std::string, std::string>> pairs;  // title, file or value
+            for (const auto& arg : args) {
+                const auto eq = arg.rfind('=');  // the title may hold '=', the file name does not
+                if (eq == std::string::npos)
+                    throw tapsim::InputError(std::string("option ") + option + ": expected 'TITLE=FILE', got \"" + arg +
+                                             "\"");
+                pairs.emplace_back(arg.substr(0, eq), arg.substr(eq + 1));
             }
-        }
-        std::vector<char*> args;
-        for (auto& r : rest) args.push_back(r.data());
-        tapsim::CommandLine cl(static_cast<int>(args.size()), args.data(), kHelp);
-        const std::string scale = cl.required("scale"), out = cl.required("out");
-        const auto figures = cl.option("figures");
-        const std::filesystem::path fits = cl.required("fits");
-        const std::string pageTitle = cl.option("title", "Reproduction at scale `" + scale + "`");
-        cl.finish();
+            return pairs;
+        };
+        const auto tables = titled(tableArgs, "--tsv"), images = titled(imageArgs, "--image"),
+                   provenance = titled(provenanceArgs, "--provenance");
+        std::vector<SceneRuns> scenes;
+        for (const auto& group : sceneArgs) scenes.push_back({group.front(), {group.begin() + 1, group.end()}});
+        const std::optional<std::string> figures =
+            figuresOption->count() > 0 ? std::optional(figureDir) : std::nullopt;
+        const std::filesystem::path fits = fitDir;
+        const std::string pageTitle = titleOption->count() > 0 ? titleArg : "Reproduction at scale `" + scale + "`";
 
         std::map<std::string, RunCost> costs;  // by run file
         std::string models;

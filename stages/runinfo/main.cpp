@@ -11,22 +11,13 @@
 #include "RunName.h"
 
 namespace {
-const char* kHelp = R"(usage: runinfo RUN.db [--digest | --name | --export TAP [--out FILE]]
-
-Without options: a summary of the run (scene, run index, seed, model version,
+const char* kAbout = R"(Without options: a summary of the run (scene, run index, seed, model version,
 taps done, taps whose positions are kept) and how its disks came to rest:
 per tap (mean over taps 1 to the last) the events, and the disks each
 stopping path stopped or touched (data/README.md, "Run file").
+)";
 
-  --digest       print the SHA-256 of the run's results (every table but the
-                 timings): equal digests mean byte-identical results
-  --name         print the name the pipeline gives this run file (stages/plan):
-                 the hash of its model version, scene and run index
-  --export TAP   write the positions kept at TAP as a JSON document
-                 (format "tapsim-packing/1", see data/README.md) to
-                 standard output or to --out FILE (written then renamed)
-
-Exit status: 0 done; 2 bad input (not a run file, a damaged one, tap not
+const char* kExit = R"(Exit status: 0 done; 2 bad input (not a run file, a damaged one, tap not
 kept, positions that are not a packing: nothing is exported then).
 )";
 
@@ -56,16 +47,31 @@ std::string packingJson(const tapsim::RunFile& file, int tap) {
 
 int main(int argc, char** argv) {
     return tapsim::runMain("runinfo", [&] {
-        tapsim::CommandLine cl(argc, argv, kHelp, {"digest", "name"});
-        if (cl.positional().size() != 1) throw tapsim::InputError("expected one run file (see --help)");
-        const bool digest = cl.flag("digest"), name = cl.flag("name");
-        const auto exportTap = cl.option("export");
-        const auto out = cl.option("out");
-        cl.finish();
-        if (int(digest) + int(name) + int(exportTap.has_value()) > 1)
+        CLI::App app{kAbout, "runinfo"};
+        app.footer(kExit);
+        std::string path;
+        bool digest = false, name = false;
+        int exportTap = 0;
+        std::string out;
+        app.add_option("RUN.db", path, "the run file")->type_name("")->required();
+        app.add_flag("--digest", digest,
+                     "print the SHA-256 of the run's results (every table but the\n"
+                     "timings): equal digests mean byte-identical results");
+        app.add_flag("--name", name,
+                     "print the name the pipeline gives this run file (stages/plan):\n"
+                     "the hash of its model version, scene and run index");
+        const auto* exporting = tapsim::addInteger(app, "--export", exportTap, -1, 1 << 30,
+                                                   "write the positions kept at TAP as a JSON document\n"
+                                                   "(format \"tapsim-packing/1\", see data/README.md) to\n"
+                                                   "standard output or to --out FILE (written then renamed)")
+                                    ->type_name("TAP");
+        const auto* outOption = app.add_option("--out", out, "with --export: the file to write")->type_name("FILE");
+        tapsim::parseOptions(app, argc, argv);
+        const bool exports = exporting->count() > 0;
+        if (int(digest) + int(name) + int(exports) > 1)
             throw tapsim::InputError("options --digest, --name and --export: one at a time");
-        if (out && !exportTap) throw tapsim::InputError("option --out: only with --export TAP");
-        tapsim::RunFile file(cl.positional()[0]);
+        if (outOption->count() > 0 && !exports) throw tapsim::InputError("option --out: only with --export TAP");
+        tapsim::RunFile file(path);
         if (digest) {
             std::cout << file.resultsDigest() << "\n";
             return 0;
@@ -74,10 +80,9 @@ int main(int argc, char** argv) {
             std::cout << tapsim::runName(file.scene(), file.runIndex()) << "\n";
             return 0;
         }
-        if (exportTap) {
-            const int tap = static_cast<int>(tapsim::parseInteger(*exportTap, "option --export", -1, 1 << 30));
-            const std::string json = packingJson(file, tap);
-            if (out) tapsim::writeFileAtomically(*out, json); else std::cout << json;
+        if (exports) {
+            const std::string json = packingJson(file, exportTap);
+            if (outOption->count() > 0) tapsim::writeFileAtomically(out, json); else std::cout << json;
             return 0;
         }
         const auto kept = file.keptTaps();

@@ -8,9 +8,7 @@
 #include "RunFile.h"
 
 namespace {
-const char* kHelp = R"(usage: tap RUN.db [--until T]
-
-Appends taps to a run made by `settle`, from its last complete tap up to
+const char* kAbout = R"(Appends taps to a run made by `settle`, from its last complete tap up to
 tap T (default: the scene's "taps"). Each tap (dilation, random kick,
 re-settling) is written in one transaction, so a `tap` killed at any moment
 and started again continues from the last complete tap, and the finished run
@@ -20,12 +18,11 @@ depends only on the run's seed and t.
 On a terminal it shows progress (taps done, events per second, time left);
 otherwise it is silent but for errors.
 
-  --until T      last tap to make (default: the scene's taps)
-
 Before it continues, it checks the stored state (N disks, finite, inside
 the box, no overlaps, at the last tap of the taps table; data/README.md).
+)";
 
-Exit status: 0 done (also when there was nothing left to do); 2 bad input
+const char* kExit = R"(Exit status: 0 done (also when there was nothing left to do); 2 bad input
 (not a run file, a damaged one, a run made by another model version) or
 another process adding taps to the same run (this one then stops and writes
 nothing); 1 a tap did not come to rest within the event budget, or the disk
@@ -35,12 +32,17 @@ is full or failing (nothing of that tap is written; run tap again later).
 
 int main(int argc, char** argv) {
     return tapsim::runMain("tap", [&] {
-        tapsim::CommandLine cl(argc, argv, kHelp);
-        if (cl.positional().size() != 1) throw tapsim::InputError("expected one run file (see --help)");
-        tapsim::RunFile file(cl.positional()[0]);
+        CLI::App app{kAbout, "tap"};
+        app.footer(kExit);
+        std::string path;
+        int until = -1;
+        app.add_option("RUN.db", path, "the run file")->type_name("")->required();
+        tapsim::addInteger(app, "--until", until, 0, 10'000'000, "last tap to make (default: the scene's taps)")
+            ->type_name("T");
+        tapsim::parseOptions(app, argc, argv);
+        tapsim::RunFile file(path);
         const auto& scene = file.scene();
-        const int until = static_cast<int>(cl.integer("until", 0, 10'000'000, scene.taps));
-        cl.finish();
+        if (until < 0) until = scene.taps;
         if (!file.archiveRecord().empty())
             throw tapsim::InputError(file.path() + ": is an archive entry (positions only at the taps figures "
                                      "draw), not a run to continue; `make runs` re-simulates it");

@@ -21,16 +21,7 @@ using namespace tapsim;
 
 namespace {
 
-const char* kHelp = R"(engine_bench: events per second and CPU time per tap of the engine.
-
-usage: engine_bench [--taps N] [--workload a3|b01|all] [--shell S] [--scaling]
-
-  --taps N       taps after the zero tap per workload (default 20)
-  --workload W   a3: grains A at xi = 3 %; b01: grains B at xi = 0.1 %; all (default)
-  --shell S      the neighbourhood side, in diameters (default: the engine's)
-  --scaling      grains A at 3 % for N = 250, 500, 1000, 2000, 4000, 8000
-                 (5 taps each unless --taps), box and fill height scaled by sqrt(N/1000)
-)";
+const char* kAbout = "engine_bench: events per second and CPU time per tap of the engine.\n";
 
 double median(std::vector<double> v) {
     std::sort(v.begin(), v.end());
@@ -84,13 +75,22 @@ Scene workload(const Grains& grains, double xi) {
 
 int main(int argc, char** argv) {
     return runMain("engine_bench", [&] {
-        CommandLine cl(argc, argv, kHelp, {"scaling"});
-        const bool scaling = cl.flag("scaling");
-        const int taps = static_cast<int>(cl.integer("taps", 1, 100000, scaling ? 5 : 20));
-        const std::string which = cl.option("workload", "all");
+        CLI::App app{kAbout, "engine_bench"};
+        bool scaling = false;
+        int taps = 20;
+        std::string which = "all";
         Numerics numerics;
-        numerics.shell = cl.number("shell", 0.01, 4.0, numerics.shell);
-        cl.finish();
+        const auto* tapsOption = addInteger(app, "--taps", taps, 1, 100000,
+                                            "taps after the zero tap per workload (default 20; 5 with --scaling)");
+        app.add_option("--workload", which, "a3: grains A at xi = 3 %; b01: grains B at xi = 0.1 %; all (default)")
+            ->type_name("W");
+        addNumber(app, "--shell", numerics.shell, 0.01, 4.0, "the neighbourhood side, in diameters (default: the engine's)")
+            ->type_name("S");
+        app.add_flag("--scaling", scaling,
+                     "grains A at 3 % for N = 250, 500, 1000, 2000, 4000, 8000\n"
+                     "(5 taps each unless --taps), box and fill height scaled by sqrt(N/1000)");
+        parseOptions(app, argc, argv);
+        if (scaling && tapsOption->count() == 0) taps = 5;
         if (which != "all" && which != "a3" && which != "b01")
             throw InputError("--workload: expected a3, b01 or all, got \"" + which + "\"");
         const Grains a{0.6, 0.4, 0.5, 0.02}, b{0.9, 0.2, 0.5, 0.02};
