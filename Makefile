@@ -11,7 +11,7 @@
 
 BUILD ?= build
 JOBS  ?= 2
-DEBIAN_PACKAGES := cmake g++ make libeigen3-dev libcgal-dev libgsl-dev \
+DEBIAN_PACKAGES := cmake g++ make libcgal-dev libgsl-dev \
                    nlohmann-json3-dev libsqlite3-dev doctest-dev gnuplot-nox \
                    libmpfr-dev nettle-dev libcli11-dev sqlite3 xz-utils slurm-wlm munge
 
