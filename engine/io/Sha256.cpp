@@ -27,4 +27,10 @@ std::string Sha256::hexDigest() {
     return s;
 }
 
+std::string sha256Hex(const std::string& bytes) {
+    Sha256 h;
+    h.update(bytes);
+    return h.hexDigest();
+}
+
 }  // namespace tapsim

@@ -21,11 +21,14 @@ public:
     void update(const void* data, std::size_t size);
     void update(const std::string& s) { update(s.data(), s.size()); }
     // Lower-case hex of the digest of everything updated since construction;
-    // the object is finished afterwards.
+    // the object is finished afterwards (call it once).
     std::string hexDigest();
 
 private:
     std::unique_ptr<sha256_ctx> ctx_;
 };
+
+// Lower-case hex of the SHA-256 of `bytes`.
+std::string sha256Hex(const std::string& bytes);
 
 }  // namespace tapsim

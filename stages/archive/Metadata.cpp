@@ -119,8 +119,6 @@ json roCrate(const std::vector<EntrySummary>& entries, const Totals& t, const st
     for (const auto& e : entries) {
         const std::string id = "runs/" + e.name;
         const std::string bytes = readWholeFile(e.compressedPath);
-        Sha256 h;
-        h.update(bytes);
         parts.push_back({{"@id", id}});
         results.push_back({{"@id", id}});
         graph.push_back({{"@id", id},
@@ -132,7 +130,7 @@ json roCrate(const std::vector<EntrySummary>& entries, const Totals& t, const st
                                              e.modelVersion + ", results digest " + e.resultsDigest},
                          {"encodingFormat", "application/x-xz"},
                          {"contentSize", std::to_string(bytes.size())},
-                         {"sha256", h.hexDigest()},
+                         {"sha256", sha256Hex(bytes)},
                          {"isBasedOn", {{"@id", "scenes/" + e.sceneName + ".json"}}}});
     }
     graph.push_back({{"@id", "ro-crate-metadata.json"},

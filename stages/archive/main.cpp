@@ -524,9 +524,7 @@ private:
     void report(const std::string& line) { reports_.push_back(line); }
 
     static std::string sha256Of(const std::filesystem::path& path) {
-        tapsim::Sha256 h;
-        h.update(tapsim::readWholeFile(path.string()));
-        return h.hexDigest();
+        return tapsim::sha256Hex(tapsim::readWholeFile(path.string()));
     }
 
     std::set<std::string> entries() const {

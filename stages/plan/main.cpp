@@ -148,10 +148,9 @@ void checkEntry(const std::string& xz, const std::filesystem::path& archiveDir,
         throw tapsim::InputError(xz + ": not listed in " + (archiveDir / "SHA256SUMS").string() +
                                  ", so it cannot be checked: delete it (it is then simulated) or rebuild the "
                                  "archive (make archive)");
-    tapsim::Sha256 h;
-    h.update(tapsim::readWholeFile(xz));
-    if (h.hexDigest() != it->second)
-        throw tapsim::InputError(xz + ": its SHA-256 is " + h.hexDigest() + ", " +
+    const std::string sha256 = tapsim::sha256Hex(tapsim::readWholeFile(xz));
+    if (sha256 != it->second)
+        throw tapsim::InputError(xz + ": its SHA-256 is " + sha256 + ", " +
                                  (archiveDir / "SHA256SUMS").string() + " lists " + it->second +
                                  ": the entry is damaged or was changed; restore it (git checkout -- " + xz +
                                  ") or delete it (it is then simulated)");

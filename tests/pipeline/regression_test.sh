@@ -113,7 +113,7 @@ F3)  # reading an entry checks its checksum first: plan, and the rules that unpa
     { cat "$work/v.log"; fail "make verify-$hash of the untouched entry"; }
   cp "$work/archive/runs/$entry" "$work/entry.xz"
   printf 'x' >> "$work/archive/runs/$entry"  # changed after the checksums were written
-  expect 2 "$work/archive/runs/$entry: its SHA-256 is [0-9a-f]{64}, .*SHA256SUMS lists [0-9a-f]{64}: the entry is damaged or was changed; restore it" plan_
+  expect 2 "$work/archive/runs/$entry: its SHA-256 is $(sha256sum < "$work/archive/runs/$entry" | cut -c1-64), .*SHA256SUMS lists [0-9a-f]{64}: the entry is damaged or was changed; restore it" plan_
   # the rules that read an entry check it too (the entry changed after planning)
   expect 2 "$work/archive/runs/$entry: not the file .*SHA256SUMS lists .*restore it" \
     make_ "verify-$hash" ARCHIVE_DIR="$work/archive" ARCHIVE_UNPACKED="$work/unpacked"
