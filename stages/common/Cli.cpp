@@ -19,13 +19,14 @@ void parseOptions(CLI::App& app, int argc, char** argv) {
     } catch (const CLI::CallForHelp&) {
         std::cout << app.help();  // of the subcommand given, if any
         std::exit(0);
-    } catch (const CLI::ExtrasError&) {
+    } catch (const CLI::ParseError& e) {
+        // An argument that fits nowhere is named first: a misspelt option
+        // also leaves the option it meant missing.
         const auto extras = app.remaining(true);
-        const std::string extra = extras.empty() ? "" : extras.front();
+        if (extras.empty()) throw InputError(std::string(e.what()) + " (see --help)");
+        const std::string& extra = extras.front();
         throw InputError((extra.rfind('-', 0) == 0 ? "unknown option " + extra : "unexpected argument \"" + extra + "\"") +
                          " (see --help)");
-    } catch (const CLI::ParseError& e) {
-        throw InputError(std::string(e.what()) + " (see --help)");
     }
 }
 
