@@ -4,7 +4,6 @@
 add_library(tapsim_physics STATIC
   Dynamics.cpp
   Grains.cpp
-  Scene.cpp
   Settler.cpp
   StoppingRules.cpp
   TapCycle.cpp

@@ -4,6 +4,7 @@
 // that determines the results of a run is here; a run adds only its index.
 #pragma once
 
+#include <algorithm>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -41,8 +42,15 @@ struct Scene {
     std::vector<int> keepPositions;  // sorted, unique taps whose positions are kept
     StoppingRules stopping;
 
-    double xiAt(int tap) const;
-    bool keepsPositionsAt(int tap) const;
+    double xiAt(int tap) const {
+        double xi = intensity.front().xi;
+        for (const auto& s : intensity)
+            if (tap >= s.fromTap) xi = s.xi;
+        return xi;
+    }
+    bool keepsPositionsAt(int tap) const {
+        return std::binary_search(keepPositions.begin(), keepPositions.end(), tap);
+    }
 };
 
 }  // namespace tapsim
