@@ -53,9 +53,6 @@ set_tests_properties(pipeline_paper_figures PROPERTIES SKIP_RETURN_CODE 77)
 add_test(NAME pipeline_slurm COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/pipeline/slurm_test.sh ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR})
 set_tests_properties(pipeline_slurm PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 900)
 
-# Every stage's --help, and its answers to a bad command line (CLI11 through stages/common/Cli.h).
-add_test(NAME stages_help COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/pipeline/help_test.sh ${CMAKE_BINARY_DIR}/bin)
-
 # Regressions of the pipeline, archive and stage options (issue 16), one test
 # per defect: tests/pipeline/regression_test.sh CASE (its header lists them).
 foreach(defect F1 F2 F3 F4 F9 F10 F13 F14 F15 F16 F21 F22)

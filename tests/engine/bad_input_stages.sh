@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Regression tests of issue 16 at the stages: exit statuses and messages of
 # settle, tap, runinfo and analyse on bad input and faults, and every input
-# file left as it was.
+# file left as it was; every stage's --help and its answers to a bad command line.
 set -uo pipefail
 bin=$1 scene=$2 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
@@ -17,6 +17,31 @@ expect() {
   [ "$got" = "$status" ] || fail "$* exited $got, expected $status: $(cat "$work/err")"
   [ -z "$text" ] || grep -qF -- "$text" "$work/err" || fail "$*: no \"$text\" in: $(cat "$work/err")"
 }
+
+# Every stage and subcommand explains itself with --help (exit status 0); an
+# unknown option, a missing value and a stray argument are bad input, named.
+stages="settle tap runinfo analyse plan collect archtrack fit report archive"
+for f in "$bin"/*; do  # no stage is left out of the list
+  case " $stages " in *" $(basename "$f") "*) ;; *) fail "$(basename "$f") is not checked here: add it to the list" ;; esac
+done
+for s in $stages "fit mlf" "fit param" "archive pack" "archive scene" "archive compare" "archive metadata" \
+         "archive check"; do
+  $bin/$s --help > "$work/out" 2>&1 && grep -q "^Usage: $s " "$work/out" && grep -q "Exit status" "$work/out" ||
+    fail "$s --help: $(head -3 "$work/out")"
+done
+for s in $stages; do
+  expect 2 "$s: unknown option --no-such-option (see --help)" "$bin/$s" --no-such-option
+done
+expect 2 "settle: --scene: 1 required FILE missing" "$bin/settle" --scene
+expect 2 "settle: --out is required" "$bin/settle" --scene "$scene" --run 0
+expect 2 "settle: option --run: expected an integer in [0, 1000000], got \"-1\"" "$bin/settle" --scene "$scene" --run -1 --out "$work/r.db"
+expect 2 "tap: RUN.db is required" "$bin/tap"
+expect 2 "tap: unexpected argument \"second.db\"" "$bin/tap" first.db second.db
+expect 2 "fit: --model is required" "$bin/fit" --in d.tsv --x t --y rho --out "$work/f.json"
+expect 2 "fit: option --alpha: expected a number in [1e-300, 1], got \"2\"" "$bin/fit" mlf --alpha 2 -1
+expect 2 "archive: A subcommand is required" "$bin/archive"
+expect 2 "report: --fits is required" "$bin/report" --scale smoke --out "$work/r.md"
+[ "$("$bin/fit" mlf --alpha 1 -1 -2 | wc -l)" = 2 ] || fail "fit mlf --alpha 1 -1 -2: negative numbers are values, not options"
 
 "$bin/settle" --scene "$scene" --run 0 --out "$work/good.db" && "$bin/tap" "$work/good.db" --until 2 ||
   { echo "FAIL: the golden scene does not run"; exit 1; }
