@@ -167,8 +167,7 @@ FitReport fitRelaxation(bool mittagLeffler, const Curve& c, std::optional<double
         const double shape = free ? shapeOf(mittagLeffler, q[3]) : *fixedShape;
         if (!std::isfinite(shape) || !std::isfinite(logTau)) return false;
         std::unique_ptr<MittagLeffler> ml;
-        // 1e-10 relative: far below any density's noise (~1e-4), and it keeps
-        // the evaluations on the fast contour near alpha = 1.
+        // kFitTolerance (1e-7 relative, above): far below any density's noise.
         if (mittagLeffler) ml = std::make_unique<MittagLeffler>(shape, 1.0, kFitTolerance);
         const double dShape = free ? shapeDerivative(mittagLeffler, q[3]) : 0.0;
         const double amplitude = rhoInf - rho0;

@@ -1,4 +1,4 @@
-// The laws fitted to the simulation results (spec/MODEL.md, "Laws fitted";
+// The laws fitted to the simulation results (paper/model.md, "Laws fitted";
 // equation numbers are the study's):
 //
 //   mittag-leffler   rho(t) = rho_inf - (rho_inf - rho_0) E_alpha[-(t/tau)^alpha]   (Eq. 6)

@@ -41,8 +41,6 @@ constexpr double contourErrorPerCondition = 2e-15;
 // Upper bound on the bisections of the adaptive real integral.
 constexpr int maxBisections = 3000;
 
-// The contour integral near alpha = 1 cancels like e^x (1 - alpha)^-1 against
-// its result; below this x it stays under the tolerance (measured: tests/fit).
 // 1/z for z = x + p with x >= 0, without overflow of |z|^2 for large x.
 Complex reciprocalOfSum(double x, Complex p) {
     if (x > 1.0) {
