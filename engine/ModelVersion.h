@@ -32,7 +32,7 @@ inline constexpr PastModel kPastModels[] = {
 };
 
 // The one past version with stopping keys and a taps schema of its own
-// (engine/Scene.cpp, engine/RunFile.cpp read them).
+// (engine/store/SceneFile.cpp and RunFile.cpp read them).
 inline constexpr const char* kModel2Version = "tapsim-model-2";
 
 // The past model of that name, or nullptr.

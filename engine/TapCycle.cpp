@@ -14,7 +14,7 @@ std::vector<Vec2> randomInsertion(const Scene& scene, RandomStream& rng) {
     const int nx = std::max(1, static_cast<int>(width / d)), ny = std::max(1, static_cast<int>(height / d));
     const double cx = width / nx, cy = height / ny;  // cells of side >= d
     // Cell lists: the first disk of each cell and the next one of each disk
-    // (4 bytes per cell: Scene.cpp bounds the cells, data/README.md).
+    // (4 bytes per cell: engine/store/SceneFile.cpp bounds the cells, data/README.md).
     std::vector<int> head(static_cast<std::size_t>(nx) * ny, -1), next;
     std::vector<Vec2> placed;
     placed.reserve(scene.N);
