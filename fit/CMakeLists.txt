@@ -3,6 +3,8 @@ find_package(GSL REQUIRED)
 
 add_library(tapsim_fit STATIC
   DataInput.cpp
+  Coverage.cpp
+  Drift.cpp
   FitJson.cpp
   GslStatus.cpp
   Laws.cpp

@@ -19,6 +19,7 @@
 #include "FreeVolumes.h"
 #include "AtomicFile.h"
 #include "Cli.h"
+#include "Drift.h"
 #include "Errors.h"
 #include "JsonReader.h"
 #include "ModelVersion.h"
@@ -58,8 +59,9 @@ two scene names with the same VAR.
 Variables per scene (VAR: the scene name with . and - as _): SCENE_VAR,
 TAPS_VAR, STEADY_VAR (the scene's steady state, FIRST:LAST: its last fifth
 of taps, the window of Fig. 7's P(v)), SWITCH_VAR (for a scene whose
-intensity changes: its last tap at the first intensity, t_w), XI_VAR (for
-a scene whose intensity does not change: that intensity), MODEL_VAR,
+intensity changes: its last tap at the first intensity, t_w), XI_PERCENT_VAR
+(for a scene whose intensity does not change: that intensity in percent,
+3 for 3 %, as the study writes Eq. 9), MODEL_VAR,
 OBSERVABLES_VAR (what its analysis settings compute), RUNS_VAR (the
 files the figures read), ANALYSED_VAR (what they wait for), ENTRIES_VAR; and
 PLANNED_SCENES, PLANNED_RUNS, PLANNED_ANALYSES (simulated run files and
@@ -162,9 +164,11 @@ std::string shortest(double x) {
     return s.str();
 }
 
-// The steady state of a run of `taps` taps, the taps its figures pool as
-// such: the last fifth, from tap 4 taps / 5 (rounded down) to the last.
-std::string steadyState(int taps) { return std::to_string(taps * 4 / 5) + ":" + std::to_string(taps); }
+// The steady state of a run of `taps` taps (fit/Drift.h), as FIRST:LAST.
+std::string steadyTaps(int taps) {
+    const auto w = tapsim::steadyState(taps);
+    return std::to_string(w.first) + ":" + std::to_string(w.last);
+}
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -273,8 +277,9 @@ int main(int argc, char** argv) {
         for (const auto& [name, sceneFile, scene, smokeTaps] : planned) {
             const std::string var = makeName(name);
             mk << "# " << name << "\n" << "SCENE_" << var << " := " << sceneFile.string()
-               << "\nTAPS_" << var << " := " << scene.taps << "\nSTEADY_" << var << " := " << steadyState(scene.taps)
-               << "\nXI_" << var << " :=" << (scene.intensity.size() == 1 ? " " + shortest(scene.intensity[0].xi) : "")
+               << "\nTAPS_" << var << " := " << scene.taps << "\nSTEADY_" << var << " := " << steadyTaps(scene.taps)
+               << "\nXI_PERCENT_" << var << " :="
+               << (scene.intensity.size() == 1 ? " " + shortest(100 * scene.intensity[0].xi) : "")
                << "\nSWITCH_" << var << " :="
                << (scene.intensity.size() > 1 ? " " + std::to_string(scene.intensity[1].fromTap - 1) : "")
                << "\nMODEL_" << var << " := " << scene.model << "\nOBSERVABLES_" << var << " :=";

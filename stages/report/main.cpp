@@ -12,6 +12,7 @@
 
 #include "AtomicFile.h"
 #include "Cli.h"
+#include "Drift.h"
 #include "Errors.h"
 #include "FitJson.h"
 #include "ModelVersion.h"
@@ -23,15 +24,18 @@ const char* kAbout = R"(Writes FILE.md (whole, then renamed), headed by --title 
 reproduction at scale S) and the model versions of the runs: a table of
 every fitted quantity: for each --scene the Mittag-Leffler fit
 DIR/NAME.ml.json (rho_inf, rho_0, tau, alpha with standard errors and
-bootstrap errors), the number of runs, their taps and the CPU time the runs
-cost (sum of the run files' timings); then each --extra fit (power laws, the
-mobility fits: every parameter with its error); then each --tsv as a
-Markdown table and each --image embedded, under its title; a list of the
---provenance items (the archive's checksum, ...); each --include file
-verbatim (hand-written sections, such as where our choices differ from the
-study's); with --figures, the figures DIR/figN.png embedded. Every fit file
-must be a result of `fit` (NAME.ml.json one of the mittag-leffler law); any
-other JSON is refused.
+bootstrap errors), the number of runs, their taps, the CPU time the runs
+cost (sum of the run files' timings) and the drift of rho over the last
+fifth of taps (fit/Drift.h), noted where it is not consistent with zero;
+then each --extra fit (power laws, the mobility fits: every parameter with
+its error, and a note naming the scenes it is fitted from that are still
+compacting); then each --tsv as a Markdown table (its # lines as text) and
+each --image embedded, under its title; a list of the --provenance items
+(the archive's checksum, ...); each --include file verbatim (hand-written
+sections, such as where our choices differ from the study's); with
+--figures, the figures DIR/figN.png embedded. Every fit file must be a
+result of `fit` (NAME.ml.json one of the mittag-leffler law); any other
+JSON is refused.
 )";
 
 const char* kExit = "Exit status: 0 done; 2 bad input (the message names the file and what is wrong).\n";
@@ -54,6 +58,42 @@ RunCost runCost(const std::string& path) {
     tapsim::Statement s(db, "SELECT total(cpu_seconds), max(tap) FROM timings");
     s.step();
     return {s.number(0), static_cast<int>(s.integer(1)), file.modelVersion()};
+}
+
+// rho(t) of one run file (its analysis_rho table).
+std::vector<tapsim::Sample> rhoSeries(const std::string& path) {
+    tapsim::Database db(path, tapsim::Database::Mode::ReadOnly);
+    tapsim::Statement s(db, "SELECT tap, rho FROM analysis_rho ORDER BY tap");
+    std::vector<tapsim::Sample> out;
+    while (s.step()) out.push_back({static_cast<int>(s.integer(0)), s.number(1)});
+    if (out.empty()) throw tapsim::InputError(path + ": no rho(t) (table analysis_rho is empty): run analyse on it");
+    return out;
+}
+
+// The drift of a scene's rho over its last fifth, per 100 taps, and the note
+// its fitted numbers carry when it is not consistent with zero.
+struct SceneDrift {
+    std::string cell, note;
+};
+SceneDrift sceneDrift(const std::vector<std::string>& runs, int taps) {
+    std::vector<std::vector<tapsim::Sample>> series;
+    for (const auto& r : runs) series.push_back(rhoSeries(r));
+    const auto window = tapsim::steadyState(taps);
+    const tapsim::Drift d = tapsim::driftOver(series, window);
+    char buf[160];
+    if (std::isnan(d.error))
+        std::snprintf(buf, sizeof buf, "%.2g (one run: no error)", 100 * d.slope);
+    else
+        std::snprintf(buf, sizeof buf, "%.2g ± %.2g", 100 * d.slope, 100 * d.error);
+    SceneDrift out{buf, ""};
+    if (d.significant()) {
+        std::snprintf(buf, sizeof buf,
+                      "still compacting over taps %d-%d (drift %s per 100 taps): its numbers describe rho(t) up to "
+                      "tap %d, not a steady state",
+                      window.first, window.last, out.cell.c_str(), window.last);
+        out.note = buf;
+    }
+    return out;
 }
 
 std::string valueWithError(const nlohmann::json& p, const std::string& what) {
@@ -95,7 +135,10 @@ int main(int argc, char** argv) {
         app.add_option("--fits", fitDir, "the folder of the NAME.ml.json fits")->type_name("DIR")->required();
         const auto* titleOption =
             app.add_option("--title", titleArg, "the page title (default: the reproduction at scale S)")->type_name("TEXT");
-        app.add_option("--extra", extras, "fit results to tabulate with every parameter")->type_name("FIT.json");
+        app.add_option("--extra", extras,
+                       "a fit result to tabulate with every parameter, and the scenes it is fitted from (their drift "
+                       "is noted)")
+            ->type_name("'FIT.json[=SCENE,...]'");
         app.add_option("--tsv", tableArgs, "a TSV file as a Markdown table, under TITLE")->type_name("'TITLE=FILE.tsv'");
         app.add_option("--image", imageArgs, "an image embedded under TITLE")->type_name("'TITLE=FILE.png'");
         app.add_option("--provenance", provenanceArgs, "an item of the provenance list")->type_name("'WHAT=VALUE'");
@@ -141,9 +184,13 @@ int main(int argc, char** argv) {
            << "Mittag-Leffler law (Eq. 6) fitted to the mean rho(t) over runs for t >= 5, weighted by the "
               "standard error of the mean; errors from the covariance scaled by chi^2/dof, and from a "
               "bootstrap over runs where there are several.\n\n"
-           << "| scene | runs | taps | CPU s | rho_inf | rho_0 | tau (taps) | alpha | chi^2/dof | note |\n"
-           << "|---|---|---|---|---|---|---|---|---|---|\n";
+           << "Drift: the slope of rho(t) over the scene's last fifth of taps, per 100 taps, fitted to each run "
+              "and averaged over runs (error: the standard error over runs; fit/Drift.h); where it differs from "
+              "zero by more than two errors the note says so.\n\n"
+           << "| scene | runs | taps | CPU s | rho_inf | rho_0 | tau (taps) | alpha | chi^2/dof | drift | note |\n"
+           << "|---|---|---|---|---|---|---|---|---|---|---|\n";
         double total = 0;
+        std::map<std::string, std::string> drifting;  // scene -> its note, for the scenes still compacting
         for (const auto& s : scenes) {
             double cpu = 0;
             int taps = 0;
@@ -154,6 +201,8 @@ int main(int argc, char** argv) {
             total += cpu;
             const auto path = fits / (s.name + ".ml.json");
             const auto j = tapsim::readFitResult(path.string());
+            const auto drift = sceneDrift(s.runs, taps);
+            if (!drift.note.empty()) drifting[s.name] = drift.note;
             md << "| " << s.name << " | " << s.runs.size() << " | " << taps << " | " << std::lround(cpu) << " | ";
             if (j["converged"].get<bool>()) {
                 const auto& p = j["parameters"];
@@ -162,26 +211,41 @@ int main(int argc, char** argv) {
                                              j["model"].dump());
                 auto param = [&](const char* name) { return valueWithError(p[name], path.string() + ": parameter " + name); };
                 md << param("rho_inf") << " | " << param("rho_0") << " | " << param("tau") << " | " << param("alpha")
-                   << " | " << chi2PerDof(j) << " | ";
-                for (const auto& n : j.value("notes", nlohmann::json::array())) md << n.get<std::string>() << " ";
-                md << "|\n";
+                   << " | " << chi2PerDof(j) << " | " << drift.cell << " | ";
+                std::string notes;
+                for (const auto& n : j.value("notes", nlohmann::json::array()))
+                    notes += (notes.empty() ? "" : "; ") + n.get<std::string>();
+                if (!drift.note.empty()) notes += (notes.empty() ? "" : "; ") + drift.note;
+                md << notes << " |\n";
             } else {
-                md << "— | — | — | — | — | not fitted: " << j["message"].get<std::string>() << " |\n";
+                md << "— | — | — | — | — | " << drift.cell << " | not fitted: " << j["message"].get<std::string>()
+                   << (drift.note.empty() ? "" : "; " + drift.note) << " |\n";
             }
         }
         md << "\nCPU time of all these runs: " << std::lround(total) << " s.\n\n";
         if (!extras.empty()) {
-            md << "| fit | law | parameters | chi^2/dof |\n|---|---|---|---|\n";
-            for (const auto& e : extras) {
+            md << "| fit | law | parameters | chi^2/dof | note |\n|---|---|---|---|---|\n";
+            for (const auto& arg : extras) {
+                const auto eq = arg.find('=');
+                const std::string e = arg.substr(0, eq);
+                std::string still;  // the scenes it is fitted from that are still compacting
+                for (std::string rest = eq == std::string::npos ? "" : arg.substr(eq + 1); !rest.empty();) {
+                    const auto comma = rest.find(',');
+                    const std::string scene = rest.substr(0, comma);
+                    rest = comma == std::string::npos ? "" : rest.substr(comma + 1);
+                    if (drifting.count(scene) > 0) still += (still.empty() ? "" : ", ") + scene;
+                }
+                const std::string note =
+                    still.empty() ? "" : "fitted from scenes still compacting over their last fifth: " + still;
                 const auto j = tapsim::readFitResult(e);
                 md << "| " << std::filesystem::path(e).stem().string() << " | " << j["model"].get<std::string>()
                    << " | ";
                 if (j["converged"].get<bool>()) {
                     for (const auto& [name, p] : j["parameters"].items())
                         md << name << " = " << valueWithError(p, e + ": parameter " + name) << "; ";
-                    md << " | " << chi2PerDof(j) << " |\n";
+                    md << " | " << chi2PerDof(j) << " | " << note << " |\n";
                 } else {
-                    md << "not fitted: " << j["message"].get<std::string>() << " | |\n";
+                    md << "not fitted: " << j["message"].get<std::string>() << " | | " << note << " |\n";
                 }
             }
             md << "\n";
@@ -191,7 +255,11 @@ int main(int argc, char** argv) {
             std::istringstream in(tapsim::readWholeFile(file));
             bool header = true;
             for (std::string line; std::getline(in, line);) {
-                if (line.empty() || line[0] == '#') continue;
+                if (line.empty()) continue;
+                if (line[0] == '#') {  // a comment of the table's maker: a line of text under the title
+                    md << line.substr(line.rfind("# ", 0) == 0 ? 2 : 1) << "\n\n";
+                    continue;
+                }
                 std::string row = "| ";
                 for (char ch : line) row += ch == '\t' ? std::string(" | ") : std::string(1, ch);
                 md << row << " |\n";

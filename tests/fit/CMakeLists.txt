@@ -5,6 +5,7 @@ target_compile_definitions(fit_mittag_leffler PRIVATE
   TAPSIM_MLF_REFERENCE="${PROJECT_SOURCE_DIR}/fit/reference/mlf_reference.tsv")
 # Its three slowest cases (4-7 s each: many refits) run in the full suite only.
 set(fit_laws_slow "degenerate data*,*pull distribution*,*noiseless exponential*")
+tapsim_add_test(fit_checks test_checks.cpp LIBS tapsim_fit LABELS fast)
 tapsim_add_test(fit_laws test_laws.cpp LIBS tapsim_fit LABELS fast ARGS "--test-case-exclude=${fit_laws_slow}")
 add_test(NAME fit_laws_slow COMMAND fit_laws "--test-case=${fit_laws_slow}")
 

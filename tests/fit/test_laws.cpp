@@ -3,31 +3,16 @@
 #include <doctest/doctest.h>
 
 #include <cmath>
-#include <memory>
 #include <string>
 #include <vector>
 
-#include <gsl/gsl_randist.h>
-#include <gsl/gsl_rng.h>
-
 #include "Laws.h"
 #include "MittagLeffler.h"
+#include "Noise.h"
 
 using namespace tapsim;
 
 namespace {
-
-// A seeded, portable Gaussian stream (GSL mt19937 + gsl_ran_gaussian).
-class Noise {
-public:
-    explicit Noise(unsigned long seed) : rng_(gsl_rng_alloc(gsl_rng_mt19937), gsl_rng_free) {
-        gsl_rng_set(rng_.get(), seed);
-    }
-    double operator()(double sigma) { return gsl_ran_gaussian(rng_.get(), sigma); }
-
-private:
-    std::unique_ptr<gsl_rng, decltype(&gsl_rng_free)> rng_;
-};
 
 // `runs` runs of rho(t) at t = 0..taps-1, each with Gaussian noise `sigma`.
 std::vector<DataPoint> relaxationRuns(int runs, int taps, double sigma, unsigned long seed,
