@@ -85,22 +85,29 @@ $(FIG_OUT)/fig1.png: $(call series,$(FIG1_SCENES)) figures/fig1.gp $(FIGURE_SOUR
 	   figures/fig1.gp
 
 # ---- Figure 2 ---------------------------------------------------------------
-# tau and alpha of Eq. 6 against xi^(1/2) for A and B; power law tau = K xi^(-gamma/2).
+# tau and alpha of Eq. 6 against xi^(1/2) for A and B; power law tau = K xi^(-gamma/2)
+# with xi in percent, as the study writes Eq. 9 (K in taps for xi in %).
 FIG2_A := 0.1 0.5 0.7 1 2 3 5
 FIG2_B := 0.1 0.5 1 2 3 5
 FIG2_SCENES := $(foreach x,$(FIG2_A),A-xi$(x)) $(foreach x,$(FIG2_B),B-xi$(x))
-# fit_table(grains, xi list, series dir, out dir): xi (the scene's own, plan:
-# XI_VAR), tau, alpha and their errors of the converged fits
-fit_table = { printf 'xi\ttau\ttau_error\talpha\talpha_error\n'; $(foreach x,$(2),j=$(3)/$(1)-xi$(x).ml.json; \
-  t=$(call param,$$j,tau); [ "$$t" = NaN ] || printf '%s\t%s\t%s\t%s\t%s\n' $(XI_$(call var,$(1)-xi$(x))) \
-  $$t $$($(FIT) param $$j tau --error) $$($(FIT) param $$j alpha) $$($(FIT) param $$j alpha --error);) } > $(4)/$(1).tsv
+# The errors of tau and alpha the figure draws and the power law is weighted
+# by: the bootstrap over runs, which resamples whole runs (the covariance
+# errors treat the taps of a run as independent and are 10-500 x smaller at
+# the paper scale); the covariance ones only where the scale makes no bootstrap.
+FIG2_ERROR := $(if $(filter 0,$(BOOTSTRAP)),error,bootstrap-error)
+# fit_table(grains, xi list, series dir, out dir): xi in percent (the scene's
+# own, plan: XI_PERCENT_VAR), tau, alpha and their errors of the converged fits
+fit_table = { printf 'xi_percent\ttau\ttau_$(subst -,_,$(FIG2_ERROR))\talpha\talpha_$(subst -,_,$(FIG2_ERROR))\n'; \
+  $(foreach x,$(2),j=$(3)/$(1)-xi$(x).ml.json; \
+  t=$(call param,$$j,tau); [ "$$t" = NaN ] || printf '%s\t%s\t%s\t%s\t%s\n' $(XI_PERCENT_$(call var,$(1)-xi$(x))) \
+  $$t $$($(FIT) param $$j tau --$(FIG2_ERROR)) $$($(FIT) param $$j alpha) $$($(FIT) param $$j alpha --$(FIG2_ERROR));) } > $(4)/$(1).tsv
 $(FIG_OUT)/fig2.png: $(call series,$(FIG2_SCENES)) figures/fig2.gp $(FIGURE_SOURCES) $(FIGURE_TOOLS)
 	@$(call announce,2,tau and alpha against xi^(1/2) for grains A and B)
 	@mkdir -p $(FIG_WORK)/fig2 $(FIG_OUT)
 	@$(call fit_table,A,$(FIG2_A),$(SERIES),$(FIG_WORK)/fig2) && $(call fit_table,B,$(FIG2_B),$(SERIES),$(FIG_WORK)/fig2)
 	@for g in A B; do w=$(FIG_WORK)/fig2/$$g; rm -f $$w.power.json; if [ $$(wc -l < $$w.tsv) -gt 1 ]; then \
-	   $(call run_fit,grains $$g: the power law of tau(xi),$$w.power.log,--model power --in $$w.tsv --x xi --y tau --sigma tau_error \
-	     --out $$w.power.json --curve $$w.power.tsv); else printf 'xi\ttau\n' > $$w.power.tsv; fi; done
+	   $(call run_fit,grains $$g: the power law of tau(xi),$$w.power.log,--model power --in $$w.tsv --x xi_percent --y tau \
+	     --sigma tau_$(subst -,_,$(FIG2_ERROR)) --out $$w.power.json --curve $$w.power.tsv); else printf 'xi_percent\ttau\n' > $$w.power.tsv; fi; done
 	@$(call blocks,$(FIG_OUT)/fig2.tsv,$(foreach f,A B A.power B.power,$(FIG_WORK)/fig2/$(f).tsv))
 	@gnuplot -e "data='$(FIG_OUT)/fig2.tsv'; out='$(FIG_OUT)/fig2'; \
 	   gA=$(call param,$(FIG_WORK)/fig2/A.power.json,gamma); gB=$(call param,$(FIG_WORK)/fig2/B.power.json,gamma)" \
@@ -235,30 +242,64 @@ $(foreach s,$(sort $(FIG1_SCENES) $(FIG2_SCENES) $(FIG3_SCENES)),$(eval $(call s
 
 # ---- error against run time ------------------------------------------------
 ERRORS := $(FIG_WORK)/errors
+COVERAGE := $(FIG_WORK)/coverage
+COVERAGE_SCENES := A-xi0.5 A-xi3
+COVERAGE_SET_RUNS_paper := 8
+COVERAGE_SET_RUNS_quick := 2
+COVERAGE_SET_RUNS_smoke := 1
+COVERAGE_SET_RUNS ?= $(COVERAGE_SET_RUNS_$(SCALE))
 # How the errors of tau and rho_inf (scene ERR_SCENE) fall with the number of
 # runs fitted (its first n runs), against the CPU time those runs cost.
 ERR_SCENE := A-xi3
 ERR_RUNS = $(words $(call runs_of,$(ERR_SCENE)))
 ERR_SUBSETS = $(foreach n,1 2 4 8 16 32 64 80,$(if $(shell [ $(n) -le $(ERR_RUNS) ] && echo y),$(n)))
 # One line per subset of the first n runs (each its own target, so that -j
-# fits them side by side): runs, their CPU seconds, tau and rho_inf with errors.
+# fits them side by side): runs, their CPU seconds, tau and rho_inf with their
+# covariance and bootstrap errors.
 $(ERRORS)/first-%.tsv: $(call analysed,$(ERR_SCENE)) $(FIGURE_TOOLS)
 	@mkdir -p $(ERRORS)
-	@sub="$(wordlist 1,$*,$(call runs_of,$(ERR_SCENE)))"; \
+	@sub="$(wordlist 1,$*,$(call runs_of,$(ERR_SCENE)))"; j=$(ERRORS)/first-$*.json; \
 	 $(COLLECT) --table analysis_rho --x tap --y rho --out $(ERRORS)/first-$*.rho.tsv $$sub && \
 	 $(COLLECT) --table timings --x tap --y cpu_seconds --out $(ERRORS)/first-$*.cpu.tsv $$sub && \
 	 $(call run_fit,$(ERR_SCENE) first $* runs: the Mittag-Leffler law,$(ERRORS)/first-$*.log,--model mittag-leffler \
-	   --in $(ERRORS)/first-$*.rho.tsv --x tap --y rho --run run --bootstrap 0 --out $(ERRORS)/first-$*.json) && \
-	 printf '%s\t%s\t%s\t%s\t%s\t%s\n' $* $$(awk 'NR > 1 { s += $$3 } END { print s }' $(ERRORS)/first-$*.cpu.tsv) \
-	   $(call param,$(ERRORS)/first-$*.json,tau) $(call param,$(ERRORS)/first-$*.json,tau --error) \
-	   $(call param,$(ERRORS)/first-$*.json,rho_inf) $(call param,$(ERRORS)/first-$*.json,rho_inf --error) \
+	   --in $(ERRORS)/first-$*.rho.tsv --x tap --y rho --run run --bootstrap $(BOOTSTRAP) --out $$j) && \
+	 printf '%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\n' $* $$(awk 'NR > 1 { s += $$3 } END { print s }' $(ERRORS)/first-$*.cpu.tsv) \
+	   $(call param,$$j,tau) $(call param,$$j,tau --error) $(call param,$$j,tau --bootstrap-error) \
+	   $(call param,$$j,rho_inf) $(call param,$$j,rho_inf --error) $(call param,$$j,rho_inf --bootstrap-error) \
 	   > $@.tmp && mv $@.tmp $@
 $(ERRORS)/runs.tsv: $(foreach n,$(ERR_SUBSETS),$(ERRORS)/first-$(n).tsv)
 	@echo "errors   tau and rho_inf of $(ERR_SCENE) against the number of runs and their CPU time"
-	@{ printf 'runs\tcpu_seconds\ttau\ttau_error\trho_inf\trho_inf_error\n'; cat $^; } > $@.tmp && mv $@.tmp $@
-$(FIG_OUT)/errors.png: $(ERRORS)/runs.tsv figures/errors.gp $(FIGURE_SOURCES)
+	@{ printf 'runs\tcpu_seconds\ttau\ttau_error\ttau_bootstrap_error\trho_inf\trho_inf_error\trho_inf_bootstrap_error\n'; \
+	   cat $^; } > $@.tmp && mv $@.tmp $@
+$(FIG_OUT)/errors.png: $(ERRORS)/runs.tsv $(COVERAGE)/coverage.tsv figures/errors.gp $(FIGURE_SOURCES)
 	@mkdir -p $(FIG_OUT)
-	@gnuplot -e "data='$<'; out='$(FIG_OUT)/errors'; scene='$(ERR_SCENE)'" figures/errors.gp
+	@gnuplot -e "data='$<'; coverage='$(COVERAGE)/coverage.tsv'; out='$(FIG_OUT)/errors'; scene='$(ERR_SCENE)'; \
+	   setruns=$(COVERAGE_SET_RUNS)" figures/errors.gp
+
+# ---- honest errors: fits of disjoint sets of runs ---------------------------
+# The runs of each COVERAGE_SCENES scene, in run order, split into disjoint
+# sets of COVERAGE_SET_RUNS runs, each fitted as the scene is (its bootstrap
+# included). The spread of those fits is the measured error of a fit of that
+# many runs; `fit coverage` sets it beside the errors the fits quote.
+# (COVERAGE and the scenes and set size: above, with ERRORS.)
+coverage_sets = $(shell seq 1 $$(( $(words $(call runs_of,$(1))) / $(COVERAGE_SET_RUNS) )))
+define coverage_rule
+$(COVERAGE)/$(1)-set%.json: $(call analysed,$(1)) $(FIGURE_TOOLS)
+	@mkdir -p $(COVERAGE)
+	@sub="$$$$(echo $(call runs_of,$(1)) | tr ' ' '\n' | sed -n "$$$$(( ($$*-1) * $(COVERAGE_SET_RUNS) + 1 )),$$$$(( $$* * $(COVERAGE_SET_RUNS) ))p")"; \
+	 $(COLLECT) --table analysis_rho --x tap --y rho --out $(COVERAGE)/$(1)-set$$*.rho.tsv $$$$sub && \
+	 $$(call run_fit,$(1) set $$* of $(COVERAGE_SET_RUNS) runs: the Mittag-Leffler law,$(COVERAGE)/$(1)-set$$*.log,--model mittag-leffler \
+	   --in $(COVERAGE)/$(1)-set$$*.rho.tsv --x tap --y rho --run run --bootstrap $(BOOTSTRAP) --out $$@)
+endef
+$(foreach s,$(COVERAGE_SCENES),$(eval $(call coverage_rule,$(s))))
+$(COVERAGE)/coverage.tsv: $(call series,$(COVERAGE_SCENES)) \
+                          $(foreach s,$(COVERAGE_SCENES),$(foreach k,$(call coverage_sets,$(s)),$(COVERAGE)/$(s)-set$(k).json))
+	@echo "errors   quoted errors against the spread of fits of disjoint sets of $(COVERAGE_SET_RUNS) runs ($(COVERAGE_SCENES))"
+	@mkdir -p $(COVERAGE)
+	@$(foreach s,$(COVERAGE_SCENES),$(if $(word 2,$(call coverage_sets,$(s))),$(FIT) coverage --reference $(SERIES)/$(s).ml.json \
+	   --scene $(s) --out $(COVERAGE)/$(s).tsv $(foreach k,$(call coverage_sets,$(s)),$(COVERAGE)/$(s)-set$(k).json),\
+	   printf '# %s: fewer than 2 sets of %s runs at this scale\n' $(s) $(COVERAGE_SET_RUNS) > $(COVERAGE)/$(s).tsv) && ) true
+	@awk '!/^(#|scene\t)/ || !seen[$$0]++' $(foreach s,$(COVERAGE_SCENES),$(COVERAGE)/$(s).tsv) > $@.tmp && mv $@.tmp $@
 
 # The engine's own trade: rho after a fixed number of taps and the cost per
 # tap when the stopping thresholds E_tr are divided or multiplied by 10 (the
@@ -283,19 +324,23 @@ $(ERRORS)/thresholds.tsv: $(call analysed,$(ETR_SCENES)) $(FIGURE_TOOLS)
 
 # ---- the report -------------------------------------------------------------
 REPORT_SCENES := $(sort $(FIG1_SCENES) $(FIG2_SCENES) $(FIG3_SCENES))
+# extra_from(fit.json, scenes): report's --extra argument, the fit and the scenes it is fitted from
+extra_from = $(1)=$(subst $(space),$(comma),$(strip $(2)))
 .PHONY: report
 report: $(REPORT)
-$(REPORT): $(FIGURES) $(ERRORS)/runs.tsv $(FIG_OUT)/errors.png $(ERRORS)/thresholds.tsv $(FIG_OUT)/stopping.tsv \
+$(REPORT): $(FIGURES) $(ERRORS)/runs.tsv $(FIG_OUT)/errors.png $(COVERAGE)/coverage.tsv $(ERRORS)/thresholds.tsv $(FIG_OUT)/stopping.tsv \
            paper/choices.md $(BIN)/report
 	@echo "report: $@"
 	@mkdir -p $(dir $@)
 	@$(BIN)/report --scale $(SCALE) --out $@ --figures $(FIG_OUT) --fits $(SERIES) \
 	   --tsv "Error of tau and rho_inf against the runs fitted and their CPU time ($(ERR_SCENE))=$(ERRORS)/runs.tsv" \
+	   --tsv "Do the quoted errors mean what they claim? Fits of disjoint sets of $(COVERAGE_SET_RUNS) runs=$(COVERAGE)/coverage.tsv" \
 	   --image "Relative errors against CPU time ($(ERR_SCENE))=$(FIG_OUT)/errors.png" \
 	   --tsv "The engine's trade: stopping thresholds E_tr against rho and cost (grains A, 3 %)=$(ERRORS)/thresholds.tsv" \
 	   --tsv "$(STOPPING_TITLE)=$(FIG_OUT)/stopping.tsv" \
 	   --tsv "Steady-state tail constant v0_pore of P(v) (grains A, Fig. 7; maximum likelihood over the bulk triangles with v >= the scenes' analysis.pores.tail_from, pooled over the runs and the last fifth of taps: collect tail)=$(FIG_WORK)/fig7/v0.tsv" \
-	   $(foreach f,$(wildcard $(FIG_WORK)/fig2/*.power.json $(SERIES)/*.mu.json),--extra $(f)) \
+	   $(foreach g,A B,$(if $(wildcard $(FIG_WORK)/fig2/$(g).power.json),--extra $(call extra_from,$(FIG_WORK)/fig2/$(g).power.json,$(foreach x,$(FIG2_$(g)),$(g)-xi$(x))))) \
+	   $(foreach s,$(FIG3_SCENES),$(if $(wildcard $(SERIES)/$(s).mu.json),--extra $(call extra_from,$(SERIES)/$(s).mu.json,$(s)))) \
 	   $(if $(wildcard $(ARCHIVE_DIR)/SHA256SUMS),--provenance "archive=$(ARCHIVE_DIR): $(ARCHIVED_RUNS) of $(words $(PLANNED_RUNS)) runs read from it; SHA-256 of its SHA256SUMS $$(sha256sum $(ARCHIVE_DIR)/SHA256SUMS | cut -c1-64)") \
 	   --include paper/choices.md \
 	   $(foreach s,$(REPORT_SCENES),--scene $(s) $(call runs_of,$(s)))

@@ -3,15 +3,17 @@
 //
 //   mittag-leffler   rho(t) = rho_inf - (rho_inf - rho_0) E_alpha[-(t/tau)^alpha]   (Eq. 6)
 //   stretched        rho(t) = rho_inf - (rho_inf - rho_0) exp[-(t/tau)^beta]
-//   power            tau(xi) = K xi^(-gamma/2), fitted as a line in log-log space   (Eq. 9)
+//   power            tau(xi) = K xi^(-gamma/2), fitted as a line in log-log space   (Eq. 9;
+//                    the figures give xi in percent, as the study writes it)
 //   mobility         mu(t) = -(1/k) (1/t) E_{alpha,0}[-(t/tau)^alpha], k fitted,
 //                    tau and alpha given (from the Mittag-Leffler fit)            (Eq. 13)
 //   mobility-density mu = c (1 - rho~)^m, fitted as a line in log-log space; Eq. 18
 //                    predicts m = 1 + 1/alpha, so alpha_eff = 1/(m - 1) is reported (Eq. 18)
 //   tail             P(v) = A exp(-v / v0), a line in (v, log P) over the tail    (Fig. 7)
 //
-// Units: t in taps, rho dimensionless, tau in taps, xi dimensionless (0.03 =
-// 3 %), mu in disk diameters per tap, v dimensionless (pore area / disk area).
+// Units: t in taps, rho dimensionless, tau in taps, xi in the unit the data
+// give it (the figures: percent, so K is in taps for xi in %), mu in disk
+// diameters per tap, v dimensionless (pore area / disk area).
 //
 // Input points come as (run, x, y, sigma) rows. When there are several runs,
 // the fit is made to the mean over runs at each x, weighted by the standard

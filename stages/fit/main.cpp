@@ -10,6 +10,7 @@
 
 #include "AtomicFile.h"
 #include "Cli.h"
+#include "Coverage.h"
 #include "DataInput.h"
 #include "Errors.h"
 #include "FitJson.h"
@@ -21,7 +22,8 @@
 namespace {
 
 const char* kAbout = R"(Fits a law of the study to data, or prints Mittag-Leffler values (fit mlf), or
-one fitted value (fit param).
+one fitted value (fit param), or checks quoted errors against the spread of
+fits of disjoint sets of runs (fit coverage).
 
   fit --model MODEL --in FILE --out FILE.json --x COLUMN --y COLUMN [options]
 
@@ -71,10 +73,10 @@ int runMlf(const MlfOptions& o) {
     return 0;
 }
 
-// fit param: one fitted value (or its error) of a fit result.
+// fit param: one fitted value (or one of its errors) of a fit result.
 struct ParamOptions {
     std::string file, name;
-    bool error = false;
+    bool error = false, bootstrapError = false;
 };
 
 int runParam(const ParamOptions& o) {
@@ -83,8 +85,69 @@ int runParam(const ParamOptions& o) {
         throw tapsim::InputError(o.file + ": the fit did not converge: " + j["message"].get<std::string>());
     const auto& p = j["parameters"];
     if (!p.contains(o.name)) throw tapsim::InputError(o.file + ": no parameter \"" + o.name + "\"");
-    std::printf("%.17g\n", tapsim::fitParameter(p[o.name], o.error ? "error" : "value",
-                                                 o.file + ": parameter " + o.name));
+    const char* key = o.error ? "error" : o.bootstrapError ? "bootstrap_error" : "value";
+    std::printf("%.17g\n", tapsim::fitParameter(p[o.name], key, o.file + ": parameter " + o.name));
+    return 0;
+}
+
+// fit coverage: the spread of the fits of disjoint sets of runs against the
+// errors they quote (fit/Coverage.h), one TSV row per free parameter of the
+// reference fit.
+struct CoverageOptions {
+    std::string reference, scene, out;
+    std::vector<std::string> sets;
+};
+
+int runCoverage(const CoverageOptions& o) {
+    const auto ref = tapsim::readFitResult(o.reference);
+    if (!ref["converged"].get<bool>())
+        throw tapsim::InputError(o.reference + ": the reference fit did not converge: " +
+                                 ref["message"].get<std::string>());
+    std::vector<nlohmann::json> fits;
+    int runsPerSet = -1;
+    for (const auto& f : o.sets) {
+        auto j = tapsim::readFitResult(f);
+        if (j["model"] != ref["model"])
+            throw tapsim::InputError(f + ": a " + j["model"].get<std::string>() + " fit, the reference is " +
+                                     ref["model"].get<std::string>());
+        const int runs = j["runs"].get<int>();
+        if (runsPerSet >= 0 && runs != runsPerSet)
+            throw tapsim::InputError(f + ": fitted to " + std::to_string(runs) + " runs, the sets before it to " +
+                                     std::to_string(runsPerSet) + ": the sets must be of equal size");
+        runsPerSet = runs;
+        if (j["converged"].get<bool>()) fits.push_back(std::move(j));
+    }
+    std::ostringstream tsv;
+    tsv.precision(6);
+    tsv << "# The runs split into disjoint sets of runs_per_set runs, each fitted on its own (of_sets sets; those "
+           "whose fit did not converge are left out). spread: the sample standard deviation of their values, the "
+           "measured error of a fit of runs_per_set runs (spread_error: its error); mean_*_error: the mean of the "
+           "errors those fits quote; *_coverage: the fraction of sets within one quoted error of the reference, "
+           "the fit of all runs (about 0.68 for an honest error).\n";
+    tsv << "scene\tparameter\tsets_converged\tof_sets\truns_per_set\treference\tspread\tspread_error"
+           "\tmean_bootstrap_error\tbootstrap_coverage\tmean_covariance_error\tcovariance_coverage\n";
+    for (const auto& [name, p] : ref["parameters"].items()) {
+        if (p.value("fixed", false)) continue;
+        const double reference = tapsim::fitParameter(p, "value", o.reference + ": parameter " + name);
+        std::vector<tapsim::SetFit> boot, cov;
+        for (const auto& j : fits) {
+            const auto& q = j["parameters"][name];
+            const std::string what = "a set fit: parameter " + name;
+            const double v = tapsim::fitParameter(q, "value", what);
+            boot.push_back({v, tapsim::fitParameter(q, "bootstrap_error", what)});
+            cov.push_back({v, tapsim::fitParameter(q, "error", what)});
+        }
+        tsv << o.scene << "\t" << name << "\t" << fits.size() << "\t" << o.sets.size() << "\t" << runsPerSet << "\t"
+            << reference;
+        if (fits.size() < 2) {
+            tsv << "\tnan\tnan\tnan\tnan\tnan\tnan\n";
+            continue;
+        }
+        const auto b = tapsim::coverageOf(boot, reference), c = tapsim::coverageOf(cov, reference);
+        tsv << "\t" << b.spread << "\t" << b.spreadError << "\t" << b.meanQuoted << "\t" << b.coverage << "\t"
+            << c.meanQuoted << "\t" << c.coverage << "\n";
+    }
+    tapsim::writeFileAtomically(o.out, tsv.str());
     return 0;
 }
 
@@ -268,15 +331,33 @@ int main(int argc, char** argv) {
 
         auto* param = app.add_subcommand("param", "print one fitted value (or its error) of a fit result");
         param->description(
-            "Prints one fitted value of FILE.json (or, with --error, its error; NaN\n"
-            "for a fixed parameter) with 17 significant digits.\n");
+            "Prints one fitted value of FILE.json (or, with --error, its error from the\n"
+            "covariance; with --bootstrap-error, its error from the bootstrap over runs;\n"
+            "NaN for a fixed parameter or a fit without bootstrap) with 17 significant digits.\n");
         ParamOptions p;
         param->add_option("FILE.json", p.file, "a result of fit")->type_name("")->required();
         param->add_option("NAME", p.name, "the parameter")->type_name("")->required();
-        param->add_flag("--error", p.error, "its error instead of its value");
+        auto* errorFlag = param->add_flag("--error", p.error, "its covariance error instead of its value");
+        param->add_flag("--bootstrap-error", p.bootstrapError, "its bootstrap error instead of its value")
+            ->excludes(errorFlag);
+
+        auto* coverage = app.add_subcommand("coverage", "quoted errors against the spread of fits of disjoint sets of runs");
+        coverage->description(
+            "Writes FILE.tsv: for each free parameter of the reference fit (all runs),\n"
+            "the spread (sample standard deviation) of the SET.json fits, each of an\n"
+            "equal number of disjoint runs, with its error; the mean bootstrap and\n"
+            "covariance errors those fits quote; and the coverage of each, the fraction\n"
+            "of sets within one quoted error of the reference (about 0.68 if honest).\n"
+            "Sets whose fit did not converge are counted (of_sets), not used.\n");
+        CoverageOptions cv;
+        coverage->add_option("--reference", cv.reference, "the fit of all runs")->type_name("FILE.json")->required();
+        coverage->add_option("--scene", cv.scene, "the scene, the first column")->type_name("NAME")->required();
+        coverage->add_option("--out", cv.out, "the table (written whole)")->type_name("FILE.tsv")->required();
+        coverage->add_option("SET.json", cv.sets, "the fits of the sets")->type_name("")->required();
 
         tapsim::parseOptions(app, argc, argv);
         if (mlf->parsed()) return runMlf(m);
+        if (coverage->parsed()) return runCoverage(cv);
         if (param->parsed()) return runParam(p);
         return runFit(app, c);
     });

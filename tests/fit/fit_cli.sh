@@ -21,10 +21,34 @@ grep -q '"converged": true' "$work/ml.json" || fail "not converged: $(cat "$work
 tau=$(sed -n '/"tau"/,/}/s/.*"value": \([0-9.e+-]*\).*/\1/p' "$work/ml.json" | head -1)
 awk -v t="$tau" 'BEGIN { exit !(t > 19.9 && t < 20.1) }' || fail "tau = $tau, expected 20"
 [ "$("$fit" param "$work/ml.json" tau)" = "$(printf '%.17g' "$tau")" ] || fail "fit param tau"
+# its two errors, each as stored (the bootstrap over the three runs: --bootstrap 200 by default)
+for e in error bootstrap_error; do
+  v=$(sed -n '/"tau"/,/}/s/.*"'$e'": \([0-9.e+-]*\).*/\1/p' "$work/ml.json" | head -1)
+  [ -n "$v" ] && [ "$("$fit" param "$work/ml.json" tau --${e/_/-})" = "$(printf '%.17g' "$v")" ] || fail "fit param tau --${e/_/-}"
+done
 # the curve: the fitted law on the fit range t = 5 .. 200, equal to the data's law
 [ "$(head -1 "$work/curve.tsv")" = "$(printf 't\trho')" ] || fail "curve header"
 awk 'NR > 1 { d = $2 - (0.84 - 0.04 * exp(-$1 / 20)); if (d > 1e-9 || d < -1e-9) bad = 1; n++ }
      END { exit !(n == 196 && !bad) }' "$work/curve.tsv" || fail "curve values"
+
+# coverage: three sets of three runs (tau 19, 20, 21) against the fit of all
+awk 'BEGIN { print "t\trho\trun"; for (k = 0; k < 3; ++k) for (r = 0; r < 3; ++r) for (t = 0; t <= 200; ++t)
+             printf "%d\t%.12f\t%d\n", t, 0.84 - 0.04 * exp(-t / (19 + k)) + 1e-5 * (r - 1) * ((t % 3) - 1), 3 * k + r }' > "$work/all.tsv"
+for k in 0 1 2; do
+  awk -v k=$k 'NR == 1 || int($3 / 3) == k' "$work/all.tsv" > "$work/set$k.tsv"
+  "$fit" --model mittag-leffler --in "$work/set$k.tsv" --x t --y rho --run run --bootstrap 20 --out "$work/set$k.json" 2>/dev/null ||
+    fail "set $k: exit status"
+done
+"$fit" --model mittag-leffler --in "$work/all.tsv" --x t --y rho --run run --bootstrap 20 --out "$work/all.json" 2>/dev/null ||
+  fail "all sets: exit status"
+"$fit" coverage --reference "$work/all.json" --scene S --out "$work/coverage.tsv" "$work"/set{0,1,2}.json || fail "coverage: exit status"
+# tau: the spread of 19, 20, 21 is 1 (to the fits' precision), far beyond the errors the sets
+# quote (their runs differ by 1e-5): coverage 0. A row for each free parameter of the
+# reference: rho_inf, rho_0, tau (alpha reaches its bound 1 and is held fixed there).
+awk -F'\t' '/^#/ { next } !c["scene"] { for (i = 1; i <= NF; ++i) c[$i] = i; next }
+     { rows++; if ($c["sets_converged"] != 3 || $c["of_sets"] != 3 || $c["runs_per_set"] != 3) bad = 1 }
+     $c["parameter"] == "tau" { s = $c["spread"]; if (s < 0.98 || s > 1.02 || $c["bootstrap_coverage"] != 0) bad = 1 }
+     END { exit !(rows == 3 && !bad) }' "$work/coverage.tsv" || fail "coverage table: $(cat "$work/coverage.tsv")"
 
 # a curve without a plateau (rho = 0.75 + 0.002 t^1/2): no fit, and the message says why
 awk 'BEGIN { print "t\trho"; for (t = 0; t <= 300; ++t) printf "%d\t%.10f\n", t, 0.75 + 0.002 * sqrt(t) }' > "$work/slow.tsv"
@@ -46,4 +70,7 @@ printf 't\trho\n1\t0.8\n2\tnan\n' > "$work/nan.tsv"
 expect2 'nan.tsv' --model power --in "$work/nan.tsv" --x t --y rho --out "$work/bad.json"
 expect2 'missing.tsv' --model power --in "$work/missing.tsv" --x t --y rho --out "$work/bad.json"
 expect2 'no parameter "nope"' param "$work/ml.json" nope
+expect2 'excludes' param "$work/ml.json" tau --error --bootstrap-error
+expect2 'the sets must be of equal size' coverage --reference "$work/all.json" --scene S --out "$work/bad.json" \
+  "$work/set0.json" "$work/all.json"
 echo "fit executable: values, recovery and bad input as expected"
