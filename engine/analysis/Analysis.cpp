@@ -10,8 +10,9 @@ namespace tapsim {
 
 PackingAnalysis analysePacking(const std::vector<Vec2>& positions, const Box& box, const AnalysisSettings& settings) {
     PackingAnalysis a;
-    const bool contacts = settings.wants("contacts"), arches = settings.wants("arches");
-    if (settings.wants("rho") || contacts || settings.wants("pores")) {
+    const bool contacts = settings.wants("contacts"), arches = settings.wants("arches"),
+               order = settings.wants("order");
+    if (settings.wants("rho") || contacts || settings.wants("pores") || order) {
         a.window = bulkWindow(positions, box.d, box.width, settings.window);
         const Rect& w = a.window.rect;
         if (!(w.xHi > w.xLo && w.yHi > w.yLo))
@@ -22,15 +23,16 @@ PackingAnalysis analysePacking(const std::vector<Vec2>& positions, const Box& bo
         if (a.rho->disksInWindow == 0) throw InputError("analysis.window: the bulk window holds no disk centre");
         if (!settings.wants("rho")) a.rho.reset();
     }
-    if (contacts || arches) {
-        const double reach = std::max(contacts ? settings.contactCutoffs.back() : 0.0,
-                                      arches ? settings.archContactCutoff : 0.0);
+    if (contacts || arches || order) {
+        const double reach = std::max({contacts ? settings.contactCutoffs.back() : 0.0,
+                                       arches ? settings.archContactCutoff : 0.0, order ? settings.order.cutoff : 0.0});
         const auto pairs = neighbourPairs(positions, reach * box.d);
         if (contacts)
             for (double c : settings.contactCutoffs)
                 a.contacts.push_back(contactStatistics(positions, box.d, a.window.rect, pairs, c));
         if (arches)
             a.arches = findArches(positions, box.d, box.width, pairs, {settings.archContactCutoff, box.friction});
+        if (order) a.order = orderStatistics(positions, box.d, a.window.rect, pairs, settings.order);
     }
     if (settings.wants("pores")) {
         PoreStatistics p;

@@ -1,6 +1,6 @@
 // The observables of one static packing, computed only where asked
 // (AnalysisSettings::wants): the bulk window and rho, the contact statistics,
-// the Delaunay free volumes, the arches. A packing whose settings do not ask
+// the Delaunay free volumes, the arches, the six-fold order. A packing whose settings do not ask
 // for pores never builds a triangulation.
 #pragma once
 
@@ -11,6 +11,7 @@
 #include "Arches.h"
 #include "Contacts.h"
 #include "FreeVolumes.h"
+#include "Order.h"
 #include "Window.h"
 
 namespace tapsim {
@@ -36,6 +37,7 @@ struct PackingAnalysis {
     std::vector<ContactStatistics> contacts;  // one per cutoff
     std::optional<PoreStatistics> pores;
     std::optional<ArchAnalysis> arches;
+    std::optional<OrderStatistics> order;
 };
 
 // InputError if a window-based observable is asked for and the bulk window

@@ -10,7 +10,7 @@
 namespace tapsim {
 
 const std::vector<std::string>& observableNames() {
-    static const std::vector<std::string> names = {"rho", "mobility", "contacts", "pores", "arches"};
+    static const std::vector<std::string> names = {"rho", "mobility", "contacts", "pores", "arches", "order"};
     return names;
 }
 
@@ -43,6 +43,10 @@ bool AnalysisSettings::wants(const std::string& observable) const {
     return std::find(observables.begin(), observables.end(), observable) != observables.end();
 }
 
+bool AnalysisSettings::needsPositions() const {
+    return std::any_of(observables.begin(), observables.end(), [](const std::string& o) { return o != "mobility"; });
+}
+
 std::string AnalysisSettings::settingsOf(const std::string& observable) const {
     const nlohmann::json rule = {{"wall_margin", window.wallMargin},
                                    {"floor_margin", window.floorMargin},
@@ -54,6 +58,8 @@ std::string AnalysisSettings::settingsOf(const std::string& observable) const {
     if (observable == "pores")
         j = {{"window", rule}, {"pores", {{"tail_from", tailFrom}, {"tail_min_count", tailMinCount}}}};
     if (observable == "arches") j = {{"arches", {{"contact_cutoff", archContactCutoff}}}};
+    if (observable == "order")
+        j = {{"window", rule}, {"order", {{"cutoff", order.cutoff}, {"ordered_from", order.orderedFrom}}}};
     return canonicalJson(j);
 }
 
@@ -102,6 +108,12 @@ AnalysisSettings readAnalysisSettings(const nlohmann::json& analysis, const std:
         JsonReader a = r.object("arches");
         s.archContactCutoff = a.number("contact_cutoff", 1.0, kMaxContactCutoff, s.archContactCutoff);
         a.finish();
+    }
+    if (r.has("order")) {
+        JsonReader o = r.object("order");
+        s.order.cutoff = o.number("cutoff", 1.0, 1.7, s.order.cutoff);  // below sqrt(3): the first shell only
+        s.order.orderedFrom = o.number("ordered_from", 0.0, 1.0, s.order.orderedFrom);
+        o.finish();
     }
     r.finish();
     return s;

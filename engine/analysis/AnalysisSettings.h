@@ -7,6 +7,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "Order.h"
 #include "Window.h"
 
 namespace tapsim {
@@ -21,8 +22,11 @@ struct AnalysisSettings {
     double tailFrom = 0.25;  // v0_pore from the free volumes v >= tailFrom
     int tailMinCount = 20;   // fewer tail triangles: no v0_pore
     double archContactCutoff = 1.02;  // d
+    OrderRule order;                  // six-fold order: neighbour cutoff and ordered threshold
 
     bool wants(const std::string& observable) const;
+    // Some observable is computed from the kept positions (all but mobility).
+    bool needsPositions() const;
     // The settings an observable depends on, as canonical JSON text (stored
     // in analysis_settings beside its tables).
     std::string settingsOf(const std::string& observable) const;

@@ -84,12 +84,21 @@ const std::map<std::string, std::vector<std::pair<std::string, std::string>>>& t
   support_right INTEGER NOT NULL,
   PRIMARY KEY (tap, disk)
 ))sql"}}},
+        {"order", {{"analysis_order", R"sql(CREATE TABLE analysis_order (
+  tap INTEGER NOT NULL,
+  region TEXT NOT NULL,             -- floor (below the bulk window), walls (beside it), bulk (inside it)
+  disks INTEGER NOT NULL,           -- disk centres in the region
+  mean_psi6 REAL,                   -- mean |psi6_j|; NULL without disks
+  ordered_fraction REAL,            -- share of its disks with |psi6_j| >= ordered_from
+  global_psi6 REAL,                 -- |mean psi6_j| over its disks
+  PRIMARY KEY (tap, region)
+))sql"}}},
     };
     return schemas;
 }
 
 const char* kSettingsSchema = R"sql(CREATE TABLE IF NOT EXISTS analysis_settings (
-  observable TEXT PRIMARY KEY,      -- rho, mobility, contacts, pores, arches
+  observable TEXT PRIMARY KEY,      -- rho, mobility, contacts, pores, arches, order
   settings TEXT NOT NULL            -- canonical JSON of the settings its tables were made with
 ))sql";
 
@@ -122,6 +131,17 @@ void insertPores(Database& db, const std::vector<TapAnalysis>& taps, double tail
         for (int k = 0; k < kFreeVolumeBins; ++k)
             h.insert(t.tap, k, k * kFreeVolumeBinWidth, (k + 1) * kFreeVolumeBinWidth, p.histogram.count[k]);
     }
+}
+
+void insertOrder(Database& db, const std::vector<TapAnalysis>& taps) {
+    Statement s(db, "INSERT INTO analysis_order VALUES (?, ?, ?, ?, ?, ?)");
+    const auto orNull = [](double x) { return std::isnan(x) ? std::nullopt : std::optional<double>(x); };
+    for (const auto& t : taps)
+        for (std::size_t k = 0; k < kOrderRegions.size(); ++k) {
+            const RegionOrder& r = t.packing.order.value().regions[k];
+            s.insert(t.tap, std::string(kOrderRegions[k]), r.disks, orNull(r.meanPsi6), orNull(r.orderedFraction),
+                     orNull(r.globalPsi6));
+        }
 }
 
 void insertArches(Database& db, const std::vector<TapAnalysis>& taps, int diskCount) {
@@ -187,6 +207,7 @@ void writeAnalysisTables(const std::string& runPath, const AnalysisSettings& set
             if (observable == "contacts") insertContacts(db, taps);
             if (observable == "pores") insertPores(db, taps, settings.tailFrom);
             if (observable == "arches") insertArches(db, taps, diskCount);
+            if (observable == "order") insertOrder(db, taps);
             if (observable == "mobility") {
                 Statement s(db, "INSERT INTO analysis_mobility VALUES (?, ?)");
                 for (const auto& row : mobility) s.insert(row.tap, row.mobility);

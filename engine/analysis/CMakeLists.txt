@@ -1,5 +1,5 @@
 # The analysis library: observables of static packings (bulk window and rho,
-# contacts, Delaunay free volumes, arches, mobility) and their tables in the
+# contacts, Delaunay free volumes, arches, six-fold order, mobility) and their tables in the
 # run file. CGAL is used in Delaunay.cpp only.
 find_package(CGAL REQUIRED)
 
@@ -11,6 +11,7 @@ add_library(tapsim_analysis STATIC
   Contacts.cpp
   Delaunay.cpp
   FreeVolumes.cpp
+  Order.cpp
   Window.cpp
 )
 target_include_directories(tapsim_analysis PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

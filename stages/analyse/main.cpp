@@ -46,7 +46,7 @@ int main(int argc, char** argv) {
                                       ->type_name("FILE");
         const auto* observablesOption = app.add_option("--observables", observables,
                                                        "comma-separated, overrides the scene's list\n"
-                                                       "(default: rho,mobility,contacts,pores,arches)")
+                                                       "(default: rho,mobility,contacts,pores,arches,order)")
                                             ->type_name("LIST");
         app.add_flag("--digest", digest, "print the SHA-256 of the analysis tables and exit");
         tapsim::parseOptions(app, argc, argv);
@@ -72,13 +72,11 @@ int main(int argc, char** argv) {
         const tapsim::Scene& scene = run.scene();
         const tapsim::Box box{scene.d, scene.box.width, scene.grains.mu};
         std::vector<tapsim::TapAnalysis> taps;
-        const bool positional = settings.wants("rho") || settings.wants("contacts") || settings.wants("pores") ||
-                                settings.wants("arches");
-        if (positional) {
+        if (settings.needsPositions()) {
             const auto kept = run.keptTaps();
             if (kept.empty())
-                throw tapsim::InputError(runPath + ": keeps no positions (snapshots), which rho, contacts, pores "
-                                         "and arches need; the scene's keep_positions decides which taps are kept");
+                throw tapsim::InputError(runPath + ": keeps no positions (snapshots), which every observable but "
+                                         "mobility needs; the scene's keep_positions decides which taps are kept");
             for (int tap : kept) {
                 const auto positions = run.snapshot(tap);
                 try {

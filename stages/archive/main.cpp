@@ -97,6 +97,7 @@ const Archived kArchived[] = {
     {"analysis_pore_histogram", "*", Rows::HistogramTaps},
     {"analysis_arches", "*", Rows::All},
     {"analysis_arch_members", "*", Rows::PositionTaps},
+    {"analysis_order", "*", Rows::All},
     {"snapshots", "*", Rows::PositionTaps},
 };
 

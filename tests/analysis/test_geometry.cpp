@@ -13,6 +13,7 @@
 #include "Delaunay.h"
 #include "FreeVolumes.h"
 #include "Lattices.h"
+#include "Order.h"
 #include "Window.h"
 
 using namespace tapsim;
@@ -117,6 +118,40 @@ TEST_CASE("hexagonal packing: rho = pi/(2 sqrt 3) in every window of whole latti
     CHECK(p.triangles == static_cast<int>(triangles.size()));
     CHECK(a.arches.value().arches.empty());  // each disk rests on the two below it
     CHECK(a.arches.value().unsupported == 0);
+    // Six-fold order: every bond at a multiple of 60 degrees, in every region (the bottom row and
+    // the disks at the walls too, with fewer neighbours), all of one orientation.
+    int counted = 0;
+    for (const RegionOrder& r : a.order.value().regions) {
+        CHECK(r.disks > 0);
+        counted += r.disks;
+        CHECK(r.meanPsi6 == doctest::Approx(1.0).epsilon(1e-12));
+        CHECK(r.orderedFraction == 1.0);
+        CHECK(r.globalPsi6 == doctest::Approx(1.0).epsilon(1e-12));
+    }
+    CHECK(a.order.value().regions[2].disks == a.contacts[0].bulkDisks);  // bulk: the window's disks
+    // Everything below the window's top is in some region; the surface layer above it in none.
+    const auto below = std::count_if(l.positions.begin(), l.positions.end(),
+                                     [&](Vec2 q) { return q.y < a.window.rect.yHi; });
+    CHECK(counted == below);
+    CHECK(counted < static_cast<int>(l.positions.size()));
+}
+
+TEST_CASE("six-fold order does not depend on the lattice's orientation; a lone disk has none") {
+    const double d = 0.02;
+    const Lattice l = test::hexagonalLattice(12, 10, d);
+    for (double angle : {0.1, 0.5, 1.0}) {
+        std::vector<Vec2> turned;
+        for (Vec2 p : l.positions)
+            turned.push_back({std::cos(angle) * p.x - std::sin(angle) * p.y, std::sin(angle) * p.x + std::cos(angle) * p.y});
+        turned.push_back({10.0, 10.0});  // far from all
+        const auto psi = sixfoldOrder(turned, d, neighbourPairs(turned, 1.2 * d), 1.2);
+        for (std::size_t k = 0; k + 1 < turned.size(); ++k) {
+            REQUIRE(std::abs(psi[k]) == doctest::Approx(1.0).epsilon(1e-12));
+            // The phase turns by 6 angle: the same for every disk.
+            REQUIRE(std::abs(psi[k] - std::polar(1.0, 6 * angle)) < 1e-12);
+        }
+        CHECK(psi.back() == std::complex<double>(0.0, 0.0));
+    }
 }
 
 TEST_CASE("square packing (co-circular Delaunay): coordination 4, every bulk pore 2/pi - 1/2") {
@@ -139,6 +174,15 @@ TEST_CASE("square packing (co-circular Delaunay): coordination 4, every bulk por
     const int cells = 39 * 29;
     CHECK(a.pores.value().triangles == 2 * cells);
     CHECK(a.arches.value().arches.empty());
+    // Six-fold order: the four bonds of a square cancel, exp(6 i k pi/2) = (-1)^k; a disk at a
+    // wall or on the floor keeps three (|psi6| = 1/3), a corner disk two that cancel.
+    const auto& bulk = a.order.value().regions[2];
+    CHECK(bulk.disks == a.contacts[0].bulkDisks);
+    CHECK(bulk.meanPsi6 < 1e-12);
+    CHECK(bulk.orderedFraction == 0.0);
+    const auto& floor = a.order.value().regions[0];  // rows 0, 1, 2: 40 edge disks of 120 at 1/3 (2 corners at 0)
+    CHECK(floor.disks == 120);
+    CHECK(floor.meanPsi6 == doctest::Approx((38 + 4) / 3.0 / 120).epsilon(1e-12));
 }
 
 TEST_CASE("neighbour pairs from the sweep equal the brute-force list") {

@@ -77,8 +77,8 @@ TEST_CASE("analyse computes only what it is asked, and a rerun gives identical t
     REQUIRE(analyse(run + " --observables contacts,rho") == 0);
     CHECK(analysisDigest(run) == first);
 
-    REQUIRE(analyse(run) == 0);  // all five
-    CHECK(tables(run).size() == 8);  // 7 tables of the five observables and the settings
+    REQUIRE(analyse(run) == 0);  // all six
+    CHECK(tables(run).size() == 9);  // 8 tables of the six observables and the settings
     const std::string all = analysisDigest(run);
     CHECK(all != first);
     const std::string copy = copyOf(run, "analysis_test_copy.db");
