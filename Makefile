@@ -1,6 +1,7 @@
 # tapsim: the user's entry point.
 #   make figures [SCALE=paper]  runs (or the archive), analyses, fits, Figures 1-11, the report (README: scales)
 #   make archive | verify       rebuild data/archive from the runs | check it, re-simulate archived runs (VERIFY=all)
+#   make archive-scenes ARCHIVE_SCENES=...  add finished scenes to an archive (a long rerun, scene by scene)
 #   make test                   install missing Debian packages, build, run the test suite
 #   make test-fast              the fast tier of the tests (kernels, rules, fits, analysis on small inputs)
 #   make runs | analyses | report | figN | clean-figures   parts of the figure pipeline
@@ -117,7 +118,7 @@ bench-analyse: build
 comma := ,
 space := $(subst ,, )
 
-ifneq ($(filter runs analyses fig% figures clean-figures report archive archive-entries archive-index verify-% check-table,$(MAKECMDGOALS)),)
+ifneq ($(filter runs analyses fig% figures clean-figures report archive archive-entries archive-index archive-scenes verify-% check-table,$(MAKECMDGOALS)),)
 include $(PLAN)
 include figures/figures.mk
 include figures/stopping.mk
@@ -274,10 +275,26 @@ archive-index: archive-entries
 	@$(BIN)/archive metadata --out-dir $(ARCHIVE_DIR) --entries $(ARCHIVE_DIR)/runs \
 	   --commit "$$(git describe --always --dirty 2>/dev/null || echo unknown)" \
 	   --date "$$(git log -1 --format=%cs 2>/dev/null || date -u +%F)" $(PLANNED_ENTRIES)
-	@cd $(ARCHIVE_DIR) && find . -type f ! -name SHA256SUMS ! -name '*.tmp' | sed 's|^\./||' | LC_ALL=C sort | \
-	   xargs sha256sum > SHA256SUMS.tmp && mv SHA256SUMS.tmp SHA256SUMS
+	@$(write_sums)
 	@echo "archive: $(words $(PLANNED_ENTRIES)) runs in $(ARCHIVE_DIR), $$(du -sb $(ARCHIVE_DIR) | cut -f1) bytes; largest file $$(find $(ARCHIVE_DIR) -type f -printf '%s\n' | sort -n | tail -1) bytes"
 archive-entries: $(PLANNED_ENTRIES)
+
+# write_sums: SHA256SUMS of every other file of the archive, written whole.
+write_sums = cd $(ARCHIVE_DIR) && find . -type f ! -name SHA256SUMS ! -name '*.tmp' | sed 's|^\./||' | LC_ALL=C sort | \
+  xargs sha256sum > SHA256SUMS.tmp && mv SHA256SUMS.tmp SHA256SUMS
+
+# archive-scenes: the entries of the finished scenes ARCHIVE_SCENES into the
+# archive, the other entries left as they are, with SHA256SUMS: a long rerun
+# is archived (and committed) scene by scene, and `plan` reads those runs
+# from it instead of simulating them. `make archive` then rebuilds it whole
+# (metadata, fits, scenes; entries no scene plans removed).
+.PHONY: archive-scenes
+archive-scenes: $(foreach s,$(ARCHIVE_SCENES),$(ENTRIES_$(call var,$(s))))
+	@test -n "$(ARCHIVE_DIR)" -a -n "$(ARCHIVE_SCENES)" || { echo "make archive-scenes: name the archive (ARCHIVE_DIR) and \
+	   the finished scenes (ARCHIVE_SCENES='A-xi3 ...')" >&2; exit 2; }
+	@mkdir -p $(ARCHIVE_DIR)/runs && for f in $(ARCHIVE_WORK)/runs/*.db.xz; do [ ! -e "$$f" ] || mv $$f $(ARCHIVE_DIR)/runs/; done
+	@$(write_sums)
+	@echo "archive: $(ARCHIVE_SCENES) in $(ARCHIVE_DIR), now $$(ls $(ARCHIVE_DIR)/runs | wc -l) entries, $$(du -sb $(ARCHIVE_DIR) | cut -f1) bytes"
 
 # verify: first every check of the archive that is cheap (`archive check`:
 # SHA256SUMS complete and matching, the RO-Crate's checksums, every entry's

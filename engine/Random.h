@@ -7,6 +7,7 @@
 // resume from its last snapshot and draw exactly the numbers it would have.
 #pragma once
 
+#include <cmath>
 #include <cstdint>
 
 namespace tapsim {
@@ -64,6 +65,27 @@ public:
     double uniform() { return static_cast<double>(next() >> 11) * 0x1.0p-53; }
     // Uniform in [lo, hi).
     double uniform(double lo, double hi) { return lo + (hi - lo) * uniform(); }
+    // Standard normal, by Marsaglia's polar method (Marsaglia and Bray, SIAM
+    // Rev. 6, 260 (1964)): a point uniform in the square is kept when it falls
+    // inside the unit disk (pi/4 of the time); it gives two independent
+    // normals, of which the second is kept for the next call. Only + * / sqrt
+    // and log: no trigonometry.
+    double normal() {
+        if (hasSpare_) {
+            hasSpare_ = false;
+            return spare_;
+        }
+        double u, v, s;
+        do {
+            u = uniform(-1.0, 1.0);
+            v = uniform(-1.0, 1.0);
+            s = u * u + v * v;
+        } while (s >= 1.0 || s == 0.0);
+        const double f = std::sqrt(-2.0 * std::log(s) / s);
+        spare_ = v * f;
+        hasSpare_ = true;
+        return u * f;
+    }
 
 private:
     RandomStream() = default;
@@ -71,6 +93,8 @@ private:
         return (x << k) | (x >> (64 - k));
     }
     std::uint64_t s_[4] = {};
+    double spare_ = 0;
+    bool hasSpare_ = false;
 };
 
 // The seed of run `runIndex` of a scene with base seed `baseSeed`.

@@ -20,6 +20,11 @@ struct IntensityStep {
     double xi = 0;  // dimensionless; 0.03 is "3 %"
 };
 
+// How the kick of a tap draws each velocity component and spin: uniform in
+// [-2 v_T, 2 v_T] (the study's), or normal with the same variance, 4 v_T^2 / 3
+// (the study says the distribution does not matter; this measures it).
+enum class KickDistribution { Uniform, Gaussian };
+
 // The most runs a scene may have ("runs" is in [1, kMaxRuns]).
 inline constexpr int kMaxRuns = 100'000;
 
@@ -41,6 +46,7 @@ struct Scene {
     int runs = 1;
     std::vector<int> keepPositions;  // sorted, unique taps whose positions are kept
     StoppingRules stopping;
+    KickDistribution kick = KickDistribution::Uniform;
 
     double xiAt(int tap) const {
         double xi = intensity.front().xi;

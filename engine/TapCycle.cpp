@@ -54,7 +54,7 @@ void dilate(DiskSet& disks, double xi) {
     for (auto& p : disks.position) p.y *= 1.0 + xi;
 }
 
-void randomKick(DiskSet& disks, double xi, double meanHeight, RandomStream& rng) {
+void randomKick(DiskSet& disks, double xi, double meanHeight, KickDistribution kick, RandomStream& rng) {
     const Dynamics dyn;
     Vec2 momentum{};
     double mass = 0;
@@ -62,9 +62,16 @@ void randomKick(DiskSet& disks, double xi, double meanHeight, RandomStream& rng)
         const Body& b = disks.body[i];
         const double dEp = dyn.potential(b.mass, xi * meanHeight);
         const double vT = std::sqrt(2.0 * dEp / b.mass), wT = std::sqrt(2.0 * dEp / b.inertia);
-        disks.velocity[i].x = rng.uniform(-2.0 * vT, 2.0 * vT);
-        disks.velocity[i].y = rng.uniform(-2.0 * vT, 2.0 * vT);
-        disks.spin[i] = rng.uniform(-2.0 * wT, 2.0 * wT);
+        if (kick == KickDistribution::Uniform) {
+            disks.velocity[i].x = rng.uniform(-2.0 * vT, 2.0 * vT);
+            disks.velocity[i].y = rng.uniform(-2.0 * vT, 2.0 * vT);
+            disks.spin[i] = rng.uniform(-2.0 * wT, 2.0 * wT);
+        } else {  // the same variance: (4 v_T)^2 / 12
+            const double sd = 2.0 / std::sqrt(3.0);
+            disks.velocity[i].x = sd * vT * rng.normal();
+            disks.velocity[i].y = sd * vT * rng.normal();
+            disks.spin[i] = sd * wT * rng.normal();
+        }
         momentum += b.mass * disks.velocity[i];
         mass += b.mass;
     }
@@ -91,7 +98,7 @@ SettleStats applyTap(DiskSet& disks, const Scene& scene, std::uint64_t seed, int
     const double meanHeight = centreOfMassHeight(disks.position);
     dilate(disks, xi);
     RandomStream rng(seed, StreamPurpose::Kick, static_cast<std::uint64_t>(tap));
-    randomKick(disks, xi, meanHeight, rng);
+    randomKick(disks, xi, meanHeight, scene.kick, rng);
     return settleUntilAtRest(disks, scene.box, scene.grains, scene.stopping, numerics);
 }
 

@@ -22,9 +22,11 @@ void dilate(DiskSet& disks, double xi);
 // The random kick of a tap, with <dEp> = m g xi <y> (<y>: mean height before
 // the dilation, passed as meanHeight; m, I each disk's own):
 // v_T = sqrt(2 <dEp>/m), w_T = sqrt(2 <dEp>/I); for each disk in index order
-// v_x, v_y in [-2 v_T, 2 v_T) and w in [-2 w_T, 2 w_T) are drawn, then the
-// velocity of the centre of mass is subtracted.
-void randomKick(DiskSet& disks, double xi, double meanHeight, RandomStream& rng);
+// v_x, v_y in [-2 v_T, 2 v_T) and w in [-2 w_T, 2 w_T) are drawn (Uniform) or
+// v_x, v_y, w normal with standard deviations 2 v_T / sqrt(3), 2 w_T / sqrt(3),
+// the same variances (Gaussian); then the velocity of the centre of mass is
+// subtracted.
+void randomKick(DiskSet& disks, double xi, double meanHeight, KickDistribution kick, RandomStream& rng);
 
 // Mean height of the disk centres, L.
 double centreOfMassHeight(const std::vector<Vec2>& positions);

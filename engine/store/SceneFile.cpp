@@ -140,6 +140,12 @@ SceneFile parseScene(const std::string& text, const std::string& where, const st
     sc.seed = static_cast<std::uint64_t>(r.integer("seed", 0, (1LL << 53)));
     sc.runs = static_cast<int>(r.integer("runs", 1, kMaxRuns, 1));
     readKeep(r, sc);
+    if (r.has("kick")) {
+        if (sc.model != kModelVersion)
+            r.fail("kick", "is a key of " + std::string(kModelVersion) + ", not of " + sc.model);
+        sc.kick = r.choice("kick", {"uniform", "gaussian"}, "uniform") == "gaussian" ? KickDistribution::Gaussian
+                                                                                    : KickDistribution::Uniform;
+    }
     if (r.has("stopping")) readStopping(r.object("stopping"), sc.stopping, sc.model);
     if (static_cast<double>(sc.N) * sc.stopping.netCollisions > kMaxCollisionTimes)
         r.fail("stopping.net_collisions", "N x net_collisions = " + std::to_string(sc.N) + " x " +

@@ -153,6 +153,16 @@ TEST_CASE("F19: the documented ranges of the stopping thresholds are the ones en
     }
 }
 
+TEST_CASE("the kick's distribution: uniform or gaussian, under the current model only") {
+    CHECK(parseScene(golden("\"N\": 40", "\"N\": 40, \"kick\": \"gaussian\""), "k.json").kick ==
+          KickDistribution::Gaussian);
+    CHECK(parseScene(golden("\"N\": 40", "\"N\": 40, \"kick\": \"uniform\""), "k.json").kick ==
+          KickDistribution::Uniform);
+    CHECK(contains(sceneError(golden("\"N\": 40", "\"N\": 40, \"kick\": \"triangular\"")), "s.json: kick:"));
+    CHECK(contains(sceneError(golden("\"N\": 40", "\"N\": 40, \"model\": \"tapsim-model-3\", \"kick\": \"gaussian\"")),
+                   "kick: is a key of tapsim-model-4, not of tapsim-model-3"));
+}
+
 TEST_CASE("F6: eps0 = 0 (perfectly plastic above v0) settles to a finite packing") {
     Grains g;
     g.eps0 = 0;

@@ -70,3 +70,30 @@ TEST_CASE("uniform numbers: in range, flat (chi-square over 50 bins), mean and v
         REQUIRE(v < 3.0);
     }
 }
+
+TEST_CASE("normal numbers: the moments of the standard normal, and its tail") {
+    RandomStream r(7, StreamPurpose::Kick, 3);
+    const int n = 400000;
+    double m1 = 0, m2 = 0, m3 = 0, m4 = 0;
+    int beyond2 = 0;
+    for (int k = 0; k < n; ++k) {
+        const double z = r.normal();
+        m1 += z;
+        m2 += z * z;
+        m3 += z * z * z;
+        m4 += z * z * z * z;
+        if (std::fabs(z) > 2) ++beyond2;
+    }
+    m1 /= n, m2 /= n, m3 /= n, m4 /= n;
+    // Standard errors for n draws: 1/sqrt(n) = 0.0016 (mean), sqrt(2/n) = 0.0022 (variance),
+    // sqrt(15/n) = 0.006 (third moment), sqrt(96/n) = 0.015 (fourth).
+    CHECK(std::fabs(m1) < 0.008);
+    CHECK(m2 == doctest::Approx(1.0).epsilon(0.011));
+    CHECK(std::fabs(m3) < 0.03);
+    CHECK(m4 == doctest::Approx(3.0).epsilon(0.025));
+    // P(|z| > 2) = 0.0455: binomial standard error 0.00033
+    CHECK(static_cast<double>(beyond2) / n == doctest::Approx(0.0455).epsilon(0.04));
+    // The same stream gives the same numbers.
+    RandomStream a(7, StreamPurpose::Kick, 3), b(7, StreamPurpose::Kick, 3);
+    for (int k = 0; k < 100; ++k) REQUIRE(a.normal() == b.normal());
+}

@@ -233,7 +233,8 @@ TEST_CASE("the tap cycle: dilation keeps distances, the kick has zero momentum a
             REQUIRE(norm(ds.position[i] - ds.position[j]) >= norm(before.position[i] - before.position[j]));
     }
     RandomStream kick(1, StreamPurpose::Kick, 0);
-    randomKick(ds, 0.05, mean, kick);
+    const DiskSet dilated = ds;
+    randomKick(ds, 0.05, mean, KickDistribution::Uniform, kick);
     const double vT = std::sqrt(2 * 0.05 * mean), wT = vT / std::sqrt(kInertiaFactor * 0.25 * s.d * s.d);
     Vec2 p{};
     for (int i = 0; i < s.N; ++i) {
@@ -242,4 +243,26 @@ TEST_CASE("the tap cycle: dilation keeps distances, the kick has zero momentum a
         CHECK(std::fabs(ds.spin[i]) <= 2 * wT);
     }
     CHECK(norm(p) < 1e-13);
+
+    // The Gaussian kick: zero momentum, the uniform kick's variance 4 v_T^2 / 3 in every
+    // component (300 disks: the sample variance is within 8 % at one sigma), and speeds
+    // beyond the uniform kick's bound 2 v_T (P(|z| > sqrt 3) = 8 %).
+    DiskSet g = dilated;
+    RandomStream normalKick(1, StreamPurpose::Kick, 0);
+    randomKick(g, 0.05, mean, KickDistribution::Gaussian, normalKick);
+    Vec2 q{};
+    double vx2 = 0, vy2 = 0, w2 = 0;
+    int beyond = 0;
+    for (int i = 0; i < s.N; ++i) {
+        q += g.velocity[i];
+        vx2 += g.velocity[i].x * g.velocity[i].x;
+        vy2 += g.velocity[i].y * g.velocity[i].y;
+        w2 += g.spin[i] * g.spin[i];
+        if (std::fabs(g.spin[i]) > 2 * wT) ++beyond;
+    }
+    CHECK(norm(q) < 1e-13);
+    CHECK(vx2 / s.N == doctest::Approx(4 * vT * vT / 3).epsilon(0.25));
+    CHECK(vy2 / s.N == doctest::Approx(4 * vT * vT / 3).epsilon(0.25));
+    CHECK(w2 / s.N == doctest::Approx(4 * wT * wT / 3).epsilon(0.25));
+    CHECK(beyond > 5);
 }
