@@ -7,7 +7,7 @@
 # alpha = 1 held fixed (the exponential law) has no error: drawn without a bar.
 load 'figures/style.gp'
 plotting = "set logscale xy; set xlabel '{/Symbol x}^{1/2} ({/Symbol x} in %)'; set ylabel '{/Symbol t} (taps)'; \
-  set y2label '{/Symbol a}'; set y2tics; set y2range [0:1.05]; set key top right; \
+  set y2label '{/Symbol a}'; set y2tics; set y2range [0:1.05]; set key bottom left; \
   set xrange [0.25:2.5]; set xtics (0.3, 0.5, 0.7, 1, 1.5, 2); \
   plot data index 0 using (sqrt($1)):2:3 with yerrorbars ls 1 pt 6 ps 1.5 title '{/Symbol t}, grains A', \
        data index 1 using (sqrt($1)):2:3 with yerrorbars ls 2 pt 4 ps 1.5 title '{/Symbol t}, grains B', \

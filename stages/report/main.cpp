@@ -8,6 +8,7 @@
 #include <map>
 #include <optional>
 #include <sstream>
+#include <stdexcept>
 #include <vector>
 
 #include "AtomicFile.h"
@@ -76,10 +77,16 @@ struct SceneDrift {
     std::string cell, note;
 };
 SceneDrift sceneDrift(const std::vector<std::string>& runs, int taps) {
+    const auto window = tapsim::steadyState(taps);
+    if (window.last - window.first + 1 < 3) return {"— (fewer than 3 taps in the last fifth)", ""};
     std::vector<std::vector<tapsim::Sample>> series;
     for (const auto& r : runs) series.push_back(rhoSeries(r));
-    const auto window = tapsim::steadyState(taps);
-    const tapsim::Drift d = tapsim::driftOver(series, window);
+    tapsim::Drift d;
+    try {
+        d = tapsim::driftOver(series, window);
+    } catch (const std::invalid_argument& e) {  // a run without rho(t) at some taps of the window
+        throw tapsim::InputError("the runs " + runs.front() + " ...: " + e.what());
+    }
     char buf[160];
     if (std::isnan(d.error))
         std::snprintf(buf, sizeof buf, "%.2g (one run: no error)", 100 * d.slope);
