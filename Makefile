@@ -144,12 +144,19 @@ quote = '$(subst ','\'',$(1))'
 # ';') is none; the folder is, so adding that file replans, and plan refuses it.
 # (data/scenes: the scene files others extend.)
 SCENE_FILES := $(foreach f,$(wildcard $(SCENES_DIR)/*.json data/scenes/*.json),$(if $(findstring :,$(f))$(findstring ;,$(f)),,$(wildcard $(f))))
+# The plan's options are a prerequisite too (PLAN_DIR/plan.args, rewritten
+# only when they change): another RUNS_DIR or ARCHIVE_DIR on the command line
+# replans.
+PLAN_ARGS = --scale $(call quote,$(SCALE)) --scenes $(call quote,$(SCENES_DIR)) --out-dir $(call quote,$(PLAN_DIR)) \
+  --runs-dir $(call quote,$(RUNS_DIR)) $(if $(ARCHIVE_DIR),--archive-dir $(call quote,$(ARCHIVE_DIR))) \
+  $(if $(MODEL),--model $(call quote,$(MODEL)))
+.PHONY: plan-args
+$(PLAN_DIR)/plan.args: plan-args
+	@mkdir -p $(dir $@) && printf '%s\n' $(PLAN_ARGS) > $@.tmp && { cmp -s $@.tmp $@ && rm $@.tmp || mv $@.tmp $@; }
 $(PLAN): $(wildcard $(SCENES_DIR)) $(SCENE_FILES) stages/plan/main.cpp stages/common/RunName.cpp engine/ModelVersion.h \
-         $(if $(ARCHIVE_DIR),$(wildcard $(ARCHIVE_DIR)/SHA256SUMS))
+         $(if $(ARCHIVE_DIR),$(wildcard $(ARCHIVE_DIR)/SHA256SUMS)) $(PLAN_DIR)/plan.args
 	@$(MAKE) --no-print-directory build
-	@$(BIN)/plan --scale $(call quote,$(SCALE)) --scenes $(call quote,$(SCENES_DIR)) --out-dir $(call quote,$(PLAN_DIR)) \
-	   --runs-dir $(call quote,$(RUNS_DIR)) $(if $(ARCHIVE_DIR),--archive-dir $(call quote,$(ARCHIVE_DIR))) \
-	   $(if $(MODEL),--model $(call quote,$(MODEL)))
+	@$(BIN)/plan $(PLAN_ARGS)
 
 # simulate(scene file, run index, run file, label, model version): settle once, tap to the
 # end (resuming a killed run from its last complete tap), then publish the
