@@ -181,7 +181,7 @@ $(FIG_OUT)/fig7.png: $(call analysed,$(foreach x,$(FIG7_A),A-xi$(x))) figures/fi
 $(foreach x,$(FIG7_A),$(eval ARCHIVE_HISTOGRAMS_A_xi$(x) += $(call steady,A-xi$(x))))
 
 FIG8_TAPS := 5 10 20 30 40 100
-fig8_taps = $(foreach t,$(FIG8_TAPS),$(if $(shell [ $(t) -le $(TAPS_A_xi3) ] && echo y),$(t)))
+fig8_taps = $(foreach t,$(FIG8_TAPS),$(if $(shell [ $(t) -le $(or $(TAPS_A_xi3),0) ] && echo y),$(t)))
 $(FIG_OUT)/fig8.png: $(call analysed,A-xi3) figures/fig8.gp $(FIGURE_SOURCES) $(FIGURE_TOOLS)
 	@$(call announce,8,P(v) of grains A at 3 % at taps $(fig8_taps); inset v0_pore(t))
 	@mkdir -p $(FIG_WORK)/fig8 $(FIG_OUT)

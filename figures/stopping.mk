@@ -29,7 +29,7 @@ PAD_tapsim-model-2 := \tNaN\tNaN\tNaN\tNaN
 # the mean columns of collect --mean (x, then y and y_sem pairs, then rows)
 means_of = cut -f $(shell seq -s, 2 2 $$(( 2 * $(words $(subst $(comma), ,$(1))) )))
 # rho_at(scene, tap, out): rho at a tap, mean and standard error over runs (NaN past the last tap)
-rho_at = $(if $(shell [ $(2) -le $(TAPS_$(call var,$(1))) ] && echo y),$(COLLECT) --table analysis_rho --x tap --y rho \
+rho_at = $(if $(shell [ $(2) -le $(or $(TAPS_$(call var,$(1))),0) ] && echo y),$(COLLECT) --table analysis_rho --x tap --y rho \
   --where tap=$(2) --mean --out $(3) $(call runs_of,$(1)),printf 'tap\trho\trho_sem\trows\n$(2)\tNaN\tNaN\t0\n' > $(3))
 
 # stopping_v0(scene): its steady-state v0_pore (pooled_v0) in
