@@ -46,6 +46,9 @@ PLAN       := $(PLAN_DIR)/plan.mk
 # The archive (data/archive/README.md) holds the paper scale; runs it holds
 # are read from it, the others are simulated.
 ARCHIVE_DIR_paper := data/archive
+# The current model's paper scale while it is simulated, archived scene by
+# scene (make archive-scenes) until it replaces data/archive.
+ARCHIVE_DIR_next  := data/archive-$(subst tapsim-,,$(CURRENT_MODEL))
 ARCHIVE_DIR       ?= $(ARCHIVE_DIR_$(SCALE))
 ARCHIVE_UNPACKED  ?= $(BUILD)/archive/$(SCALE)
 ARCHIVE_WORK      ?= $(BUILD)/archive-work/$(SCALE)
@@ -124,7 +127,9 @@ include figures/figures.mk
 include figures/stopping.mk
 $(info tapsim: SCALE=$(SCALE) under model $(or $(MODEL),$(CURRENT_MODEL))$(if $(ARCHIVE_DIR),$(if \
   $(filter-out $(CURRENT_MODEL),$(MODEL)), (the runs archived in $(ARCHIVE_DIR); the engine's current model \
-  is $(CURRENT_MODEL), whose paper scale is not archived: SCALE=quick simulates it in about 15 min with -j2), \
+  is $(CURRENT_MODEL), whose paper scale is $(if $(wildcard $(ARCHIVE_DIR_next)/SHA256SUMS),archived \
+  scene by scene in $(ARCHIVE_DIR_next) while it is simulated (README: The archive),not archived): \
+  SCALE=quick simulates it in about 15 min with -j2), \
   reading the runs archived in $(ARCHIVE_DIR) and simulating the rest)))
 endif
 
@@ -213,7 +218,8 @@ convergence core-check:
 	   STOPPING_SCENES='$$(PLANNED_SCENES)'
 
 # ---- the archive (data/archive/README.md) ------------------------------------
-tap_list = $(subst $(space),$(comma),$(strip $(1)))
+# comma_list(words): the words joined by commas (tap lists, scene lists)
+comma_list = $(subst $(space),$(comma),$(strip $(1)))
 
 # unpack_sh(entry.db.xz, file): shell commands that check an archive entry
 # against its line in SHA256SUMS (exit status 2 if it is not listed or differs)
@@ -237,8 +243,8 @@ endef
 define pack_run
 	@mkdir -p $(dir $(3)) $(ARCHIVE_WORK)/runs
 	@echo "archive  $(6)"
-	@$(BIN)/archive pack $(2) --scene $(1) --out $(3) --histogram-taps '$(call tap_list,$(ARCHIVE_HISTOGRAMS_$(4)))' \
-	   --position-taps '$(call tap_list,$(ARCHIVE_POSITIONS_$(4)_$(5)))'
+	@$(BIN)/archive pack $(2) --scene $(1) --out $(3) --histogram-taps '$(call comma_list,$(ARCHIVE_HISTOGRAMS_$(4)))' \
+	   --position-taps '$(call comma_list,$(ARCHIVE_POSITIONS_$(4)_$(5)))'
 	@xz -9e -T1 -c $(3) > $(ARCHIVE_WORK)/runs/$(notdir $(3)).xz.tmp && mv $(ARCHIVE_WORK)/runs/$(notdir $(3)).xz.tmp $(ARCHIVE_WORK)/runs/$(notdir $(3)).xz
 endef
 

@@ -325,7 +325,7 @@ $(ERRORS)/thresholds.tsv: $(call analysed,$(ETR_SCENES)) $(FIGURE_TOOLS)
 # ---- the report -------------------------------------------------------------
 REPORT_SCENES := $(sort $(FIG1_SCENES) $(FIG2_SCENES) $(FIG3_SCENES))
 # extra_from(fit.json, scenes): report's --extra argument, the fit and the scenes it is fitted from
-extra_from = $(1)=$(subst $(space),$(comma),$(strip $(2)))
+extra_from = $(1)=$(call comma_list,$(2))
 .PHONY: report
 report: $(REPORT)
 $(REPORT): $(FIGURES) $(ERRORS)/runs.tsv $(FIG_OUT)/errors.png $(COVERAGE)/coverage.tsv $(ERRORS)/thresholds.tsv $(FIG_OUT)/stopping.tsv \
