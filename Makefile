@@ -6,6 +6,7 @@
 #   make test-fast              the fast tier of the tests (kernels, rules, fits, analysis on small inputs)
 #   make runs | analyses | report | figN | clean-figures   parts of the figure pipeline
 #   make convergence            the artificial stopping thresholds tightened by 10 (data/convergence)
+#   make budget                 what each open choice does to the headline numbers (data/budget)
 #   make bench | bench-lammps | bench-analyse | bench-fit  benchmarks (they print figures)
 # Binaries are built by CMake into $(BUILD); run files go to $(RUNS_DIR);
 # the figure layer is figures/figures.mk.
@@ -51,7 +52,8 @@ ARCHIVE_DIR_paper := data/archive
 ARCHIVE_DIR_next  := data/archive-$(subst tapsim-,,$(CURRENT_MODEL))
 ARCHIVE_DIR       ?= $(ARCHIVE_DIR_$(SCALE))
 ARCHIVE_UNPACKED  ?= $(BUILD)/archive/$(SCALE)
-ARCHIVE_WORK      ?= $(BUILD)/archive-work/$(SCALE)
+# The entries packed from the local runs (the figures' inputs), per plan.
+ARCHIVE_WORK      ?= $(PLAN_DIR)/entries
 VERIFY_WORK       ?= $(BUILD)/verify/$(SCALE)
 
 all: build
@@ -121,10 +123,11 @@ bench-analyse: build
 comma := ,
 space := $(subst ,, )
 
-ifneq ($(filter runs analyses fig% figures clean-figures report archive archive-entries archive-index archive-scenes verify-% check-table,$(MAKECMDGOALS)),)
+ifneq ($(filter runs analyses fig% figures clean-figures report archive archive-entries archive-index archive-scenes verify-% check-table budget-%,$(MAKECMDGOALS)),)
 include $(PLAN)
 include figures/figures.mk
 include figures/stopping.mk
+include figures/budget.mk
 $(info tapsim: SCALE=$(SCALE) under model $(or $(MODEL),$(CURRENT_MODEL))$(if $(ARCHIVE_DIR),$(if \
   $(filter-out $(CURRENT_MODEL),$(MODEL)), (the runs archived in $(ARCHIVE_DIR); the engine's current model \
   is $(CURRENT_MODEL), whose paper scale is $(if $(wildcard $(ARCHIVE_DIR_next)/SHA256SUMS),archived \
@@ -187,13 +190,12 @@ define simulate
 	 { echo "== failed (exit status $$?)" >> $$log; echo "run  $(4)  FAILED, its log: $$log" >&3; exit 1; }
 endef
 
-# analyse_run(scene file, run file, stamp, label): the observables the
-# scene's analysis settings ask for, into the run file's analysis tables; the
-# stamp holds the digest of those tables.
+# analyse_run(scene file, run file, analysis file, label): the observables the
+# scene's analysis settings ask for, into an analysis file of their own (the
+# run file is only read, so scenes analysing one run differently share it).
 define analyse_run
 	@echo "analyse  $(4)"
-	@$(BIN)/analyse $(2) --scene $(1)
-	@$(BIN)/analyse $(2) --digest > $(3).tmp && mv $(3).tmp $(3)
+	@$(BIN)/analyse $(2) --scene $(1) --out $(3)
 endef
 
 runs: $(PLANNED_RUNS)
@@ -217,6 +219,21 @@ convergence core-check:
 	   FIG_OUT=figures/$@-$(CONVERGENCE_SCALE) FIG_WORK=$(BUILD)/figures/$@-$(CONVERGENCE_SCALE) \
 	   STOPPING_SCENES='$$(PLANNED_SCENES)'
 
+# ---- the uncertainty budget ---------------------------------------------------
+# `make budget`: the scenes of data/budget (README, "The uncertainty budget"):
+# every headline number's shift by each choice the study leaves open, with
+# its paired error (figures/budget.mk), as paper/budget-$(BUDGET_SCALE).md
+# and figures/budget-$(BUDGET_SCALE)/budget.png. At the paper scale it reads
+# the paper-scale runs of data/scenes from data/runs (their own analysis files
+# beside them) and simulates 16 runs per simulation choice: hours if the
+# paper-scale runs are not there.
+BUDGET_SCALE ?= paper
+.PHONY: budget
+budget:
+	@$(MAKE) --no-print-directory budget-page SCALE=$(BUDGET_SCALE) SCENES_DIR=data/budget \
+	   PLAN_DIR=$(BUILD)/plan/budget-$(BUDGET_SCALE) ARCHIVE_DIR= MODEL= \
+	   FIG_OUT=figures/budget-$(BUDGET_SCALE) FIG_WORK=$(BUILD)/figures/budget-$(BUDGET_SCALE)
+
 # ---- the archive (data/archive/README.md) ------------------------------------
 # comma_list(words): the words joined by commas (tap lists, scene lists)
 comma_list = $(subst $(space),$(comma),$(strip $(1)))
@@ -235,18 +252,24 @@ define unpack
 	@$(call unpack_sh,$(1),$(2))
 endef
 
-# pack_run(scene file, run file, entry, scene variable, run index, label): the
-# archive entry of an analysed run, with the pore histograms and positions at
-# the taps the figures read (figures/figures.mk, ARCHIVE_HISTOGRAMS_<scene>,
-# ARCHIVE_POSITIONS_<scene>_<run>), compressed into $(ARCHIVE_WORK)/runs;
-# `archive-index` moves the entries into the archive with their checksums.
+# pack_run(scene file, run file, analysis file, entry, scene variable, run
+# index, label): the entry of an analysed run, what the figures read and the
+# archive keeps: the per-tap observables, with the pore histograms and
+# positions only at the taps the figures read (figures/figures.mk,
+# ARCHIVE_HISTOGRAMS_<scene>, ARCHIVE_POSITIONS_<scene>_<run>).
 define pack_run
-	@mkdir -p $(dir $(3)) $(ARCHIVE_WORK)/runs
-	@echo "archive  $(6)"
-	@$(BIN)/archive pack $(2) --scene $(1) --out $(3) --histogram-taps '$(call comma_list,$(ARCHIVE_HISTOGRAMS_$(4)))' \
-	   --position-taps '$(call comma_list,$(ARCHIVE_POSITIONS_$(4)_$(5)))'
-	@xz -9e -T1 -c $(3) > $(ARCHIVE_WORK)/runs/$(notdir $(3)).xz.tmp && mv $(ARCHIVE_WORK)/runs/$(notdir $(3)).xz.tmp $(ARCHIVE_WORK)/runs/$(notdir $(3)).xz
+	@mkdir -p $(dir $(4))
+	@echo "pack     $(7)"
+	@$(BIN)/archive pack $(2) --analysis $(3) --scene $(1) --out $(4) \
+	   --histogram-taps '$(call comma_list,$(ARCHIVE_HISTOGRAMS_$(5)))' --position-taps '$(call comma_list,$(ARCHIVE_POSITIONS_$(5)_$(6)))'
 endef
+
+# An entry compressed for the archive, into $(ARCHIVE_WORK)/runs; `archive-index`
+# and `archive-scenes` move them into the archive with their checksums.
+compressed = $(foreach e,$(1),$(dir $(e))runs/$(notdir $(e)).xz)
+$(ARCHIVE_WORK)/runs/%.db.xz: | $(ARCHIVE_WORK)/%.db
+	@mkdir -p $(dir $@)
+	@xz -9e -T1 -c $(ARCHIVE_WORK)/$*.db > $@.tmp && mv $@.tmp $@
 
 # verify_run(entry.db.xz, run index, taps, label, model version): re-simulate
 # a run from its archived scene and seed up to `taps` with the engine of its
@@ -290,7 +313,7 @@ archive-index: archive-entries
 	   --date "$$(git log -1 --format=%cs 2>/dev/null || date -u +%F)" $(PLANNED_ENTRIES)
 	@$(write_sums)
 	@echo "archive: $(words $(PLANNED_ENTRIES)) runs in $(ARCHIVE_DIR), $$(du -sb $(ARCHIVE_DIR) | cut -f1) bytes; largest file $$(find $(ARCHIVE_DIR) -type f -printf '%s\n' | sort -n | tail -1) bytes"
-archive-entries: $(PLANNED_ENTRIES)
+archive-entries: $(call compressed,$(PLANNED_ENTRIES))
 
 # write_sums: SHA256SUMS of every other file of the archive, written whole.
 write_sums = cd $(ARCHIVE_DIR) && find . -type f ! -name SHA256SUMS ! -name '*.tmp' | sed 's|^\./||' | LC_ALL=C sort | \
@@ -302,7 +325,7 @@ write_sums = cd $(ARCHIVE_DIR) && find . -type f ! -name SHA256SUMS ! -name '*.t
 # from it instead of simulating them. `make archive` then rebuilds it whole
 # (metadata, fits, scenes; entries no scene plans removed).
 .PHONY: archive-scenes
-archive-scenes: $(foreach s,$(ARCHIVE_SCENES),$(ENTRIES_$(call var,$(s))))
+archive-scenes: $(foreach s,$(ARCHIVE_SCENES),$(call compressed,$(ENTRIES_$(call var,$(s)))))
 	@test -n "$(ARCHIVE_DIR)" -a -n "$(ARCHIVE_SCENES)" || { echo "make archive-scenes: name the archive (ARCHIVE_DIR) and \
 	   the finished scenes (ARCHIVE_SCENES='A-xi3 ...')" >&2; exit 2; }
 	@mkdir -p $(ARCHIVE_DIR)/runs && for f in $(ARCHIVE_WORK)/runs/*.db.xz; do [ ! -e "$$f" ] || mv $$f $(ARCHIVE_DIR)/runs/; done

@@ -17,8 +17,10 @@ FIGURE_SOURCES := figures/style.gp figures/render.gp figures/figures.mk
 
 # Make variable name of a scene (plan.mk): A-xi0.1 -> A_xi0_1
 var = $(subst .,_,$(subst -,_,$(1)))
+# The entries of a scene's runs (plan.mk): each run with its analysis, packed
+# from the local runs or unpacked from the archive; a figure's prerequisites.
 runs_of = $(RUNS_$(call var,$(1)))
-analysed = $(foreach s,$(1),$(ANALYSED_$(call var,$(s))))
+analysed = $(foreach s,$(1),$(call runs_of,$(s)))
 # param(fit.json, name [--error]): a fitted value for gnuplot; NaN where the
 # fit did not converge or was not made (too few points: no fit.json); any
 # other failure of `fit param` is printed (and gnuplot then fails on the

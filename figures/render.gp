@@ -1,10 +1,12 @@
 # Renders the plot commands in the string `plotting` to out.png and out.pdf
-# (twice as wide when the script sets wide = 1, for two panels side by side).
+# (twice as wide when the script sets wide = 1, for two panels side by side)
 wide = exists("wide") ? wide : 0
-set terminal pngcairo size (wide ? 1600 : 1000),700 font 'DejaVu Sans,13' enhanced
+# (and `tall` times as high, for a column of panels)
+tall = exists("tall") ? tall : 1
+set terminal pngcairo size (wide ? 1600 : 1000),700 * tall font 'DejaVu Sans,13' enhanced
 set output out.'.png'
 eval plotting
-set terminal pdfcairo size (wide ? 10 : 6)in,4.2in font 'DejaVu Sans,9' enhanced
+set terminal pdfcairo size (wide ? 10 : 6)in,(4.2 * tall)in font 'DejaVu Sans,9' enhanced
 set output out.'.pdf'
 eval plotting
 set output

@@ -7,7 +7,7 @@ target_link_libraries(tapsim_cli PUBLIC tapsim_io CLI11::CLI11)
 add_library(tapsim_runs STATIC common/RunDriver.cpp common/RunName.cpp)
 target_link_libraries(tapsim_runs PUBLIC tapsim_cli tapsim_store)
 
-foreach(stage settle tap runinfo plan collect archtrack report)
+foreach(stage settle tap runinfo plan collect archtrack report budget)
   add_executable(${stage} ${stage}/main.cpp)
   set_target_properties(${stage} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 endforeach()
@@ -18,6 +18,7 @@ target_link_libraries(plan PRIVATE tapsim_runs tapsim_analysis tapsim_fit)  # ch
 target_link_libraries(collect PRIVATE tapsim_cli tapsim_store tapsim_analysis SQLite::SQLite3)  # tapsim_analysis: the v0_pore estimator (collect tail)
 target_link_libraries(archtrack PRIVATE tapsim_cli tapsim_store SQLite::SQLite3)
 target_link_libraries(report PRIVATE tapsim_cli tapsim_store tapsim_fit)  # reads run files and fit results
+target_link_libraries(budget PRIVATE tapsim_cli tapsim_fit)  # fits both readings of the paired bootstrap
 add_subdirectory(analyse)
 add_subdirectory(fit)
 add_subdirectory(archive)

@@ -220,6 +220,29 @@ void writeAnalysisTables(const std::string& runPath, const AnalysisSettings& set
     db.exec("COMMIT");
 }
 
+void createAnalysisFile(const std::string& path, const std::string& runName, const std::string& resultsDigest) {
+    Database db(path, Database::Mode::Create);
+    db.exec("BEGIN IMMEDIATE");
+    db.exec("CREATE TABLE analysed_run (key TEXT PRIMARY KEY, value TEXT NOT NULL) WITHOUT ROWID");
+    Statement s(db, "INSERT INTO analysed_run VALUES (?, ?)");
+    s.insert(std::string("results_digest"), resultsDigest);
+    s.insert(std::string("run"), runName);
+    db.exec("COMMIT");
+}
+
+std::string analysedResultsDigest(const std::string& path) {
+    Database db(path, Database::Mode::ReadOnly);
+    Statement t(db, "SELECT 1 FROM sqlite_master WHERE type = 'table' AND name = 'analysed_run'");
+    if (!t.step())
+        throw InputError(path + ": no table analysed_run, so not an analysis file (analyse RUN.db --out " + path +
+                         " makes one)");
+    Statement s(db, "SELECT value FROM analysed_run WHERE key = 'results_digest'");
+    if (!s.step())
+        throw InputError(path + ": analysed_run has no key results_digest: the file is damaged; delete it and "
+                         "analyse the run again");
+    return s.text(0);
+}
+
 std::vector<std::string> analysisTablesOf(const std::string& observable) {
     std::vector<std::string> names;
     const auto it = tableSchemas().find(observable);

@@ -40,6 +40,16 @@ void writeAnalysisTables(const std::string& runPath, const AnalysisSettings& set
                          const std::vector<TapAnalysis>& taps, const std::vector<MobilityRow>& mobility,
                          int diskCount);
 
+// Starts an analysis file of its own (analyse --out) at `path`, which must
+// not exist: table analysed_run (key/value) names the run it analyses, by
+// its file name ("run") and results digest ("results_digest",
+// RunFile::resultsDigest); writeAnalysisTables then fills it.
+void createAnalysisFile(const std::string& path, const std::string& runName, const std::string& resultsDigest);
+
+// The results digest an analysis file names (createAnalysisFile); InputError
+// if `path` is no analysis file.
+std::string analysedResultsDigest(const std::string& path);
+
 // SHA-256 over every analysis_* table in name order: its CREATE statement,
 // then its rows ordered by all columns, each value encoded as in
 // RunFile::resultsDigest (type byte, then 8 little-endian bytes or an 8-byte

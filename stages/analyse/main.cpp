@@ -1,4 +1,6 @@
-// analyse: per-tap observables of a run, written back into its run file.
+// analyse: per-tap observables of a run, written into its run file or into
+// an analysis file of their own (--out).
+#include <filesystem>
 #include <iostream>
 
 #include "AnalysisSettings.h"
@@ -24,6 +26,13 @@ Position-based observables are computed at the taps whose positions the run
 keeps. Each invocation replaces exactly the tables of the observables it
 computes, in one transaction: the file holds either the old or the new
 tables. The same run and settings give identical tables (see --digest).
+
+With --out the run file is only read: the tables go to a new analysis file
+OUT.db (written whole, then renamed), which names its run in table
+analysed_run (the run's file name and results digest; `archive pack
+--analysis` checks them). The pipeline analyses this way, one file per run
+and analysis settings, so that scenes analysing the same runs differently
+(data/budget) never overwrite each other's tables.
 )help";
 
 const char* kExit = R"(Exit status: 0 done; 2 bad input (the message names the file, key or option;
@@ -48,6 +57,9 @@ int main(int argc, char** argv) {
                                                        "comma-separated, overrides the scene's list\n"
                                                        "(default: rho,mobility,contacts,pores,arches,order)")
                                             ->type_name("LIST");
+        std::string outPath;
+        app.add_option("--out", outPath, "write the tables to this new analysis file, not into RUN.db")
+            ->type_name("OUT.db");
         app.add_flag("--digest", digest, "print the SHA-256 of the analysis tables and exit");
         tapsim::parseOptions(app, argc, argv);
         const tapsim::RunFile run(runPath);
@@ -93,7 +105,15 @@ int main(int argc, char** argv) {
                 throw tapsim::InputError(runPath + ": mobility needs two consecutive taps t >= 0; the run has " +
                                          std::to_string(run.lastTap() + 1) + " (append taps with `tap`)");
         }
-        tapsim::writeAnalysisTables(runPath, settings, taps, mobility, scene.N);
+        if (outPath.empty()) {
+            tapsim::writeAnalysisTables(runPath, settings, taps, mobility, scene.N);
+            return 0;
+        }
+        const std::string tmp = outPath + ".tmp";
+        std::filesystem::remove(tmp);
+        tapsim::createAnalysisFile(tmp, std::filesystem::path(runPath).filename().string(), run.resultsDigest());
+        tapsim::writeAnalysisTables(tmp, settings, taps, mobility, scene.N);
+        std::filesystem::rename(tmp, outPath);
         return 0;
     });
 }

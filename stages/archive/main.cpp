@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <iostream>
 #include <map>
+#include <optional>
 #include <set>
 #include <sstream>
 #include <string>
@@ -42,8 +43,12 @@ tools (collect, archtrack, report) read it like a run file.
 `archive SUBCOMMAND --help` explains each subcommand.
 )";
 
-const char* kPack = "Writes ENTRY.db (whole, then renamed) from an analysed RUN.db whose analysis\n"
-                    "matches SCENE.json (the planned scene).\n";
+const char* kPack = R"(Writes ENTRY.db (whole, then renamed) from a complete RUN.db and its analysis
+(the analysis file --analysis, made by analyse --out for this run; without
+it, the analysis tables in RUN.db), which must match SCENE.json (the planned
+scene). The pipeline's figures read such entries, made from the local runs or
+unpacked from the archive, so they are drawn from what the archive keeps.
+)";
 const char* kScene = R"(Writes the scene an entry was simulated and analysed with, to re-simulate it
 (settle --run INDEX, tap --until, analyse); its "runs" is the entry's run
 index + 1 (the entry does not record how many runs its scene has, and that
@@ -236,8 +241,8 @@ double totalCpuSeconds(tapsim::Database& db, const std::string& schema) {
     return s.number(0);
 }
 
-int pack(const std::string& runPath, const std::string& scenePath, const std::string& out,
-         const std::string& histogramList, const std::string& positionList) {
+int pack(const std::string& runPath, const std::string& analysisOption, const std::string& scenePath,
+         const std::string& out, const std::string& histogramList, const std::string& positionList) {
     const std::string histogramTaps = tapCondition(histogramList, "option --histogram-taps");
     const std::string positionTaps = tapCondition(positionList, "option --position-taps");
 
@@ -251,13 +256,22 @@ int pack(const std::string& runPath, const std::string& scenePath, const std::st
         throw tapsim::InputError(runPath + ": holds taps up to " + std::to_string(run.lastTap()) + " of " +
                                  std::to_string(scene.taps) + "; finish it with `tap` first");
     const auto settings = tapsim::readAnalysisSettings(scene.analysis, scenePath);
+    const std::string analysisPath = analysisOption.empty() ? runPath : analysisOption;
+    const std::string resultsDigest = run.resultsDigest();
+    if (!analysisOption.empty() && tapsim::analysedResultsDigest(analysisPath) != resultsDigest)
+        throw tapsim::InputError("option --analysis: " + analysisPath + " is the analysis of another run than " +
+                                 runPath + " (its analysed_run.results_digest differs); analyse this run again (make analyses)");
     {
-        tapsim::Database db(runPath, tapsim::Database::Mode::ReadOnly);
+        tapsim::Database db(analysisPath, tapsim::Database::Mode::ReadOnly);
         for (const auto& o : settings.observables) {
-            tapsim::Statement s(db, "SELECT settings FROM analysis_settings WHERE observable = ?");
-            s.bind(1, o);
-            if (!s.step() || s.text(0) != settings.settingsOf(o))
-                throw tapsim::InputError(runPath + ": observable " + o + " is not analysed with the settings of " +
+            const bool has = hasTable(db, "main", "analysis_settings");
+            std::optional<tapsim::Statement> s;
+            if (has) {
+                s.emplace(db, "SELECT settings FROM analysis_settings WHERE observable = ?");
+                s->bind(1, o);
+            }
+            if (!has || !s->step() || s->text(0) != settings.settingsOf(o))
+                throw tapsim::InputError(analysisPath + ": observable " + o + " is not analysed with the settings of " +
                                          scenePath + "; run `analyse` (make analyses) first");
         }
     }
@@ -266,8 +280,8 @@ int pack(const std::string& runPath, const std::string& scenePath, const std::st
                              {"scene_name", std::filesystem::path(scenePath).stem().string()},
                              {"source", std::filesystem::path(runPath).filename().string()},
                              {"last_tap", run.lastTap()},
-                             {"results_digest", run.resultsDigest()},
-                             {"analysis_digest", tapsim::analysisDigest(runPath, settings.observables)},
+                             {"results_digest", resultsDigest},
+                             {"analysis_digest", tapsim::analysisDigest(analysisPath, settings.observables)},
                              {"analysis", scene.analysis},
                              {"histogram_taps", histogramList},
                              {"position_taps", positionList}};
@@ -279,6 +293,13 @@ int pack(const std::string& runPath, const std::string& scenePath, const std::st
         tapsim::Statement attach(db, "ATTACH DATABASE ? AS src");
         attach.bind(1, runPath);
         attach.step();
+        // the analysis tables' schema: the run's own, or the analysis file's
+        const std::string ana = analysisOption.empty() ? "src" : "ana";
+        if (!analysisOption.empty()) {
+            tapsim::Statement attachAnalysis(db, "ATTACH DATABASE ? AS ana");
+            attachAnalysis.bind(1, analysisPath);
+            attachAnalysis.step();
+        }
         record["cpu_seconds"] = totalCpuSeconds(db, "src");
         db.exec("BEGIN");
         db.exec("CREATE TABLE main.run (key TEXT PRIMARY KEY, value TEXT NOT NULL) WITHOUT ROWID");
@@ -287,16 +308,18 @@ int pack(const std::string& runPath, const std::string& scenePath, const std::st
         r.bind(1, tapsim::canonicalJson(record));
         r.step();
         for (const auto& a : kArchived) {
-            if (!hasTable(db, "src", a.table) || !asked(a.table, settings.observables)) continue;
-            const auto cols = archivedColumns(db, "src", a);
+            const std::string from = std::string(a.table).rfind("analysis_", 0) == 0 ? ana : "src";
+            if (!hasTable(db, from, a.table) || !asked(a.table, settings.observables)) continue;
+            const auto cols = archivedColumns(db, from, a);
             db.exec(createStatement(a.table, cols));
             const bool settingsTable = std::string(a.table) == "analysis_settings";
             db.exec("INSERT INTO main." + std::string(a.table) + " " +
-                    selectRows(a, cols, "src", histogramTaps, positionTaps,
+                    selectRows(a, cols, from, histogramTaps, positionTaps,
                                settingsTable ? observableCondition(settings.observables) : ""));
         }
         db.exec("COMMIT");
         db.exec("DETACH DATABASE src");
+        if (!analysisOption.empty()) db.exec("DETACH DATABASE ana");
     }
     std::filesystem::rename(tmp, out);
     return 0;
@@ -324,8 +347,10 @@ int scene(const std::string& entryPath, const std::string& out) {
 
 // SHA-256 of the archived rows of every table (timings excepted: they are
 // not results) with tap <= lastTap, plus the run table without the record.
-std::string rowsDigest(tapsim::Database& db, const std::string& schema, const std::string& reference,
-                       const nlohmann::json& record, int lastTap, std::string& tables) {
+// The analysis tables are read from `analysisSchema` (a run's analysis file,
+// or the run itself), the others from `schema`.
+std::string rowsDigest(tapsim::Database& db, const std::string& schema, const std::string& analysisSchema,
+                       const std::string& reference, const nlohmann::json& record, int lastTap, std::string& tables) {
     const std::string histogramTaps = tapCondition(record.at("histogram_taps"), "histogram_taps");
     const std::string positionTaps = tapCondition(record.at("position_taps"), "position_taps");
     tapsim::Sha256 h;
@@ -336,20 +361,22 @@ std::string rowsDigest(tapsim::Database& db, const std::string& schema, const st
     for (const auto& a : kArchived) {
         if (std::string(a.table) == "timings" || !hasTable(db, reference, a.table)) continue;
         const auto cols = archivedColumns(db, reference, a);
+        const bool analysisTable = std::string(a.table).rfind("analysis_", 0) == 0;
         // Up to the run's last tap, and for tables that end before it (mobility
         // at t needs t + 1) up to the last row the run has.
-        const std::string upTo = hasTapColumn(cols) ? "tap <= " + std::to_string(lastTap) +
-                                                          " AND tap <= (SELECT max(tap) FROM run." + a.table + ")"
+        const std::string upTo = hasTapColumn(cols) ? "tap <= " + std::to_string(lastTap) + " AND tap <= (SELECT max(tap) FROM " +
+                                                          (analysisTable ? "ana." : "run.") + a.table + ")"
                                                     : "";
         h.update(std::string(a.table) + '\0');
-        tapsim::Statement s(db, selectRows(a, cols, schema, histogramTaps, positionTaps, upTo));
+        tapsim::Statement s(db, selectRows(a, cols, analysisTable ? analysisSchema : schema, histogramTaps,
+                                           positionTaps, upTo));
         tapsim::hashRows(h, s.get());
         tables += (tables.empty() ? "" : ", ") + std::string(a.table);
     }
     return h.hexDigest();
 }
 
-int compare(const std::string& entryPath, const std::string& runPath) {
+int compare(const std::string& entryPath, const std::string& runPath, const std::string& analysisOption) {
     const auto record = recordOf(entryPath);
     const tapsim::RunFile run(runPath);
     if (!run.archiveRecord().empty()) throw tapsim::InputError(runPath + ": is an archive entry, not a run");
@@ -361,12 +388,22 @@ int compare(const std::string& entryPath, const std::string& runPath) {
     tapsim::Statement attach(db, "ATTACH DATABASE ? AS run");
     attach.bind(1, runPath);
     attach.step();
-    for (const auto& a : kArchived)
-        if (hasTable(db, "main", a.table) && !hasTable(db, "run", a.table))
-            throw tapsim::InputError(runPath + ": has no table " + a.table + " (analyse it with the entry's scene)");
+    // the run's analysis: its analysis file, or its own tables
+    const std::string analysisPath = analysisOption.empty() ? runPath : analysisOption;
+    if (!analysisOption.empty() && tapsim::analysedResultsDigest(analysisPath) != run.resultsDigest())
+        throw tapsim::InputError("option --analysis: " + analysisPath + " is the analysis of another run than " + runPath);
+    tapsim::Statement attachAnalysis(db, "ATTACH DATABASE ? AS ana");
+    attachAnalysis.bind(1, analysisPath);
+    attachAnalysis.step();
+    for (const auto& a : kArchived) {
+        const bool analysisTable = std::string(a.table).rfind("analysis_", 0) == 0;
+        if (hasTable(db, "main", a.table) && !hasTable(db, analysisTable ? "ana" : "run", a.table))
+            throw tapsim::InputError((analysisTable ? analysisPath : runPath) + ": has no table " + a.table +
+                                     " (analyse the run with the entry's scene)");
+    }
     std::string tables, ignored;
-    const bool rowsEqual =
-        rowsDigest(db, "main", "main", record, lastTap, tables) == rowsDigest(db, "run", "main", record, lastTap, ignored);
+    const bool rowsEqual = rowsDigest(db, "main", "main", "main", record, lastTap, tables) ==
+                           rowsDigest(db, "run", "ana", "main", record, lastTap, ignored);
     std::cout << entryPath << " vs " << runPath << " (taps -1.." << lastTap << "; " << tables << "): "
               << (rowsEqual ? "every archived value identical" : "archived values DIFFER");
     bool equal = rowsEqual;
@@ -374,7 +411,7 @@ int compare(const std::string& entryPath, const std::string& runPath) {
         const bool results = run.resultsDigest() == record.at("results_digest").get<std::string>();
         const auto observables = tapsim::readAnalysisSettings(record.at("analysis"), entryPath).observables;
         const bool analysis =
-            tapsim::analysisDigest(runPath, observables) == record.at("analysis_digest").get<std::string>();
+            tapsim::analysisDigest(analysisPath, observables) == record.at("analysis_digest").get<std::string>();
         std::cout << "; results digest " << (results ? "identical" : "DIFFERS") << "; analysis digest "
                   << (analysis ? "identical" : "DIFFERS");
         equal = equal && results && analysis;
@@ -623,13 +660,15 @@ int main(int argc, char** argv) {
         CLI::App app{kAbout, "archive"};
         app.footer(kExit);
         app.require_subcommand(1);
-        std::string run, entry, sceneFile, out, histogramTaps, positionTaps, outDir, commit, date, entriesDir, dir,
+        std::string run, analysis, entry, sceneFile, out, histogramTaps, positionTaps, outDir, commit, date, entriesDir, dir,
             model = tapsim::kModelVersion;
         std::vector<std::string> entries;
         const char* list = "\n(LIST: comma-separated taps T, ranges A:B or strided ranges A:B:S, inclusive)";
 
         auto* packing = app.add_subcommand("pack", "an archive entry from an analysed run")->description(kPack);
         packing->add_option("RUN.db", run, "the analysed run file")->type_name("")->required();
+        packing->add_option("--analysis", analysis, "the run's analysis file (analyse --out); default: RUN.db's tables")
+            ->type_name("FILE.db");
         packing->add_option("--scene", sceneFile, "the planned scene of the run")->type_name("SCENE.json")->required();
         packing->add_option("--out", out, "the entry to write")->type_name("ENTRY.db")->required();
         packing->add_option("--histogram-taps", histogramTaps, std::string("the taps whose pore histograms are kept") + list)
@@ -645,6 +684,8 @@ int main(int argc, char** argv) {
         auto* comparing = app.add_subcommand("compare", "an entry against its re-simulated run")->description(kCompare);
         comparing->add_option("ENTRY.db", entry, "the (decompressed) entry")->type_name("")->required();
         comparing->add_option("RUN.db", run, "the re-simulated, analysed run")->type_name("")->required();
+        comparing->add_option("--analysis", analysis, "the run's analysis file (analyse --out); default: RUN.db's tables")
+            ->type_name("FILE.db");
 
         auto* describing =
             app.add_subcommand("metadata", "DataCite and RO-Crate records of the entries")->description(kMetadata);
@@ -662,9 +703,9 @@ int main(int argc, char** argv) {
             ->type_name("VERSION");
 
         tapsim::parseOptions(app, argc, argv);
-        if (packing->parsed()) return pack(run, sceneFile, out, histogramTaps, positionTaps);
+        if (packing->parsed()) return pack(run, analysis, sceneFile, out, histogramTaps, positionTaps);
         if (scening->parsed()) return scene(entry, out);
-        if (comparing->parsed()) return compare(entry, run);
+        if (comparing->parsed()) return compare(entry, run, analysis);
         if (describing->parsed()) return metadata(outDir, commit, date, entriesDir, entries);
         return check(dir, model);
     });

@@ -12,6 +12,7 @@
 #include <fstream>
 #include <iostream>
 #include <map>
+#include <set>
 #include <sstream>
 #include <vector>
 
@@ -30,26 +31,29 @@
 namespace {
 const char* kAbout = R"(Reads every DIR/*.json scene file (one holding "extends": "PATH" is the
 scene file PATH, relative to its folder, with the rest of it applied as a
-JSON merge patch), applies each of its "scales" patches (smoke, quick and
+JSON merge patch; one holding "variant_of": [PATH, ...] is that patch
+applied to each of those, one scene each, named <their name>.<its name>),
+applies each of its "scales" patches (smoke, quick and
 paper, each required) and checks every result as a scene, writes the one
 for SCALE to OUT_DIR/<name>.json and writes
 OUT_DIR/plan.mk: for each scene the list of its run files
 RUNS_DIR/<hash>.db, where <hash> is the SHA-256 (first 20 hex digits) of the
 model version, the scene's simulation part (everything but analysis, runs
 and description) and the run index; and a rule per run file that calls the
-Makefile's `simulate` macro. Beside each run file, the stamp of its analysis
-RUNS_DIR/<hash>.<analysis hash>.analysed (named by the analysis version and
-the scene's analysis settings) with a rule that calls the `analyse_run`
-macro. Files that exist are up to date by their names alone.
+Makefile's `simulate` macro (one rule per file: scenes that differ only in
+their analysis share their runs). Beside each run file, its analysis file
+RUNS_DIR/<hash>.<analysis hash>.db (named by the analysis version and the
+scene's analysis settings; `analyse_run` macro), and its entry
+$(ARCHIVE_WORK)/<hash>.<analysis hash>.db (`pack_run` macro: the run reduced
+to what the figures and the archive keep), which the figures read. Files
+that exist are up to date by their names alone.
 
 With --archive-dir, a run whose archive entry ARCHIVE_DIR/runs/<hash>.<analysis
 hash>.db.xz exists (and matches its line in ARCHIVE_DIR/SHA256SUMS: an entry
 that is not listed there, or whose SHA-256 differs, is refused) is read by
 the figures from that entry (unpacked by the
 `unpack` macro to $(ARCHIVE_UNPACKED)/<hash>.<analysis hash>.db) instead of
-being simulated; every run also gets a rule packing its entry
-$(ARCHIVE_WORK)/<hash>.<analysis hash>.db (`pack_run` macro, for `make
-archive`) and, if archived, a target verify-<hash> (`verify_run` macro).
+being simulated, and gets a target verify-<hash> (`verify_run` macro).
 
 Names: a scene file's name (without .json) is made of letters, digits and
 . _ - and starts with a letter or digit; folders may also hold / and +. Any
@@ -63,9 +67,10 @@ intensity changes: its last tap at the first intensity, t_w), XI_PERCENT_VAR
 (for a scene whose intensity does not change: that intensity in percent,
 3 for 3 %, as the study writes Eq. 9), MODEL_VAR,
 OBSERVABLES_VAR (what its analysis settings compute), RUNS_VAR (the
-files the figures read), ANALYSED_VAR (what they wait for), ENTRIES_VAR; and
-PLANNED_SCENES, PLANNED_RUNS, PLANNED_ANALYSES (simulated run files and
-their stamps), PLANNED_ENTRIES, ARCHIVED_RUNS, VERIFY_SAMPLE (the first run
+entries the figures read: packed from the runs, or unpacked from the
+archive), ENTRIES_VAR (the entries packed from the runs, for the archive);
+and PLANNED_SCENES, PLANNED_RUNS, PLANNED_ANALYSES (the analysis files),
+PLANNED_ENTRIES, ARCHIVED_RUNS, VERIFY_SAMPLE (the first run
 of each archived scene, re-simulated up to the scene's smoke-scale taps) and
 VERIFY_ALL (every archived run in full); FREE_VOLUME_BIN_WIDTH, the bin
 width of the pore histograms (for the figures).
@@ -105,21 +110,60 @@ CLI::Option* addFolder(CLI::App& app, const std::string& name, std::filesystem::
         ->type_name("DIR");
 }
 
-// A scene file as JSON; one that holds "extends": "PATH" (relative to its
-// folder) is that scene file with the rest of it applied as a JSON merge
-// patch (RFC 7386), e.g. a variant that changes one stopping threshold.
-nlohmann::json readSceneFile(const std::filesystem::path& f) {
-    auto j = tapsim::parseJson(tapsim::readWholeFile(f.string()), f.string());
-    if (!j.is_object() || !j.contains("extends")) return j;
-    if (!j["extends"].is_string())
-        throw tapsim::InputError(f.string() + ": extends: expected the path of a scene file, got " + j["extends"].dump());
-    const auto base = f.parent_path() / j["extends"].get<std::string>();
-    auto b = tapsim::parseJson(tapsim::readWholeFile(base.string()), base.string());
-    if (b.is_object() && b.contains("extends"))
-        throw tapsim::InputError(f.string() + ": extends " + base.string() + ", which extends another (one level only)");
-    j.erase("extends");
-    b.merge_patch(j);
+// A scene file read from `f`, with what `extends` or `variant_of` make of it.
+struct NamedScene {
+    std::string name;       // the scene's name: the file's stem, or <base stem>.<file stem>
+    std::string where;      // for messages: the file (and base)
+    nlohmann::json scene;   // the scene with its "scales"
+};
+
+nlohmann::json readJsonFile(const std::filesystem::path& f) {
+    return tapsim::parseJson(tapsim::readWholeFile(f.string()), f.string());
+}
+
+// `base` with `patch` applied as a JSON merge patch (RFC 7386); a base that
+// extends another is refused (one level only).
+nlohmann::json patched(const std::filesystem::path& f, const std::filesystem::path& basePath, nlohmann::json patch) {
+    auto b = readJsonFile(basePath);
+    if (b.is_object() && (b.contains("extends") || b.contains("variant_of")))
+        throw tapsim::InputError(f.string() + ": extends " + basePath.string() +
+                                 ", which extends another (one level only)");
+    b.merge_patch(patch);
     return b;
+}
+
+// The scenes of a scene file. One that holds "extends": "PATH" (relative to
+// its folder) is that scene file with the rest of it applied as a JSON merge
+// patch (RFC 7386), e.g. a variant that changes one stopping threshold. One
+// that holds "variant_of": [PATH, ...] is that patch applied to each of those
+// scene files, one scene each, named <their stem>.<its stem> (data/budget:
+// one choice, the scenes it is measured on).
+std::vector<NamedScene> readSceneFile(const std::filesystem::path& f) {
+    auto j = readJsonFile(f);
+    const std::string stem = f.stem().string();
+    if (!j.is_object() || (!j.contains("extends") && !j.contains("variant_of"))) return {{stem, f.string(), j}};
+    if (j.contains("extends") && j.contains("variant_of"))
+        throw tapsim::InputError(f.string() + ": extends and variant_of: give one of them");
+    if (j.contains("extends")) {
+        if (!j["extends"].is_string())
+            throw tapsim::InputError(f.string() + ": extends: expected the path of a scene file, got " + j["extends"].dump());
+        const auto base = f.parent_path() / j["extends"].get<std::string>();
+        j.erase("extends");
+        return {{stem, f.string(), patched(f, base, j)}};
+    }
+    const auto& list = j["variant_of"];
+    if (!list.is_array() || list.empty() ||
+        !std::all_of(list.begin(), list.end(), [](const nlohmann::json& e) { return e.is_string(); }))
+        throw tapsim::InputError(f.string() + ": variant_of: expected a list of paths of scene files, got " + list.dump());
+    std::vector<NamedScene> out;
+    auto patch = j;
+    patch.erase("variant_of");
+    for (const auto& e : list) {
+        const auto base = f.parent_path() / e.get<std::string>();
+        out.push_back({base.stem().string() + "." + stem, f.string() + " (variant of " + base.string() + ")",
+                       patched(f, base, patch)});
+    }
+    return out;
 }
 
 // The Make variable part of a scene name (figures/figures.mk: `var`).
@@ -204,16 +248,18 @@ int main(int argc, char** argv) {
             if (e.path().extension() == ".json") files.push_back(e.path());
         std::sort(files.begin(), files.end());
         if (files.empty()) throw tapsim::InputError(scenes.string() + ": holds no scene files (*.json)");
+        std::vector<NamedScene> named;
+        for (const auto& f : files)
+            for (auto& n : readSceneFile(f)) named.push_back(std::move(n));
         std::map<std::string, std::string> vars;  // Make variable part -> scene file
-        for (const auto& f : files) {
-            const std::string name = f.stem().string();
-            if (!isSafe(name, false))
-                throw tapsim::InputError(f.string() + ": the name \"" + name + "\" holds a character Make or the "
+        for (const auto& n : named) {
+            if (!isSafe(n.name, false))
+                throw tapsim::InputError(n.where + ": the name \"" + n.name + "\" holds a character Make or the "
                                          "shell would read; scene names are letters, digits and . _ - (starting "
                                          "with a letter or digit): rename the file");
-            const auto [it, fresh] = vars.emplace(makeName(name), f.string());
+            const auto [it, fresh] = vars.emplace(makeName(n.name), n.where);
             if (!fresh)
-                throw tapsim::InputError(f.string() + ": its Make variable name " + makeName(name) + " is that of " +
+                throw tapsim::InputError(n.where + ": its Make variable name " + makeName(n.name) + " is that of " +
                                          it->second + " (. and - become _): rename one of them");
         }
         std::filesystem::create_directories(outDir);
@@ -229,14 +275,13 @@ int main(int argc, char** argv) {
         };
         std::vector<Planned> planned;
         int total = 0;
-        for (const auto& f : files) {
-            auto j = readSceneFile(f);
+        for (const auto& [sceneName, where, j] : named) {
             if (!j.is_object() || !j.contains("scales") || !j["scales"].is_object())
-                throw tapsim::InputError(f.string() + ": scales: missing (every scene file gives a patch per scale: "
+                throw tapsim::InputError(where + ": scales: missing (every scene file gives a patch per scale: "
                                          "\"scales\": {\"smoke\": {...}, \"quick\": {...}, \"paper\": {...}})");
             for (const auto& [name, patch] : j["scales"].items())
                 if (std::find(scales.begin(), scales.end(), name) == scales.end())
-                    throw tapsim::InputError(f.string() + ": scales." + name +
+                    throw tapsim::InputError(where + ": scales." + name +
                                              ": unknown scale (expected smoke, quick and paper)");
             const auto base = [&] {
                 auto b = j;
@@ -248,9 +293,9 @@ int main(int argc, char** argv) {
             int smokeTaps = 0;
             tapsim::SceneFile atScale;
             for (const auto& s : scales) {
-                const std::string at = f.string() + " (scale " + s + ")";
+                const std::string at = where + " (scale " + s + ")";
                 if (!j["scales"].contains(s) || !j["scales"][s].is_object())
-                    throw tapsim::InputError(f.string() + ": scales." + s +
+                    throw tapsim::InputError(where + ": scales." + s +
                                              ": missing (every scene file gives a patch per scale, an object)");
                 auto scaled = base;
                 scaled.merge_patch(j["scales"][s]);
@@ -264,7 +309,7 @@ int main(int argc, char** argv) {
                     atScale = std::move(sc);
                 }
             }
-            Planned p{f.stem().string(), outDir / (f.stem().string() + ".json"), std::move(atScale), 0};
+            Planned p{sceneName, outDir / (sceneName + ".json"), std::move(atScale), 0};
             p.smokeTaps = std::min(p.scene.taps, smokeTaps);
             if (!std::filesystem::exists(p.file) || tapsim::readWholeFile(p.file.string()) != text)
                 tapsim::writeFileAtomically(p.file.string(), text);
@@ -272,7 +317,8 @@ int main(int argc, char** argv) {
             planned.push_back(std::move(p));
         }
         const auto sums = archiveDir.empty() ? std::map<std::string, std::string>{} : checksums(archiveDir);
-        std::string allScenes, allRuns, allStamps, allEntries, sample, all;
+        std::string allScenes, allRuns, allAnalyses, allEntries, sample, all;
+        std::set<std::string> runRules;  // run files whose rule is written (scenes may share runs)
         int k = 0, archived = 0;  // runs are numbered k/total in the progress lines
         for (const auto& [name, sceneFile, scene, smokeTaps] : planned) {
             const std::string var = makeName(name);
@@ -285,41 +331,36 @@ int main(int argc, char** argv) {
                << "\nMODEL_" << var << " := " << scene.model << "\nOBSERVABLES_" << var << " :=";
             for (const auto& o : tapsim::readAnalysisSettings(scene.analysis, sceneFile.string()).observables) mk << " " << o;
             mk << "\n";
-            std::ostringstream inputs, ready, entries, rules;
+            std::ostringstream inputs, entries, rules;
             for (int r = 0; r < scene.runs; ++r) {
                 const std::string hash = tapsim::runName(scene, r),
                                   entry = hash + "." + tapsim::analysisName(hash, scene.analysis);
                 const std::string run = (runsDir / (hash + ".db")).string();
-                const std::string stamp = (runsDir / (entry + ".analysed")).string();
+                const std::string analysis = (runsDir / (entry + ".db")).string();
+                const std::string work = "$(ARCHIVE_WORK)/" + entry + ".db";
                 const std::string label = "[" + std::to_string(++k) + "/" + std::to_string(total) + "] " + name +
                                           " run " + std::to_string(r + 1) + "/" + std::to_string(scene.runs);
                 const std::string tools = "$(call simulation_tools," + scene.model + ")";
-                rules << run << ": | " << tools << "\n\t$(call simulate," << sceneFile.string() << "," << r
-                      << ",$@," << label << "," << scene.model << ")\n"
-                      << stamp << ": | " << run << " $(ANALYSIS_TOOLS)\n\t$(call analyse_run," << sceneFile.string()
-                      << "," << run << ",$@," << label << ")\n";
-                allRuns += " \\\n  " + run;
-                allStamps += " \\\n  " + stamp;
-                if (archiveDir.empty()) {
-                    inputs << " \\\n  " << run;
-                    ready << " \\\n  " << stamp;
-                    continue;
+                if (runRules.insert(run).second) {
+                    rules << run << ": | " << tools << "\n\t$(call simulate," << sceneFile.string() << "," << r
+                          << ",$@," << label << "," << scene.model << ")\n";
+                    allRuns += " \\\n  " + run;
                 }
-                const std::string work = "$(ARCHIVE_WORK)/" + entry + ".db";
+                rules << analysis << ": | " << run << " $(ANALYSIS_TOOLS)\n\t$(call analyse_run,"
+                      << sceneFile.string() << "," << run << ",$@," << label << ")\n"
+                      << work << ": | " << analysis << " $(ARCHIVE_TOOLS)\n\t$(call pack_run," << sceneFile.string()
+                      << "," << run << "," << analysis << ",$@," << var << "," << r << "," << label << ")\n";
+                allAnalyses += " \\\n  " + analysis;
                 entries << " \\\n  " << work;
-                rules << work << ": | " << stamp << " $(ARCHIVE_TOOLS)\n\t$(call pack_run," << sceneFile.string()
-                      << "," << run << ",$@," << var << "," << r << "," << label << ")\n";
                 const std::string xz = (archiveDir / "runs" / (entry + ".db.xz")).string();
-                if (std::filesystem::exists(xz)) checkEntry(xz, archiveDir, sums);
-                if (!std::filesystem::exists(xz)) {
-                    inputs << " \\\n  " << run;
-                    ready << " \\\n  " << stamp;
+                if (archiveDir.empty() || !std::filesystem::exists(xz)) {
+                    inputs << " \\\n  " << work;
                     continue;
                 }
+                checkEntry(xz, archiveDir, sums);
                 ++archived;
                 const std::string unpacked = "$(ARCHIVE_UNPACKED)/" + entry + ".db";
                 inputs << " \\\n  " << unpacked;
-                ready << " \\\n  " << unpacked;
                 rules << unpacked << ": " << xz << "\n\t$(call unpack,$<,$@)\n"
                       << "verify-" << hash << ": " << xz << " | " << tools << " $(ANALYSIS_TOOLS) $(ARCHIVE_TOOLS)"
                       << "\n\t$(call verify_run," << xz << "," << r << ",$(VERIFY_TAPS_" << hash << ")," << label
@@ -329,14 +370,14 @@ int main(int argc, char** argv) {
                    << scene.taps << "," << smokeTaps << ")\n";
                 if (r == 0) sample += " verify-" + hash;
             }
-            mk << "RUNS_" << var << " :=" << inputs.str() << "\nANALYSED_" << var << " :=" << ready.str()
+            mk << "RUNS_" << var << " :=" << inputs.str()
                << "\nENTRIES_" << var << " :=" << entries.str() << "\n" << rules.str() << "\n";
             allScenes += " " + name;
             allEntries += " $(ENTRIES_" + var + ")";
         }
         mk << "FREE_VOLUME_BIN_WIDTH := " << tapsim::kFreeVolumeBinWidth << "\n";  // engine/analysis/FreeVolumes.h
         mk << "PLANNED_SCENES :=" << allScenes << "\nPLANNED_RUNS :=" << allRuns << "\nPLANNED_ANALYSES :="
-           << allStamps << "\nPLANNED_ENTRIES :=" << allEntries << "\nARCHIVED_RUNS := " << archived
+           << allAnalyses << "\nPLANNED_ENTRIES :=" << allEntries << "\nARCHIVED_RUNS := " << archived
            << "\nVERIFY_SAMPLE :=" << sample << "\nVERIFY_ALL :=" << all << "\n.PHONY:" << all << "\n";
         tapsim::writeFileAtomically((outDir / "plan.mk").string(), mk.str());
         return 0;

@@ -20,12 +20,12 @@ expect() {
 
 # Every stage and subcommand explains itself with --help (exit status 0); an
 # unknown option, a missing value and a stray argument are bad input, named.
-stages="settle tap runinfo analyse plan collect archtrack fit report archive"
+stages="settle tap runinfo analyse plan collect archtrack fit report archive budget"
 for f in "$bin"/*; do  # no stage is left out of the list
   case " $stages " in *" $(basename "$f") "*) ;; *) fail "$(basename "$f") is not checked here: add it to the list" ;; esac
 done
 for s in $stages "fit mlf" "fit param" "archive pack" "archive scene" "archive compare" "archive metadata" \
-         "archive check"; do
+         "archive check" "budget shift" "budget power"; do
   $bin/$s --help > "$work/out" 2>&1 && grep -q "^Usage: $s " "$work/out" && grep -q "Exit status" "$work/out" ||
     fail "$s --help: $(head -3 "$work/out")"
 done

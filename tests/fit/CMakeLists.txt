@@ -17,3 +17,6 @@ target_compile_definitions(fit_bench PRIVATE
 
 # The executable: values, a recovered law, bad input (exit 2, nothing written).
 add_test(NAME fit_cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/fit_cli.sh ${CMAKE_BINARY_DIR}/bin)
+
+# The budget executable: known shifts recovered, equal readings exactly 0 +- 0, bad input.
+add_test(NAME budget_cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/budget_cli.sh ${CMAKE_BINARY_DIR}/bin)

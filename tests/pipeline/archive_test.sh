@@ -56,11 +56,12 @@ tail -1 "$work/log3"
 
 # 4. a changed value is found
 entry=$(ls "$work/archive/runs" | grep '\.db\.xz$' | head -1)
-run="$work/runs/${entry%%.*}.db"
+run="$work/runs/${entry%%.*}.db" analysis="$work/runs/${entry%.xz}"
 xz -dc "$work/archive/runs/$entry" > "$work/tampered.db"
-"$build/bin/archive" compare "$work/tampered.db" "$run" > /dev/null || fail "the untouched entry does not compare identical"
+"$build/bin/archive" compare "$work/tampered.db" "$run" --analysis "$analysis" > /dev/null ||
+  fail "the untouched entry does not compare identical"
 sqlite3 "$work/tampered.db" "UPDATE analysis_rho SET rho = rho * (1 + 1e-15) WHERE tap = 3"
-set +e; "$build/bin/archive" compare "$work/tampered.db" "$run" > "$work/compare" 2>&1; status=$?; set -e
+set +e; "$build/bin/archive" compare "$work/tampered.db" "$run" --analysis "$analysis" > "$work/compare" 2>&1; status=$?; set -e
 [ "$status" = 1 ] && grep -q DIFFER "$work/compare" || fail "a changed rho (1 ulp) was not found (status $status)"
 echo "a changed archived value is found: $(cat "$work/compare" | sed 's/.*): //')"
 

@@ -2,7 +2,10 @@
 # The DAG decides reruns by content: a second make reruns nothing; new
 # timestamps (a fresh clone) rerun nothing; one changed value in one scene
 # reruns that scene's runs only; a changed analysis setting reanalyses without
-# simulating; rebuilt binaries rerun nothing; every simulation goes through LAUNCH.
+# simulating; a scene that differs from another only in its analysis (a
+# variant_of file, as data/budget's) shares its runs and leaves the other's
+# analysis as it was; rebuilt binaries rerun
+# nothing; every simulation goes through LAUNCH.
 # It runs its own copy of the binaries (BIN), so that "rebuilding" them (new
 # timestamps) does not touch the build the other tests run at the same time:
 # a newer collect or fit redraws their figures.
@@ -34,5 +37,13 @@ sed -i 's/"seed": 1,/"seed": 11,/' "$work/scenes/small-a.json"
 step "one value of one scene" 2 2
 sed -i 's/"observables": \[/"contacts": {"cutoffs": [1.03]}, "observables": [/' "$work/scenes/small-b.json"
 step "an analysis setting" 0 1
+before=$(sha256sum "$work"/runs/*.*.db | sort)
+printf '{"variant_of": ["small-b.json"], "analysis": {"window": {"surface_margin": 3}}}\n' > "$work/scenes/window.json"
+step "a second analysis of the same runs" 0 1
+after=$(sha256sum "$work"/runs/*.*.db | sort)
+[ "$(comm -23 <(echo "$before") <(echo "$after"))" = "" ] ||
+  { echo "FAIL: the second analysis changed the first one's analysis files"; exit 1; }
+[ "$(ls "$work"/runs/*.*.db | wc -l)" = "$(( $(echo "$before" | wc -l) + 1 ))" ] ||
+  { echo "FAIL: the second analysis did not get a file of its own"; ls "$work/runs"; exit 1; }
 touch "$work"/bin/*
 step "rebuilt binaries" 0 0

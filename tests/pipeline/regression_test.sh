@@ -168,7 +168,9 @@ F9)  # a .part is resumed only if it is the run its name says
   cp -r "$repo/tests/data/dag-scenes" "$work/scenes"
   rm "$work/scenes/small-b.json"
   make_ runs > "$work/runs.log" 2>&1 || { cat "$work/runs.log"; fail "make runs"; }
-  mapfile -t runs < <(sed -n '/^RUNS_small_a :=/,/^[A-Z]/p' "$work/plan/plan.mk" | grep -oE '[^ ]+\.db')
+  # its run files, named by the first part of its entries' names
+  mapfile -t runs < <(sed -n '/^RUNS_small_a :=/,/^[A-Z]/p' "$work/plan/plan.mk" | grep -oE '[0-9a-f]+\.[0-9a-f]+\.db' |
+                      sed "s#^\([0-9a-f]*\)\..*#$work/runs/\1.db#")
   [ "${#runs[@]}" = 2 ] || fail "small-a has not 2 runs: ${runs[*]}"
   # run 0 offered as the half-done run 1
   mv "${runs[1]}" "$work/run1.db"

@@ -184,9 +184,12 @@ echo "make -j2 figures through srun in an sbatch job of 2 tasks in $(($(date +%s
   "at most $(cat "$work/steps_seen") runs at once"
 [ "$(cat "$work/steps_seen")" -ge 2 ] || fail "the two tasks of the job never ran two runs at once"
 
+run_files() {  # run_files DIR: the run files <hash>.db in DIR (not the analysis files <hash>.<analysis hash>.db)
+  ls "$1" | grep -E '^[0-9a-f]+\.db$' | sed "s#^#$1/#"
+}
 digests() {  # digests DIR: "file digest" for every run file in DIR
   local f
-  for f in "$1"/*.db; do echo "$(basename "$f") $("$build/bin/runinfo" --digest "$f")"; done
+  for f in $(run_files "$1"); do echo "$(basename "$f") $("$build/bin/runinfo" --digest "$f")"; done
 }
 digests "$work/local/runs" > "$work/local.digests"
 digests "$work/slurm/runs" > "$work/slurm.digests"
@@ -208,7 +211,8 @@ runs_dir=$work/slurm/runs
 label_of() { grep -A1 -F "$1: " "$work/slurm/plan/plan.mk" | sed -n 's/.*simulate,.*,\$@,\([^,)]*\).*$/\1/p'; }
 longest=$(sed -n 's/^TAPS_\(.*\) := \([0-9]*\)$/\2 \1/p' "$work/slurm/plan/plan.mk" | sort -n | tail -1)
 taps=${longest%% *}
-run=$(sed -n "/^RUNS_${longest#* } :=/{n;p}" "$work/slurm/plan/plan.mk" | tr -d ' \\')
+entry=$(sed -n "/^RUNS_${longest#* } :=/{n;p}" "$work/slurm/plan/plan.mk" | tr -d ' \\')  # the entry of its first run
+run=$runs_dir/$(basename "${entry%%.*}").db
 [ -n "$run" ] && [ -f "$run" ] || fail "could not find the run file of the longest scene ($longest) in plan.mk"
 label=$(label_of "$run")
 rm "$run"
@@ -228,7 +232,7 @@ echo "cancelled job $job of $label after $done_taps of $taps taps: make failed"
 [ "$done_taps" -lt "$taps" ] || fail "the run was complete before it was cancelled ($done_taps taps)"
 grep -qF "run  $label  FAILED, its log: $run.log" "$work/cancel.log" ||
   { cat "$work/cancel.log"; fail "make did not name the cancelled run and its log"; }
-for f in "$runs_dir"/*.db; do  # every file that looks complete is: its digest is the local one
+for f in $(run_files "$runs_dir"); do  # every file that looks complete is: its digest is the local one
   grep -qxF "$(basename "$f") $("$build/bin/runinfo" --digest "$f")" "$work/local.digests" ||
     fail "$f looks complete but is not the local run"
 done

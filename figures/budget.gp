@@ -1,0 +1,26 @@
+# The uncertainty budget as tornado charts: one panel per headline number,
+# a bar per choice the study leaves open, its length the shift of the number
+# (variant - base) and its whisker the paired bootstrap error of that shift.
+# data: one block per number, rows: choice, shift, shift_error (TSV);
+# names: the numbers' names, one a line, in the order of the blocks.
+load 'figures/style.gp'
+set datafile separator tab
+n = int(system("wc -l < '".names."'"))
+name(k) = system(sprintf("sed -n '%dp' '%s'", k, names))
+rows = (n + 1) / 2
+wide = 1
+tall = rows / 2.0
+set style fill solid 0.5 border
+unset key
+unset grid; set grid xtics lc rgb '#dddddd'
+set ytics scale 0 font ',10' noenhanced
+set xtics font ',10'
+plotting = "set multiplot layout rows,2 margins 0.17,0.98,0.06,0.94 spacing 0.22,0.14; \
+  do for [k = 1:n] { \
+    set title name(k) font ',12' noenhanced; set xlabel 'shift (variant - base)' font ',10'; \
+    set yrange [-0.7:*] reverse; \
+    plot data index (k - 1) using (0):0:(0):2:($0 - 0.35):($0 + 0.35):ytic(1) with boxxyerror ls 1, \
+         '' index (k - 1) using 2:0:3 with xerrorbars ls 7 pt 7 ps 0.6 \
+  }; \
+  unset multiplot"
+load 'figures/render.gp'

@@ -1,0 +1,181 @@
+# The uncertainty budget (included by the Makefile for `make budget`;
+# README, "The uncertainty budget"): what each choice the study leaves open
+# does to the headline numbers, each shift with its error from a bootstrap
+# over runs paired between the two readings (stages/budget). The scenes are
+# those of data/budget: X.base (scene X of data/scenes, rho only, the default
+# window) and X.<choice>, the same scene with one choice changed: a window
+# margin (the same runs, analysed again), or a rule of the simulation (16 runs
+# on the seeds of X's first 16). The fit choices refit X.base's reading.
+# Writes $(FIG_OUT)/budget.tsv, the tornado chart $(FIG_OUT)/budget.png and
+# the page paper/budget-$(SCALE).md.
+
+BUDGET := $(FIG_WORK)/budget
+BUDGET_TOOL := $(BIN)/budget
+BUDGET_BOOTSTRAP_quick := 20
+# (each replica refits both readings from the fit's own start: 50 keep a
+# shift to about half a minute, its error good to about 10 %)
+BUDGET_BOOTSTRAP_paper := 50
+BUDGET_BOOTSTRAP ?= $(BUDGET_BOOTSTRAP_$(SCALE))
+# The first tap of the transient laws' fits: fit's default, 5 (stages/fit/main.cpp).
+BUDGET_FROM := 5
+BUDGET_PAGE := paper/budget-$(SCALE).md
+
+# The choices, by kind: data/budget/<choice>.json for the window and the
+# simulation (no '.' in their names: a scene is <scene>.<choice>); the fit
+# choices are options of the fit.
+BUDGET_WINDOW := surface2 surface6 surface8 walls1 walls6 floor1 floor6
+BUDGET_SIMULATION := tau-fixed net-tighter Etr-x10 Etr-tenth kick-gaussian N500 N2000
+BUDGET_FIT := from10 from15 plateau
+# Where the fit ends, in percent of the scene's taps (the slow creep: how
+# rho_inf, tau and alpha depend on it), a table of its own.
+BUDGET_ENDS := 20 40 60 80
+# The headline scenes (rho_inf, tau, alpha; at 5 % rho_inf only) and the
+# scenes of each power law (Fig. 2).
+BUDGET_SCENES ?= A-xi0.5 A-xi3 A-xi5
+BUDGET_GRAINS ?= A B
+BUDGET_NUMBERS_A-xi5 := rho_inf
+BUDGET_NUMBERS = $(or $(BUDGET_NUMBERS_$(1)),rho_inf tau alpha)
+BUDGET_POWER_A := $(foreach x,0.1 0.5 0.7 1 2 3 5,A-xi$(x))
+BUDGET_POWER_B := $(foreach x,0.1 0.5 1 2 3 5,B-xi$(x))
+
+BUDGET_LABEL_surface2 := surface margin 2 d (4 d)
+BUDGET_LABEL_surface6 := surface margin 6 d (4 d)
+BUDGET_LABEL_surface8 := surface margin 8 d (4 d)
+BUDGET_LABEL_walls1 := wall margins 1 d (3 d)
+BUDGET_LABEL_walls6 := wall margins 6 d (3 d)
+BUDGET_LABEL_floor1 := floor margin 1 d (3 d)
+BUDGET_LABEL_floor6 := floor margin 6 d (3 d)
+BUDGET_LABEL_tau-fixed := tau_tr fixed 1e-3 (running mean)
+BUDGET_LABEL_net-tighter := safety net span 1e-7 (1e-6)
+BUDGET_LABEL_Etr-x10 := E_tr x 10
+BUDGET_LABEL_Etr-tenth := E_tr / 10
+BUDGET_LABEL_kick-gaussian := Gaussian kick (uniform)
+BUDGET_LABEL_N500 := N = 500 (1000)
+BUDGET_LABEL_N2000 := N = 2000 (1000)
+BUDGET_LABEL_from10 := fit from tap 10 (5)
+BUDGET_LABEL_from15 := fit from tap 15 (5)
+BUDGET_LABEL_plateau := fit ends at the plateau (last tap)
+BUDGET_LABEL_covariance := power law, covariance weights (bootstrap)
+BUDGET_KIND_window := analysis
+BUDGET_KIND_simulation := simulation
+BUDGET_KIND_fit := fit
+kind_of = $(if $(filter $(1),$(BUDGET_WINDOW)),analysis,$(if $(filter $(1),$(BUDGET_SIMULATION)),simulation,fit))
+
+# Which (scene, choice) pairs data/budget plans: a simulation choice is
+# measured on the scenes its file names (variant_of).
+planned = $(filter $(PLANNED_SCENES),$(1))
+budget_pairs = $(foreach s,$(BUDGET_SCENES),$(foreach c,$(BUDGET_WINDOW) $(BUDGET_SIMULATION),$(if \
+  $(call planned,$(s).$(c)),$(s).$(c))) $(foreach c,$(BUDGET_FIT),$(s).$(c)))
+BUDGET_PAIRS := $(budget_pairs)
+BUDGET_END_PAIRS := $(foreach s,$(filter-out A-xi5,$(BUDGET_SCENES)),$(foreach e,$(BUDGET_ENDS),$(s).end$(e)))
+
+# reading(scene, its runs): the per-run rho(t) of those runs
+define budget_reading
+$(BUDGET)/$(1).rho.tsv: $(2) $(FIGURE_TOOLS)
+	@mkdir -p $(BUDGET)
+	@$(COLLECT) --table analysis_rho --x tap --y rho --out $$@ $(2)
+endef
+$(foreach s,$(filter %.base $(foreach c,$(BUDGET_WINDOW) $(BUDGET_SIMULATION),%.$(c)),$(PLANNED_SCENES)),$(eval \
+  $(call budget_reading,$(s),$(call runs_of,$(s)))))
+# the base of a simulation choice: the first runs of X.base, as many as the
+# variant has, on the same seeds
+# (X.base.firstN: the first N runs of X.base)
+first_runs = $(words $(call runs_of,$(1).$(2)))
+BUDGET_FIRSTS := $(sort $(foreach p,$(filter $(foreach c,$(BUDGET_SIMULATION),%.$(c)),$(BUDGET_PAIRS)),$(basename \
+  $(p)).base.first$(call first_runs,$(basename $(p)),$(subst .,,$(suffix $(p))))))
+$(foreach f,$(BUDGET_FIRSTS),$(eval $(call budget_reading,$(f),$(wordlist 1,$(subst .first,,$(suffix $(f))),$(call \
+  runs_of,$(basename $(f)))))))
+
+# The plateau of X.base: the first tap at which the mean rho(t) over its runs
+# reaches its steady-state mean (the mean over its last fifth of taps, plan:
+# STEADY), in $(BUDGET)/X.base.plateau.
+$(BUDGET)/%.plateau: $(BUDGET)/%.rho.tsv
+	@steady='$(STEADY_$(call var,$*))'; awk -F'\t' -v first=$${steady%:*} -v last=$${steady#*:} \
+	  'NR > 1 { s[$$2] += $$3; n[$$2]++ } END { for (t = first; t <= last; t++) { m += s[t] / n[t]; k++ } m /= k; \
+	   for (t = 0; t <= last; t++) if (n[t] && s[t] / n[t] >= m) { print t; exit } }' $< > $@.tmp && mv $@.tmp $@
+
+budget_options = --bootstrap $(BUDGET_BOOTSTRAP) --base-from $(BUDGET_FROM)
+# shift(scene, choice): the shift of scene's numbers by the choice
+define budget_shift
+$(BUDGET)/shift/$(1).$(2).tsv: $(BUDGET)/$(1).base.rho.tsv \
+    $(if $(filter $(2),$(BUDGET_WINDOW)),$(BUDGET)/$(1).$(2).rho.tsv) \
+    $(if $(filter $(2),$(BUDGET_SIMULATION)),$(BUDGET)/$(1).$(2).rho.tsv $(BUDGET)/$(1).base.first$(call first_runs,$(1),$(2)).rho.tsv) \
+    $(if $(filter plateau,$(2)),$(BUDGET)/$(1).base.plateau) | $(BUDGET_TOOL)
+	@echo "budget   $(1): $(or $(BUDGET_LABEL_$(2)),fit ends at $(2:end%=%) % of the taps)"
+	@mkdir -p $(BUDGET)/shift
+	@$(BUDGET_TOOL) shift --model mittag-leffler $(budget_options) --out $$@ \
+	  $(if $(filter $(2),$(BUDGET_WINDOW)),--base $(BUDGET)/$(1).base.rho.tsv --variant $(BUDGET)/$(1).$(2).rho.tsv --variant-from $(BUDGET_FROM)) \
+	  $(if $(filter $(2),$(BUDGET_SIMULATION)),--base $(BUDGET)/$(1).base.first$(call first_runs,$(1),$(2)).rho.tsv \
+	    --variant $(BUDGET)/$(1).$(2).rho.tsv --variant-from $(BUDGET_FROM)) \
+	  $(if $(filter from%,$(2)),--base $(BUDGET)/$(1).base.rho.tsv --variant $(BUDGET)/$(1).base.rho.tsv --variant-from $(2:from%=%)) \
+	  $(if $(filter plateau,$(2)),--base $(BUDGET)/$(1).base.rho.tsv --variant $(BUDGET)/$(1).base.rho.tsv \
+	    --variant-from $(BUDGET_FROM) --variant-to $$$$(cat $(BUDGET)/$(1).base.plateau)) \
+	  $(if $(filter end%,$(2)),--base $(BUDGET)/$(1).base.rho.tsv --variant $(BUDGET)/$(1).base.rho.tsv \
+	    --variant-from $(BUDGET_FROM) --variant-to $$$$(( $(TAPS_$(call var,$(1).base)) * $(2:end%=%) / 100 )))
+endef
+$(foreach p,$(BUDGET_PAIRS) $(BUDGET_END_PAIRS),$(eval $(call budget_shift,$(basename $(p)),$(subst .,,$(suffix $(p))))))
+
+# power(grains, choice): the shift of K and gamma; the window choices need
+# every scene of the power law analysed again, the fit choices refit.
+BUDGET_POWER_CHOICES := $(BUDGET_WINDOW) from10 from15 covariance
+power_planned = $(if $(filter $(BUDGET_WINDOW),$(2)),$(if $(filter-out $(PLANNED_SCENES),$(addsuffix .$(2),$(BUDGET_POWER_$(1)))),,y),y)
+define budget_power
+$(BUDGET)/shift/power-$(1).$(2).tsv: $(foreach s,$(BUDGET_POWER_$(1)),$(BUDGET)/$(s).base.rho.tsv \
+    $(if $(filter $(2),$(BUDGET_WINDOW)),$(BUDGET)/$(s).$(2).rho.tsv)) | $(BUDGET_TOOL)
+	@echo "budget   grains $(1), the power law: $(BUDGET_LABEL_$(2))"
+	@mkdir -p $(BUDGET)/shift
+	@$(BUDGET_TOOL) power $(budget_options) --out $$@ \
+	  --variant-from $(if $(filter from%,$(2)),$(2:from%=%),$(BUDGET_FROM)) $(if $(filter covariance,$(2)),--variant-weights covariance) \
+	  $(foreach s,$(BUDGET_POWER_$(1)),--scene $(XI_PERCENT_$(call var,$(s).base)):$(BUDGET)/$(s).base.rho.tsv:$(BUDGET)/$(s).$(if \
+	    $(filter $(2),$(BUDGET_WINDOW)),$(2),base).rho.tsv)
+endef
+BUDGET_POWER_PAIRS := $(foreach g,$(BUDGET_GRAINS),$(foreach c,$(BUDGET_POWER_CHOICES),$(if $(call power_planned,$(g),$(c)),power-$(g).$(c))))
+$(foreach p,$(BUDGET_POWER_PAIRS),$(eval $(call budget_power,$(subst power-,,$(basename $(p))),$(subst .,,$(suffix $(p))))))
+
+# Only the shifts (of BUDGET_SCENES and the power laws of BUDGET_GRAINS,
+# both overridable: a part of the budget whose runs are complete).
+.PHONY: budget-shifts
+budget-shifts: $(foreach p,$(BUDGET_PAIRS) $(BUDGET_POWER_PAIRS) $(BUDGET_END_PAIRS),$(BUDGET)/shift/$(p).tsv)
+
+# The table: one row per (number, choice), the numbers in the order of the
+# headline list, the choices by kind.
+xi_label = $(if $(filter A-% B-%,$(1)),$(firstword $(subst -, ,$(1))) $(XI_PERCENT_$(call var,$(1).base)) %)
+BUDGET_SHIFTS := $(foreach p,$(BUDGET_PAIRS) $(BUDGET_POWER_PAIRS),$(BUDGET)/shift/$(p).tsv)
+$(FIG_OUT)/budget.tsv: $(BUDGET_SHIFTS)
+	@echo "budget   the table: $(words $(BUDGET_SHIFTS)) shifts, $(FIG_OUT)/budget.tsv"
+	@mkdir -p $(FIG_OUT)
+	@{ printf 'number\tchoice (default)\tkind\tbase\tvariant\tshift\tshift_error\treplicas\n'; \
+	   $(foreach s,$(BUDGET_SCENES),$(foreach q,$(call BUDGET_NUMBERS,$(s)),$(foreach p,$(filter $(s).%,$(BUDGET_PAIRS)),\
+	     awk -F'\t' -v OFS='\t' -v n='$(q) ($(call xi_label,$(s)))' -v c='$(BUDGET_LABEL_$(subst .,,$(suffix $(p))))' \
+	       -v k='$(call kind_of,$(subst .,,$(suffix $(p))))' '$$1 == "$(q)" { $$1 = n OFS c OFS k; print }' $(BUDGET)/shift/$(p).tsv &&))) \
+	   $(foreach g,$(BUDGET_GRAINS),$(foreach q,K gamma,$(foreach p,$(filter power-$(g).%,$(BUDGET_POWER_PAIRS)),\
+	     awk -F'\t' -v OFS='\t' -v n='$(q) (grains $(g))' -v c='$(BUDGET_LABEL_$(subst .,,$(suffix $(p))))' \
+	       -v k='$(call kind_of,$(subst .,,$(suffix $(p))))' '$$1 == "$(q)" { $$1 = n OFS c OFS k; print }' $(BUDGET)/shift/$(p).tsv &&))) \
+	   true; } > $@.tmp && mv $@.tmp $@
+
+# Where the fit ends: rho_inf, tau and alpha of the fits ending at 20 .. 80 %
+# of the taps, beside the fit to the last tap (base).
+$(FIG_OUT)/budget-ends.tsv: $(foreach p,$(BUDGET_END_PAIRS),$(BUDGET)/shift/$(p).tsv)
+	@mkdir -p $(FIG_OUT)
+	@{ printf 'scene\tfit ends at tap\tquantity\tvalue\tshift from the fit to the last tap\tshift_error\n'; \
+	   $(foreach p,$(BUDGET_END_PAIRS),awk -F'\t' -v OFS='\t' -v s='$(basename $(p))' \
+	     -v t=$$(( $(TAPS_$(call var,$(basename $(p)).base)) * $(subst .end,,$(suffix $(p))) / 100 )) \
+	     '$$1 == "rho_inf" || $$1 == "tau" || $$1 == "alpha" { print s, t, $$1, $$3, $$4, $$5 }' $(BUDGET)/shift/$(p).tsv &&) \
+	   true; } > $@.tmp && mv $@.tmp $@
+
+# The tornado charts: per number a block of its choices (choice, shift, error),
+# the numbers' names one a line in $(BUDGET)/numbers.txt.
+$(FIG_OUT)/budget.png: $(FIG_OUT)/budget.tsv figures/budget.gp $(FIGURE_SOURCES)
+	@awk -F'\t' 'NR > 1 { if (!($$1 in seen)) { seen[$$1] = ++n; name[n] = $$1 } rows[seen[$$1]] = rows[seen[$$1]] $$2 "\t" $$6 "\t" $$7 "\n" } \
+	   END { for (k = 1; k <= n; k++) { print name[k] > "$(BUDGET)/numbers.txt"; printf "%s\n\n", rows[k] } }' $< > $(BUDGET)/tornado.tsv
+	@gnuplot -e "data='$(BUDGET)/tornado.tsv'; names='$(BUDGET)/numbers.txt'; out='$(FIG_OUT)/budget'" figures/budget.gp
+
+BUDGET_TITLE = The uncertainty budget at scale \`$(SCALE)\` (make budget)
+$(BUDGET_PAGE): $(FIG_OUT)/budget.tsv $(FIG_OUT)/budget.png $(FIG_OUT)/budget-ends.tsv paper/budget.md $(BIN)/report
+	@$(BIN)/report --scale $(SCALE) --out $@ --fits $(BUDGET) --title "$(BUDGET_TITLE)" --include paper/budget.md \
+	   --tsv "Each choice's shift of each headline number (variant - base), with its error from a bootstrap over runs paired between the two readings ($(BUDGET_BOOTSTRAP) replicas; replicas: those in which both fits converged)=$<" \
+	   --image "The budget as tornado charts: each shift with its error bar, per number=$(FIG_OUT)/budget.png" \
+	   --tsv "Where the fit ends (the slow creep): the Mittag-Leffler fit from tap $(BUDGET_FROM) to a fraction of the taps, against the fit to the last tap=$(FIG_OUT)/budget-ends.tsv"
+.PHONY: budget-page
+budget-page: $(BUDGET_PAGE)
+	@echo "budget: $(words $(BUDGET_PAIRS) $(BUDGET_POWER_PAIRS)) shifts of SCALE=$(SCALE): $(BUDGET_PAGE), $(FIG_OUT)/budget.png"

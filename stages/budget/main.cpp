@@ -1,0 +1,355 @@
+// budget: what one open choice does to a fitted number: the shift between
+// two readings of the same runs (or of runs paired on their seeds), with its
+// error from a bootstrap over runs that draws the same runs for both.
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <iomanip>
+#include <map>
+#include <memory>
+#include <sstream>
+#include <vector>
+
+#include <gsl/gsl_rng.h>
+
+#include "AtomicFile.h"
+#include "Cli.h"
+#include "DataInput.h"
+#include "Errors.h"
+#include "Laws.h"
+
+namespace {
+const char* kAbout = R"(Each reading is a TSV of per-run points (collect, without --mean: columns
+run, X, Y), fitted as `fit` fits it (the mean over runs weighted by its
+standard error) over its own range of X. The two readings must hold the same
+runs (by the run column: the same run files, or runs paired on their seeds,
+whose run indices agree). The shift is variant - base of each number; its
+error is the standard deviation of that difference over bootstrap replicas,
+each drawing runs with replacement and fitting both readings of the SAME
+drawn runs, so that what the runs share cancels and what the choice does
+remains.
+
+  shift  one law (--model) fitted to one scene: every free parameter
+  power  the power law tau = K xi^(-gamma/2) (Eq. 9) through the
+         Mittag-Leffler tau of several scenes (--scene XI:BASE:VARIANT, xi as
+         the figures give it, in percent), weighted by the bootstrap errors
+         of the base readings' tau (as Fig. 2 is; --variant-weights
+         covariance weights the variant by the covariance errors of its
+         fits to all runs instead); each scene's runs are drawn on their own
+
+Writes OUT.tsv (whole, then renamed): quantity, base, variant, shift,
+shift_error, replicas (the paired replicas in which both fits converged; a
+number neither reading could fit is NaN).
+)";
+const char* kExit = R"(Exit status: 0 done (also when a fit did not converge: its numbers are NaN);
+2 bad input (the message names the file, column or option).
+)";
+
+using tapsim::DataPoint;
+using tapsim::FitReport;
+
+// One reading: its points and the range of X its fit uses.
+struct Reading {
+    std::string file;
+    double from = 0, to = 1e300;
+    std::map<std::string, std::vector<DataPoint>> runs;  // points by run name
+};
+
+struct Scene {
+    double xi = 0;  // power only
+    Reading base, variant;
+    std::vector<std::string> names;  // the runs, shared by both readings
+};
+
+Reading readReading(const std::string& file, const std::string& x, const std::string& y, double from, double to) {
+    Reading r{file, from, to, {}};
+    for (auto& p : tapsim::readTsvPoints(file, {x, y, std::string("run"), std::nullopt})) r.runs[p.run].push_back(p);
+    if (r.runs.size() < 2)
+        throw tapsim::InputError(file + ": holds " + std::to_string(r.runs.size()) +
+                                 " run(s); the paired bootstrap needs at least 2");
+    return r;
+}
+
+Scene pairedScene(Reading base, Reading variant) {
+    Scene s{0, std::move(base), std::move(variant), {}};
+    for (const auto& [name, pts] : s.base.runs) {
+        if (!s.variant.runs.count(name))
+            throw tapsim::InputError(s.variant.file + ": has no run \"" + name + "\", which " + s.base.file +
+                                     " has: the readings must hold the same runs (paired on their seeds)");
+        s.names.push_back(name);
+    }
+    if (s.variant.runs.size() != s.base.runs.size())
+        throw tapsim::InputError(s.variant.file + ": holds runs that " + s.base.file +
+                                 " does not: the readings must hold the same runs");
+    return s;
+}
+
+// The fit of a reading to the runs `chosen` (indices into names; a run drawn
+// twice counts twice), as `fit` makes it, without its own bootstrap.
+FitReport fitReading(const std::string& model, const Reading& r, const std::vector<std::string>& names,
+                     const std::vector<std::size_t>& chosen) {
+    std::vector<DataPoint> points;
+    for (std::size_t k = 0; k < chosen.size(); ++k)
+        for (DataPoint p : r.runs.at(names[chosen[k]])) {
+            p.run = std::to_string(k);
+            points.push_back(p);
+        }
+    tapsim::FitOptions o;
+    o.xMin = r.from;
+    o.xMax = r.to;
+    o.bootstrapReplicas = 0;
+    return tapsim::fitLaw(model, points, o);
+}
+
+std::vector<std::size_t> allRuns(const Scene& s) {
+    std::vector<std::size_t> v(s.names.size());
+    for (std::size_t k = 0; k < v.size(); ++k) v[k] = k;
+    return v;
+}
+
+// The numbers a pair of fits gives: name -> (base, variant).
+using Numbers = std::map<std::string, std::pair<double, double>>;
+
+double valueOf(const FitReport& r, const std::string& name) {
+    return r.converged ? r.parameter(name).value : NAN;
+}
+
+// Free parameters of the fits of one scene.
+Numbers lawNumbers(const FitReport& base, const FitReport& variant, const std::vector<std::string>& names) {
+    Numbers n;
+    for (const auto& name : names) n[name] = {valueOf(base, name), valueOf(variant, name)};
+    return n;
+}
+
+// K and gamma of tau(xi) through the scenes' tau, weighted by sigma.
+std::pair<double, double> powerLaw(const std::vector<double>& xi, const std::vector<double>& tau,
+                                   const std::vector<double>& sigma) {
+    std::vector<DataPoint> pts;
+    for (std::size_t k = 0; k < xi.size(); ++k)
+        if (std::isfinite(tau[k]) && std::isfinite(sigma[k]) && sigma[k] > 0)
+            pts.push_back({"", xi[k], tau[k], sigma[k]});
+    if (pts.size() < 3) return {NAN, NAN};
+    tapsim::FitOptions o;
+    o.bootstrapReplicas = 0;
+    const FitReport r = tapsim::fitLaw("power", pts, o);
+    return {valueOf(r, "K"), valueOf(r, "gamma")};
+}
+
+// Draws of one replica: per scene, as many runs as it has, with replacement.
+struct Draws {
+    explicit Draws(std::uint64_t seed) : rng(gsl_rng_alloc(gsl_rng_mt19937), gsl_rng_free) {
+        gsl_rng_set(rng.get(), static_cast<unsigned long>(seed));
+    }
+    std::vector<std::size_t> draw(std::size_t n) {
+        std::vector<std::size_t> v(n);
+        for (auto& k : v) k = gsl_rng_uniform_int(rng.get(), n);
+        return v;
+    }
+    std::unique_ptr<gsl_rng, decltype(&gsl_rng_free)> rng;
+};
+
+struct Row {
+    double base = NAN, variant = NAN, error = NAN;
+    int replicas = 0;
+};
+
+std::string number(double x) {
+    if (!std::isfinite(x)) return "NaN";
+    std::ostringstream s;
+    s << std::setprecision(10) << x;
+    return s.str();
+}
+
+void writeRows(const std::string& out, const std::map<std::string, Row>& rows, const std::vector<std::string>& order) {
+    std::ostringstream tsv;
+    tsv << "quantity\tbase\tvariant\tshift\tshift_error\treplicas\n";
+    for (const auto& name : order) {
+        const Row& r = rows.at(name);
+        tsv << name << "\t" << number(r.base) << "\t" << number(r.variant) << "\t" << number(r.variant - r.base) << "\t"
+            << number(r.error) << "\t" << r.replicas << "\n";
+    }
+    tapsim::writeFileAtomically(out, tsv.str());
+}
+
+// The shifts' errors: the standard deviation over replicas of each number's
+// variant - base, counting the replicas where both are finite.
+void addErrors(std::map<std::string, Row>& rows, const std::vector<Numbers>& replicas) {
+    for (auto& [name, row] : rows) {
+        std::vector<double> d;
+        for (const auto& n : replicas) {
+            const auto [b, v] = n.at(name);
+            if (std::isfinite(b) && std::isfinite(v)) d.push_back(v - b);
+        }
+        row.replicas = static_cast<int>(d.size());
+        if (d.size() < 2) continue;
+        double mean = 0, ss = 0;
+        for (double x : d) mean += x;
+        mean /= static_cast<double>(d.size());
+        for (double x : d) ss += (x - mean) * (x - mean);
+        row.error = std::sqrt(ss / static_cast<double>(d.size() - 1));
+    }
+}
+
+std::map<std::string, Row> rowsOf(const Numbers& reference) {
+    std::map<std::string, Row> rows;
+    for (const auto& [name, bv] : reference) rows[name] = Row{bv.first, bv.second, NAN, 0};
+    return rows;
+}
+
+int shift(const std::string& model, const Scene& s, int replicas, std::uint64_t seed, const std::string& out) {
+    const auto all = allRuns(s);
+    const FitReport base = fitReading(model, s.base, s.names, all), variant = fitReading(model, s.variant, s.names, all);
+    std::vector<std::string> names;
+    for (const auto& r : {base, variant})
+        for (const auto& p : r.parameters)
+            if (std::find(names.begin(), names.end(), p.name) == names.end()) names.push_back(p.name);
+    if (names.empty())
+        throw tapsim::InputError("neither reading could be fitted (" + s.base.file + ": " + base.message + "; " +
+                                 s.variant.file + ": " + variant.message + ")");
+    auto rows = rowsOf(lawNumbers(base, variant, names));
+    std::vector<Numbers> samples;
+    Draws draws(seed);
+    for (int b = 0; b < replicas; ++b) {
+        const auto chosen = draws.draw(s.names.size());
+        samples.push_back(lawNumbers(fitReading(model, s.base, s.names, chosen),
+                                     fitReading(model, s.variant, s.names, chosen), names));
+    }
+    addErrors(rows, samples);
+    writeRows(out, rows, names);
+    return 0;
+}
+
+int power(const std::vector<Scene>& scenes, bool covarianceWeights, int replicas, std::uint64_t seed,
+          const std::string& out) {
+    const std::string ml = "mittag-leffler";
+    std::vector<double> xi;
+    for (const auto& s : scenes) xi.push_back(s.xi);
+    // tau of every scene in the fits to all runs, then in each replica
+    const auto taus = [&](const std::vector<std::vector<std::size_t>>& chosen) {
+        std::pair<std::vector<double>, std::vector<double>> t;
+        for (std::size_t k = 0; k < scenes.size(); ++k) {
+            t.first.push_back(valueOf(fitReading(ml, scenes[k].base, scenes[k].names, chosen[k]), "tau"));
+            t.second.push_back(valueOf(fitReading(ml, scenes[k].variant, scenes[k].names, chosen[k]), "tau"));
+        }
+        return t;
+    };
+    std::vector<std::vector<std::size_t>> all;
+    for (const auto& s : scenes) all.push_back(allRuns(s));
+    const auto reference = taus(all);
+    std::vector<std::pair<std::vector<double>, std::vector<double>>> sampled;
+    Draws draws(seed);
+    for (int b = 0; b < replicas; ++b) {
+        std::vector<std::vector<std::size_t>> chosen;
+        for (const auto& s : scenes) chosen.push_back(draws.draw(s.names.size()));
+        sampled.push_back(taus(chosen));
+    }
+    // the weights: the bootstrap error of each scene's base tau (Fig. 2's)
+    std::vector<double> sigma(scenes.size(), NAN);
+    for (std::size_t k = 0; k < scenes.size(); ++k) {
+        std::vector<double> v;
+        for (const auto& t : sampled)
+            if (std::isfinite(t.first[k])) v.push_back(t.first[k]);
+        if (v.size() < 2) continue;
+        double mean = 0, ss = 0;
+        for (double x : v) mean += x;
+        mean /= static_cast<double>(v.size());
+        for (double x : v) ss += (x - mean) * (x - mean);
+        sigma[k] = std::sqrt(ss / static_cast<double>(v.size() - 1));
+    }
+    // the variant's weights: the same, or the covariance errors of its fits to all runs
+    std::vector<double> variantSigma = sigma;
+    if (covarianceWeights)
+        for (std::size_t k = 0; k < scenes.size(); ++k) {
+            const FitReport r = fitReading(ml, scenes[k].variant, scenes[k].names, all[k]);
+            variantSigma[k] = r.converged ? r.parameter("tau").error : NAN;
+        }
+    const auto numbers = [&](const std::pair<std::vector<double>, std::vector<double>>& t) {
+        const auto b = powerLaw(xi, t.first, sigma), v = powerLaw(xi, t.second, variantSigma);
+        return Numbers{{"K", {b.first, v.first}}, {"gamma", {b.second, v.second}}};
+    };
+    auto rows = rowsOf(numbers(reference));
+    std::vector<Numbers> samples;
+    for (const auto& t : sampled) samples.push_back(numbers(t));
+    addErrors(rows, samples);
+    writeRows(out, rows, {"K", "gamma"});
+    return 0;
+}
+
+// XI:BASE.tsv:VARIANT.tsv
+std::vector<std::string> splitColons(const std::string& text, const std::string& what) {
+    std::vector<std::string> parts;
+    std::stringstream in(text);
+    for (std::string p; std::getline(in, p, ':');) parts.push_back(p);
+    if (parts.size() != 3 || parts[1].empty() || parts[2].empty())
+        throw tapsim::InputError(what + ": expected XI:BASE.tsv:VARIANT.tsv, got \"" + text + "\"");
+    return parts;
+}
+}  // namespace
+
+int main(int argc, char** argv) {
+    return tapsim::runMain("budget", [&] {
+        CLI::App app{kAbout, "budget"};
+        app.footer(kExit);
+        app.require_subcommand(1);
+        std::string model, base, variant, out, x = "tap", y = "rho";
+        std::vector<std::string> sceneArgs;
+        double baseFrom = 0, baseTo = 1e300, variantFrom = 0, variantTo = 1e300;
+        int replicas = 200;
+        std::uint64_t seed = 1;
+        const auto common = [&](CLI::App* c) {
+            c->add_option("--out", out, "the table to write")->type_name("OUT.tsv")->required();
+            c->add_option("--x", x, "the X column (default tap)")->type_name("NAME");
+            c->add_option("--y", y, "the Y column (default rho)")->type_name("NAME");
+            tapsim::addNumber(*c, "--base-from", baseFrom, -1e300, 1e300, "the base fit's first X (required)")
+                ->type_name("X")
+                ->required();
+            tapsim::addNumber(*c, "--variant-from", variantFrom, -1e300, 1e300, "the variant fit's first X (required)")
+                ->type_name("X")
+                ->required();
+            tapsim::addNumber(*c, "--base-to", baseTo, -1e300, 1e300, "the base fit's last X (default: the last)")
+                ->type_name("X");
+            tapsim::addNumber(*c, "--variant-to", variantTo, -1e300, 1e300,
+                              "the variant fit's last X (default: the last)")
+                ->type_name("X");
+            tapsim::addInteger(*c, "--bootstrap", replicas, 2, 100000, "paired bootstrap replicas (default 200)");
+            tapsim::addInteger(*c, "--seed", seed, 0, 4294967295LL, "seed of the draws (default 1)");
+        };
+        auto* shifting = app.add_subcommand("shift", "one law fitted to one scene, two readings");
+        shifting->add_option("--model", model, "the law (fit --help lists them)")->type_name("NAME")->required();
+        shifting->add_option("--base", base, "the base reading")->type_name("BASE.tsv")->required();
+        shifting->add_option("--variant", variant, "the variant reading")->type_name("VARIANT.tsv")->required();
+        common(shifting);
+        auto* powering = app.add_subcommand("power", "the power law of tau(xi) through several scenes");
+        powering->add_option("--scene", sceneArgs, "a scene: its xi (percent) and its two readings")
+            ->type_name("XI:BASE.tsv:VARIANT.tsv")
+            ->required();
+        std::string weights = "bootstrap";
+        powering->add_option("--variant-weights", weights, "bootstrap (default) or covariance")->type_name("KIND");
+        common(powering);
+        tapsim::parseOptions(app, argc, argv);
+        if (baseTo < baseFrom || variantTo < variantFrom)
+            throw tapsim::InputError("options --*-from and --*-to: an empty range of X");
+        if (shifting->parsed()) {
+            bool known = false;
+            for (const auto& n : tapsim::lawNames()) known = known || n == model;
+            if (!known || model == "mobility")
+                throw tapsim::InputError("option --model: expected a law fit --help lists (but mobility, which needs "
+                                         "tau and alpha given), got \"" + model + "\"");
+            return shift(model,
+                         pairedScene(readReading(base, x, y, baseFrom, baseTo),
+                                     readReading(variant, x, y, variantFrom, variantTo)),
+                         replicas, seed, out);
+        }
+        std::vector<Scene> scenes;
+        for (const auto& a : sceneArgs) {
+            const auto p = splitColons(a, "option --scene");
+            Scene s = pairedScene(readReading(p[1], x, y, baseFrom, baseTo), readReading(p[2], x, y, variantFrom, variantTo));
+            s.xi = tapsim::parseNumber(p[0], "option --scene " + a + ": XI", 1e-12, 1e12);
+            scenes.push_back(std::move(s));
+        }
+        if (scenes.size() < 3) throw tapsim::InputError("option --scene: the power law needs at least 3 scenes");
+        if (weights != "bootstrap" && weights != "covariance")
+            throw tapsim::InputError("option --variant-weights: expected bootstrap or covariance, got \"" + weights + "\"");
+        return power(scenes, weights == "covariance", replicas, seed, out);
+    });
+}

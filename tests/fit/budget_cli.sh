@@ -1,0 +1,80 @@
+#!/usr/bin/env bash
+# The budget executable: the paired shift recovers a known change of the data
+# (an offset of rho, a longer tau, a scaled tau(xi)), is exactly zero with a
+# zero error for two equal readings, and bad input is refused with exit
+# status 2, writing nothing.
+set -uo pipefail
+budget=$1/budget fit=$1/fit work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+fail() { echo "FAIL: $*"; exit 1; }
+# runs(TAU, OFFSET): rho(t) = 0.84 + OFFSET - 0.04 E_0.8[-(t/TAU)^0.8] (Eq. 6, the Mittag-Leffler
+# function from `fit mlf`), four runs with small wiggles
+runs() {
+  awk -v tau="$1" 'BEGIN { for (t = 0; t <= 200; ++t) printf "%.17g\n", -(t / tau) ^ 0.8 }' | "$fit" mlf --alpha 0.8 |
+    awk -v off="$2" '{ e[NR - 1] = $1 } END { print "run\ttap\trho"; for (r = 0; r < 4; ++r) for (t = 0; t <= 200; ++t)
+      printf "%d\t%d\t%.12f\n", r, t, 0.84 + off - 0.04 * e[t] + 2e-5 * (r - 1.5) * ((t % 3) - 1) }'
+}
+# row(TABLE, QUANTITY, COLUMN): one cell of a budget table
+row() { awk -v q="$2" -v c="$3" -F'\t' 'NR == 1 { for (k = 1; k <= NF; ++k) col[$k] = k } $1 == q { print $col[c] }' "$1"; }
+near() { awk -v x="$1" -v y="$2" -v tol="$3" 'BEGIN { d = x - y; exit !(d <= tol && -d <= tol) }'; }
+
+runs 20 0 > "$work/base.tsv"
+runs 20 0.01 > "$work/offset.tsv"
+runs 22 0 > "$work/slower.tsv"
+common=(--model mittag-leffler --base "$work/base.tsv" --base-from 5 --variant-from 5 --bootstrap 20)
+
+"$budget" shift "${common[@]}" --variant "$work/base.tsv" --out "$work/same.tsv" || fail "equal readings: exit status"
+[ "$(head -1 "$work/same.tsv")" = "$(printf 'quantity\tbase\tvariant\tshift\tshift_error\treplicas')" ] || fail "header"
+for q in rho_inf rho_0 tau alpha; do
+  [ "$(row "$work/same.tsv" $q shift)" = 0 ] && [ "$(row "$work/same.tsv" $q shift_error)" = 0 ] ||
+    fail "equal readings: $q shift $(row "$work/same.tsv" $q shift) +- $(row "$work/same.tsv" $q shift_error), expected exactly 0 +- 0"
+done
+
+"$budget" shift "${common[@]}" --variant "$work/offset.tsv" --out "$work/offset.out" || fail "offset: exit status"
+for q in rho_inf rho_0; do
+  near "$(row "$work/offset.out" $q shift)" 0.01 1e-7 || fail "offset: $q shifted by $(row "$work/offset.out" $q shift), expected 0.01"
+  near "$(row "$work/offset.out" $q shift_error)" 0 1e-7 || fail "offset: the error of $q's shift is $(row "$work/offset.out" $q shift_error), expected 0 (the same runs)"
+done
+near "$(row "$work/offset.out" tau shift)" 0 1e-4 || fail "offset: tau shifted by $(row "$work/offset.out" tau shift), expected 0"
+[ "$(row "$work/offset.out" tau replicas)" = 20 ] || fail "offset: $(row "$work/offset.out" tau replicas) of 20 replicas"
+
+"$budget" shift "${common[@]}" --variant "$work/slower.tsv" --out "$work/slower.out" || fail "slower: exit status"
+near "$(row "$work/slower.out" tau shift)" 2 0.01 || fail "slower: tau shifted by $(row "$work/slower.out" tau shift), expected 2"
+echo "shift: rho + 0.01 gives rho_inf $(row "$work/offset.out" rho_inf shift) +- $(row "$work/offset.out" rho_inf shift_error); tau 20 -> 22 gives $(row "$work/slower.out" tau shift) +- $(row "$work/slower.out" tau shift_error)"
+
+# the fit range: the data follow the law at every t, so starting at t = 15 moves nothing
+"$budget" shift --model mittag-leffler --base "$work/base.tsv" --variant "$work/base.tsv" --base-from 5 --variant-from 15 \
+  --bootstrap 10 --out "$work/range.tsv" || fail "range: exit status"
+near "$(row "$work/range.tsv" tau shift)" 0 0.01 || fail "range: tau shifted by $(row "$work/range.tsv" tau shift), expected 0"
+
+# the power law through four scenes, tau = 40 xi^(-3/4) (gamma = 1.5); the variant's tau 10 % longer
+args=()
+for xi in 0.5 1 2 4; do
+  t=$(awk -v x=$xi 'BEGIN { printf "%.10f", 40 * x ^ -0.75 }')
+  runs "$t" 0 > "$work/p$xi.tsv"
+  runs "$(awk -v t="$t" 'BEGIN { printf "%.10f", 1.1 * t }')" 0 > "$work/q$xi.tsv"
+  args+=(--scene "$xi:$work/p$xi.tsv:$work/q$xi.tsv")
+done
+"$budget" power "${args[@]}" --base-from 5 --variant-from 5 --bootstrap 10 --out "$work/power.tsv" || fail "power: exit status"
+near "$(row "$work/power.tsv" K base)" 40 0.05 || fail "power: K = $(row "$work/power.tsv" K base), expected 40"
+near "$(row "$work/power.tsv" K shift)" 4 0.05 || fail "power: K shifted by $(row "$work/power.tsv" K shift), expected 4"
+near "$(row "$work/power.tsv" gamma shift)" 0 0.005 || fail "power: gamma shifted by $(row "$work/power.tsv" gamma shift), expected 0"
+echo "power: K $(row "$work/power.tsv" K base) -> +$(row "$work/power.tsv" K shift), gamma $(row "$work/power.tsv" gamma base) -> $(row "$work/power.tsv" gamma shift)"
+
+# bad input: exit status 2, the message names the cause, nothing written
+bad() {  # bad WHAT EXPECTED_TEXT ARGS...
+  local what=$1 text=$2; shift 2
+  rm -f "$work/bad.tsv"
+  "$budget" "$@" --out "$work/bad.tsv" 2> "$work/err"; local status=$?
+  [ "$status" = 2 ] || fail "$what: exit status $status, expected 2"
+  grep -q "$text" "$work/err" || fail "$what: the message does not say '$text': $(cat "$work/err")"
+  [ ! -e "$work/bad.tsv" ] || fail "$what: wrote its output"
+}
+awk 'NR == 1 || $1 != 3' "$work/base.tsv" > "$work/three.tsv"
+bad "unpaired runs" "the same runs" shift "${common[@]}" --variant "$work/three.tsv"
+bad "no start" "base-from" shift --model mittag-leffler --base "$work/base.tsv" --variant "$work/base.tsv" --variant-from 5
+bad "unknown law" "option --model" shift --model nope --base "$work/base.tsv" --variant "$work/base.tsv" --base-from 5 --variant-from 5
+bad "missing file" "missing.tsv" shift "${common[@]}" --variant "$work/missing.tsv"
+bad "two scenes" "at least 3" power --scene "1:$work/p1.tsv:$work/q1.tsv" --scene "2:$work/p2.tsv:$work/q2.tsv" --base-from 5 --variant-from 5
+bad "bad scene" "XI:BASE.tsv:VARIANT.tsv" power --scene "1:$work/p1.tsv" --base-from 5 --variant-from 5
+echo "bad input: 6 cases refused with status 2, nothing written"
