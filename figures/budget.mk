@@ -69,11 +69,12 @@ budget_pairs = $(foreach s,$(BUDGET_SCENES),$(foreach c,$(BUDGET_WINDOW) $(BUDGE
 BUDGET_PAIRS := $(budget_pairs)
 BUDGET_END_PAIRS := $(foreach s,$(filter-out A-xi5,$(BUDGET_SCENES)),$(foreach e,$(BUDGET_ENDS),$(s).end$(e)))
 
-# reading(scene, its runs): the per-run rho(t) of those runs
+# reading(scene, its runs): the per-run rho(t) of those runs; rewritten only
+# when its content changes, so that a rebuilt collect refits nothing.
 define budget_reading
 $(BUDGET)/$(1).rho.tsv: $(2) $(FIGURE_TOOLS)
 	@mkdir -p $(BUDGET)
-	@$(COLLECT) --table analysis_rho --x tap --y rho --out $$@ $(2)
+	@$(COLLECT) --table analysis_rho --x tap --y rho --out $$@.new $(2) && { cmp -s $$@.new $$@ && rm $$@.new || mv $$@.new $$@; }
 endef
 $(foreach s,$(filter %.base $(foreach c,$(BUDGET_WINDOW) $(BUDGET_SIMULATION),%.$(c)),$(PLANNED_SCENES)),$(eval \
   $(call budget_reading,$(s),$(call runs_of,$(s)))))
@@ -132,8 +133,9 @@ endef
 BUDGET_POWER_PAIRS := $(foreach g,$(BUDGET_GRAINS),$(foreach c,$(BUDGET_POWER_CHOICES),$(if $(call power_planned,$(g),$(c)),power-$(g).$(c))))
 $(foreach p,$(BUDGET_POWER_PAIRS),$(eval $(call budget_power,$(subst power-,,$(basename $(p))),$(subst .,,$(suffix $(p))))))
 
-# Only the shifts (of BUDGET_SCENES and the power laws of BUDGET_GRAINS,
-# both overridable: a part of the budget whose runs are complete).
+# Only the shifts (of BUDGET_SCENES and the power laws of BUDGET_GRAINS;
+# these, BUDGET_SIMULATION and CREEP_SCENES can be given on the command line:
+# a part of the budget whose runs are complete).
 .PHONY: budget-shifts
 budget-shifts: $(foreach p,$(BUDGET_PAIRS) $(BUDGET_POWER_PAIRS) $(BUDGET_END_PAIRS),$(BUDGET)/shift/$(p).tsv)
 
@@ -141,16 +143,20 @@ budget-shifts: $(foreach p,$(BUDGET_PAIRS) $(BUDGET_POWER_PAIRS) $(BUDGET_END_PA
 # headline list, the choices by kind.
 xi_label = $(if $(filter A-% B-%,$(1)),$(firstword $(subst -, ,$(1))) $(XI_PERCENT_$(call var,$(1).base)) %)
 BUDGET_SHIFTS := $(foreach p,$(BUDGET_PAIRS) $(BUDGET_POWER_PAIRS),$(BUDGET)/shift/$(p).tsv)
+# a row of the table from a row of budget's (awk: n, c, k the number, the
+# choice, its kind): values to 5 significant digits, shifts to 3, errors to 2
+budget_row = for (i = 2; i <= 5; i++) if ($$i != "NaN") $$i = sprintf(i <= 3 ? "%.5g" : i == 4 ? "%.3g" : "%.2g", $$i); \
+  $$1 = n OFS c OFS k; print
 $(FIG_OUT)/budget.tsv: $(BUDGET_SHIFTS)
 	@echo "budget   the table: $(words $(BUDGET_SHIFTS)) shifts, $(FIG_OUT)/budget.tsv"
 	@mkdir -p $(FIG_OUT)
 	@{ printf 'number\tchoice (default)\tkind\tbase\tvariant\tshift\tshift_error\treplicas\n'; \
 	   $(foreach s,$(BUDGET_SCENES),$(foreach q,$(call BUDGET_NUMBERS,$(s)),$(foreach p,$(filter $(s).%,$(BUDGET_PAIRS)),\
 	     awk -F'\t' -v OFS='\t' -v n='$(q) ($(call xi_label,$(s)))' -v c='$(BUDGET_LABEL_$(subst .,,$(suffix $(p))))' \
-	       -v k='$(call kind_of,$(subst .,,$(suffix $(p))))' '$$1 == "$(q)" { $$1 = n OFS c OFS k; print }' $(BUDGET)/shift/$(p).tsv &&))) \
+	       -v k='$(call kind_of,$(subst .,,$(suffix $(p))))' '$$1 == "$(q)" { $(budget_row) }' $(BUDGET)/shift/$(p).tsv &&))) \
 	   $(foreach g,$(BUDGET_GRAINS),$(foreach q,K gamma,$(foreach p,$(filter power-$(g).%,$(BUDGET_POWER_PAIRS)),\
 	     awk -F'\t' -v OFS='\t' -v n='$(q) (grains $(g))' -v c='$(BUDGET_LABEL_$(subst .,,$(suffix $(p))))' \
-	       -v k='$(call kind_of,$(subst .,,$(suffix $(p))))' '$$1 == "$(q)" { $$1 = n OFS c OFS k; print }' $(BUDGET)/shift/$(p).tsv &&))) \
+	       -v k='$(call kind_of,$(subst .,,$(suffix $(p))))' '$$1 == "$(q)" { $(budget_row) }' $(BUDGET)/shift/$(p).tsv &&))) \
 	   true; } > $@.tmp && mv $@.tmp $@
 
 # Where the fit ends: rho_inf, tau and alpha of the fits ending at 20 .. 80 %
@@ -163,19 +169,46 @@ $(FIG_OUT)/budget-ends.tsv: $(foreach p,$(BUDGET_END_PAIRS),$(BUDGET)/shift/$(p)
 	     '$$1 == "rho_inf" || $$1 == "tau" || $$1 == "alpha" { print s, t, $$1, $$3, $$4, $$5 }' $(BUDGET)/shift/$(p).tsv &&) \
 	   true; } > $@.tmp && mv $@.tmp $@
 
-# The tornado charts: per number a block of its choices (choice, shift, error),
-# the numbers' names one a line in $(BUDGET)/numbers.txt.
+# The slow creep (data/budget/creep.json: X.creep, the runs of X analysed for
+# rho, the six-fold order per region and the contacts): per scene the mean
+# rho(t), the share of ordered disks (|psi6| >= 0.7) in the floor band, the
+# wall bands and the bulk, the bulk's |mean psi6| (one crystal: 1) and the
+# share of bulk disks with six contacts within 1.04 d, against t.
+CREEP_SCENES ?= $(patsubst %.creep,%,$(filter %.creep,$(PLANNED_SCENES)))
+CREEP_SERIES := rho floor walls bulk n6
+creep_series = $(COLLECT) --table analysis_rho --x tap --y rho --mean --out $(BUDGET)/$(1).creep.rho.tsv $(2) && \
+  $(foreach r,floor walls bulk,$(COLLECT) --table analysis_order --x tap --y ordered_fraction,global_psi6 --where region=$(r) \
+    --mean --out $(BUDGET)/$(1).creep.$(r).tsv $(2) && ) \
+  $(COLLECT) --table analysis_contacts --x tap --y n6 --where cutoff=1.04 --mean --out $(BUDGET)/$(1).creep.n6.tsv $(2)
+$(FIG_OUT)/creep.png: $(foreach s,$(CREEP_SCENES),$(call runs_of,$(s).creep)) figures/creep.gp $(FIGURE_SOURCES) $(FIGURE_TOOLS)
+	@echo "budget   the slow creep: order and contacts of $(CREEP_SCENES)"
+	@mkdir -p $(BUDGET) $(FIG_OUT)
+	@$(foreach s,$(CREEP_SCENES),$(call creep_series,$(s),$(call runs_of,$(s).creep)) && ) true
+	@$(call blocks,$(FIG_OUT)/creep.tsv,$(foreach s,$(CREEP_SCENES),$(foreach k,$(CREEP_SERIES),$(BUDGET)/$(s).creep.$(k).tsv)))
+	@gnuplot -e "data='$(FIG_OUT)/creep.tsv'; out='$(FIG_OUT)/creep'; scenes='$(CREEP_SCENES)'" figures/creep.gp
+
+# The tornado charts: per number a block of its choices (choice, shift, error;
+# a choice whose fit did not converge labelled so, at 0), the numbers' names
+# one a line in $(BUDGET)/numbers.txt.
 $(FIG_OUT)/budget.png: $(FIG_OUT)/budget.tsv figures/budget.gp $(FIGURE_SOURCES)
-	@awk -F'\t' 'NR > 1 { if (!($$1 in seen)) { seen[$$1] = ++n; name[n] = $$1 } rows[seen[$$1]] = rows[seen[$$1]] $$2 "\t" $$6 "\t" $$7 "\n" } \
+	@awk -F'\t' 'NR > 1 { if (!($$1 in seen)) { seen[$$1] = ++n; name[n] = $$1 } \
+	   if ($$6 == "NaN") { $$2 = $$2 ": no fit"; $$6 = 0; $$7 = 0 } rows[seen[$$1]] = rows[seen[$$1]] $$2 "\t" $$6 "\t" $$7 "\n" } \
 	   END { for (k = 1; k <= n; k++) { print name[k] > "$(BUDGET)/numbers.txt"; printf "%s\n\n", rows[k] } }' $< > $(BUDGET)/tornado.tsv
 	@gnuplot -e "data='$(BUDGET)/tornado.tsv'; names='$(BUDGET)/numbers.txt'; out='$(FIG_OUT)/budget'" figures/budget.gp
 
+# The bases' own fits (the report's, with drift and cost), for the page.
+$(foreach s,$(BUDGET_SCENES),$(eval $(call series_rule,$(s).base)))
+
 BUDGET_TITLE = The uncertainty budget at scale \`$(SCALE)\` (make budget)
-$(BUDGET_PAGE): $(FIG_OUT)/budget.tsv $(FIG_OUT)/budget.png $(FIG_OUT)/budget-ends.tsv paper/budget.md $(BIN)/report
-	@$(BIN)/report --scale $(SCALE) --out $@ --fits $(BUDGET) --title "$(BUDGET_TITLE)" --include paper/budget.md \
+$(BUDGET_PAGE): $(FIG_OUT)/budget.tsv $(FIG_OUT)/budget.png $(FIG_OUT)/budget-ends.tsv $(FIG_OUT)/creep.png paper/budget.md $(BIN)/report \
+    $(call series,$(addsuffix .base,$(BUDGET_SCENES)))
+	@$(BIN)/report --scale $(SCALE) --out $@ --fits $(SERIES) --title "$(BUDGET_TITLE)" --include paper/budget.md \
+	   $(foreach s,$(BUDGET_SCENES),--scene $(s).base $(call runs_of,$(s).base)) \
 	   --tsv "Each choice's shift of each headline number (variant - base), with its error from a bootstrap over runs paired between the two readings ($(BUDGET_BOOTSTRAP) replicas; replicas: those in which both fits converged)=$<" \
 	   --image "The budget as tornado charts: each shift with its error bar, per number=$(FIG_OUT)/budget.png" \
-	   --tsv "Where the fit ends (the slow creep): the Mittag-Leffler fit from tap $(BUDGET_FROM) to a fraction of the taps, against the fit to the last tap=$(FIG_OUT)/budget-ends.tsv"
+	   --tsv "Where the fit ends (the slow creep): the Mittag-Leffler fit from tap $(BUDGET_FROM) to a fraction of the taps, against the fit to the last tap=$(FIG_OUT)/budget-ends.tsv" \
+	   --provenance "measured=the scenes $(BUDGET_SCENES); the power laws of grains $(or $(BUDGET_GRAINS),(none)); the simulation choices $(or $(BUDGET_SIMULATION),(none)); the creep of $(or $(CREEP_SCENES),(none))" \
+	   --image "The slow creep: rho, the share of six-fold ordered disks by region, the bulk's |mean psi6| and the bulk disks with six contacts within 1.04 d, against t=$(FIG_OUT)/creep.png"
 .PHONY: budget-page
 budget-page: $(BUDGET_PAGE)
 	@echo "budget: $(words $(BUDGET_PAIRS) $(BUDGET_POWER_PAIRS)) shifts of SCALE=$(SCALE): $(BUDGET_PAGE), $(FIG_OUT)/budget.png"

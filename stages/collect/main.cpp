@@ -3,6 +3,7 @@
 // runs) or as the mean over runs with its standard error (for plotting);
 // `collect tail`: the tail constant v0_pore of P(v) pooled over runs and taps;
 // `collect states`: the equal-density states A1 and A2 of the memory effect.
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <functional>
@@ -261,8 +262,10 @@ int main(int argc, char** argv) {
         const auto* whereOption = app.add_option("--where", whereText,
                                                  "keep the rows whose COL equals the number V (e.g. cutoff=1.04),\n"
                                                  "or, as COL=A:B, whose COL lies in [A, B] (e.g. tap=80:100:\n"
-                                                 "with --mean the average then runs over those rows of every run)")
-                                      ->type_name("COL=V|COL=A:B");
+                                                 "with --mean the average then runs over those rows of every run),\n"
+                                                 "or, as COL=WORD (a name: letters first), equals that text\n"
+                                                 "(e.g. region=bulk)")
+                                      ->type_name("COL=V|COL=A:B|COL=WORD");
         tapsim::addNumber(app, "--x-min", xMin, -1e300, 1e300, "keep X >= this");
         tapsim::addNumber(app, "--x-max", xMax, -1e300, 1e300, "keep X <= this");
         app.add_flag("--mean", mean, "the mean over runs with its standard error (above)");
@@ -277,6 +280,7 @@ int main(int argc, char** argv) {
         for (const auto& y : ys) sql += ", " + y;
         sql += " FROM " + table;
         double whereLo = 0, whereHi = 0;
+        std::string whereWord;  // COL=WORD: a text value
         for (const auto& name : std::vector<std::string>{table, x})
             if (!isIdentifier(name)) throw tapsim::InputError("\"" + name + "\" is not a table or column name");
         for (const auto& y : ys)
@@ -286,6 +290,19 @@ int main(int argc, char** argv) {
             const std::string col = where->substr(0, eq);
             if (eq == std::string::npos || !isIdentifier(col))
                 throw tapsim::InputError("option --where: expected COLUMN=NUMBER, got \"" + *where + "\"");
+            const std::string value = where->substr(eq + 1);
+            const auto colon = value.find(':');
+            const std::string what = "option --where " + *where;
+            if (!value.empty() && std::isalpha(static_cast<unsigned char>(value[0]))) {
+                if (!isIdentifier(value))
+                    throw tapsim::InputError(what + ": expected a number, A:B or a name (letters, digits, _)");
+                whereWord = value;
+                sql += " WHERE " + col + " = ?1";
+            }
+        }
+        if (where && whereWord.empty()) {
+            const auto eq = where->find('=');
+            const std::string col = where->substr(0, eq);
             const std::string value = where->substr(eq + 1);
             const auto colon = value.find(':');
             const std::string what = "option --where " + *where;
@@ -342,6 +359,10 @@ int main(int argc, char** argv) {
             };
             query(path, sql, "has `analyse` made table " + table + "?", row, [&](sqlite3_stmt* st) {
                 if (!where) return;
+                if (!whereWord.empty()) {
+                    sqlite3_bind_text(st, 1, whereWord.c_str(), -1, SQLITE_TRANSIENT);
+                    return;
+                }
                 sqlite3_bind_double(st, 1, whereLo);
                 sqlite3_bind_double(st, 2, whereHi);
             });

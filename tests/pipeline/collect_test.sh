@@ -38,6 +38,18 @@ sqlite3 "$r" "UPDATE analysis_settings SET settings = replace(settings, '\"tail_
 "$bin/collect" tail --taps 4:4 --out "$work/few.tsv" "$r" || fail "collect tail, few"
 [ "$(tail -n 1 "$work/few.tsv")" = "$(printf '0.005\tNaN\tNaN\t40')" ] || fail "fewer than tail_min_count: $(cat "$work/few.tsv")"
 
+# --where on a text column: the rows of one region, known values written in
+sqlite3 "$r" "CREATE TABLE analysis_order (tap INTEGER, region TEXT, disks INTEGER, mean_psi6 REAL,
+  ordered_fraction REAL, global_psi6 REAL); INSERT INTO analysis_order VALUES
+  (1, 'floor', 5, 0.9, 0.8, 0.7), (1, 'bulk', 20, 0.5, 0.25, 0.125), (2, 'bulk', 20, 0.6, 0.5, 0.25);" || fail "sqlite3 order"
+"$bin/collect" --table analysis_order --x tap --y ordered_fraction --where region=bulk --out "$work/bulk.tsv" "$r" ||
+  fail "collect --where region=bulk"
+[ "$(cat "$work/bulk.tsv")" = "$(printf 'run\ttap\tordered_fraction\n0\t1\t0.25\n0\t2\t0.5')" ] ||
+  fail "--where region=bulk: $(cat "$work/bulk.tsv")"
+"$bin/collect" --table analysis_order --x tap --y ordered_fraction --where 'region=bulk;' --out "$work/bad.tsv" "$r" 2> "$work/err"; s=$?
+[ $s = 2 ] && grep -q "expected a number, A:B or a name" "$work/err" && [ ! -e "$work/bad.tsv" ] ||
+  fail "a --where value that is no name: status $s, $(cat "$work/err")"
+
 # States: the switched mean reaches 0.83 at t_w = 30; the constant one first
 # reaches 0.83 at tap 44.
 { printf 'tap\trho\trho_sem\trows\n'; for t in 0 10 20 30 40; do printf '%s\t0.8%s\t0.001\t8\n' $t $((t / 10)); done; } > "$work/sw.tsv"
@@ -50,4 +62,4 @@ sqlite3 "$r" "UPDATE analysis_settings SET settings = replace(settings, '\"tail_
 [ $s = 2 ] && grep -q "no tap 35" "$work/err" && [ ! -e "$work/st3.tsv" ] || fail "no tap t_w: status $s"
 "$bin/collect" states --tw 30 --switched "$r" --constant "$work/c.tsv" --out "$work/st4.tsv" 2> "$work/err"; s=$?
 [ $s = 2 ] && grep -q "expected the header" "$work/err" && [ ! -e "$work/st4.tsv" ] || fail "not a mean table: status $s"
-echo "collect tail and collect states: known answers and bad input"
+echo "collect tail, collect states and --where on text: known answers and bad input"
