@@ -171,6 +171,16 @@ void writeRows(const std::string& out, const std::map<std::string, Row>& rows, c
     tapsim::writeFileAtomically(out, tsv.str());
 }
 
+// The sample standard deviation; NaN for fewer than 2 values.
+double standardDeviation(const std::vector<double>& v) {
+    if (v.size() < 2) return NAN;
+    double mean = 0, ss = 0;
+    for (double x : v) mean += x;
+    mean /= static_cast<double>(v.size());
+    for (double x : v) ss += (x - mean) * (x - mean);
+    return std::sqrt(ss / static_cast<double>(v.size() - 1));
+}
+
 // The shifts' errors: the standard deviation over replicas of each number's
 // variant - base, counting the replicas where both are finite.
 void addErrors(std::map<std::string, Row>& rows, const std::vector<Numbers>& replicas) {
@@ -181,12 +191,7 @@ void addErrors(std::map<std::string, Row>& rows, const std::vector<Numbers>& rep
             if (std::isfinite(b) && std::isfinite(v)) d.push_back(v - b);
         }
         row.replicas = static_cast<int>(d.size());
-        if (d.size() < 2) continue;
-        double mean = 0, ss = 0;
-        for (double x : d) mean += x;
-        mean /= static_cast<double>(d.size());
-        for (double x : d) ss += (x - mean) * (x - mean);
-        row.error = std::sqrt(ss / static_cast<double>(d.size() - 1));
+        row.error = standardDeviation(d);
     }
 }
 
@@ -249,12 +254,7 @@ int power(const std::vector<Scene>& scenes, bool covarianceWeights, int replicas
         std::vector<double> v;
         for (const auto& t : sampled)
             if (std::isfinite(t.first[k])) v.push_back(t.first[k]);
-        if (v.size() < 2) continue;
-        double mean = 0, ss = 0;
-        for (double x : v) mean += x;
-        mean /= static_cast<double>(v.size());
-        for (double x : v) ss += (x - mean) * (x - mean);
-        sigma[k] = std::sqrt(ss / static_cast<double>(v.size() - 1));
+        sigma[k] = standardDeviation(v);
     }
     // the variant's weights: the same, or the covariance errors of its fits to all runs
     std::vector<double> variantSigma = sigma;
