@@ -218,10 +218,24 @@ bool hasTapColumn(const std::vector<Column>& cols) {
     return std::any_of(cols.begin(), cols.end(), [](const Column& c) { return c.name == "tap"; });
 }
 
+bool isAnalysisTable(const std::string& table) { return table.rfind("analysis_", 0) == 0; }
+
+// Where a run's analysis tables are: its analysis file (option --analysis,
+// refused if it names another run), or the run file itself.
+std::string analysisOf(const std::string& runPath, const std::string& analysisOption,
+                       const std::string& resultsDigest) {
+    if (analysisOption.empty()) return runPath;
+    if (tapsim::analysedResultsDigest(analysisOption) != resultsDigest)
+        throw tapsim::InputError("option --analysis: " + analysisOption + " is the analysis of another run than " +
+                                 runPath + " (its analysed_run.results_digest differs); analyse this run again "
+                                 "(make analyses)");
+    return analysisOption;
+}
+
 // Analysis tables are archived only for the observables the scene asks for
 // (a run file may hold tables of an earlier analysis).
 bool asked(const std::string& table, const std::vector<std::string>& observables) {
-    if (table.rfind("analysis_", 0) != 0 || table == "analysis_settings") return true;
+    if (!isAnalysisTable(table) || table == "analysis_settings") return true;
     for (const auto& o : observables) {
         const auto tables = tapsim::analysisTablesOf(o);
         if (std::find(tables.begin(), tables.end(), table) != tables.end()) return true;
@@ -256,11 +270,8 @@ int pack(const std::string& runPath, const std::string& analysisOption, const st
         throw tapsim::InputError(runPath + ": holds taps up to " + std::to_string(run.lastTap()) + " of " +
                                  std::to_string(scene.taps) + "; finish it with `tap` first");
     const auto settings = tapsim::readAnalysisSettings(scene.analysis, scenePath);
-    const std::string analysisPath = analysisOption.empty() ? runPath : analysisOption;
     const std::string resultsDigest = run.resultsDigest();
-    if (!analysisOption.empty() && tapsim::analysedResultsDigest(analysisPath) != resultsDigest)
-        throw tapsim::InputError("option --analysis: " + analysisPath + " is the analysis of another run than " +
-                                 runPath + " (its analysed_run.results_digest differs); analyse this run again (make analyses)");
+    const std::string analysisPath = analysisOf(runPath, analysisOption, resultsDigest);
     {
         tapsim::Database db(analysisPath, tapsim::Database::Mode::ReadOnly);
         for (const auto& o : settings.observables) {
@@ -308,7 +319,7 @@ int pack(const std::string& runPath, const std::string& analysisOption, const st
         r.bind(1, tapsim::canonicalJson(record));
         r.step();
         for (const auto& a : kArchived) {
-            const std::string from = std::string(a.table).rfind("analysis_", 0) == 0 ? ana : "src";
+            const std::string from = isAnalysisTable(a.table) ? ana : "src";
             if (!hasTable(db, from, a.table) || !asked(a.table, settings.observables)) continue;
             const auto cols = archivedColumns(db, from, a);
             db.exec(createStatement(a.table, cols));
@@ -361,7 +372,7 @@ std::string rowsDigest(tapsim::Database& db, const std::string& schema, const st
     for (const auto& a : kArchived) {
         if (std::string(a.table) == "timings" || !hasTable(db, reference, a.table)) continue;
         const auto cols = archivedColumns(db, reference, a);
-        const bool analysisTable = std::string(a.table).rfind("analysis_", 0) == 0;
+        const bool analysisTable = isAnalysisTable(a.table);
         // Up to the run's last tap, and for tables that end before it (mobility
         // at t needs t + 1) up to the last row the run has.
         const std::string upTo = hasTapColumn(cols) ? "tap <= " + std::to_string(lastTap) + " AND tap <= (SELECT max(tap) FROM " +
@@ -389,14 +400,12 @@ int compare(const std::string& entryPath, const std::string& runPath, const std:
     attach.bind(1, runPath);
     attach.step();
     // the run's analysis: its analysis file, or its own tables
-    const std::string analysisPath = analysisOption.empty() ? runPath : analysisOption;
-    if (!analysisOption.empty() && tapsim::analysedResultsDigest(analysisPath) != run.resultsDigest())
-        throw tapsim::InputError("option --analysis: " + analysisPath + " is the analysis of another run than " + runPath);
+    const std::string analysisPath = analysisOf(runPath, analysisOption, run.resultsDigest());
     tapsim::Statement attachAnalysis(db, "ATTACH DATABASE ? AS ana");
     attachAnalysis.bind(1, analysisPath);
     attachAnalysis.step();
     for (const auto& a : kArchived) {
-        const bool analysisTable = std::string(a.table).rfind("analysis_", 0) == 0;
+        const bool analysisTable = isAnalysisTable(a.table);
         if (hasTable(db, "main", a.table) && !hasTable(db, analysisTable ? "ana" : "run", a.table))
             throw tapsim::InputError((analysisTable ? analysisPath : runPath) + ": has no table " + a.table +
                                      " (analyse the run with the entry's scene)");

@@ -64,6 +64,11 @@ sqlite3 "$work/tampered.db" "UPDATE analysis_rho SET rho = rho * (1 + 1e-15) WHE
 set +e; "$build/bin/archive" compare "$work/tampered.db" "$run" --analysis "$analysis" > "$work/compare" 2>&1; status=$?; set -e
 [ "$status" = 1 ] && grep -q DIFFER "$work/compare" || fail "a changed rho (1 ulp) was not found (status $status)"
 echo "a changed archived value is found: $(cat "$work/compare" | sed 's/.*): //')"
+# another run's analysis file is refused, naming it
+other=$(ls "$work/runs" | grep -E '^[0-9a-f]+\.[0-9a-f]+\.db$' | grep -v "^${entry%%.*}\." | head -1)
+set +e; "$build/bin/archive" compare "$work/tampered.db" "$run" --analysis "$work/runs/$other" > /dev/null 2> "$work/err"; status=$?; set -e
+[ "$status" = 2 ] && grep -q "is the analysis of another run" "$work/err" ||
+  fail "another run's analysis file was not refused (status $status): $(cat "$work/err")"
 
 # 5. a changed scene is simulated, the others come from the archive
 cp -r "$repo/data/scenes" "$work/scenes"
