@@ -267,6 +267,13 @@ endef
 # An entry compressed for the archive, into $(ARCHIVE_WORK)/runs; `archive-index`
 # and `archive-scenes` move them into the archive with their checksums.
 compressed = $(foreach e,$(1),$(dir $(e))runs/$(notdir $(e)).xz)
+# The planned entries the archive does not hold yet: only these are packed and
+# compressed; an archived entry is kept as it is (its checksum, which `plan`
+# checked, unchanged), so that re-indexing an archive re-packs nothing.
+UNARCHIVED_ENTRIES = $(foreach e,$(PLANNED_ENTRIES),$(if $(wildcard $(ARCHIVE_DIR)/runs/$(notdir $(e)).xz),,$(e)))
+# What the figures read of every planned run, decompressed: its archived
+# entry unpacked, or the entry packed from its run.
+PLANNED_INPUTS = $(foreach s,$(PLANNED_SCENES),$(RUNS_$(call var,$(s))))
 $(ARCHIVE_WORK)/runs/%.db.xz: | $(ARCHIVE_WORK)/%.db
 	@mkdir -p $(dir $@)
 	@xz -9e -T1 -c $(ARCHIVE_WORK)/$*.db > $@.tmp && mv $@.tmp $@
@@ -300,7 +307,7 @@ archive:
 # ($(ARCHIVE_WORK)/fits, if `archive` collected them) into the archive, the
 # entries no scene plans any longer out of it, then the scenes, the metadata
 # and SHA256SUMS. Until it runs the archive is left as it was.
-archive-index: archive-entries
+archive-index: archive-entries $(PLANNED_INPUTS)
 	@test -n "$(ARCHIVE_DIR)" || { echo "make archive-index: SCALE=$(SCALE) has no archive" >&2; exit 2; }
 	@mkdir -p $(ARCHIVE_DIR)/runs && for f in $(ARCHIVE_WORK)/runs/*.db.xz; do [ ! -e "$$f" ] || mv $$f $(ARCHIVE_DIR)/runs/; done
 	@for f in $(ARCHIVE_DIR)/runs/*; do [ -e "$$f" ] || continue; case " $(notdir $(PLANNED_ENTRIES)) " in \
@@ -310,10 +317,10 @@ archive-index: archive-entries
 	 for s in $(PLANNED_SCENES); do cp $(PLAN_DIR)/$$s.json $(ARCHIVE_DIR)/scenes/; done
 	@$(BIN)/archive metadata --out-dir $(ARCHIVE_DIR) --entries $(ARCHIVE_DIR)/runs \
 	   --commit "$$(git describe --always --dirty 2>/dev/null || echo unknown)" \
-	   --date "$$(git log -1 --format=%cs 2>/dev/null || date -u +%F)" $(PLANNED_ENTRIES)
+	   --date "$$(git log -1 --format=%cs 2>/dev/null || date -u +%F)" $(PLANNED_INPUTS)
 	@$(write_sums)
 	@echo "archive: $(words $(PLANNED_ENTRIES)) runs in $(ARCHIVE_DIR), $$(du -sb $(ARCHIVE_DIR) | cut -f1) bytes; largest file $$(find $(ARCHIVE_DIR) -type f -printf '%s\n' | sort -n | tail -1) bytes"
-archive-entries: $(call compressed,$(PLANNED_ENTRIES))
+archive-entries: $(call compressed,$(UNARCHIVED_ENTRIES))
 
 # write_sums: SHA256SUMS of every other file of the archive, written whole.
 write_sums = cd $(ARCHIVE_DIR) && find . -type f ! -name SHA256SUMS ! -name '*.tmp' | sed 's|^\./||' | LC_ALL=C sort | \

@@ -7,7 +7,9 @@
 #  3. make verify re-simulates every archived run: identical;
 #  4. a changed archived value is found by `archive compare`;
 #  5. one scene changed: only its run is simulated, the rest still come from
-#     the archive.
+#     the archive;
+#  6. make archive from the archive alone (no run files) re-packs nothing:
+#     every entry and the metadata byte-identical, SHA256SUMS still accepted.
 set -euo pipefail
 repo=$1 build=$2
 work=$(mktemp -d)
@@ -79,3 +81,17 @@ make -s -C "$repo" -j2 figures "${third[@]}" > "$work/log4" 2>&1 || { tail -30 "
 simulated=$(grep -c '^run ' "$work/log4" || true)
 [ "$simulated" = 1 ] && grep -q '^run .* A-xi5 run' "$work/log4" || { grep '^run ' "$work/log4"; fail "$simulated runs simulated, expected A-xi5's only"; }
 echo "one scene changed: its run simulated, $(( runs - 1 )) from the archive"
+
+# 6. the archive re-indexed from itself: nothing simulated, analysed or packed
+cp "$work/archive/SHA256SUMS" "$work/sums-before"
+cp "$work/archive/ro-crate-metadata.json" "$work/crate-before"
+make -s -C "$repo" -j2 archive "${second[@]}" ARCHIVE_WORK="$work/entries2" > "$work/log5" 2>&1 ||
+  { tail -30 "$work/log5"; fail "make archive from the archive alone"; }
+! grep -qE '^(run|analyse|pack) ' "$work/log5" || fail "re-indexing the archive made: $(grep -E '^(run|analyse|pack) ' "$work/log5" | head -3)"
+[ ! -e "$work/no-runs" ] || fail "re-indexing the archive wrote run files"
+diff <(grep ' runs/' "$work/sums-before") <(grep ' runs/' "$work/archive/SHA256SUMS") > /dev/null ||
+  fail "re-indexing changed archived entries"
+cmp -s "$work/crate-before" "$work/archive/ro-crate-metadata.json" ||
+  fail "the metadata from the archived entries differs from the metadata from the packed ones"
+(cd "$work/archive" && sha256sum -c --quiet SHA256SUMS) || fail "sha256sum -c SHA256SUMS after re-indexing"
+echo "re-indexed from the archive alone: $runs entries kept byte-identical, the metadata identical"
