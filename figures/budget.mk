@@ -24,8 +24,8 @@ BUDGET_PAGE := paper/budget-$(SCALE).md
 # simulation (no '.' in their names: a scene is <scene>.<choice>); the fit
 # choices are options of the fit.
 BUDGET_WINDOW := surface2 surface6 surface8 walls1 walls6 floor1 floor6
-BUDGET_SIMULATION := tau-fixed net-tighter Etr-x10 Etr-tenth kick-gaussian N500 N2000
-BUDGET_FIT := from10 from15 plateau
+BUDGET_SIMULATION := tau-fixed net-tighter Etr-x10 Etr-tenth kick-gaussian fill-dilute N500 N2000
+BUDGET_FIT := from10 from15 plateau uniform
 # Where the fit ends, in percent of the scene's taps (the slow creep: how
 # rho_inf, tau and alpha depend on it), a table of its own.
 BUDGET_ENDS := 20 40 60 80
@@ -50,11 +50,13 @@ BUDGET_LABEL_net-tighter := safety net span 1e-7 (1e-6)
 BUDGET_LABEL_Etr-x10 := E_tr x 10
 BUDGET_LABEL_Etr-tenth := E_tr / 10
 BUDGET_LABEL_kick-gaussian := Gaussian kick (uniform)
+BUDGET_LABEL_fill-dilute := initial insertion at fraction 0.36 (0.5)
 BUDGET_LABEL_N500 := N = 500 (1000)
 BUDGET_LABEL_N2000 := N = 2000 (1000)
 BUDGET_LABEL_from10 := fit from tap 10 (5)
 BUDGET_LABEL_from15 := fit from tap 15 (5)
 BUDGET_LABEL_plateau := fit ends at the plateau (last tap)
+BUDGET_LABEL_uniform := fit weights equal (standard errors)
 BUDGET_LABEL_covariance := power law, covariance weights (bootstrap)
 BUDGET_KIND_window := analysis
 BUDGET_KIND_simulation := simulation
@@ -69,13 +71,16 @@ budget_pairs = $(foreach s,$(BUDGET_SCENES),$(foreach c,$(BUDGET_WINDOW) $(BUDGE
 BUDGET_PAIRS := $(budget_pairs)
 BUDGET_END_PAIRS := $(foreach s,$(filter-out A-xi5,$(BUDGET_SCENES)),$(foreach e,$(BUDGET_ENDS),$(s).end$(e)))
 
-# reading(scene, its runs): the per-run rho(t) of those runs; rewritten only
-# when its content changes, so that a rebuilt collect refits nothing.
-define budget_reading
-$(BUDGET)/$(1).rho.tsv: $(2) $(FIGURE_TOOLS)
+# budget_collect(file, runs, collect's options): a per-run reading of those
+# runs; rewritten only when its content changes, so that a rebuilt collect
+# refits nothing.
+define budget_collect
+$(1): $(2) $(FIGURE_TOOLS)
 	@mkdir -p $(BUDGET)
-	@$(COLLECT) --table analysis_rho --x tap --y rho --out $$@.new $(2) && { cmp -s $$@.new $$@ && rm $$@.new || mv $$@.new $$@; }
+	@$(COLLECT) $(3) --out $$@.new $(2) && { cmp -s $$@.new $$@ && rm $$@.new || mv $$@.new $$@; }
 endef
+# reading(scene, its runs): the per-run rho(t) of those runs
+budget_reading = $(call budget_collect,$(BUDGET)/$(1).rho.tsv,$(2),--table analysis_rho --x tap --y rho)
 $(foreach s,$(filter %.base $(foreach c,$(BUDGET_WINDOW) $(BUDGET_SIMULATION),%.$(c)),$(PLANNED_SCENES)),$(eval \
   $(call budget_reading,$(s),$(call runs_of,$(s)))))
 # the base of a simulation choice: the first runs of X.base, as many as the
@@ -96,25 +101,99 @@ $(BUDGET)/%.plateau: $(BUDGET)/%.rho.tsv
 	   for (t = 0; t <= last; t++) if (n[t] && s[t] / n[t] >= m) { print t; exit } }' $< > $@.tmp && mv $@.tmp $@
 
 budget_options = --bootstrap $(BUDGET_BOOTSTRAP) --base-from $(BUDGET_FROM)
+# The two rho readings of (scene, choice): budget_inputs their files,
+# budget_readings budget's options. A window choice reads the scene again, a
+# simulation choice reads its own runs against the base's first as many, a
+# fit choice (from*, plateau, end*, uniform) refits the base's reading.
+budget_inputs = $(BUDGET)/$(1).base.rho.tsv \
+  $(if $(filter $(2),$(BUDGET_WINDOW)),$(BUDGET)/$(1).$(2).rho.tsv) \
+  $(if $(filter $(2),$(BUDGET_SIMULATION)),$(BUDGET)/$(1).$(2).rho.tsv $(BUDGET)/$(1).base.first$(call first_runs,$(1),$(2)).rho.tsv) \
+  $(if $(filter plateau,$(2)),$(BUDGET)/$(1).base.plateau)
+budget_readings = \
+  $(if $(filter $(2),$(BUDGET_WINDOW)),--base $(BUDGET)/$(1).base.rho.tsv --variant $(BUDGET)/$(1).$(2).rho.tsv) \
+  $(if $(filter $(2),$(BUDGET_SIMULATION)),--base $(BUDGET)/$(1).base.first$(call first_runs,$(1),$(2)).rho.tsv \
+    --variant $(BUDGET)/$(1).$(2).rho.tsv) \
+  $(if $(filter $(2),$(BUDGET_WINDOW) $(BUDGET_SIMULATION)),,--base $(BUDGET)/$(1).base.rho.tsv --variant $(BUDGET)/$(1).base.rho.tsv) \
+  --variant-from $(if $(filter from%,$(2)),$(2:from%=%),$(BUDGET_FROM)) \
+  $(if $(filter plateau,$(2)),--variant-to $$$$(cat $(BUDGET)/$(1).base.plateau)) \
+  $(if $(filter end%,$(2)),--variant-to $$$$(( $(TAPS_$(call var,$(1).base)) * $(2:end%=%) / 100 )))
 # shift(scene, choice): the shift of scene's numbers by the choice
 define budget_shift
-$(BUDGET)/shift/$(1).$(2).tsv: $(BUDGET)/$(1).base.rho.tsv \
-    $(if $(filter $(2),$(BUDGET_WINDOW)),$(BUDGET)/$(1).$(2).rho.tsv) \
-    $(if $(filter $(2),$(BUDGET_SIMULATION)),$(BUDGET)/$(1).$(2).rho.tsv $(BUDGET)/$(1).base.first$(call first_runs,$(1),$(2)).rho.tsv) \
-    $(if $(filter plateau,$(2)),$(BUDGET)/$(1).base.plateau) | $(BUDGET_TOOL)
+$(BUDGET)/shift/$(1).$(2).tsv: $(call budget_inputs,$(1),$(2)) | $(BUDGET_TOOL)
 	@echo "budget   $(1): $(or $(BUDGET_LABEL_$(2)),fit ends at $(2:end%=%) % of the taps)"
 	@mkdir -p $(BUDGET)/shift
-	@$(BUDGET_TOOL) shift --model mittag-leffler $(budget_options) --out $$@ \
-	  $(if $(filter $(2),$(BUDGET_WINDOW)),--base $(BUDGET)/$(1).base.rho.tsv --variant $(BUDGET)/$(1).$(2).rho.tsv --variant-from $(BUDGET_FROM)) \
-	  $(if $(filter $(2),$(BUDGET_SIMULATION)),--base $(BUDGET)/$(1).base.first$(call first_runs,$(1),$(2)).rho.tsv \
-	    --variant $(BUDGET)/$(1).$(2).rho.tsv --variant-from $(BUDGET_FROM)) \
-	  $(if $(filter from%,$(2)),--base $(BUDGET)/$(1).base.rho.tsv --variant $(BUDGET)/$(1).base.rho.tsv --variant-from $(2:from%=%)) \
-	  $(if $(filter plateau,$(2)),--base $(BUDGET)/$(1).base.rho.tsv --variant $(BUDGET)/$(1).base.rho.tsv \
-	    --variant-from $(BUDGET_FROM) --variant-to $$$$(cat $(BUDGET)/$(1).base.plateau)) \
-	  $(if $(filter end%,$(2)),--base $(BUDGET)/$(1).base.rho.tsv --variant $(BUDGET)/$(1).base.rho.tsv \
-	    --variant-from $(BUDGET_FROM) --variant-to $$$$(( $(TAPS_$(call var,$(1).base)) * $(2:end%=%) / 100 )))
+	@$(BUDGET_TOOL) shift --model mittag-leffler $(budget_options) --out $$@ $(call budget_readings,$(1),$(2)) \
+	  $(if $(filter uniform,$(2)),--variant-weights uniform)
 endef
 $(foreach p,$(BUDGET_PAIRS) $(BUDGET_END_PAIRS),$(eval $(call budget_shift,$(basename $(p)),$(subst .,,$(suffix $(p))))))
+
+# k of Eq. 13 (Fig. 3's scenes): through the Mittag-Leffler tau and alpha of
+# each rho reading, with the mu(t) of the scene's runs (X.mu, data/budget/mu.json;
+# mu needs no window: a window or fit choice moves k through tau and alpha
+# alone), or of a simulation choice's runs against X.mu's first as many.
+BUDGET_K_SCENES ?= A-xi0.5 A-xi3
+BUDGET_K_PAIRS := $(foreach p,$(BUDGET_PAIRS),$(if $(and $(filter $(basename $(p)),$(BUDGET_K_SCENES)),$(filter-out \
+  uniform,$(subst .,,$(suffix $(p))))),$(p)))
+budget_mu = $(call budget_collect,$(BUDGET)/$(1).mu.tsv,$(2),--table analysis_mobility --x tap --y mobility)
+$(foreach s,$(BUDGET_K_SCENES),$(eval $(call budget_mu,$(s),$(call runs_of,$(s).mu))))
+$(foreach p,$(filter $(foreach c,$(BUDGET_SIMULATION),%.$(c)),$(BUDGET_K_PAIRS)),$(eval $(call budget_mu,$(p),$(call \
+  runs_of,$(p)))) $(eval $(call budget_mu,$(basename $(p)).first$(call first_runs,$(basename $(p)),$(subst .,,$(suffix \
+  $(p)))),$(wordlist 1,$(call first_runs,$(basename $(p)),$(subst .,,$(suffix $(p)))),$(call runs_of,$(basename $(p)).mu)))))
+# the mu readings of (scene, choice): base, variant
+budget_mus = $(if $(filter $(2),$(BUDGET_SIMULATION)),$(BUDGET)/$(1).first$(call first_runs,$(1),$(2)).mu.tsv \
+  $(BUDGET)/$(1).$(2).mu.tsv,$(BUDGET)/$(1).mu.tsv $(BUDGET)/$(1).mu.tsv)
+define budget_k
+$(BUDGET)/shift/$(1).$(2).k.tsv: $(call budget_inputs,$(1),$(2)) $(call budget_mus,$(1),$(2)) | $(BUDGET_TOOL)
+	@echo "budget   $(1), k: $(BUDGET_LABEL_$(2))"
+	@mkdir -p $(BUDGET)/shift
+	@$(BUDGET_TOOL) mobility $(budget_options) --out $$@ $(call budget_readings,$(1),$(2)) \
+	  --base-mu $(word 1,$(call budget_mus,$(1),$(2))) --variant-mu $(word 2,$(call budget_mus,$(1),$(2)))
+endef
+$(foreach p,$(BUDGET_K_PAIRS),$(eval $(call budget_k,$(basename $(p)),$(subst .,,$(suffix $(p))))))
+
+# The other figures' analysis choices, each read as a steady-state mean (over
+# the last fifth of the taps, plan: STEADY) of a per-tap number: the contact
+# cut-off d_c (Figs. 4-5 and 10; default 1.04 d, Fig. 5's) on <N_c> and
+# N_c^(6) of grains A at 3 % (X.creep's contacts, at every cut-off), and the
+# arch rule's contact cut-off (Fig. 6; default 1.02 d: X.arches against
+# X.arches-tight and X.arches-loose, the same runs analysed again) on the
+# share of disks in arches and the arches per tap of grains A at 0.1 %.
+BUDGET_CONTACTS ?= A-xi3
+BUDGET_CUTOFFS := 1.02 1.06
+BUDGET_ARCHES ?= A-xi0.1
+BUDGET_ARCH_RULES := arches-tight arches-loose
+BUDGET_LABEL_dc1.02 := contact cut-off 1.02 d (1.04 d)
+BUDGET_LABEL_dc1.06 := contact cut-off 1.06 d (1.04 d)
+BUDGET_LABEL_arches-tight := arch contact cut-off 1.01 d (1.02 d)
+BUDGET_LABEL_arches-loose := arch contact cut-off 1.04 d (1.02 d)
+BUDGET_MEAN_mean_coordination := <N_c>
+BUDGET_MEAN_n6 := N_c^(6)
+BUDGET_MEAN_share := share of disks in arches
+BUDGET_MEAN_arches := arches per tap
+$(foreach s,$(BUDGET_CONTACTS),$(foreach c,1.04 $(BUDGET_CUTOFFS),$(eval $(call budget_collect,$(BUDGET)/$(s).dc$(c).tsv,$(call \
+  runs_of,$(s).creep),--table analysis_contacts --x tap --y mean_coordination$(comma)n6 --where cutoff=$(c)))))
+budget_arches = $(call budget_collect,$(BUDGET)/$(1).tsv,$(call runs_of,$(1)),--table analysis_arches --x tap --y share$(comma)arches)
+$(foreach s,$(BUDGET_ARCHES),$(eval $(call budget_arches,$(s).arches)) $(foreach c,$(BUDGET_ARCH_RULES),$(if \
+  $(call planned,$(s).$(c)),$(eval $(call budget_arches,$(s).$(c))))))
+# budget_mean(scene, y column, choice, base reading, variant reading): a shift
+# file $(BUDGET)/shift/<scene>.<y>.<choice>.mean.tsv
+define budget_mean
+$(BUDGET)/shift/$(1).$(2).$(3).mean.tsv: $(4) $(5) | $(BUDGET_TOOL)
+	@echo "budget   $(1), $(BUDGET_MEAN_$(2)): $(BUDGET_LABEL_$(3))"
+	@mkdir -p $(BUDGET)/shift
+	@steady='$(STEADY_$(call var,$(1)))'; $(BUDGET_TOOL) mean --name '$(2)' --y $(2) --bootstrap $(BUDGET_BOOTSTRAP) \
+	  --base $(4) --variant $(5) --base-from $$$${steady%:*} --base-to $$$${steady#*:} \
+	  --variant-from $$$${steady%:*} --variant-to $$$${steady#*:} --out $$@
+endef
+# the (scene, y, choice, base, variant) of every mean, as scene|y|choice|base|variant words
+BUDGET_MEANS := $(foreach s,$(BUDGET_CONTACTS),$(foreach y,mean_coordination n6,$(foreach c,$(BUDGET_CUTOFFS),\
+    $(s)|$(y)|dc$(c)|$(BUDGET)/$(s).dc1.04.tsv|$(BUDGET)/$(s).dc$(c).tsv))) \
+  $(foreach s,$(BUDGET_ARCHES),$(foreach y,share arches,$(foreach c,$(BUDGET_ARCH_RULES),$(if $(call planned,$(s).$(c)),\
+    $(s)|$(y)|$(c)|$(BUDGET)/$(s).arches.tsv|$(BUDGET)/$(s).$(c).tsv))))
+mean_field = $(word $(2),$(subst |, ,$(1)))
+$(foreach m,$(BUDGET_MEANS),$(eval $(call budget_mean,$(call mean_field,$(m),1),$(call mean_field,$(m),2),$(call \
+  mean_field,$(m),3),$(call mean_field,$(m),4),$(call mean_field,$(m),5))))
+mean_shift = $(BUDGET)/shift/$(call mean_field,$(1),1).$(call mean_field,$(1),2).$(call mean_field,$(1),3).mean.tsv
 
 # power(grains, choice): the shift of K and gamma; the window choices need
 # every scene of the power law analysed again, the fit choices refit.
@@ -137,12 +216,14 @@ $(foreach p,$(BUDGET_POWER_PAIRS),$(eval $(call budget_power,$(subst power-,,$(b
 # these, BUDGET_SIMULATION and CREEP_SCENES can be given on the command line:
 # a part of the budget whose runs are complete).
 .PHONY: budget-shifts
-budget-shifts: $(foreach p,$(BUDGET_PAIRS) $(BUDGET_POWER_PAIRS) $(BUDGET_END_PAIRS),$(BUDGET)/shift/$(p).tsv)
+budget-shifts: $(foreach p,$(BUDGET_PAIRS) $(BUDGET_POWER_PAIRS) $(BUDGET_END_PAIRS),$(BUDGET)/shift/$(p).tsv) \
+  $(foreach p,$(BUDGET_K_PAIRS),$(BUDGET)/shift/$(p).k.tsv) $(foreach m,$(BUDGET_MEANS),$(call mean_shift,$(m)))
 
 # The table: one row per (number, choice), the numbers in the order of the
 # headline list, the choices by kind.
 xi_label = $(if $(filter A-% B-%,$(1)),$(firstword $(subst -, ,$(1))) $(XI_PERCENT_$(call var,$(1).base)) %)
-BUDGET_SHIFTS := $(foreach p,$(BUDGET_PAIRS) $(BUDGET_POWER_PAIRS),$(BUDGET)/shift/$(p).tsv)
+BUDGET_SHIFTS := $(foreach p,$(BUDGET_PAIRS) $(BUDGET_POWER_PAIRS),$(BUDGET)/shift/$(p).tsv) \
+  $(foreach p,$(BUDGET_K_PAIRS),$(BUDGET)/shift/$(p).k.tsv) $(foreach m,$(BUDGET_MEANS),$(call mean_shift,$(m)))
 # a row of the table from a row of budget's (awk: n, c, k the number, the
 # choice, its kind): values to 5 significant digits, shifts to 3, errors to 2
 budget_row = for (i = 2; i <= 5; i++) if ($$i != "NaN") $$i = sprintf(i <= 3 ? "%.5g" : i == 4 ? "%.3g" : "%.2g", $$i); \
@@ -157,6 +238,12 @@ $(FIG_OUT)/budget.tsv: $(BUDGET_SHIFTS)
 	   $(foreach g,$(BUDGET_GRAINS),$(foreach q,K gamma,$(foreach p,$(filter power-$(g).%,$(BUDGET_POWER_PAIRS)),\
 	     awk -F'\t' -v OFS='\t' -v n='$(q) (grains $(g))' -v c='$(BUDGET_LABEL_$(subst .,,$(suffix $(p))))' \
 	       -v k='$(call kind_of,$(subst .,,$(suffix $(p))))' '$$1 == "$(q)" { $(budget_row) }' $(BUDGET)/shift/$(p).tsv &&))) \
+	   $(foreach s,$(BUDGET_K_SCENES),$(foreach p,$(filter $(s).%,$(BUDGET_K_PAIRS)),\
+	     awk -F'\t' -v OFS='\t' -v n='k ($(call xi_label,$(s)))' -v c='$(BUDGET_LABEL_$(subst .,,$(suffix $(p))))' \
+	       -v k='$(call kind_of,$(subst .,,$(suffix $(p))))' '$$1 == "k" { $(budget_row) }' $(BUDGET)/shift/$(p).k.tsv &&)) \
+	   $(foreach m,$(BUDGET_MEANS),awk -F'\t' -v OFS='\t' \
+	     -v n='$(BUDGET_MEAN_$(call mean_field,$(m),2)) ($(call xi_label,$(call mean_field,$(m),1)), steady state)' \
+	     -v c='$(BUDGET_LABEL_$(call mean_field,$(m),3))' -v k=analysis 'NR > 1 { $(budget_row) }' $(call mean_shift,$(m)) &&) \
 	   true; } > $@.tmp && mv $@.tmp $@
 
 # Where the fit ends: rho_inf, tau and alpha of the fits ending at 20 .. 80 %

@@ -3,6 +3,7 @@
 // error from a bootstrap over runs that draws the same runs for both.
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <fstream>
 #include <iomanip>
 #include <map>
@@ -29,13 +30,21 @@ each drawing runs with replacement and fitting both readings of the SAME
 drawn runs, so that what the runs share cancels and what the choice does
 remains.
 
-  shift  one law (--model) fitted to one scene: every free parameter
-  power  the power law tau = K xi^(-gamma/2) (Eq. 9) through the
-         Mittag-Leffler tau of several scenes (--scene XI:BASE:VARIANT, xi as
-         the figures give it, in percent), weighted by the bootstrap errors
-         of the base readings' tau (as Fig. 2 is; --variant-weights
-         covariance weights the variant by the covariance errors of its
-         fits to all runs instead); each scene's runs are drawn on their own
+  shift     one law (--model) fitted to one scene: every free parameter;
+            --variant-weights uniform fits the variant's mean curve with
+            equal weights instead of its standard errors
+  mobility  k of the mobility law (Eq. 13) through the tau and alpha of
+            the Mittag-Leffler fit of each reading's rho (--base-mu and
+            --variant-mu: the per-run mu(t), a column named mobility, of
+            the same runs; fitted over all of their X)
+  mean      the mean of Y over runs and over the X range (--name: what Y is),
+            e.g. a steady-state coordination number
+  power     the power law tau = K xi^(-gamma/2) (Eq. 9) through the
+            Mittag-Leffler tau of several scenes (--scene XI:BASE:VARIANT, xi
+            as the figures give it, in percent), weighted by the bootstrap
+            errors of the base readings' tau (as Fig. 2 is; --variant-weights
+            covariance weights the variant by the covariance errors of its
+            fits to all runs instead); each scene's runs are drawn on their own
 
 Writes OUT.tsv (whole, then renamed): quantity, base, variant, shift,
 shift_error, replicas (the paired replicas in which both fits converged; a
@@ -84,21 +93,45 @@ Scene pairedScene(Reading base, Reading variant) {
     return s;
 }
 
-// The fit of a reading to the runs `chosen` (indices into names; a run drawn
-// twice counts twice), as `fit` makes it, without its own bootstrap.
-FitReport fitReading(const std::string& model, const Reading& r, const std::vector<std::string>& names,
-                     const std::vector<std::size_t>& chosen) {
+// The points of a reading's runs `chosen` (indices into names; a run drawn
+// twice counts twice, under its own name).
+std::vector<DataPoint> pointsOf(const Reading& r, const std::vector<std::string>& names,
+                                const std::vector<std::size_t>& chosen) {
     std::vector<DataPoint> points;
     for (std::size_t k = 0; k < chosen.size(); ++k)
         for (DataPoint p : r.runs.at(names[chosen[k]])) {
             p.run = std::to_string(k);
             points.push_back(p);
         }
-    tapsim::FitOptions o;
+    return points;
+}
+
+// The mean curve of points as one unnamed run without errors: `fit` then
+// weights every X equally.
+std::vector<DataPoint> uniformlyWeighted(const std::vector<DataPoint>& points) {
+    std::map<double, std::pair<double, int>> sums;
+    for (const auto& p : points) {
+        sums[p.x].first += p.y;
+        ++sums[p.x].second;
+    }
+    std::vector<DataPoint> mean;
+    for (const auto& [x, s] : sums) mean.push_back({"", x, s.first / s.second, std::nullopt});
+    return mean;
+}
+
+enum class Weights { standardError, uniform };
+
+// The fit of a reading to the runs `chosen`, as `fit` makes it (weighted by
+// the standard error of the mean over runs, or uniformly), without its own
+// bootstrap; `options` gives what the law needs besides (mobility: tau, alpha).
+FitReport fitReading(const std::string& model, const Reading& r, const std::vector<std::string>& names,
+                     const std::vector<std::size_t>& chosen, Weights weights = Weights::standardError,
+                     tapsim::FitOptions o = {}) {
+    const auto points = pointsOf(r, names, chosen);
     o.xMin = r.from;
     o.xMax = r.to;
     o.bootstrapReplicas = 0;
-    return tapsim::fitLaw(model, points, o);
+    return tapsim::fitLaw(model, weights == Weights::uniform ? uniformlyWeighted(points) : points, o);
 }
 
 std::vector<std::size_t> allRuns(const Scene& s) {
@@ -201,9 +234,27 @@ std::map<std::string, Row> rowsOf(const Numbers& reference) {
     return rows;
 }
 
-int shift(const std::string& model, const Scene& s, int replicas, std::uint64_t seed, const std::string& out) {
+// The shifts of the numbers `evaluate` gives for a set of drawn runs: at
+// all runs, then over paired bootstrap replicas (each a draw of n runs with
+// replacement, given to both readings).
+int pairedShift(std::size_t n, const std::function<Numbers(const std::vector<std::size_t>&)>& evaluate,
+                const std::vector<std::string>& order, int replicas, std::uint64_t seed, const std::string& out) {
+    std::vector<std::size_t> all(n);
+    for (std::size_t k = 0; k < n; ++k) all[k] = k;
+    auto rows = rowsOf(evaluate(all));
+    std::vector<Numbers> samples;
+    Draws draws(seed);
+    for (int b = 0; b < replicas; ++b) samples.push_back(evaluate(draws.draw(n)));
+    addErrors(rows, samples);
+    writeRows(out, rows, order);
+    return 0;
+}
+
+int shift(const std::string& model, const Scene& s, Weights variantWeights, int replicas, std::uint64_t seed,
+          const std::string& out) {
     const auto all = allRuns(s);
-    const FitReport base = fitReading(model, s.base, s.names, all), variant = fitReading(model, s.variant, s.names, all);
+    const FitReport base = fitReading(model, s.base, s.names, all),
+                    variant = fitReading(model, s.variant, s.names, all, variantWeights);
     std::vector<std::string> names;
     for (const auto& r : {base, variant})
         for (const auto& p : r.parameters)
@@ -211,17 +262,68 @@ int shift(const std::string& model, const Scene& s, int replicas, std::uint64_t 
     if (names.empty())
         throw tapsim::InputError("neither reading could be fitted (" + s.base.file + ": " + base.message + "; " +
                                  s.variant.file + ": " + variant.message + ")");
-    auto rows = rowsOf(lawNumbers(base, variant, names));
-    std::vector<Numbers> samples;
-    Draws draws(seed);
-    for (int b = 0; b < replicas; ++b) {
-        const auto chosen = draws.draw(s.names.size());
-        samples.push_back(lawNumbers(fitReading(model, s.base, s.names, chosen),
-                                     fitReading(model, s.variant, s.names, chosen), names));
+    return pairedShift(
+        s.names.size(),
+        [&](const std::vector<std::size_t>& chosen) {
+            return lawNumbers(fitReading(model, s.base, s.names, chosen),
+                              fitReading(model, s.variant, s.names, chosen, variantWeights), names);
+        },
+        names, replicas, seed, out);
+}
+
+// k of Eq. 13 for one reading: the Mittag-Leffler fit of its rho, then the
+// mobility law through its mu with that tau and alpha (NaN if either fails).
+double mobilityK(const Reading& rho, const Reading& mu, const std::vector<std::string>& names,
+                 const std::vector<std::size_t>& chosen) {
+    const FitReport ml = fitReading("mittag-leffler", rho, names, chosen);
+    if (!ml.converged) return NAN;
+    tapsim::FitOptions o;
+    o.tau = ml.parameter("tau").value;
+    o.alpha = ml.parameter("alpha").value;
+    return valueOf(fitReading("mobility", mu, names, chosen, Weights::standardError, o), "k");
+}
+
+int mobility(const Scene& s, const Reading& baseMu, const Reading& variantMu, int replicas, std::uint64_t seed,
+             const std::string& out) {
+    for (const Reading* mu : {&baseMu, &variantMu}) {
+        if (mu->runs.size() != s.names.size())
+            throw tapsim::InputError(mu->file + ": holds " + std::to_string(mu->runs.size()) + " runs, its rho reading " +
+                                     std::to_string(s.names.size()) + ": the mu and rho readings must hold the same runs");
+        for (const auto& name : s.names)
+            if (!mu->runs.count(name))
+                throw tapsim::InputError(mu->file + ": has no run \"" + name + "\", which its rho reading has");
     }
-    addErrors(rows, samples);
-    writeRows(out, rows, names);
-    return 0;
+    return pairedShift(
+        s.names.size(),
+        [&](const std::vector<std::size_t>& chosen) {
+            return Numbers{{"k", {mobilityK(s.base, baseMu, s.names, chosen), mobilityK(s.variant, variantMu, s.names, chosen)}}};
+        },
+        {"k"}, replicas, seed, out);
+}
+
+// The mean of a reading's points over its X range, for the runs `chosen`.
+double meanOf(const Reading& r, const std::vector<std::string>& names, const std::vector<std::size_t>& chosen) {
+    double sum = 0;
+    std::size_t n = 0;
+    for (const auto& p : pointsOf(r, names, chosen))
+        if (p.x >= r.from && p.x <= r.to) {
+            sum += p.y;
+            ++n;
+        }
+    return n ? sum / static_cast<double>(n) : NAN;
+}
+
+int mean(const std::string& name, const Scene& s, int replicas, std::uint64_t seed, const std::string& out) {
+    const auto all = allRuns(s);
+    for (const Reading* r : {&s.base, &s.variant})
+        if (!std::isfinite(meanOf(*r, s.names, all)))
+            throw tapsim::InputError(r->file + ": no points in its X range");
+    return pairedShift(
+        s.names.size(),
+        [&](const std::vector<std::size_t>& chosen) {
+            return Numbers{{name, {meanOf(s.base, s.names, chosen), meanOf(s.variant, s.names, chosen)}}};
+        },
+        {name}, replicas, seed, out);
 }
 
 int power(const std::vector<Scene>& scenes, bool covarianceWeights, int replicas, std::uint64_t seed,
@@ -318,7 +420,25 @@ int main(int argc, char** argv) {
         shifting->add_option("--model", model, "the law (fit --help lists them)")->type_name("NAME")->required();
         shifting->add_option("--base", base, "the base reading")->type_name("BASE.tsv")->required();
         shifting->add_option("--variant", variant, "the variant reading")->type_name("VARIANT.tsv")->required();
+        std::string shiftWeights = "sem";
+        shifting->add_option("--variant-weights", shiftWeights, "sem (default: the standard errors) or uniform")
+            ->type_name("KIND");
         common(shifting);
+        std::string baseMu, variantMu;
+        auto* mobile = app.add_subcommand("mobility", "k of Eq. 13, through each reading's Mittag-Leffler tau and alpha");
+        mobile->add_option("--base", base, "the base reading of rho")->type_name("BASE.tsv")->required();
+        mobile->add_option("--variant", variant, "the variant reading of rho")->type_name("VARIANT.tsv")->required();
+        mobile->add_option("--base-mu", baseMu, "the base reading of mu (column mobility)")->type_name("BASE.tsv")->required();
+        mobile->add_option("--variant-mu", variantMu, "the variant reading of mu (column mobility)")
+            ->type_name("VARIANT.tsv")
+            ->required();
+        common(mobile);
+        std::string name;
+        auto* averaging = app.add_subcommand("mean", "the mean of Y over runs and the X range, two readings");
+        averaging->add_option("--name", name, "what Y is (the table's quantity)")->type_name("NAME")->required();
+        averaging->add_option("--base", base, "the base reading")->type_name("BASE.tsv")->required();
+        averaging->add_option("--variant", variant, "the variant reading")->type_name("VARIANT.tsv")->required();
+        common(averaging);
         auto* powering = app.add_subcommand("power", "the power law of tau(xi) through several scenes");
         powering->add_option("--scene", sceneArgs, "a scene: its xi (percent) and its two readings")
             ->type_name("XI:BASE.tsv:VARIANT.tsv")
@@ -335,10 +455,25 @@ int main(int argc, char** argv) {
             if (!known || model == "mobility")
                 throw tapsim::InputError("option --model: expected a law fit --help lists (but mobility, which needs "
                                          "tau and alpha given), got \"" + model + "\"");
+            if (shiftWeights != "sem" && shiftWeights != "uniform")
+                throw tapsim::InputError("option --variant-weights: expected sem or uniform, got \"" + shiftWeights + "\"");
             return shift(model,
                          pairedScene(readReading(base, x, y, baseFrom, baseTo),
                                      readReading(variant, x, y, variantFrom, variantTo)),
-                         replicas, seed, out);
+                         shiftWeights == "uniform" ? Weights::uniform : Weights::standardError, replicas, seed, out);
+        }
+        if (mobile->parsed())
+            return mobility(pairedScene(readReading(base, x, y, baseFrom, baseTo),
+                                        readReading(variant, x, y, variantFrom, variantTo)),
+                            readReading(baseMu, x, "mobility", -1e300, 1e300),
+                            readReading(variantMu, x, "mobility", -1e300, 1e300), replicas, seed, out);
+        if (averaging->parsed()) {
+            if (name.empty() || name.find_first_of("\t\n") != std::string::npos)
+                throw tapsim::InputError("option --name: expected a name without tabs or newlines, got \"" + name + "\"");
+            return mean(name,
+                        pairedScene(readReading(base, x, y, baseFrom, baseTo),
+                                    readReading(variant, x, y, variantFrom, variantTo)),
+                        replicas, seed, out);
         }
         std::vector<Scene> scenes;
         for (const auto& a : sceneArgs) {

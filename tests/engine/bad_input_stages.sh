@@ -25,7 +25,7 @@ for f in "$bin"/*; do  # no stage is left out of the list
   case " $stages " in *" $(basename "$f") "*) ;; *) fail "$(basename "$f") is not checked here: add it to the list" ;; esac
 done
 for s in $stages "fit mlf" "fit param" "archive pack" "archive scene" "archive compare" "archive metadata" \
-         "archive check" "budget shift" "budget power"; do
+         "archive check" "budget shift" "budget power" "budget mobility" "budget mean"; do
   $bin/$s --help > "$work/out" 2>&1 && grep -q "^Usage: $s " "$work/out" && grep -q "Exit status" "$work/out" ||
     fail "$s --help: $(head -3 "$work/out")"
 done

@@ -47,6 +47,39 @@ echo "shift: rho + 0.01 gives rho_inf $(row "$work/offset.out" rho_inf shift) +-
   --bootstrap 10 --out "$work/range.tsv" || fail "range: exit status"
 near "$(row "$work/range.tsv" tau shift)" 0 0.01 || fail "range: tau shifted by $(row "$work/range.tsv" tau shift), expected 0"
 
+# uniform weights: the runs scatter alike at every tap, so weighting the mean
+# curve by its standard errors or equally gives the same fit
+"$budget" shift "${common[@]}" --variant "$work/slower.tsv" --variant-weights uniform --out "$work/uniform.tsv" ||
+  fail "uniform weights: exit status"
+near "$(row "$work/uniform.tsv" tau shift)" 2 0.01 || fail "uniform weights: tau shifted by $(row "$work/uniform.tsv" tau shift), expected 2"
+near "$(row "$work/uniform.tsv" alpha variant)" 0.8 0.001 || fail "uniform weights: alpha $(row "$work/uniform.tsv" alpha variant), expected 0.8"
+
+# the mean over taps 50..150: 0.5 + run / 100 (mean 0.515) in the base, 0.25 more in
+# the variant; taps outside the range hold 9, which would show
+awk 'BEGIN { print "run\ttap\tN_c"; for (r = 0; r < 4; ++r) for (t = 0; t <= 200; ++t)
+  printf "%d\t%d\t%.3f\n", r, t, (t < 50 || t > 150) ? 9 : 0.5 + r / 100 }' > "$work/nc.tsv"
+awk -F'\t' -v OFS='\t' 'NR > 1 && $3 != 9 { $3 += 0.25 } 1' "$work/nc.tsv" > "$work/nc2.tsv"
+"$budget" mean --name 'N_c (A 3 %)' --y N_c --base "$work/nc.tsv" --variant "$work/nc2.tsv" --base-from 50 --base-to 150 \
+  --variant-from 50 --variant-to 150 --bootstrap 20 --out "$work/mean.tsv" || fail "mean: exit status"
+near "$(row "$work/mean.tsv" 'N_c (A 3 %)' base)" 0.515 1e-9 || fail "mean: base $(row "$work/mean.tsv" 'N_c (A 3 %)' base), expected 0.515"
+near "$(row "$work/mean.tsv" 'N_c (A 3 %)' shift)" 0.25 1e-9 || fail "mean: shift $(row "$work/mean.tsv" 'N_c (A 3 %)' shift), expected 0.25"
+near "$(row "$work/mean.tsv" 'N_c (A 3 %)' shift_error)" 0 1e-9 || fail "mean: the shift's error is $(row "$work/mean.tsv" 'N_c (A 3 %)' shift_error), expected 0"
+
+# k of Eq. 13: mu(t) = -(1/k) (1/t) E_{0.8,0}[-(t/20)^0.8] with k = 2 (base) and 2.5
+# (variant), four runs, beside the rho(t) of tau 20, alpha 0.8
+mu() {
+  awk 'BEGIN { for (t = 1; t <= 200; ++t) printf "%.17g\n", -(t / 20) ^ 0.8 }' | "$fit" mlf --alpha 0.8 --beta 0 |
+    awk -v k="$1" '{ e[NR] = $1 } END { print "run\ttap\tmobility"; for (r = 0; r < 4; ++r) for (t = 1; t <= 200; ++t)
+      printf "%d\t%d\t%.15g\n", r, t, -e[t] / (k * t) * (1 + 1e-3 * (r - 1.5) * ((t % 3) - 1)) }'
+}
+mu 2 > "$work/mu2.tsv"
+mu 2.5 > "$work/mu25.tsv"
+"$budget" mobility --base "$work/base.tsv" --variant "$work/base.tsv" --base-mu "$work/mu2.tsv" --variant-mu "$work/mu25.tsv" \
+  --base-from 5 --variant-from 5 --bootstrap 10 --out "$work/k.tsv" || fail "mobility: exit status"
+near "$(row "$work/k.tsv" k base)" 2 0.01 || fail "mobility: k = $(row "$work/k.tsv" k base), expected 2"
+near "$(row "$work/k.tsv" k shift)" 0.5 0.01 || fail "mobility: k shifted by $(row "$work/k.tsv" k shift), expected 0.5"
+echo "mean: shift $(row "$work/mean.tsv" 'N_c (A 3 %)' shift) (0.25); mobility: k $(row "$work/k.tsv" k base) -> +$(row "$work/k.tsv" k shift) (2 -> +0.5)"
+
 # the power law through four scenes, tau = 40 xi^(-3/4) (gamma = 1.5); the variant's tau 10 % longer
 args=()
 for xi in 0.5 1 2 4; do
@@ -77,4 +110,9 @@ bad "unknown law" "option --model" shift --model nope --base "$work/base.tsv" --
 bad "missing file" "missing.tsv" shift "${common[@]}" --variant "$work/missing.tsv"
 bad "two scenes" "at least 3" power --scene "1:$work/p1.tsv:$work/q1.tsv" --scene "2:$work/p2.tsv:$work/q2.tsv" --base-from 5 --variant-from 5
 bad "bad scene" "XI:BASE.tsv:VARIANT.tsv" power --scene "1:$work/p1.tsv" --base-from 5 --variant-from 5
-echo "bad input: 6 cases refused with status 2, nothing written"
+awk 'NR == 1 || $1 != 3' "$work/mu2.tsv" > "$work/mu-three.tsv"
+bad "unpaired mu" "the same runs" mobility --base "$work/base.tsv" --variant "$work/base.tsv" --base-mu "$work/mu2.tsv" \
+  --variant-mu "$work/mu-three.tsv" --base-from 5 --variant-from 5
+bad "mean out of range" "no points" mean --name N_c --y N_c --base "$work/nc.tsv" --variant "$work/nc2.tsv" --base-from 300 --variant-from 50
+bad "unknown weights" "sem or uniform" shift "${common[@]}" --variant "$work/base.tsv" --variant-weights equal
+echo "bad input: 9 cases refused with status 2, nothing written"
