@@ -27,13 +27,13 @@ RUNS_DIR   ?= data/runs
 LAUNCH     ?=
 BIN        := $(BUILD)/bin
 # The model version the scenes run under (engine/ModelVersion.h; a scene may
-# name its own). The archive holds the paper scale under model 2, so the paper
-# scale plans model 2 and `make figures` draws the archived runs; with
-# MODEL=$(CURRENT_MODEL) SCALE=paper it plans the current model at the study's
-# scale, which simulates every run (hours: README, "Scales"). The other
-# scales run the current model.
+# name its own). The archive holds the paper scale under MODEL_paper, so the
+# paper scale plans that version and `make figures` draws the archived runs;
+# when the current model moves past it, MODEL=$(CURRENT_MODEL) SCALE=paper
+# plans the current model at the study's scale, which simulates every run
+# (hours: README, "Scales"). The other scales run the current model.
 CURRENT_MODEL := $(shell sed -n 's/.*kModelVersion = "\(.*\)";/\1/p' engine/ModelVersion.h)
-MODEL_paper := tapsim-model-2
+MODEL_paper := tapsim-model-4
 # The engine that simulates a model version: this build's for the current
 # one; for a past one (engine/ModelVersion.h, kPastModels: one entry a line)
 # the engine of its commit, built from git on first use (`make engine`).
@@ -47,8 +47,9 @@ PLAN       := $(PLAN_DIR)/plan.mk
 # The archive (data/archive/README.md) holds the paper scale; runs it holds
 # are read from it, the others are simulated.
 ARCHIVE_DIR_paper := data/archive
-# The current model's paper scale while it is simulated, archived scene by
-# scene (make archive-scenes) until it replaces data/archive.
+# The current model's paper scale while it is simulated, if it is not
+# MODEL_paper, archived scene by scene (make archive-scenes) until it
+# replaces data/archive (README, "The archive").
 ARCHIVE_DIR_next  := data/archive-$(subst tapsim-,,$(CURRENT_MODEL))
 ARCHIVE_DIR       ?= $(ARCHIVE_DIR_$(SCALE))
 ARCHIVE_UNPACKED  ?= $(BUILD)/archive/$(SCALE)
@@ -128,12 +129,13 @@ include $(PLAN)
 include figures/figures.mk
 include figures/stopping.mk
 include figures/budget.mk
+current_paper = $(if $(filter $(CURRENT_MODEL),$(MODEL_paper)),archived in $(ARCHIVE_DIR_paper),$(if \
+  $(wildcard $(ARCHIVE_DIR_next)/SHA256SUMS),archived scene by scene in $(ARCHIVE_DIR_next) while it is simulated \
+  (README: The archive),not archived))
 $(info tapsim: SCALE=$(SCALE) under model $(or $(MODEL),$(CURRENT_MODEL))$(if $(ARCHIVE_DIR),$(if \
   $(filter-out $(CURRENT_MODEL),$(MODEL)), (the runs archived in $(ARCHIVE_DIR); the engine's current model \
-  is $(CURRENT_MODEL), whose paper scale is $(if $(wildcard $(ARCHIVE_DIR_next)/SHA256SUMS),archived \
-  scene by scene in $(ARCHIVE_DIR_next) while it is simulated (README: The archive),not archived): \
-  SCALE=quick simulates it in about 15 min with -j2), \
-  reading the runs archived in $(ARCHIVE_DIR) and simulating the rest)))
+  is $(CURRENT_MODEL), whose paper scale is $(current_paper): SCALE=quick simulates it in about 15 min with \
+  -j2),$(comma) reading the runs archived in $(ARCHIVE_DIR) and simulating the rest)))
 endif
 
 ANALYSIS_TOOLS   := $(BIN)/analyse
@@ -302,6 +304,7 @@ archive:
 	   for f in $(ARCHIVE_DIR)/fits/$$k.json $(ARCHIVE_DIR)/fits/$$k.curve.tsv $(FIT_CACHE)/$$k.json $(FIT_CACHE)/$$k.curve.tsv; do \
 	     [ ! -f $$f ] || cp $$f $(ARCHIVE_WORK)/fits/; done; done
 	@$(MAKE) --no-print-directory archive-index
+	@$(MAKE) --no-print-directory report
 
 # archive-index: the packed entries ($(ARCHIVE_WORK)/runs) and fits
 # ($(ARCHIVE_WORK)/fits, if `archive` collected them) into the archive, the

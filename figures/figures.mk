@@ -330,8 +330,9 @@ REPORT_SCENES := $(sort $(FIG1_SCENES) $(FIG2_SCENES) $(FIG3_SCENES))
 extra_from = $(1)=$(call comma_list,$(2))
 .PHONY: report
 report: $(REPORT)
+# (it cites the SHA-256 of the archive's SHA256SUMS: redrawn when that changes)
 $(REPORT): $(FIGURES) $(ERRORS)/runs.tsv $(FIG_OUT)/errors.png $(COVERAGE)/coverage.tsv $(ERRORS)/thresholds.tsv $(FIG_OUT)/stopping.tsv \
-           paper/choices.md $(BIN)/report
+           paper/choices.md $(BIN)/report $(wildcard $(ARCHIVE_DIR)/SHA256SUMS)
 	@echo "report: $@"
 	@mkdir -p $(dir $@)
 	@$(BIN)/report --scale $(SCALE) --out $@ --figures $(FIG_OUT) --fits $(SERIES) \

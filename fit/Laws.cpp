@@ -437,6 +437,10 @@ const std::vector<std::string>& lawNames() {
     return names;
 }
 
+bool isTransientLaw(const std::string& model) {
+    return model == "mittag-leffler" || model == "stretched" || model == "mobility";
+}
+
 FitReport fitLaw(const std::string& model, const std::vector<DataPoint>& allPoints,
                  const FitOptions& options) {
     const double cpuStart = cpuNow();

@@ -70,6 +70,12 @@ struct FitReport {
 // The model names accepted by fitLaw, in the order of the table above.
 const std::vector<std::string>& lawNames();
 
+// The laws of the compaction transient (mittag-leffler, stretched, mobility):
+// fitted from x = kTransientFrom unless a first x is given, since the fits of
+// Eq. 6 skip the first 5..10 taps (paper/choices.md, "Fits").
+bool isTransientLaw(const std::string& model);
+inline constexpr double kTransientFrom = 5.0;
+
 // Fits `model` (one of lawNames()) to the points. Never throws on bad data:
 // a failed fit has converged = false and a message naming the cause. Throws
 // std::invalid_argument for an unknown model or missing mobility options.

@@ -183,8 +183,7 @@ int runFit(const CLI::App& app, const FitCommand& c) {
     tapsim::ColumnChoice columns{c.x, c.y, given("--run", c.run), given("--sigma", c.sigma)};
     const auto table = given("--table", c.table);
     tapsim::FitOptions o;
-    const bool transient = model == "mittag-leffler" || model == "stretched" || model == "mobility";
-    if (app.count("--x-min") > 0) o.xMin = c.xMin; else if (transient) o.xMin = 5.0;
+    if (app.count("--x-min") > 0) o.xMin = c.xMin; else if (tapsim::isTransientLaw(model)) o.xMin = tapsim::kTransientFrom;
     if (app.count("--x-max") > 0) o.xMax = c.xMax;
     if (o.xMax < o.xMin) throw tapsim::InputError("options --x-min and --x-max: empty range");
     const double tau = c.tau, alpha = c.alpha;
@@ -298,9 +297,11 @@ int main(int argc, char** argv) {
                        "with --out: both or neither")
             ->type_name("FILE.tsv");
         tapsim::addNumber(app, "--x-min", c.xMin, -1e300, 1e300,
-                          "lower end of the fit range (default 5 for mittag-leffler,\n"
-                          "stretched and mobility: skips the transient; for tail: where\n"
-                          "P has fallen to half its maximum right of the peak)");
+                          "lower end of the fit range (default " +
+                              std::to_string(static_cast<int>(tapsim::kTransientFrom)) +
+                              " for mittag-leffler,\n"
+                              "stretched and mobility: skips the transient; for tail: where\n"
+                              "P has fallen to half its maximum right of the peak)");
         tapsim::addNumber(app, "--x-max", c.xMax, -1e300, 1e300, "upper end of the fit range (default: no limit)");
         tapsim::addNumber(app, "--tau", c.tau, 1e-300, 1e300, "the Mittag-Leffler tau (taps), for --model mobility")
             ->type_name("T");

@@ -16,6 +16,7 @@
 #include "Drift.h"
 #include "Errors.h"
 #include "FitJson.h"
+#include "Laws.h"
 #include "ModelVersion.h"
 #include "RunFile.h"
 #include "Sqlite.h"
@@ -188,9 +189,10 @@ int main(int argc, char** argv) {
            << "runs of model version " << models << " (engine/ModelVersion.h), analysis version `"
            << tapsim::kAnalysisVersion << "`. Every number below is read from the results, none is typed.\n\n";
         md << "## Fitted quantities and what they cost\n\n"
-           << "Mittag-Leffler law (Eq. 6) fitted to the mean rho(t) over runs for t >= 5, weighted by the "
-              "standard error of the mean; errors from the covariance scaled by chi^2/dof, and from a "
-              "bootstrap over runs where there are several.\n\n"
+           << "Mittag-Leffler law (Eq. 6) fitted to the mean rho(t) over runs for t >= "
+           << tapsim::kTransientFrom
+           << ", weighted by the standard error of the mean; errors from the covariance scaled by chi^2/dof, "
+              "and from a bootstrap over runs where there are several.\n\n"
            << "Drift: the slope of rho(t) over the scene's last fifth of taps, per 100 taps, fitted to each run "
               "and averaged over runs (error: the standard error over runs; fit/Drift.h); where it differs from "
               "zero by more than two errors the note says so.\n\n"
@@ -231,7 +233,10 @@ int main(int argc, char** argv) {
         }
         md << "\nCPU time of all these runs: " << std::lround(total) << " s.\n\n";
         if (!extras.empty()) {
-            md << "| fit | law | parameters | chi^2/dof | note |\n|---|---|---|---|---|\n";
+            md << "The power laws tau = K xi^(-gamma/2) (Eq. 9) are fitted with xi in percent, as the study "
+                  "writes Eq. 9 (so K is tau at xi = 1 %, in taps), through the tau of Fig. 2, weighted by "
+                  "the errors of tau that Fig. 2 draws.\n\n"
+               << "| fit | law | parameters | chi^2/dof | note |\n|---|---|---|---|---|\n";
             for (const auto& arg : extras) {
                 const auto eq = arg.find('=');
                 const std::string e = arg.substr(0, eq);
