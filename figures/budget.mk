@@ -16,8 +16,6 @@ BUDGET_BOOTSTRAP_quick := 20
 # shift to about half a minute, its error good to about 10 %)
 BUDGET_BOOTSTRAP_paper := 50
 BUDGET_BOOTSTRAP ?= $(BUDGET_BOOTSTRAP_$(SCALE))
-# The first tap of the transient laws' fits: fit's default, 5 (stages/fit/main.cpp).
-BUDGET_FROM := 5
 BUDGET_PAGE := paper/budget-$(SCALE).md
 
 # The choices, by kind: data/budget/<choice>.json for the window and the
@@ -100,7 +98,9 @@ $(BUDGET)/%.plateau: $(BUDGET)/%.rho.tsv
 	  'NR > 1 { s[$$2] += $$3; n[$$2]++ } END { for (t = first; t <= last; t++) { m += s[t] / n[t]; k++ } m /= k; \
 	   for (t = 0; t <= last; t++) if (n[t] && s[t] / n[t] >= m) { print t; exit } }' $< > $@.tmp && mv $@.tmp $@
 
-budget_options = --bootstrap $(BUDGET_BOOTSTRAP) --base-from $(BUDGET_FROM)
+# (every fit starts at fit's default first tap, fit/Laws.h kTransientFrom, but
+# for the from* choices)
+budget_options = --bootstrap $(BUDGET_BOOTSTRAP)
 # The two rho readings of (scene, choice): budget_inputs their files,
 # budget_readings budget's options. A window choice reads the scene again, a
 # simulation choice reads its own runs against the base's first as many, a
@@ -114,7 +114,7 @@ budget_readings = \
   $(if $(filter $(2),$(BUDGET_SIMULATION)),--base $(BUDGET)/$(1).base.first$(call first_runs,$(1),$(2)).rho.tsv \
     --variant $(BUDGET)/$(1).$(2).rho.tsv) \
   $(if $(filter $(2),$(BUDGET_WINDOW) $(BUDGET_SIMULATION)),,--base $(BUDGET)/$(1).base.rho.tsv --variant $(BUDGET)/$(1).base.rho.tsv) \
-  --variant-from $(if $(filter from%,$(2)),$(2:from%=%),$(BUDGET_FROM)) \
+  $(if $(filter from%,$(2)),--variant-from $(2:from%=%)) \
   $(if $(filter plateau,$(2)),--variant-to $$$$(cat $(BUDGET)/$(1).base.plateau)) \
   $(if $(filter end%,$(2)),--variant-to $$$$(( $(TAPS_$(call var,$(1).base)) * $(2:end%=%) / 100 )))
 # shift(scene, choice): the shift of scene's numbers by the choice
@@ -205,7 +205,7 @@ $(BUDGET)/shift/power-$(1).$(2).tsv: $(foreach s,$(BUDGET_POWER_$(1)),$(BUDGET)/
 	@echo "budget   grains $(1), the power law: $(BUDGET_LABEL_$(2))"
 	@mkdir -p $(BUDGET)/shift
 	@$(BUDGET_TOOL) power $(budget_options) --out $$@ \
-	  --variant-from $(if $(filter from%,$(2)),$(2:from%=%),$(BUDGET_FROM)) $(if $(filter covariance,$(2)),--variant-weights covariance) \
+	  $(if $(filter from%,$(2)),--variant-from $(2:from%=%)) $(if $(filter covariance,$(2)),--variant-weights covariance) \
 	  $(foreach s,$(BUDGET_POWER_$(1)),--scene $(XI_PERCENT_$(call var,$(s).base)):$(BUDGET)/$(s).base.rho.tsv:$(BUDGET)/$(s).$(if \
 	    $(filter $(2),$(BUDGET_WINDOW)),$(2),base).rho.tsv)
 endef
@@ -293,7 +293,7 @@ $(BUDGET_PAGE): $(FIG_OUT)/budget.tsv $(FIG_OUT)/budget.png $(FIG_OUT)/budget-en
 	   $(foreach s,$(BUDGET_SCENES),--scene $(s).base $(call runs_of,$(s).base)) \
 	   --tsv "Each choice's shift of each headline number (variant - base), with its error from a bootstrap over runs paired between the two readings ($(BUDGET_BOOTSTRAP) replicas; replicas: those in which both fits converged)=$<" \
 	   --image "The budget as tornado charts: each shift with its error bar, per number=$(FIG_OUT)/budget.png" \
-	   --tsv "Where the fit ends (the slow creep): the Mittag-Leffler fit from tap $(BUDGET_FROM) to a fraction of the taps, against the fit to the last tap=$(FIG_OUT)/budget-ends.tsv" \
+	   --tsv "Where the fit ends (the slow creep): the Mittag-Leffler fit from the default first tap (fit --help) to a fraction of the taps, against the fit to the last tap=$(FIG_OUT)/budget-ends.tsv" \
 	   --provenance "measured=the scenes $(BUDGET_SCENES); the power laws of grains $(or $(BUDGET_GRAINS),(none)); the simulation choices $(or $(BUDGET_SIMULATION),(none)); the creep of $(or $(CREEP_SCENES),(none))" \
 	   --image "The slow creep: rho, the share of six-fold ordered disks by region, the bulk's |mean psi6| and the bulk disks with six contacts within 1.04 d, against t=$(FIG_OUT)/creep.png"
 .PHONY: budget-page

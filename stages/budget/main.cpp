@@ -36,7 +36,7 @@ remains.
   mobility  k of the mobility law (Eq. 13) through the tau and alpha of
             the Mittag-Leffler fit of each reading's rho (--base-mu and
             --variant-mu: the per-run mu(t), a column named mobility, of
-            the same runs; fitted over all of their X)
+            the same runs; from fit's default first X on, as `fit` fits it)
   mean      the mean of Y over runs and over the X range (--name: what Y is),
             e.g. a steady-state coordination number
   power     the power law tau = K xi^(-gamma/2) (Eq. 9) through the
@@ -395,19 +395,18 @@ int main(int argc, char** argv) {
         app.require_subcommand(1);
         std::string model, base, variant, out, x = "tap", y = "rho";
         std::vector<std::string> sceneArgs;
-        double baseFrom = 0, baseTo = 1e300, variantFrom = 0, variantTo = 1e300;
+        double baseFrom = tapsim::kTransientFrom, baseTo = 1e300, variantFrom = tapsim::kTransientFrom, variantTo = 1e300;
         int replicas = 200;
         std::uint64_t seed = 1;
         const auto common = [&](CLI::App* c) {
             c->add_option("--out", out, "the table to write")->type_name("OUT.tsv")->required();
             c->add_option("--x", x, "the X column (default tap)")->type_name("NAME");
             c->add_option("--y", y, "the Y column (default rho)")->type_name("NAME");
-            tapsim::addNumber(*c, "--base-from", baseFrom, -1e300, 1e300, "the base fit's first X (required)")
-                ->type_name("X")
-                ->required();
-            tapsim::addNumber(*c, "--variant-from", variantFrom, -1e300, 1e300, "the variant fit's first X (required)")
-                ->type_name("X")
-                ->required();
+            const std::string from = " (default " + std::to_string(static_cast<int>(tapsim::kTransientFrom)) +
+                                     ", fit's; mean: required)";
+            tapsim::addNumber(*c, "--base-from", baseFrom, -1e300, 1e300, "the base fit's first X" + from)->type_name("X");
+            tapsim::addNumber(*c, "--variant-from", variantFrom, -1e300, 1e300, "the variant fit's first X" + from)
+                ->type_name("X");
             tapsim::addNumber(*c, "--base-to", baseTo, -1e300, 1e300, "the base fit's last X (default: the last)")
                 ->type_name("X");
             tapsim::addNumber(*c, "--variant-to", variantTo, -1e300, 1e300,
@@ -465,9 +464,12 @@ int main(int argc, char** argv) {
         if (mobile->parsed())
             return mobility(pairedScene(readReading(base, x, y, baseFrom, baseTo),
                                         readReading(variant, x, y, variantFrom, variantTo)),
-                            readReading(baseMu, x, "mobility", -1e300, 1e300),
-                            readReading(variantMu, x, "mobility", -1e300, 1e300), replicas, seed, out);
+                            readReading(baseMu, x, "mobility", tapsim::kTransientFrom, 1e300),
+                            readReading(variantMu, x, "mobility", tapsim::kTransientFrom, 1e300), replicas, seed, out);
         if (averaging->parsed()) {
+            for (const char* option : {"--base-from", "--variant-from"})
+                if (averaging->count(option) == 0)
+                    throw tapsim::InputError(std::string("budget mean: ") + option + " is required (the mean's X range)");
             if (name.empty() || name.find_first_of("\t\n") != std::string::npos)
                 throw tapsim::InputError("option --name: expected a name without tabs or newlines, got \"" + name + "\"");
             return mean(name,

@@ -66,11 +66,12 @@ near "$(row "$work/mean.tsv" 'N_c (A 3 %)' shift)" 0.25 1e-9 || fail "mean: shif
 near "$(row "$work/mean.tsv" 'N_c (A 3 %)' shift_error)" 0 1e-9 || fail "mean: the shift's error is $(row "$work/mean.tsv" 'N_c (A 3 %)' shift_error), expected 0"
 
 # k of Eq. 13: mu(t) = -(1/k) (1/t) E_{0.8,0}[-(t/20)^0.8] with k = 2 (base) and 2.5
-# (variant), four runs, beside the rho(t) of tau 20, alpha 0.8
+# (variant), four runs, beside the rho(t) of tau 20, alpha 0.8; mu at t < 5 is 9,
+# which would show if the mobility law were not fitted from fit's first tap
 mu() {
   awk 'BEGIN { for (t = 1; t <= 200; ++t) printf "%.17g\n", -(t / 20) ^ 0.8 }' | "$fit" mlf --alpha 0.8 --beta 0 |
     awk -v k="$1" '{ e[NR] = $1 } END { print "run\ttap\tmobility"; for (r = 0; r < 4; ++r) for (t = 1; t <= 200; ++t)
-      printf "%d\t%d\t%.15g\n", r, t, -e[t] / (k * t) * (1 + 1e-3 * (r - 1.5) * ((t % 3) - 1)) }'
+      printf "%d\t%d\t%.15g\n", r, t, t < 5 ? 9 : -e[t] / (k * t) * (1 + 1e-3 * (r - 1.5) * ((t % 3) - 1)) }'
 }
 mu 2 > "$work/mu2.tsv"
 mu 2.5 > "$work/mu25.tsv"
@@ -105,7 +106,7 @@ bad() {  # bad WHAT EXPECTED_TEXT ARGS...
 }
 awk 'NR == 1 || $1 != 3' "$work/base.tsv" > "$work/three.tsv"
 bad "unpaired runs" "the same runs" shift "${common[@]}" --variant "$work/three.tsv"
-bad "no start" "base-from" shift --model mittag-leffler --base "$work/base.tsv" --variant "$work/base.tsv" --variant-from 5
+bad "no range" "base-from is required" mean --name N_c --y N_c --base "$work/nc.tsv" --variant "$work/nc2.tsv" --variant-from 50
 bad "unknown law" "option --model" shift --model nope --base "$work/base.tsv" --variant "$work/base.tsv" --base-from 5 --variant-from 5
 bad "missing file" "missing.tsv" shift "${common[@]}" --variant "$work/missing.tsv"
 bad "two scenes" "at least 3" power --scene "1:$work/p1.tsv:$work/q1.tsv" --scene "2:$work/p2.tsv:$work/q2.tsv" --base-from 5 --variant-from 5
