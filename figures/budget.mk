@@ -181,7 +181,7 @@ define budget_mean
 $(BUDGET)/shift/$(1).$(2).$(3).mean.tsv: $(4) $(5) | $(BUDGET_TOOL)
 	@echo "budget   $(1), $(BUDGET_MEAN_$(2)): $(BUDGET_LABEL_$(3))"
 	@mkdir -p $(BUDGET)/shift
-	@steady='$(STEADY_$(call var,$(1)))'; $(BUDGET_TOOL) mean --name '$(2)' --y $(2) --bootstrap $(BUDGET_BOOTSTRAP) \
+	@steady='$(STEADY_$(call var,$(1).base))'; $(BUDGET_TOOL) mean --name '$(2)' --y $(2) --bootstrap $(BUDGET_BOOTSTRAP) \
 	  --base $(4) --variant $(5) --base-from $$$${steady%:*} --base-to $$$${steady#*:} \
 	  --variant-from $$$${steady%:*} --variant-to $$$${steady#*:} --out $$@
 endef
