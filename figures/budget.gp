@@ -8,14 +8,20 @@ set datafile separator tab
 n = int(system("wc -l < '".names."'"))
 name(k) = system(sprintf("sed -n '%dp' '%s'", k, names))
 rows = (n + 1) / 2
+# each panel as high as its longest column of bars needs (22 px a bar, 150 px
+# of title and axis), the gaps between panels fixed in pixels
+bars = 1
+do for [k = 1:n] { stats data index (k - 1) using 2 nooutput; bars = STATS_records > bars ? STATS_records : bars }
+height = rows * (22 * bars + 150)
 wide = 1
-tall = rows / 2.0
+tall = height / 700.0
 set style fill solid 0.5 border
 unset key
 unset grid; set grid xtics lc rgb '#dddddd'
 set ytics scale 0 font ',10' noenhanced
 set xtics font ',10'
-plotting = "set multiplot layout rows,2 margins 0.17,0.98,0.06,0.94 spacing 0.22,0.14; \
+plotting = sprintf("set multiplot layout rows,2 margins 0.17,0.98,%g,%g spacing 0.22,%g; ", \
+  60.0 / height, 1 - 40.0 / height, 130.0 / height) . "\
   do for [k = 1:n] { \
     set title name(k) font ',12' noenhanced; set xlabel 'shift (variant - base)' font ',10'; \
     set yrange [-0.7:*] reverse; \

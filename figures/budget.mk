@@ -294,8 +294,8 @@ $(BUDGET_PAGE): $(FIG_OUT)/budget.tsv $(FIG_OUT)/budget.png $(FIG_OUT)/budget-en
 	   --tsv "Each choice's shift of each headline number (variant - base), with its error from a bootstrap over runs paired between the two readings ($(BUDGET_BOOTSTRAP) replicas; replicas: those in which both fits converged)=$<" \
 	   --image "The budget as tornado charts: each shift with its error bar, per number=$(FIG_OUT)/budget.png" \
 	   --tsv "Where the fit ends (the slow creep): the Mittag-Leffler fit from the default first tap (fit --help) to a fraction of the taps, against the fit to the last tap=$(FIG_OUT)/budget-ends.tsv" \
-	   --provenance "measured=the scenes $(BUDGET_SCENES); the power laws of grains $(or $(BUDGET_GRAINS),(none)); the simulation choices $(or $(BUDGET_SIMULATION),(none)); the creep of $(or $(CREEP_SCENES),(none))" \
+	   --provenance "measured=the scenes $(BUDGET_SCENES); the power laws of grains $(or $(BUDGET_GRAINS),(none)) (choices $(BUDGET_POWER_CHOICES)); k of $(BUDGET_K_SCENES); the contact cut-offs of $(BUDGET_CONTACTS) and the arch cut-offs of $(BUDGET_ARCHES); the simulation choices $(or $(BUDGET_SIMULATION),(none)); the creep of $(or $(CREEP_SCENES),(none))" \
 	   --image "The slow creep: rho, the share of six-fold ordered disks by region, the bulk's |mean psi6| and the bulk disks with six contacts within 1.04 d, against t=$(FIG_OUT)/creep.png"
 .PHONY: budget-page
 budget-page: $(BUDGET_PAGE)
-	@echo "budget: $(words $(BUDGET_PAIRS) $(BUDGET_POWER_PAIRS)) shifts of SCALE=$(SCALE): $(BUDGET_PAGE), $(FIG_OUT)/budget.png"
+	@echo "budget: $(words $(BUDGET_SHIFTS)) shifts of SCALE=$(SCALE): $(BUDGET_PAGE), $(FIG_OUT)/budget.png"
