@@ -79,17 +79,21 @@ Reading readReading(const std::string& file, const std::string& x, const std::st
     return r;
 }
 
-Scene pairedScene(Reading base, Reading variant) {
-    Scene s{0, std::move(base), std::move(variant), {}};
-    for (const auto& [name, pts] : s.base.runs) {
-        if (!s.variant.runs.count(name))
-            throw tapsim::InputError(s.variant.file + ": has no run \"" + name + "\", which " + s.base.file +
+// InputError unless `other` holds exactly the runs of `reading`.
+void checkSameRuns(const Reading& reading, const Reading& other) {
+    for (const auto& [name, pts] : reading.runs)
+        if (!other.runs.count(name))
+            throw tapsim::InputError(other.file + ": has no run \"" + name + "\", which " + reading.file +
                                      " has: the readings must hold the same runs (paired on their seeds)");
-        s.names.push_back(name);
-    }
-    if (s.variant.runs.size() != s.base.runs.size())
-        throw tapsim::InputError(s.variant.file + ": holds runs that " + s.base.file +
+    if (other.runs.size() != reading.runs.size())
+        throw tapsim::InputError(other.file + ": holds runs that " + reading.file +
                                  " does not: the readings must hold the same runs");
+}
+
+Scene pairedScene(Reading base, Reading variant) {
+    checkSameRuns(base, variant);
+    Scene s{0, std::move(base), std::move(variant), {}};
+    for (const auto& [name, pts] : s.base.runs) s.names.push_back(name);
     return s;
 }
 
@@ -285,14 +289,8 @@ double mobilityK(const Reading& rho, const Reading& mu, const std::vector<std::s
 
 int mobility(const Scene& s, const Reading& baseMu, const Reading& variantMu, int replicas, std::uint64_t seed,
              const std::string& out) {
-    for (const Reading* mu : {&baseMu, &variantMu}) {
-        if (mu->runs.size() != s.names.size())
-            throw tapsim::InputError(mu->file + ": holds " + std::to_string(mu->runs.size()) + " runs, its rho reading " +
-                                     std::to_string(s.names.size()) + ": the mu and rho readings must hold the same runs");
-        for (const auto& name : s.names)
-            if (!mu->runs.count(name))
-                throw tapsim::InputError(mu->file + ": has no run \"" + name + "\", which its rho reading has");
-    }
+    checkSameRuns(s.base, baseMu);
+    checkSameRuns(s.variant, variantMu);
     return pairedShift(
         s.names.size(),
         [&](const std::vector<std::size_t>& chosen) {
