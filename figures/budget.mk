@@ -82,13 +82,13 @@ budget_reading = $(call budget_collect,$(BUDGET)/$(1).rho.tsv,$(2),--table analy
 $(foreach s,$(filter %.base $(foreach c,$(BUDGET_WINDOW) $(BUDGET_SIMULATION),%.$(c)),$(PLANNED_SCENES)),$(eval \
   $(call budget_reading,$(s),$(call runs_of,$(s)))))
 # the base of a simulation choice: the first runs of X.base, as many as the
-# variant has, on the same seeds
-# (X.base.firstN: the first N runs of X.base)
+# variant has, on the same seeds. BUDGET_FIRSTS names each such set once, as
+# X.firstN; first_of(X.firstN, reading) lists the first N runs of X.<reading>.
 first_runs = $(words $(call runs_of,$(1).$(2)))
 BUDGET_FIRSTS := $(sort $(foreach p,$(filter $(foreach c,$(BUDGET_SIMULATION),%.$(c)),$(BUDGET_PAIRS)),$(basename \
-  $(p)).base.first$(call first_runs,$(basename $(p)),$(subst .,,$(suffix $(p))))))
-$(foreach f,$(BUDGET_FIRSTS),$(eval $(call budget_reading,$(f),$(wordlist 1,$(subst .first,,$(suffix $(f))),$(call \
-  runs_of,$(basename $(f)))))))
+  $(p)).first$(call first_runs,$(basename $(p)),$(subst .,,$(suffix $(p))))))
+first_of = $(wordlist 1,$(subst .first,,$(suffix $(1))),$(call runs_of,$(basename $(1)).$(2)))
+$(foreach f,$(BUDGET_FIRSTS),$(eval $(call budget_reading,$(basename $(f)).base$(suffix $(f)),$(call first_of,$(f),base))))
 
 # The plateau of X.base: the first tap at which the mean rho(t) over its runs
 # reaches its steady-state mean (the mean over its last fifth of taps, plan:
@@ -137,8 +137,9 @@ BUDGET_K_PAIRS := $(foreach p,$(BUDGET_PAIRS),$(if $(and $(filter $(basename $(p
 budget_mu = $(call budget_collect,$(BUDGET)/$(1).mu.tsv,$(2),--table analysis_mobility --x tap --y mobility)
 $(foreach s,$(BUDGET_K_SCENES),$(eval $(call budget_mu,$(s),$(call runs_of,$(s).mu))))
 $(foreach p,$(filter $(foreach c,$(BUDGET_SIMULATION),%.$(c)),$(BUDGET_K_PAIRS)),$(eval $(call budget_mu,$(p),$(call \
-  runs_of,$(p)))) $(eval $(call budget_mu,$(basename $(p)).first$(call first_runs,$(basename $(p)),$(subst .,,$(suffix \
-  $(p)))),$(wordlist 1,$(call first_runs,$(basename $(p)),$(subst .,,$(suffix $(p)))),$(call runs_of,$(basename $(p)).mu)))))
+  runs_of,$(p)))))
+$(foreach f,$(filter $(addsuffix .first%,$(BUDGET_K_SCENES)),$(BUDGET_FIRSTS)),$(eval $(call budget_mu,$(f),$(call \
+  first_of,$(f),mu))))
 # the mu readings of (scene, choice): base, variant
 budget_mus = $(if $(filter $(2),$(BUDGET_SIMULATION)),$(BUDGET)/$(1).first$(call first_runs,$(1),$(2)).mu.tsv \
   $(BUDGET)/$(1).$(2).mu.tsv,$(BUDGET)/$(1).mu.tsv $(BUDGET)/$(1).mu.tsv)
