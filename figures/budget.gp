@@ -1,7 +1,9 @@
 # The uncertainty budget as tornado charts: one panel per headline number,
 # a bar per choice the study leaves open, its length the shift of the number
 # (variant - base) and its whisker the paired bootstrap error of that shift.
-# data: one block per number, rows: choice, shift, shift_error (TSV);
+# The grey band: the number's own bootstrap error, which a shift must exceed
+# to matter.
+# data: one block per number, rows: choice, shift, shift_error, own error (TSV);
 # names: the numbers' names, one a line, in the order of the blocks.
 load 'figures/style.gp'
 set datafile separator tab
@@ -25,7 +27,8 @@ plotting = sprintf("set multiplot layout rows,2 margins 0.17,0.98,%g,%g spacing 
   do for [k = 1:n] { \
     set title name(k) font ',12' noenhanced; set xlabel 'shift (variant - base)' font ',10'; \
     set yrange [-0.7:*] reverse; \
-    plot data index (k - 1) using (0):0:(0):2:($0 - 0.35):($0 + 0.35):ytic(1) with boxxyerror ls 1, \
+    plot data index (k - 1) using (0):0:(-$4):4:($0 - 0.5):($0 + 0.5) with boxxyerror fc rgb '#dddddd' fs solid 1 noborder, \
+         '' index (k - 1) using (0):0:(0):2:($0 - 0.35):($0 + 0.35):ytic(1) with boxxyerror ls 1, \
          '' index (k - 1) using 2:0:3 with xerrorbars ls 7 pt 7 ps 0.6 \
   }; \
   unset multiplot"

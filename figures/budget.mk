@@ -213,39 +213,75 @@ endef
 BUDGET_POWER_PAIRS := $(foreach g,$(BUDGET_GRAINS),$(foreach c,$(BUDGET_POWER_CHOICES),$(if $(call power_planned,$(g),$(c)),power-$(g).$(c))))
 $(foreach p,$(BUDGET_POWER_PAIRS),$(eval $(call budget_power,$(subst power-,,$(basename $(p))),$(subst .,,$(suffix $(p))))))
 
+# Each number's own error: the bootstrap error of its base reading, from the
+# base fitted against itself (the pseudo-choice `own`: a shift of exactly 0,
+# whose base_error is the standard deviation of the number over the same
+# replicas that give the shifts' errors). A shift matters when it exceeds it.
+BUDGET_LABEL_own := its own bootstrap error (base against itself)
+BUDGET_OWN := $(foreach s,$(BUDGET_SCENES),$(BUDGET)/shift/$(s).own.tsv) \
+  $(foreach g,$(BUDGET_GRAINS),$(BUDGET)/shift/power-$(g).own.tsv) \
+  $(foreach s,$(BUDGET_K_SCENES),$(BUDGET)/shift/$(s).own.k.tsv) \
+  $(sort $(foreach m,$(BUDGET_MEANS),$(BUDGET)/shift/$(call mean_field,$(m),1).$(call mean_field,$(m),2).own.mean.tsv))
+$(foreach s,$(BUDGET_SCENES),$(eval $(call budget_shift,$(s),own)))
+$(foreach g,$(BUDGET_GRAINS),$(eval $(call budget_power,$(g),own)))
+$(foreach s,$(BUDGET_K_SCENES),$(eval $(call budget_k,$(s),own)))
+$(foreach m,$(sort $(foreach m,$(BUDGET_MEANS),$(call mean_field,$(m),1)|$(call mean_field,$(m),2)|own|$(call \
+  mean_field,$(m),4)|$(call mean_field,$(m),4))),$(eval $(call budget_mean,$(call mean_field,$(m),1),$(call \
+  mean_field,$(m),2),own,$(call mean_field,$(m),4),$(call mean_field,$(m),4))))
+
 # Only the shifts (of BUDGET_SCENES and the power laws of BUDGET_GRAINS;
 # these, BUDGET_SIMULATION and CREEP_SCENES can be given on the command line:
 # a part of the budget whose runs are complete).
 .PHONY: budget-shifts
-budget-shifts: $(foreach p,$(BUDGET_PAIRS) $(BUDGET_POWER_PAIRS) $(BUDGET_END_PAIRS),$(BUDGET)/shift/$(p).tsv) \
+budget-shifts: $(foreach p,$(BUDGET_PAIRS) $(BUDGET_POWER_PAIRS) $(BUDGET_END_PAIRS),$(BUDGET)/shift/$(p).tsv) $(BUDGET_OWN) \
   $(foreach p,$(BUDGET_K_PAIRS),$(BUDGET)/shift/$(p).k.tsv) $(foreach m,$(BUDGET_MEANS),$(call mean_shift,$(m)))
 
 # The table: one row per (number, choice), the numbers in the order of the
-# headline list, the choices by kind.
+# headline list, the choices by kind, each row with the number's own error.
 xi_label = $(if $(filter A-% B-%,$(1)),$(firstword $(subst -, ,$(1))) $(XI_PERCENT_$(call var,$(1).base)) %)
 BUDGET_SHIFTS := $(foreach p,$(BUDGET_PAIRS) $(BUDGET_POWER_PAIRS),$(BUDGET)/shift/$(p).tsv) \
   $(foreach p,$(BUDGET_K_PAIRS),$(BUDGET)/shift/$(p).k.tsv) $(foreach m,$(BUDGET_MEANS),$(call mean_shift,$(m)))
-# a row of the table from a row of budget's (awk: n, c, k the number, the
-# choice, its kind): values to 5 significant digits, shifts to 3, errors to 2
-budget_row = for (i = 2; i <= 5; i++) if ($$i != "NaN") $$i = sprintf(i <= 3 ? "%.5g" : i == 4 ? "%.3g" : "%.2g", $$i); \
-  $$1 = n OFS c OFS k; print
-$(FIG_OUT)/budget.tsv: $(BUDGET_SHIFTS)
+# budget_rows(number, choice, kind, quantity, shift file, own file): the row of
+# the table for that quantity of that shift file (awk reads the own file
+# first): values to 5 significant digits, shifts to 3, errors to 2
+budget_rows = awk -F'\t' -v OFS='\t' -v n='$(1)' -v c='$(BUDGET_LABEL_$(2))' -v k='$(3)' -v q='$(4)' \
+  'FNR == NR { if ($$1 == q) own = $$7; next } \
+   $$1 == q { $$7 = own; for (i = 2; i <= 7; i++) if (i != 6 && $$i != "NaN") \
+     $$i = sprintf(i <= 3 ? "%.5g" : i == 4 ? "%.3g" : "%.2g", $$i); $$1 = n OFS c OFS k; print }' $(6) $(5) &&
+choice_of = $(subst .,,$(suffix $(1)))
+$(FIG_OUT)/budget.tsv: $(BUDGET_SHIFTS) $(BUDGET_OWN)
 	@echo "budget   the table: $(words $(BUDGET_SHIFTS)) shifts, $(FIG_OUT)/budget.tsv"
 	@mkdir -p $(FIG_OUT)
-	@{ printf 'number\tchoice (default)\tkind\tbase\tvariant\tshift\tshift_error\treplicas\n'; \
+	@{ printf 'number\tchoice (default)\tkind\tbase\tvariant\tshift\tshift_error\treplicas\town_error\n'; \
 	   $(foreach s,$(BUDGET_SCENES),$(foreach q,$(call BUDGET_NUMBERS,$(s)),$(foreach p,$(filter $(s).%,$(BUDGET_PAIRS)),\
-	     awk -F'\t' -v OFS='\t' -v n='$(q) ($(call xi_label,$(s)))' -v c='$(BUDGET_LABEL_$(subst .,,$(suffix $(p))))' \
-	       -v k='$(call kind_of,$(subst .,,$(suffix $(p))))' '$$1 == "$(q)" { $(budget_row) }' $(BUDGET)/shift/$(p).tsv &&))) \
+	     $(call budget_rows,$(q) ($(call xi_label,$(s))),$(call choice_of,$(p)),$(call kind_of,$(call choice_of,$(p))),$(q),\
+	       $(BUDGET)/shift/$(p).tsv,$(BUDGET)/shift/$(s).own.tsv)))) \
 	   $(foreach g,$(BUDGET_GRAINS),$(foreach q,K gamma,$(foreach p,$(filter power-$(g).%,$(BUDGET_POWER_PAIRS)),\
-	     awk -F'\t' -v OFS='\t' -v n='$(q) (grains $(g))' -v c='$(BUDGET_LABEL_$(subst .,,$(suffix $(p))))' \
-	       -v k='$(call kind_of,$(subst .,,$(suffix $(p))))' '$$1 == "$(q)" { $(budget_row) }' $(BUDGET)/shift/$(p).tsv &&))) \
+	     $(call budget_rows,$(q) (grains $(g)),$(call choice_of,$(p)),$(call kind_of,$(call choice_of,$(p))),$(q),\
+	       $(BUDGET)/shift/$(p).tsv,$(BUDGET)/shift/power-$(g).own.tsv)))) \
 	   $(foreach s,$(BUDGET_K_SCENES),$(foreach p,$(filter $(s).%,$(BUDGET_K_PAIRS)),\
-	     awk -F'\t' -v OFS='\t' -v n='k ($(call xi_label,$(s)))' -v c='$(BUDGET_LABEL_$(subst .,,$(suffix $(p))))' \
-	       -v k='$(call kind_of,$(subst .,,$(suffix $(p))))' '$$1 == "k" { $(budget_row) }' $(BUDGET)/shift/$(p).k.tsv &&)) \
-	   $(foreach m,$(BUDGET_MEANS),awk -F'\t' -v OFS='\t' \
-	     -v n='$(BUDGET_MEAN_$(call mean_field,$(m),2)) ($(call xi_label,$(call mean_field,$(m),1)), steady state)' \
-	     -v c='$(BUDGET_LABEL_$(call mean_field,$(m),3))' -v k=analysis 'NR > 1 { $(budget_row) }' $(call mean_shift,$(m)) &&) \
+	     $(call budget_rows,k ($(call xi_label,$(s))),$(call choice_of,$(p)),$(call kind_of,$(call choice_of,$(p))),k,\
+	       $(BUDGET)/shift/$(p).k.tsv,$(BUDGET)/shift/$(s).own.k.tsv))) \
+	   $(foreach m,$(BUDGET_MEANS),$(call budget_rows,$(BUDGET_MEAN_$(call mean_field,$(m),2)) ($(call xi_label,$(call \
+	     mean_field,$(m),1)), steady state),$(call mean_field,$(m),3),analysis,$(call mean_field,$(m),2),$(call \
+	     mean_shift,$(m)),$(BUDGET)/shift/$(call mean_field,$(m),1).$(call mean_field,$(m),2).own.mean.tsv)) \
 	   true; } > $@.tmp && mv $@.tmp $@
+
+# What holds: per number, its value and own error, the choices that move it
+# by more than its own error and by more than twice the shift's error, those
+# whose shift exceeds its own error but not twice the shift's error (not
+# resolved: more runs would tell), and whether it holds under every choice.
+$(FIG_OUT)/budget-holds.tsv: $(FIG_OUT)/budget.tsv
+	@awk -F'\t' -v OFS='\t' 'NR == 1 { print "number", "value", "its own error", "moved beyond its own error by", \
+	     "not resolved (shift above its own error, below twice the shift error)", "holds under every choice"; next } \
+	  !($$1 in seen) { seen[$$1] = ++n; name[n] = $$1; own[n] = $$9 } \
+	  { k = seen[$$1] } $$3 != "simulation" && !(k in value) { value[k] = $$4 } \
+	  { s = $$6 < 0 ? -$$6 : $$6; \
+	    if ($$6 == "NaN") un[k] = un[k] (un[k] == "" ? "" : "; ") $$2 " (no fit)"; \
+	    else if (s > own[k] && s > 2 * $$7) mv[k] = mv[k] (mv[k] == "" ? "" : "; ") $$2 ": " $$6; \
+	    else if (s > own[k]) un[k] = un[k] (un[k] == "" ? "" : "; ") $$2 ": " $$6 " +- " $$7 } \
+	  END { for (k = 1; k <= n; k++) print name[k], value[k], own[k], mv[k] == "" ? "-" : mv[k], \
+	    un[k] == "" ? "-" : un[k], mv[k] != "" ? "no" : un[k] != "" ? "not resolved" : "yes" }' $< > $@.tmp && mv $@.tmp $@
 
 # Where the fit ends: rho_inf, tau and alpha of the fits ending at 20 .. 80 %
 # of the taps, beside the fit to the last tap (base).
@@ -275,12 +311,13 @@ $(FIG_OUT)/creep.png: $(foreach s,$(CREEP_SCENES),$(call runs_of,$(s).creep)) fi
 	@$(call blocks,$(FIG_OUT)/creep.tsv,$(foreach s,$(CREEP_SCENES),$(foreach k,$(CREEP_SERIES),$(BUDGET)/$(s).creep.$(k).tsv)))
 	@gnuplot -e "data='$(FIG_OUT)/creep.tsv'; out='$(FIG_OUT)/creep'; scenes='$(CREEP_SCENES)'" figures/creep.gp
 
-# The tornado charts: per number a block of its choices (choice, shift, error;
-# a choice whose fit did not converge labelled so, at 0), the numbers' names
+# The tornado charts: per number a block of its choices (choice, shift, error,
+# the number's own error; a choice whose fit did not converge labelled so, at
+# 0), the numbers' names
 # one a line in $(BUDGET)/numbers.txt.
 $(FIG_OUT)/budget.png: $(FIG_OUT)/budget.tsv figures/budget.gp $(FIGURE_SOURCES)
 	@awk -F'\t' 'NR > 1 { if (!($$1 in seen)) { seen[$$1] = ++n; name[n] = $$1 } \
-	   if ($$6 == "NaN") { $$2 = $$2 ": no fit"; $$6 = 0; $$7 = 0 } rows[seen[$$1]] = rows[seen[$$1]] $$2 "\t" $$6 "\t" $$7 "\n" } \
+	   if ($$6 == "NaN") { $$2 = $$2 ": no fit"; $$6 = 0; $$7 = 0 } rows[seen[$$1]] = rows[seen[$$1]] $$2 "\t" $$6 "\t" $$7 "\t" $$9 "\n" } \
 	   END { for (k = 1; k <= n; k++) { print name[k] > "$(BUDGET)/numbers.txt"; printf "%s\n\n", rows[k] } }' $< > $(BUDGET)/tornado.tsv
 	@gnuplot -e "data='$(BUDGET)/tornado.tsv'; names='$(BUDGET)/numbers.txt'; out='$(FIG_OUT)/budget'" figures/budget.gp
 
@@ -288,12 +325,13 @@ $(FIG_OUT)/budget.png: $(FIG_OUT)/budget.tsv figures/budget.gp $(FIGURE_SOURCES)
 $(foreach s,$(BUDGET_SCENES),$(eval $(call series_rule,$(s).base)))
 
 BUDGET_TITLE = The uncertainty budget at scale \`$(SCALE)\` (make budget)
-$(BUDGET_PAGE): $(FIG_OUT)/budget.tsv $(FIG_OUT)/budget.png $(FIG_OUT)/budget-ends.tsv $(FIG_OUT)/creep.png paper/budget.md $(BIN)/report \
+$(BUDGET_PAGE): $(FIG_OUT)/budget.tsv $(FIG_OUT)/budget-holds.tsv $(FIG_OUT)/budget.png $(FIG_OUT)/budget-ends.tsv $(FIG_OUT)/creep.png paper/budget.md $(BIN)/report \
     $(call series,$(addsuffix .base,$(BUDGET_SCENES)))
 	@$(BIN)/report --scale $(SCALE) --out $@ --fits $(SERIES) --title "$(BUDGET_TITLE)" --include paper/budget.md \
 	   $(foreach s,$(BUDGET_SCENES),--scene $(s).base $(call runs_of,$(s).base)) \
 	   --tsv "Each choice's shift of each headline number (variant - base), with its error from a bootstrap over runs paired between the two readings ($(BUDGET_BOOTSTRAP) replicas; replicas: those in which both fits converged)=$<" \
-	   --image "The budget as tornado charts: each shift with its error bar, per number=$(FIG_OUT)/budget.png" \
+	   --tsv "What holds: per number, the choices that move it by more than its own bootstrap error (and by more than twice the shift's error), and those the runs measured do not resolve=$(FIG_OUT)/budget-holds.tsv" \
+	   --image "The budget as tornado charts: each shift with its error bar, per number; the grey band is the number's own bootstrap error=$(FIG_OUT)/budget.png" \
 	   --tsv "Where the fit ends (the slow creep): the Mittag-Leffler fit from the default first tap (fit --help) to a fraction of the taps, against the fit to the last tap=$(FIG_OUT)/budget-ends.tsv" \
 	   --provenance "measured=the scenes $(BUDGET_SCENES); the power laws of grains $(or $(BUDGET_GRAINS),(none)) (choices $(BUDGET_POWER_CHOICES)); k of $(BUDGET_K_SCENES); the contact cut-offs of $(BUDGET_CONTACTS) and the arch cut-offs of $(BUDGET_ARCHES); the simulation choices $(or $(BUDGET_SIMULATION),(none)); the creep of $(or $(CREEP_SCENES),(none))" \
 	   --image "The slow creep: rho, the share of six-fold ordered disks by region, the bulk's |mean psi6| and the bulk disks with six contacts within 1.04 d, against t=$(FIG_OUT)/creep.png"

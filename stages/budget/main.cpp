@@ -48,7 +48,9 @@ remains.
 
 Writes OUT.tsv (whole, then renamed): quantity, base, variant, shift,
 shift_error, replicas (the paired replicas in which both fits converged; a
-number neither reading could fit is NaN).
+number neither reading could fit is NaN), base_error (the standard deviation
+of the base's number over the same replicas: its own bootstrap error, against
+which a shift is judged).
 )";
 const char* kExit = R"(Exit status: 0 done (also when a fit did not converge: its numbers are NaN);
 2 bad input (the message names the file, column or option).
@@ -186,7 +188,7 @@ struct Draws {
 };
 
 struct Row {
-    double base = NAN, variant = NAN, error = NAN;
+    double base = NAN, variant = NAN, error = NAN, baseError = NAN;
     int replicas = 0;
 };
 
@@ -199,11 +201,11 @@ std::string number(double x) {
 
 void writeRows(const std::string& out, const std::map<std::string, Row>& rows, const std::vector<std::string>& order) {
     std::ostringstream tsv;
-    tsv << "quantity\tbase\tvariant\tshift\tshift_error\treplicas\n";
+    tsv << "quantity\tbase\tvariant\tshift\tshift_error\treplicas\tbase_error\n";
     for (const auto& name : order) {
         const Row& r = rows.at(name);
         tsv << name << "\t" << number(r.base) << "\t" << number(r.variant) << "\t" << number(r.variant - r.base) << "\t"
-            << number(r.error) << "\t" << r.replicas << "\n";
+            << number(r.error) << "\t" << r.replicas << "\t" << number(r.baseError) << "\n";
     }
     tapsim::writeFileAtomically(out, tsv.str());
 }
@@ -219,22 +221,25 @@ double standardDeviation(const std::vector<double>& v) {
 }
 
 // The shifts' errors: the standard deviation over replicas of each number's
-// variant - base, counting the replicas where both are finite.
+// variant - base, counting the replicas where both are finite; and the base's
+// own, over the replicas where it is finite.
 void addErrors(std::map<std::string, Row>& rows, const std::vector<Numbers>& replicas) {
     for (auto& [name, row] : rows) {
-        std::vector<double> d;
+        std::vector<double> d, base;
         for (const auto& n : replicas) {
             const auto [b, v] = n.at(name);
+            if (std::isfinite(b)) base.push_back(b);
             if (std::isfinite(b) && std::isfinite(v)) d.push_back(v - b);
         }
         row.replicas = static_cast<int>(d.size());
         row.error = standardDeviation(d);
+        row.baseError = standardDeviation(base);
     }
 }
 
 std::map<std::string, Row> rowsOf(const Numbers& reference) {
     std::map<std::string, Row> rows;
-    for (const auto& [name, bv] : reference) rows[name] = Row{bv.first, bv.second, NAN, 0};
+    for (const auto& [name, bv] : reference) rows[name] = Row{bv.first, bv.second, NAN, NAN, 0};
     return rows;
 }
 

@@ -24,7 +24,7 @@ runs 22 0 > "$work/slower.tsv"
 common=(--model mittag-leffler --base "$work/base.tsv" --base-from 5 --variant-from 5 --bootstrap 20)
 
 "$budget" shift "${common[@]}" --variant "$work/base.tsv" --out "$work/same.tsv" || fail "equal readings: exit status"
-[ "$(head -1 "$work/same.tsv")" = "$(printf 'quantity\tbase\tvariant\tshift\tshift_error\treplicas')" ] || fail "header"
+[ "$(head -1 "$work/same.tsv")" = "$(printf 'quantity\tbase\tvariant\tshift\tshift_error\treplicas\tbase_error')" ] || fail "header"
 for q in rho_inf rho_0 tau alpha; do
   [ "$(row "$work/same.tsv" $q shift)" = 0 ] && [ "$(row "$work/same.tsv" $q shift_error)" = 0 ] ||
     fail "equal readings: $q shift $(row "$work/same.tsv" $q shift) +- $(row "$work/same.tsv" $q shift_error), expected exactly 0 +- 0"
@@ -64,6 +64,12 @@ awk -F'\t' -v OFS='\t' 'NR > 1 && $3 != 9 { $3 += 0.25 } 1' "$work/nc.tsv" > "$w
 near "$(row "$work/mean.tsv" 'N_c (A 3 %)' base)" 0.515 1e-9 || fail "mean: base $(row "$work/mean.tsv" 'N_c (A 3 %)' base), expected 0.515"
 near "$(row "$work/mean.tsv" 'N_c (A 3 %)' shift)" 0.25 1e-9 || fail "mean: shift $(row "$work/mean.tsv" 'N_c (A 3 %)' shift), expected 0.25"
 near "$(row "$work/mean.tsv" 'N_c (A 3 %)' shift_error)" 0 1e-9 || fail "mean: the shift's error is $(row "$work/mean.tsv" 'N_c (A 3 %)' shift_error), expected 0"
+# the base's own error: the bootstrap standard deviation of a mean of 4 runs drawn
+# from 0.50 .. 0.53, sqrt(1.25e-4 / 4) = 0.00559 (2000 replicas: to about 2 %)
+"$budget" mean --name N_c --y N_c --base "$work/nc.tsv" --variant "$work/nc2.tsv" --base-from 50 --base-to 150 \
+  --variant-from 50 --variant-to 150 --bootstrap 2000 --out "$work/mean-error.tsv" || fail "mean, 2000 replicas: exit status"
+near "$(row "$work/mean-error.tsv" N_c base_error)" 0.00559 0.00028 ||
+  fail "mean: the base's bootstrap error is $(row "$work/mean-error.tsv" N_c base_error), expected 0.00559 (+- 5 %)"
 
 # k of Eq. 13: mu(t) = -(1/k) (1/t) E_{0.8,0}[-(t/20)^0.8] with k = 2 (base) and 2.5
 # (variant), four runs, beside the rho(t) of tau 20, alpha 0.8; mu at t < 5 is 9,
