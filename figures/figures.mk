@@ -328,11 +328,16 @@ $(ERRORS)/thresholds.tsv: $(call analysed,$(ETR_SCENES)) $(FIGURE_TOOLS)
 REPORT_SCENES := $(sort $(FIG1_SCENES) $(FIG2_SCENES) $(FIG3_SCENES))
 # extra_from(fit.json, scenes): report's --extra argument, the fit and the scenes it is fitted from
 extra_from = $(1)=$(call comma_list,$(2))
+# The uncertainty budget of this scale (`make budget`, committed in
+# figures/budget-$(SCALE)), a section of the report when the report's runs
+# are of the model the budget measures: the current one.
+REPORT_BUDGET := $(if $(filter $(CURRENT_MODEL),$(or $(MODEL),$(CURRENT_MODEL))),$(wildcard \
+  figures/budget-$(SCALE)/budget-holds.tsv figures/budget-$(SCALE)/budget.png))
 .PHONY: report
 report: $(REPORT)
 # (it cites the SHA-256 of the archive's SHA256SUMS: redrawn when that changes)
 $(REPORT): $(FIGURES) $(ERRORS)/runs.tsv $(FIG_OUT)/errors.png $(COVERAGE)/coverage.tsv $(ERRORS)/thresholds.tsv $(FIG_OUT)/stopping.tsv \
-           paper/choices.md $(BIN)/report $(wildcard $(ARCHIVE_DIR)/SHA256SUMS)
+           paper/choices.md $(BIN)/report $(wildcard $(ARCHIVE_DIR)/SHA256SUMS) $(REPORT_BUDGET)
 	@echo "report: $@"
 	@mkdir -p $(dir $@)
 	@$(BIN)/report --scale $(SCALE) --out $@ --figures $(FIG_OUT) --fits $(SERIES) \
@@ -345,5 +350,7 @@ $(REPORT): $(FIGURES) $(ERRORS)/runs.tsv $(FIG_OUT)/errors.png $(COVERAGE)/cover
 	   $(foreach g,A B,$(if $(wildcard $(FIG_WORK)/fig2/$(g).power.json),--extra $(call extra_from,$(FIG_WORK)/fig2/$(g).power.json,$(foreach x,$(FIG2_$(g)),$(g)-xi$(x))))) \
 	   $(foreach s,$(FIG3_SCENES),$(if $(wildcard $(SERIES)/$(s).mu.json),--extra $(call extra_from,$(SERIES)/$(s).mu.json,$(s)))) \
 	   $(if $(wildcard $(ARCHIVE_DIR)/SHA256SUMS),--provenance "archive=$(ARCHIVE_DIR): $(ARCHIVED_RUNS) of $(words $(PLANNED_RUNS)) runs read from it; SHA-256 of its SHA256SUMS $$(sha256sum $(ARCHIVE_DIR)/SHA256SUMS | cut -c1-64)") \
+	   $(foreach f,$(filter %.tsv,$(REPORT_BUDGET)),--tsv "The uncertainty budget (make budget; every shift with its error in paper/budget-$(SCALE).md): per headline number, the choices the study leaves open that move it by more than its own bootstrap error=$(f)") \
+	   $(foreach f,$(filter %.png,$(REPORT_BUDGET)),--image "The uncertainty budget as tornado charts: each choice's shift with its paired error; grey, the number's own bootstrap error=$(f)") \
 	   --include paper/choices.md \
 	   $(foreach s,$(REPORT_SCENES),--scene $(s) $(call runs_of,$(s)))
