@@ -81,6 +81,12 @@ Reading readReading(const std::string& file, const std::string& x, const std::st
     return r;
 }
 
+// Whether two readings are one: the same file over the same range (a
+// number's own error, the base against itself, then fits each draw once).
+bool sameReading(const Reading& a, const Reading& b) {
+    return a.file == b.file && a.from == b.from && a.to == b.to;
+}
+
 // InputError unless `other` holds exactly the runs of `reading`.
 void checkSameRuns(const Reading& reading, const Reading& other) {
     for (const auto& [name, pts] : reading.runs)
@@ -274,8 +280,11 @@ int shift(const std::string& model, const Scene& s, Weights variantWeights, int 
     return pairedShift(
         s.names.size(),
         [&](const std::vector<std::size_t>& chosen) {
-            return lawNumbers(fitReading(model, s.base, s.names, chosen),
-                              fitReading(model, s.variant, s.names, chosen, variantWeights), names);
+            const FitReport b = fitReading(model, s.base, s.names, chosen);
+            return lawNumbers(b, sameReading(s.base, s.variant) && variantWeights == Weights::standardError
+                                     ? b
+                                     : fitReading(model, s.variant, s.names, chosen, variantWeights),
+                              names);
         },
         names, replicas, seed, out);
 }
@@ -299,7 +308,9 @@ int mobility(const Scene& s, const Reading& baseMu, const Reading& variantMu, in
     return pairedShift(
         s.names.size(),
         [&](const std::vector<std::size_t>& chosen) {
-            return Numbers{{"k", {mobilityK(s.base, baseMu, s.names, chosen), mobilityK(s.variant, variantMu, s.names, chosen)}}};
+            const double k = mobilityK(s.base, baseMu, s.names, chosen);
+            const bool same = sameReading(s.base, s.variant) && sameReading(baseMu, variantMu);
+            return Numbers{{"k", {k, same ? k : mobilityK(s.variant, variantMu, s.names, chosen)}}};
         },
         {"k"}, replicas, seed, out);
 }
@@ -339,7 +350,9 @@ int power(const std::vector<Scene>& scenes, bool covarianceWeights, int replicas
         std::pair<std::vector<double>, std::vector<double>> t;
         for (std::size_t k = 0; k < scenes.size(); ++k) {
             t.first.push_back(valueOf(fitReading(ml, scenes[k].base, scenes[k].names, chosen[k]), "tau"));
-            t.second.push_back(valueOf(fitReading(ml, scenes[k].variant, scenes[k].names, chosen[k]), "tau"));
+            t.second.push_back(sameReading(scenes[k].base, scenes[k].variant)
+                                   ? t.first.back()
+                                   : valueOf(fitReading(ml, scenes[k].variant, scenes[k].names, chosen[k]), "tau"));
         }
         return t;
     };
