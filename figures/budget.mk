@@ -199,6 +199,9 @@ mean_shift = $(BUDGET)/shift/$(call mean_field,$(1),1).$(call mean_field,$(1),2)
 # power(grains, choice): the shift of K and gamma; the window choices need
 # every scene of the power law analysed again, the fit choices refit.
 BUDGET_POWER_CHOICES := $(BUDGET_WINDOW) from10 from15 covariance
+# (per grains, BUDGET_POWER_CHOICES_A or _B on the command line: a part of the
+# power law's choices, for a budget still being measured)
+power_choices = $(or $(BUDGET_POWER_CHOICES_$(1)),$(BUDGET_POWER_CHOICES))
 power_planned = $(if $(filter $(BUDGET_WINDOW),$(2)),$(if $(filter-out $(PLANNED_SCENES),$(addsuffix .$(2),$(BUDGET_POWER_$(1)))),,y),y)
 define budget_power
 $(BUDGET)/shift/power-$(1).$(2).tsv: $(foreach s,$(BUDGET_POWER_$(1)),$(BUDGET)/$(s).base.rho.tsv \
@@ -210,7 +213,7 @@ $(BUDGET)/shift/power-$(1).$(2).tsv: $(foreach s,$(BUDGET_POWER_$(1)),$(BUDGET)/
 	  $(foreach s,$(BUDGET_POWER_$(1)),--scene $(XI_PERCENT_$(call var,$(s).base)):$(BUDGET)/$(s).base.rho.tsv:$(BUDGET)/$(s).$(if \
 	    $(filter $(2),$(BUDGET_WINDOW)),$(2),base).rho.tsv)
 endef
-BUDGET_POWER_PAIRS := $(foreach g,$(BUDGET_GRAINS),$(foreach c,$(BUDGET_POWER_CHOICES),$(if $(call power_planned,$(g),$(c)),power-$(g).$(c))))
+BUDGET_POWER_PAIRS := $(foreach g,$(BUDGET_GRAINS),$(foreach c,$(call power_choices,$(g)),$(if $(call power_planned,$(g),$(c)),power-$(g).$(c))))
 $(foreach p,$(BUDGET_POWER_PAIRS),$(eval $(call budget_power,$(subst power-,,$(basename $(p))),$(subst .,,$(suffix $(p))))))
 
 # Each number's own error: the bootstrap error of its base reading, from the
@@ -290,7 +293,7 @@ $(FIG_OUT)/budget-ends.tsv: $(foreach p,$(BUDGET_END_PAIRS),$(BUDGET)/shift/$(p)
 	@{ printf 'scene\tfit ends at tap\tquantity\tvalue\tshift from the fit to the last tap\tshift_error\n'; \
 	   $(foreach p,$(BUDGET_END_PAIRS),awk -F'\t' -v OFS='\t' -v s='$(basename $(p))' \
 	     -v t=$$(( $(TAPS_$(call var,$(basename $(p)).base)) * $(subst .end,,$(suffix $(p))) / 100 )) \
-	     '$$1 == "rho_inf" || $$1 == "tau" || $$1 == "alpha" { print s, t, $$1, $$3, $$4, $$5 }' $(BUDGET)/shift/$(p).tsv &&) \
+	     '$$1 == "rho_inf" || $$1 == "tau" || $$1 == "alpha" { print s, t, $$1, sprintf("%.5g", $$3), sprintf("%.3g", $$4), sprintf("%.2g", $$5) }' $(BUDGET)/shift/$(p).tsv &&) \
 	   true; } > $@.tmp && mv $@.tmp $@
 
 # The slow creep (data/budget/creep.json: X.creep, the runs of X analysed for
@@ -333,7 +336,7 @@ $(BUDGET_PAGE): $(FIG_OUT)/budget.tsv $(FIG_OUT)/budget-holds.tsv $(FIG_OUT)/bud
 	   --tsv "What holds: per number, the choices that move it by more than its own bootstrap error (and by more than twice the shift's error), and those the runs measured do not resolve=$(FIG_OUT)/budget-holds.tsv" \
 	   --image "The budget as tornado charts: each shift with its error bar, per number; the grey band is the number's own bootstrap error=$(FIG_OUT)/budget.png" \
 	   --tsv "Where the fit ends (the slow creep): the Mittag-Leffler fit from the default first tap (fit --help) to a fraction of the taps, against the fit to the last tap=$(FIG_OUT)/budget-ends.tsv" \
-	   --provenance "measured=the scenes $(BUDGET_SCENES); the power laws of grains $(or $(BUDGET_GRAINS),(none)) (choices $(BUDGET_POWER_CHOICES)); k of $(BUDGET_K_SCENES); the contact cut-offs of $(BUDGET_CONTACTS) and the arch cut-offs of $(BUDGET_ARCHES); the simulation choices $(or $(BUDGET_SIMULATION),(none)); the creep of $(or $(CREEP_SCENES),(none))" \
+	   --provenance "measured=the scenes $(BUDGET_SCENES); the power laws of grains $(or $(foreach g,$(BUDGET_GRAINS),$(g) (choices $(call power_choices,$(g)))),(none)); k of $(BUDGET_K_SCENES); the contact cut-offs of $(BUDGET_CONTACTS) and the arch cut-offs of $(BUDGET_ARCHES); the simulation choices $(or $(BUDGET_SIMULATION),(none)); the creep of $(or $(CREEP_SCENES),(none))" \
 	   --image "The slow creep: rho, the share of six-fold ordered disks by region, the bulk's |mean psi6| and the bulk disks with six contacts within 1.04 d, against t=$(FIG_OUT)/creep.png"
 .PHONY: budget-page
 budget-page: $(BUDGET_PAGE)
