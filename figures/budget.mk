@@ -48,14 +48,14 @@ BUDGET_LABEL_net-tighter := safety net span 1e-7 (1e-6)
 BUDGET_LABEL_Etr-x10 := E_tr x 10
 BUDGET_LABEL_Etr-tenth := E_tr / 10
 BUDGET_LABEL_kick-gaussian := Gaussian kick (uniform)
-BUDGET_LABEL_fill-dilute := initial insertion at fraction 0.36 (0.5)
+BUDGET_LABEL_fill-dilute := first packing at fraction 0.36 (0.5)
 BUDGET_LABEL_N500 := N = 500 (1000)
 BUDGET_LABEL_N2000 := N = 2000 (1000)
 BUDGET_LABEL_from10 := fit from tap 10 (5)
 BUDGET_LABEL_from15 := fit from tap 15 (5)
 BUDGET_LABEL_plateau := fit ends at the plateau (last tap)
 BUDGET_LABEL_uniform := fit weights equal (standard errors)
-BUDGET_LABEL_covariance := power law, covariance weights (bootstrap)
+BUDGET_LABEL_covariance := covariance weights (bootstrap)
 BUDGET_KIND_window := analysis
 BUDGET_KIND_simulation := simulation
 BUDGET_KIND_fit := fit
