@@ -10,16 +10,18 @@
 load 'figures/style.gp'
 wide = 1
 # The two states sit at one density, often a few taps apart: the earlier
-# one is labelled on its left, the later on its right.
+# one is labelled on its left, the later on its right (a state the runs do
+# not reach, as at the smoke scale, is not drawn).
 side(me, other) = me < other ? -2.2 : 2.2
 panel(sw, first, second, states, tw, name) = sprintf("set title '%s at t_w = %d'; set arrow 1 from %d, graph 0 to %d, graph 1 nohead lc rgb '#999999' dt 3; \
   stats data index %d every ::1::1 using 2 nooutput prefix 'A1'; stats data index %d every ::2::2 using 2 nooutput prefix 'A2'; \
+  t1 = exists('A1_max') ? A1_max : 0; t2 = exists('A2_max') ? A2_max : 0; \
   plot data index %d using 1:($2-$3):($2+$3) with filledcurves fs transparent solid 0.2 ls 7 notitle, \
        data index %d using 1:2 with lines ls 7 lw 2.5 title 'switched', \
        data index 1 using 1:2 with lines ls 1 dt 2 title 'constant 3 %%', \
        data index 2 using 1:2 with lines ls 2 dt 2 title 'constant 0.5 %%', \
-       data index %d every ::1::1 using 2:3:1 with labels point pt 7 ps 1.5 offset side(A1_max, A2_max),0 notitle, \
-       data index %d every ::2::2 using 2:3:1 with labels point pt 5 ps 1.5 offset side(A2_max, A1_max),0 notitle", \
+       data index %d every ::1::1 using 2:3:1 with labels point pt 7 ps 1.5 offset side(t1, t2),0 notitle, \
+       data index %d every ::2::2 using 2:3:1 with labels point pt 5 ps 1.5 offset side(t2, t1),0 notitle", \
   name, tw, tw, tw, states, states, sw, sw, states, states)
 plotting = "set multiplot layout 1,2; set logscale x; set xrange [1:*]; set xlabel 't (taps)'; set ylabel '{/Symbol r}(t)'; set key bottom right; \
   eval panel(0, 1, 2, 3, twa, '(a) 3 % {/Symbol \256} 0.5 %'); \
