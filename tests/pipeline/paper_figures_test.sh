@@ -30,7 +30,11 @@ for f in "$work"/figures/*.tsv; do
 done
 [ "$n" -ge 11 ] || { echo "FAIL: only $n data files drawn"; exit 1; }
 echo "all $n committed data files of figures/paper equal those drawn from the archive"
-sed -e "s|](figures/|](../figures/paper/|" -e "s|\`$work/figures/|\`figures/paper/|" "$work/paper.md" > "$work/paper.mapped.md"
+# (a file of the checkout, as the budget's figure, is named relative to the
+# report: from $work, the checkout's path; from paper/, ..)
+checkout=$(realpath --relative-to="$work" "$repo")
+sed -e "s|](figures/|](../figures/paper/|" -e "s|\`$work/figures/|\`figures/paper/|" -e "s|]($checkout/|](../|" \
+  "$work/paper.md" > "$work/paper.mapped.md"
 cmp -s "$work/paper.mapped.md" "$repo/paper/paper.md" ||
   { diff "$work/paper.mapped.md" "$repo/paper/paper.md" | head -20; echo "FAIL: the report drawn from the archive differs from paper/paper.md"; exit 1; }
 echo "the report drawn from the archive equals paper/paper.md"
