@@ -441,67 +441,88 @@ bool isTransientLaw(const std::string& model) {
     return model == "mittag-leffler" || model == "stretched" || model == "mobility";
 }
 
-FitReport fitLaw(const std::string& model, const std::vector<DataPoint>& allPoints,
-                 const FitOptions& options) {
-    const double cpuStart = cpuNow();
+namespace {
+
+// The law `model` names, after checking what it needs.
+std::vector<LawInfo>::const_iterator lawOf(const std::string& model, const FitOptions& options) {
     const auto info = std::find_if(laws().begin(), laws().end(), [&](const LawInfo& l) { return l.name == model; });
     if (info == laws().end()) throw std::invalid_argument("unknown model " + model);
     if (model == "mobility" && !(options.tau && options.alpha))
         throw std::invalid_argument("the mobility model needs tau and alpha");
+    return info;
+}
 
+// The points in the fit range.
+std::vector<DataPoint> inFitRange(const std::string& model, const std::vector<DataPoint>& allPoints,
+                                  const FitOptions& options) {
     double xMin = options.xMin;
     if (model == "tail" && xMin == FitOptions{}.xMin && !allPoints.empty()) xMin = tailStart(meanCurve(allPoints));
     std::vector<DataPoint> points;
     for (const auto& p : allPoints)
         if (p.x >= xMin && p.x <= options.xMax) points.push_back(p);
+    return points;
+}
 
-    // One fit of a set of points (the data, or a bootstrap replica of it).
-    auto fitOnce = [&](const std::vector<DataPoint>& pts, const FitReport* reference) {
-        const Curve c = meanCurve(pts);
-        FitReport r;
-        if (c.x.empty()) {
-            r.message = "no points in the fit range";
-        } else if (model == "mittag-leffler" || model == "stretched") {
-            const bool ml = model == "mittag-leffler";
-            if (!reference) {
-                r = fitRelaxationChecked(ml, c, nullptr);
-            } else {
-                // Start a replica from the fit to all data (internal parameters);
-                // where that fit fixed the shape (alpha = 1), the replica fixes it too.
-                std::vector<double> start = {reference->parameter("rho_inf").value,
-                                             reference->parameter("rho_0").value,
-                                             std::log(reference->parameter("tau").value)};
-                const auto& shape = reference->parameter(ml ? "alpha" : "beta");
-                if (shape.fixed) {
-                    r = fitRelaxation(ml, c, shape.value, &start);
-                } else {
-                    start.push_back(thetaOf(ml, shape.value));
-                    r = fitRelaxationChecked(ml, c, &start);
-                }
-            }
-        } else if (model == "power") {
-            r = fitPower(c);
-        } else if (model == "mobility") {
-            r = fitMobility(c, *options.tau, *options.alpha);
-        } else if (model == "mobility-density") {
-            r = fitMobilityDensity(c);
+// One fit of a set of points (the data, or a bootstrap replica of it, then
+// started from `reference`, the fit to the data).
+FitReport fitOnce(const std::string& model, const FitOptions& options, const std::vector<DataPoint>& pts,
+                  const FitReport* reference) {
+    const Curve c = meanCurve(pts);
+    FitReport r;
+    if (c.x.empty()) {
+        r.message = "no points in the fit range";
+    } else if (model == "mittag-leffler" || model == "stretched") {
+        const bool ml = model == "mittag-leffler";
+        if (!reference) {
+            r = fitRelaxationChecked(ml, c, nullptr);
         } else {
-            r = fitTail(c);
+            // Start a replica from the fit to all data (internal parameters);
+            // where that fit fixed the shape (alpha = 1), the replica fixes it too.
+            std::vector<double> start = {reference->parameter("rho_inf").value,
+                                         reference->parameter("rho_0").value,
+                                         std::log(reference->parameter("tau").value)};
+            const auto& shape = reference->parameter(ml ? "alpha" : "beta");
+            if (shape.fixed) {
+                r = fitRelaxation(ml, c, shape.value, &start);
+            } else {
+                start.push_back(thetaOf(ml, shape.value));
+                r = fitRelaxationChecked(ml, c, &start);
+            }
         }
-        r.weights = c.weights;
-        r.runs = c.runs;
-        r.points = static_cast<int>(c.x.size());
-        if (!c.x.empty()) {
-            r.xMin = c.x.front();
-            r.xMax = c.x.back();
-        }
-        return r;
-    };
+    } else if (model == "power") {
+        r = fitPower(c);
+    } else if (model == "mobility") {
+        r = fitMobility(c, *options.tau, *options.alpha);
+    } else if (model == "mobility-density") {
+        r = fitMobilityDensity(c);
+    } else {
+        r = fitTail(c);
+    }
+    r.weights = c.weights;
+    r.runs = c.runs;
+    r.points = static_cast<int>(c.x.size());
+    if (!c.x.empty()) {
+        r.xMin = c.x.front();
+        r.xMax = c.x.back();
+    }
+    return r;
+}
 
-    FitReport report = fitOnce(points, nullptr);
-    report.model = info->name;
-    report.equation = info->equation;
-    report.method = info->method;
+void nameLaw(FitReport& r, const LawInfo& info) {
+    r.model = info.name;
+    r.equation = info.equation;
+    r.method = info.method;
+}
+
+}  // namespace
+
+FitReport fitLaw(const std::string& model, const std::vector<DataPoint>& allPoints,
+                 const FitOptions& options) {
+    const double cpuStart = cpuNow();
+    const auto info = lawOf(model, options);
+    const std::vector<DataPoint> points = inFitRange(model, allPoints, options);
+    FitReport report = fitOnce(model, options, points, nullptr);
+    nameLaw(report, *info);
 
     // Bootstrap over runs: draw as many runs as there are, with replacement.
     std::map<std::string, std::vector<const DataPoint*>> byRun;
@@ -522,7 +543,7 @@ FitReport fitLaw(const std::string& model, const std::vector<DataPoint>& allPoin
                     replica.push_back(q);
                 }
             }
-            const FitReport r = fitOnce(replica, &report);
+            const FitReport r = fitOnce(model, options, replica, &report);
             if (!r.converged) continue;
             ++report.bootstrapConverged;
             for (const auto& p : r.parameters)
@@ -544,6 +565,16 @@ FitReport fitLaw(const std::string& model, const std::vector<DataPoint>& allPoin
                                    std::to_string(report.bootstrapReplicas) +
                                    " bootstrap replicas converged: the bootstrap errors are unreliable");
     }
+    report.cpuSeconds = cpuNow() - cpuStart;
+    return report;
+}
+
+FitReport fitReplica(const std::string& model, const std::vector<DataPoint>& points, const FitOptions& options,
+                     const FitReport& reference) {
+    const double cpuStart = cpuNow();
+    const auto info = lawOf(model, options);
+    FitReport report = fitOnce(model, options, inFitRange(model, points, options), reference.converged ? &reference : nullptr);
+    nameLaw(report, *info);
     report.cpuSeconds = cpuNow() - cpuStart;
     return report;
 }

@@ -82,6 +82,16 @@ inline constexpr double kTransientFrom = 5.0;
 FitReport fitLaw(const std::string& model, const std::vector<DataPoint>& points,
                  const FitOptions& options);
 
+// The fit of a replica of the data `reference` is the fit to (runs drawn
+// again, another fit range or weights), started from reference's parameters
+// alone, as fitLaw's own bootstrap replicas are: the relaxation laws then
+// make one start near the minimum instead of a first fit's nine (the other
+// laws have a closed form or one start and fit as fitLaw does). No bootstrap
+// (options.bootstrapReplicas is not read); a reference that did not converge
+// gives a first fit.
+FitReport fitReplica(const std::string& model, const std::vector<DataPoint>& points, const FitOptions& options,
+                     const FitReport& reference);
+
 // The fitted law of a converged report at x (the formulas of the table above,
 // with the report's parameter values; mobility-density gives c x^m).
 double evaluateLaw(const FitReport& report, double x);

@@ -136,14 +136,17 @@ enum class Weights { standardError, uniform };
 // The fit of a reading to the runs `chosen`, as `fit` makes it (weighted by
 // the standard error of the mean over runs, or uniformly), without its own
 // bootstrap; `options` gives what the law needs besides (mobility: tau, alpha).
+// A replica's fit starts from `reference`, the reading's fit to all runs, as
+// `fit`'s own bootstrap replicas start from it.
 FitReport fitReading(const std::string& model, const Reading& r, const std::vector<std::string>& names,
                      const std::vector<std::size_t>& chosen, Weights weights = Weights::standardError,
-                     tapsim::FitOptions o = {}) {
+                     tapsim::FitOptions o = {}, const FitReport* reference = nullptr) {
     const auto points = pointsOf(r, names, chosen);
+    const auto& weighted = weights == Weights::uniform ? uniformlyWeighted(points) : points;
     o.xMin = r.from;
     o.xMax = r.to;
     o.bootstrapReplicas = 0;
-    return tapsim::fitLaw(model, weights == Weights::uniform ? uniformlyWeighted(points) : points, o);
+    return reference ? tapsim::fitReplica(model, weighted, o, *reference) : tapsim::fitLaw(model, weighted, o);
 }
 
 std::vector<std::size_t> allRuns(const Scene& s) {
@@ -249,14 +252,13 @@ std::map<std::string, Row> rowsOf(const Numbers& reference) {
     return rows;
 }
 
-// The shifts of the numbers `evaluate` gives for a set of drawn runs: at
-// all runs, then over paired bootstrap replicas (each a draw of n runs with
-// replacement, given to both readings).
-int pairedShift(std::size_t n, const std::function<Numbers(const std::vector<std::size_t>&)>& evaluate,
+// The shifts of the numbers of all n runs (`reference`), with their errors
+// over paired bootstrap replicas of the numbers `evaluate` gives (each a draw
+// of n runs with replacement, given to both readings).
+int pairedShift(std::size_t n, const Numbers& reference,
+                const std::function<Numbers(const std::vector<std::size_t>&)>& evaluate,
                 const std::vector<std::string>& order, int replicas, std::uint64_t seed, const std::string& out) {
-    std::vector<std::size_t> all(n);
-    for (std::size_t k = 0; k < n; ++k) all[k] = k;
-    auto rows = rowsOf(evaluate(all));
+    auto rows = rowsOf(reference);
     std::vector<Numbers> samples;
     Draws draws(seed);
     for (int b = 0; b < replicas; ++b) samples.push_back(evaluate(draws.draw(n)));
@@ -277,23 +279,22 @@ int shift(const std::string& model, const Scene& s, Weights variantWeights, int 
     if (names.empty())
         throw tapsim::InputError("neither reading could be fitted (" + s.base.file + ": " + base.message + "; " +
                                  s.variant.file + ": " + variant.message + ")");
+    const bool same = sameReading(s.base, s.variant) && variantWeights == Weights::standardError;
     return pairedShift(
-        s.names.size(),
+        s.names.size(), lawNumbers(base, variant, names),
         [&](const std::vector<std::size_t>& chosen) {
-            const FitReport b = fitReading(model, s.base, s.names, chosen);
-            return lawNumbers(b, sameReading(s.base, s.variant) && variantWeights == Weights::standardError
-                                     ? b
-                                     : fitReading(model, s.variant, s.names, chosen, variantWeights),
-                              names);
+            const FitReport b = fitReading(model, s.base, s.names, chosen, Weights::standardError, {}, &base);
+            return lawNumbers(
+                b, same ? b : fitReading(model, s.variant, s.names, chosen, variantWeights, {}, &variant), names);
         },
         names, replicas, seed, out);
 }
 
-// k of Eq. 13 for one reading: the Mittag-Leffler fit of its rho, then the
-// mobility law through its mu with that tau and alpha (NaN if either fails).
-double mobilityK(const Reading& rho, const Reading& mu, const std::vector<std::string>& names,
+// k of Eq. 13 for one reading of the runs `chosen`: the mobility law through
+// its mu with the tau and alpha of `ml`, the Mittag-Leffler fit of its rho to
+// those runs (NaN if either fails).
+double mobilityK(const FitReport& ml, const Reading& mu, const std::vector<std::string>& names,
                  const std::vector<std::size_t>& chosen) {
-    const FitReport ml = fitReading("mittag-leffler", rho, names, chosen);
     if (!ml.converged) return NAN;
     tapsim::FitOptions o;
     o.tau = ml.parameter("tau").value;
@@ -305,12 +306,19 @@ int mobility(const Scene& s, const Reading& baseMu, const Reading& variantMu, in
              const std::string& out) {
     checkSameRuns(s.base, baseMu);
     checkSameRuns(s.variant, variantMu);
+    const auto all = allRuns(s);
+    const std::string ml = "mittag-leffler";
+    const FitReport base = fitReading(ml, s.base, s.names, all), variant = fitReading(ml, s.variant, s.names, all);
+    const bool same = sameReading(s.base, s.variant) && sameReading(baseMu, variantMu);
+    const double kBase = mobilityK(base, baseMu, s.names, all);
     return pairedShift(
-        s.names.size(),
+        s.names.size(), Numbers{{"k", {kBase, same ? kBase : mobilityK(variant, variantMu, s.names, all)}}},
         [&](const std::vector<std::size_t>& chosen) {
-            const double k = mobilityK(s.base, baseMu, s.names, chosen);
-            const bool same = sameReading(s.base, s.variant) && sameReading(baseMu, variantMu);
-            return Numbers{{"k", {k, same ? k : mobilityK(s.variant, variantMu, s.names, chosen)}}};
+            const auto fit = [&](const Reading& rho, const FitReport& reference) {
+                return fitReading(ml, rho, s.names, chosen, Weights::standardError, {}, &reference);
+            };
+            const double k = mobilityK(fit(s.base, base), baseMu, s.names, chosen);
+            return Numbers{{"k", {k, same ? k : mobilityK(fit(s.variant, variant), variantMu, s.names, chosen)}}};
         },
         {"k"}, replicas, seed, out);
 }
@@ -332,12 +340,10 @@ int mean(const std::string& name, const Scene& s, int replicas, std::uint64_t se
     for (const Reading* r : {&s.base, &s.variant})
         if (!std::isfinite(meanOf(*r, s.names, all)))
             throw tapsim::InputError(r->file + ": no points in its X range");
-    return pairedShift(
-        s.names.size(),
-        [&](const std::vector<std::size_t>& chosen) {
-            return Numbers{{name, {meanOf(s.base, s.names, chosen), meanOf(s.variant, s.names, chosen)}}};
-        },
-        {name}, replicas, seed, out);
+    const auto means = [&](const std::vector<std::size_t>& chosen) {
+        return Numbers{{name, {meanOf(s.base, s.names, chosen), meanOf(s.variant, s.names, chosen)}}};
+    };
+    return pairedShift(s.names.size(), means(all), means, {name}, replicas, seed, out);
 }
 
 int power(const std::vector<Scene>& scenes, bool covarianceWeights, int replicas, std::uint64_t seed,
@@ -345,26 +351,35 @@ int power(const std::vector<Scene>& scenes, bool covarianceWeights, int replicas
     const std::string ml = "mittag-leffler";
     std::vector<double> xi;
     for (const auto& s : scenes) xi.push_back(s.xi);
-    // tau of every scene in the fits to all runs, then in each replica
-    const auto taus = [&](const std::vector<std::vector<std::size_t>>& chosen) {
-        std::pair<std::vector<double>, std::vector<double>> t;
-        for (std::size_t k = 0; k < scenes.size(); ++k) {
-            t.first.push_back(valueOf(fitReading(ml, scenes[k].base, scenes[k].names, chosen[k]), "tau"));
-            t.second.push_back(sameReading(scenes[k].base, scenes[k].variant)
-                                   ? t.first.back()
-                                   : valueOf(fitReading(ml, scenes[k].variant, scenes[k].names, chosen[k]), "tau"));
-        }
-        return t;
-    };
-    std::vector<std::vector<std::size_t>> all;
-    for (const auto& s : scenes) all.push_back(allRuns(s));
-    const auto reference = taus(all);
-    std::vector<std::pair<std::vector<double>, std::vector<double>>> sampled;
+    // every scene's fits to all runs (base, variant), and the replicas' fits
+    // started from them
+    std::vector<std::pair<FitReport, FitReport>> fits;
+    for (const auto& s : scenes) {
+        const auto all = allRuns(s);
+        const FitReport b = fitReading(ml, s.base, s.names, all);
+        fits.emplace_back(b, sameReading(s.base, s.variant) ? b : fitReading(ml, s.variant, s.names, all));
+    }
+    using Taus = std::pair<std::vector<double>, std::vector<double>>;
+    Taus reference;
+    for (const auto& [b, v] : fits) {
+        reference.first.push_back(valueOf(b, "tau"));
+        reference.second.push_back(valueOf(v, "tau"));
+    }
+    std::vector<Taus> sampled;
     Draws draws(seed);
-    for (int b = 0; b < replicas; ++b) {
-        std::vector<std::vector<std::size_t>> chosen;
-        for (const auto& s : scenes) chosen.push_back(draws.draw(s.names.size()));
-        sampled.push_back(taus(chosen));
+    for (int r = 0; r < replicas; ++r) {
+        Taus t;
+        for (std::size_t k = 0; k < scenes.size(); ++k) {
+            const auto chosen = draws.draw(scenes[k].names.size());
+            const auto tau = [&](const Reading& reading, const FitReport& from) {
+                return valueOf(fitReading(ml, reading, scenes[k].names, chosen, Weights::standardError, {}, &from),
+                               "tau");
+            };
+            t.first.push_back(tau(scenes[k].base, fits[k].first));
+            t.second.push_back(sameReading(scenes[k].base, scenes[k].variant) ? t.first.back()
+                                                                              : tau(scenes[k].variant, fits[k].second));
+        }
+        sampled.push_back(t);
     }
     // the weights: the bootstrap error of each scene's base tau (Fig. 2's)
     std::vector<double> sigma(scenes.size(), NAN);
@@ -378,10 +393,10 @@ int power(const std::vector<Scene>& scenes, bool covarianceWeights, int replicas
     std::vector<double> variantSigma = sigma;
     if (covarianceWeights)
         for (std::size_t k = 0; k < scenes.size(); ++k) {
-            const FitReport r = fitReading(ml, scenes[k].variant, scenes[k].names, all[k]);
+            const FitReport& r = fits[k].second;
             variantSigma[k] = r.converged ? r.parameter("tau").error : NAN;
         }
-    const auto numbers = [&](const std::pair<std::vector<double>, std::vector<double>>& t) {
+    const auto numbers = [&](const Taus& t) {
         const auto b = powerLaw(xi, t.first, sigma), v = powerLaw(xi, t.second, variantSigma);
         return Numbers{{"K", {b.first, v.first}}, {"gamma", {b.second, v.second}}};
     };

@@ -85,6 +85,44 @@ TEST_CASE("Mittag-Leffler law: 8 noisy runs, parameters within 3 reported errors
     }
 }
 
+TEST_CASE("Mittag-Leffler law: a replica started from the fit to all data finds the first fit's minimum") {
+    // Two noisy data sets of one law: the second, fitted from the first's
+    // parameters (as a bootstrap replica is), ends where its own first fit
+    // from the nine starting points ends.
+    const FitOptions o = fromTap(5);
+    const FitReport reference = fitLaw("mittag-leffler", relaxationRuns(8, 300, 2e-3, 11, 0.84, 0.80, 25.0, 0.6), o);
+    REQUIRE_MESSAGE(reference.converged, reference.message);
+    const auto other = relaxationRuns(8, 300, 2e-3, 12, 0.84, 0.80, 25.0, 0.6);
+    const FitReport first = fitLaw("mittag-leffler", other, o), replica = fitReplica("mittag-leffler", other, o, reference);
+    REQUIRE_MESSAGE(first.converged, first.message);
+    REQUIRE_MESSAGE(replica.converged, replica.message);
+    CHECK(replica.model == "mittag-leffler");
+    CHECK(replica.points == first.points);
+    for (const char* name : {"rho_inf", "rho_0", "tau", "alpha"}) {
+        CAPTURE(name);
+        CHECK(replica.parameter(name).value == doctest::Approx(first.parameter(name).value).epsilon(1e-5));
+    }
+    CHECK(replica.chi2 == doctest::Approx(first.chi2).epsilon(1e-8));
+    CHECK_FALSE(replica.parameter("alpha").bootstrapError.has_value());
+
+    // A reference that held alpha at 1 (exponential data) holds it in the replica.
+    const auto exponential = relaxationRuns(1, 400, 0.0, 1, 0.84, 0.80, 20.0, 1.0);
+    const FitReport atOne = fitLaw("mittag-leffler", exponential, o);
+    REQUIRE(atOne.converged);
+    REQUIRE(atOne.parameter("alpha").fixed);
+    const FitReport heldAtOne = fitReplica("mittag-leffler", exponential, o, atOne);
+    REQUIRE(heldAtOne.converged);
+    CHECK(heldAtOne.parameter("alpha").fixed);
+    CHECK(heldAtOne.parameter("tau").value == doctest::Approx(20.0).epsilon(1e-6));
+
+    // A reference that did not converge: the replica is a first fit.
+    const FitReport failed = fitLaw("mittag-leffler", relaxationRuns(1, 40, 0.0, 1, 0.84, 0.84, 20.0, 0.6), o);
+    REQUIRE_FALSE(failed.converged);
+    const FitReport cold = fitReplica("mittag-leffler", other, o, failed);
+    REQUIRE(cold.converged);
+    CHECK(cold.parameter("tau").value == doctest::Approx(first.parameter("tau").value).epsilon(1e-5));
+}
+
 TEST_CASE("Mittag-Leffler law: the reported errors have the right size (pull distribution)") {
     // 30 independent noisy curves: the pulls (fit - truth)/error of alpha
     // have mean ~0 and standard deviation ~1.
