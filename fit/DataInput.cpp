@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <memory>
+#include <set>
 #include <sstream>
 
 #include <sqlite3.h>
@@ -24,14 +25,41 @@ std::vector<std::string> splitTabs(const std::string& line) {
     return cells;
 }
 
-// A finite number, or InputError naming where it was read.
+// The start of a cell's text for a message (a cell may be very long).
+std::string quoted(const std::string& text) {
+    return "\"" + (text.size() > 40 ? text.substr(0, 40) + "...\" (" + std::to_string(text.size()) + " characters)"
+                                     : text + "\"");
+}
+
+// A number as a message shows it (up to 6 significant digits).
+std::string cell(double x) {
+    std::ostringstream s;
+    s << x;
+    return s.str();
+}
+
+// A finite decimal number, the whole cell: InputError naming where it was
+// read otherwise (white space, hexadecimal, trailing or embedded characters).
 double finiteNumber(const std::string& text, const std::string& where) {
     char* end = nullptr;
     errno = 0;
-    const double v = std::strtod(text.c_str(), &end);
-    if (text.empty() || end == text.c_str() || *end != '\0' || errno == ERANGE || !std::isfinite(v))
-        throw InputError(where + ": expected a finite number, got \"" + text + "\"");
+    const bool decimal = !text.empty() && text.find_first_not_of("0123456789+-.eE") == std::string::npos;
+    const double v = decimal ? std::strtod(text.c_str(), &end) : 0.0;
+    if (!decimal || end != text.c_str() + text.size() || errno == ERANGE || !std::isfinite(v))
+        throw InputError(where + ": expected a finite number, got " + quoted(text));
     return v;
+}
+
+// InputError if a run holds one x twice (duplicated rows would count twice
+// in the mean over runs). Without a run column, points may share an x.
+void checkOnePointPerRunAndX(const std::vector<DataPoint>& points, const ColumnChoice& columns,
+                             const std::string& path) {
+    if (!columns.run) return;
+    std::set<std::pair<std::string, double>> seen;
+    for (const auto& p : points)
+        if (!seen.emplace(p.run, p.x).second)
+            throw InputError(path + ": run " + quoted(p.run) + " holds " + columns.x + " = " + cell(p.x) +
+                             " twice (each run gives one point per " + columns.x + ")");
 }
 
 std::size_t columnIndex(const std::vector<std::string>& header, const std::string& name,
@@ -58,6 +86,10 @@ std::vector<DataPoint> readTsvPoints(const std::string& path, const ColumnChoice
         break;
     }
     if (header.empty()) throw InputError(path + ": no header line (tab-separated column names)");
+    for (std::size_t i = 0; i < header.size(); ++i)
+        for (std::size_t j = 0; j < i; ++j)
+            if (header[i] == header[j])
+                throw InputError(path + ": the header names column " + quoted(header[i]) + " twice");
     const std::size_t ix = columnIndex(header, columns.x, path), iy = columnIndex(header, columns.y, path);
     constexpr std::size_t none = std::string::npos;  // column not asked for
     const std::size_t irun = columns.run ? columnIndex(header, *columns.run, path) : none;
@@ -83,6 +115,7 @@ std::vector<DataPoint> readTsvPoints(const std::string& path, const ColumnChoice
         points.push_back(p);
     }
     if (points.empty()) throw InputError(path + ": no data rows after the header");
+    checkOnePointPerRunAndX(points, columns, path);
     return points;
 }
 
@@ -140,6 +173,7 @@ std::vector<DataPoint> readSqlitePoints(const std::string& path, const std::stri
     }
     if (rc != SQLITE_DONE) throw InputError(path + ": table " + table + ": " + sqlite3_errmsg(db.get()));
     if (points.empty()) throw InputError(path + ": table " + table + " has no rows");
+    checkOnePointPerRunAndX(points, columns, path);
     return points;
 }
 

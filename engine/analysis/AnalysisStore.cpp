@@ -257,6 +257,7 @@ std::string analysisDigest(const std::string& runPath, const std::vector<std::st
         for (const auto& t : analysisTablesOf(o)) wanted.push_back(t);
     Database db(runPath, Database::Mode::ReadOnly);
     Sha256 h;
+    int hashed = 0;
     Statement tables(db, "SELECT name, sql FROM sqlite_master WHERE type = 'table' AND name LIKE 'analysis\\_%' "
                          "ESCAPE '\\' ORDER BY name");
     while (tables.step()) {
@@ -274,7 +275,9 @@ std::string analysisDigest(const std::string& runPath, const std::vector<std::st
             for (const auto& o : observables) only += (only.empty() ? " WHERE observable IN ('" : ", '") + o + "'";
         Statement rows(db, "SELECT * FROM " + name + (only.empty() ? "" : only + ")") + " ORDER BY " + order);
         hashRows(h, rows.get());
+        ++hashed;
     }
+    if (hashed == 0) throw InputError(runPath + ": holds no analysis tables; analyse it first");
     return h.hexDigest();
 }
 

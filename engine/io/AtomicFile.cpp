@@ -53,6 +53,20 @@ void writeFileAtomically(const std::string& path, const std::string& content) {
     writeFilesAtomically({{path, content}});
 }
 
+void writeThroughTemporary(const std::string& path, const std::function<void(const std::string& tmp)>& write) {
+    const std::string tmp = path + ".tmp";
+    std::remove(tmp.c_str());
+    try {
+        write(tmp);
+        if (std::rename(tmp.c_str(), path.c_str()) != 0)
+            throw std::runtime_error("cannot rename " + tmp + " to " + path + ": " + std::strerror(errno));
+    } catch (...) {
+        std::remove(tmp.c_str());
+        std::remove((tmp + "-journal").c_str());
+        throw;
+    }
+}
+
 std::string readWholeFile(const std::string& path) {
     std::ifstream in(path, std::ios::binary);
     if (!in) throw InputError(path + ": cannot open for reading");

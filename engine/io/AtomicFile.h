@@ -3,6 +3,7 @@
 // and is renamed over <path> (rename(2) is atomic within one file system).
 #pragma once
 
+#include <functional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -16,6 +17,11 @@ void writeFileAtomically(const std::string& path, const std::string& content);
 // renamed, in order. A failure to write any of them (a missing folder, a full
 // disk) leaves every path as it was.
 void writeFilesAtomically(const std::vector<std::pair<std::string, std::string>>& files);
+
+// For a writer that needs a path of its own (SQLite): write(tmp) with tmp =
+// "<path>.tmp", then tmp renamed over path. tmp is removed if either fails,
+// so that path holds its whole new content or is left as it was.
+void writeThroughTemporary(const std::string& path, const std::function<void(const std::string& tmp)>& write);
 
 // The whole content of a file; InputError naming the path if it cannot be read.
 std::string readWholeFile(const std::string& path);

@@ -5,6 +5,7 @@
 
 #include "AnalysisSettings.h"
 #include "AnalysisStore.h"
+#include "AtomicFile.h"
 #include "Cli.h"
 #include "Errors.h"
 #include "JsonReader.h"
@@ -48,20 +49,24 @@ int main(int argc, char** argv) {
         std::string runPath, scenePath, observables;
         bool digest = false;
         app.add_option("RUN.db", runPath, "the run file")->type_name("")->required();
-        const auto* sceneOption = app.add_option("--scene", scenePath,
-                                                 "the scene whose \"analysis\" object gives the settings\n"
-                                                 "(defaults without it); its simulation part must be the\n"
-                                                 "run's stored scene")
-                                      ->type_name("FILE");
-        const auto* observablesOption = app.add_option("--observables", observables,
-                                                       "comma-separated, overrides the scene's list\n"
-                                                       "(default: rho,mobility,contacts,pores,arches,order)")
-                                            ->type_name("LIST");
+        auto* sceneOption = app.add_option("--scene", scenePath,
+                                           "the scene whose \"analysis\" object gives the settings\n"
+                                           "(defaults without it); its simulation part must be the\n"
+                                           "run's stored scene")
+                                ->type_name("FILE");
+        auto* observablesOption = app.add_option("--observables", observables,
+                                                 "comma-separated, overrides the scene's list\n"
+                                                 "(default: rho,mobility,contacts,pores,arches,order)")
+                                      ->type_name("LIST");
         std::string outPath;
-        app.add_option("--out", outPath, "write the tables to this new analysis file, not into RUN.db")
-            ->type_name("OUT.db");
-        app.add_flag("--digest", digest, "print the SHA-256 of the analysis tables and exit");
+        auto* outOption = app.add_option("--out", outPath, "write the tables to this new analysis file, not into RUN.db")
+                              ->type_name("OUT.db");
+        app.add_flag("--digest", digest, "print the SHA-256 of the analysis tables of RUN.db and exit")
+            ->excludes(sceneOption)
+            ->excludes(observablesOption)
+            ->excludes(outOption);
         tapsim::parseOptions(app, argc, argv);
+        if (!outPath.empty()) tapsim::checkOutput("--out", outPath, {runPath, scenePath});
         const tapsim::RunFile run(runPath);
         if (!run.archiveRecord().empty())
             throw tapsim::InputError(runPath + ": is an archive entry, already analysed, with positions only at "
@@ -109,11 +114,10 @@ int main(int argc, char** argv) {
             tapsim::writeAnalysisTables(runPath, settings, taps, mobility, scene.N);
             return 0;
         }
-        const std::string tmp = outPath + ".tmp";
-        std::filesystem::remove(tmp);
-        tapsim::createAnalysisFile(tmp, std::filesystem::path(runPath).filename().string(), run.resultsDigest());
-        tapsim::writeAnalysisTables(tmp, settings, taps, mobility, scene.N);
-        std::filesystem::rename(tmp, outPath);
+        tapsim::writeThroughTemporary(outPath, [&](const std::string& tmp) {
+            tapsim::createAnalysisFile(tmp, std::filesystem::path(runPath).filename().string(), run.resultsDigest());
+            tapsim::writeAnalysisTables(tmp, settings, taps, mobility, scene.N);
+        });
         return 0;
     });
 }

@@ -106,12 +106,15 @@ const Archived kArchived[] = {
     {"snapshots", "*", Rows::PositionTaps},
 };
 
-// A tap list as an SQL condition on column `tap` (only integers go in).
-std::string tapCondition(const std::string& list, const std::string& where) {
+// A tap list (of taps -1 .. lastTap) as an SQL condition on column `tap`
+// (only integers go in).
+std::string tapCondition(const std::string& list, const std::string& where, long lastTap) {
     if (list.empty()) return "0";
+    if (list.back() == ',') throw tapsim::InputError(where + ": \"" + list + "\" ends with a comma");
     std::string sql;
     std::stringstream in(list);
     for (std::string item; std::getline(in, item, ',');) {
+        if (item.empty()) throw tapsim::InputError(where + ": \"" + list + "\" holds an empty item");
         std::vector<long> v;
         std::stringstream parts(item);
         for (std::string p; std::getline(parts, p, ':');) {
@@ -125,6 +128,9 @@ std::string tapCondition(const std::string& list, const std::string& where) {
         if (v.size() > 3 || (v.size() == 3 && v[2] < 1) || (v.size() >= 2 && v[1] < v[0]))
             throw tapsim::InputError(where + ": expected taps T, A:B or A:B:S with A <= B and S >= 1, got \"" +
                                      item + "\"");
+        if (v.front() > lastTap || v[v.size() > 1 ? 1 : 0] > lastTap)
+            throw tapsim::InputError(where + ": \"" + item + "\" names taps the run does not hold (its taps: -1 to " +
+                                     std::to_string(lastTap) + ")");
         const std::string a = std::to_string(v[0]);
         std::string c = v.size() == 1 ? "tap = " + a : "tap BETWEEN " + a + " AND " + std::to_string(v[1]);
         if (v.size() == 3) c += " AND (tap - " + a + ") % " + std::to_string(v[2]) + " = 0";
@@ -257,11 +263,10 @@ double totalCpuSeconds(tapsim::Database& db, const std::string& schema) {
 
 int pack(const std::string& runPath, const std::string& analysisOption, const std::string& scenePath,
          const std::string& out, const std::string& histogramList, const std::string& positionList) {
-    const std::string histogramTaps = tapCondition(histogramList, "option --histogram-taps");
-    const std::string positionTaps = tapCondition(positionList, "option --position-taps");
-
     const tapsim::RunFile run(runPath);
     if (!run.archiveRecord().empty()) throw tapsim::InputError(runPath + ": is an archive entry already");
+    const std::string histogramTaps = tapCondition(histogramList, "option --histogram-taps", run.lastTap());
+    const std::string positionTaps = tapCondition(positionList, "option --position-taps", run.lastTap());
     const tapsim::SceneFile scene = tapsim::readScene(scenePath);
     if (tapsim::canonicalJson(scene.simulation) != tapsim::canonicalJson(run.scene().simulation) ||
         scene.model != run.scene().model)
@@ -297,9 +302,7 @@ int pack(const std::string& runPath, const std::string& analysisOption, const st
                              {"histogram_taps", histogramList},
                              {"position_taps", positionList}};
 
-    const std::string tmp = out + ".tmp";
-    std::filesystem::remove(tmp);
-    {
+    tapsim::writeThroughTemporary(out, [&](const std::string& tmp) {
         tapsim::Database db(tmp, tapsim::Database::Mode::Create);
         tapsim::Statement attach(db, "ATTACH DATABASE ? AS src");
         attach.bind(1, runPath);
@@ -331,8 +334,7 @@ int pack(const std::string& runPath, const std::string& analysisOption, const st
         db.exec("COMMIT");
         db.exec("DETACH DATABASE src");
         if (!analysisOption.empty()) db.exec("DETACH DATABASE ana");
-    }
-    std::filesystem::rename(tmp, out);
+    });
     return 0;
 }
 
@@ -362,8 +364,10 @@ int scene(const std::string& entryPath, const std::string& out) {
 // or the run itself), the others from `schema`.
 std::string rowsDigest(tapsim::Database& db, const std::string& schema, const std::string& analysisSchema,
                        const std::string& reference, const nlohmann::json& record, int lastTap, std::string& tables) {
-    const std::string histogramTaps = tapCondition(record.at("histogram_taps"), "histogram_taps");
-    const std::string positionTaps = tapCondition(record.at("position_taps"), "position_taps");
+    // (the entry's own lists, checked against its run when it was packed)
+    const long entryLastTap = record.at("last_tap");
+    const std::string histogramTaps = tapCondition(record.at("histogram_taps"), "histogram_taps", entryLastTap);
+    const std::string positionTaps = tapCondition(record.at("position_taps"), "position_taps", entryLastTap);
     tapsim::Sha256 h;
     {
         tapsim::Statement s(db, "SELECT key, value FROM " + schema + ".run WHERE key <> 'archive' ORDER BY key");
@@ -712,8 +716,14 @@ int main(int argc, char** argv) {
             ->type_name("VERSION");
 
         tapsim::parseOptions(app, argc, argv);
-        if (packing->parsed()) return pack(run, analysis, sceneFile, out, histogramTaps, positionTaps);
-        if (scening->parsed()) return scene(entry, out);
+        if (packing->parsed()) {
+            tapsim::checkOutput("--out", out, {run, analysis, sceneFile});
+            return pack(run, analysis, sceneFile, out, histogramTaps, positionTaps);
+        }
+        if (scening->parsed()) {
+            tapsim::checkOutput("--out", out, {entry});
+            return scene(entry, out);
+        }
         if (comparing->parsed()) return compare(entry, run, analysis);
         if (describing->parsed()) return metadata(outDir, commit, date, entriesDir, entries);
         return check(dir, model);

@@ -107,12 +107,22 @@ int main(int argc, char** argv) {
         app.add_option("--out", out, "the TSV file to write")->type_name("FILE.tsv")->required();
         app.add_option("RUN.db", path, "the analysed run file")->type_name("")->required();
         tapsim::parseOptions(app, argc, argv);
+        tapsim::checkOutput("--out", out, {path});
         const tapsim::RunFile file(path);
         std::vector<Snapshot> snaps;
         std::stringstream list(tapList);
+        if (!tapList.empty() && tapList.back() == ',')
+            throw tapsim::InputError("option --taps: \"" + tapList + "\" ends with a comma");
+        std::vector<int> taps;
         for (std::string t; std::getline(list, t, ',');) {
+            taps.push_back(static_cast<int>(tapsim::parseInteger(t, "option --taps", -1, 1 << 30)));
+            if (taps.size() > 1 && taps.back() <= taps[taps.size() - 2])
+                throw tapsim::InputError("option --taps: expected increasing taps, got " + std::to_string(taps.back()) +
+                                         " after " + std::to_string(taps[taps.size() - 2]));
+        }
+        for (const int tap : taps) {
             Snapshot s;
-            s.tap = static_cast<int>(tapsim::parseInteger(t, "option --taps", -1, 1 << 30));
+            s.tap = tap;
             s.position = file.snapshot(s.tap);
             s.members = readMembers(path, s.tap);
             snaps.push_back(std::move(s));

@@ -72,12 +72,28 @@ struct Scene {
     std::vector<std::string> names;  // the runs, shared by both readings
 };
 
+// A number for a table or a message: NaN, or up to 10 significant digits.
+std::string number(double x) {
+    if (!std::isfinite(x)) return "NaN";
+    std::ostringstream s;
+    s << std::setprecision(10) << x;
+    return s.str();
+}
+
 Reading readReading(const std::string& file, const std::string& x, const std::string& y, double from, double to) {
     Reading r{file, from, to, {}};
-    for (auto& p : tapsim::readTsvPoints(file, {x, y, std::string("run"), std::nullopt})) r.runs[p.run].push_back(p);
+    bool inRange = false;
+    for (auto& p : tapsim::readTsvPoints(file, {x, y, std::string("run"), std::nullopt})) {
+        inRange = inRange || (p.x >= from && p.x <= to);
+        r.runs[p.run].push_back(p);
+    }
     if (r.runs.size() < 2)
         throw tapsim::InputError(file + ": holds " + std::to_string(r.runs.size()) +
                                  " run(s); the paired bootstrap needs at least 2");
+    if (!inRange)
+        throw tapsim::InputError(file + ": no point with " + x + " in the reading's range (" +
+                                 (to < 1e300 ? "[" + number(from) + ", " + number(to) + "]" : x + " >= " + number(from)) +
+                                 ": options --base-from/--base-to or --variant-from/--variant-to)");
     return r;
 }
 
@@ -201,12 +217,6 @@ struct Row {
     int replicas = 0;
 };
 
-std::string number(double x) {
-    if (!std::isfinite(x)) return "NaN";
-    std::ostringstream s;
-    s << std::setprecision(10) << x;
-    return s.str();
-}
 
 void writeRows(const std::string& out, const std::map<std::string, Row>& rows, const std::vector<std::string>& order) {
     std::ostringstream tsv;
@@ -477,8 +487,16 @@ int main(int argc, char** argv) {
         powering->add_option("--variant-weights", weights, "bootstrap (default) or covariance")->type_name("KIND");
         common(powering);
         tapsim::parseOptions(app, argc, argv);
-        if (baseTo < baseFrom || variantTo < variantFrom)
-            throw tapsim::InputError("options --*-from and --*-to: an empty range of X");
+        if (baseTo < baseFrom) throw tapsim::InputError("options --base-from and --base-to: an empty range of X");
+        if (variantTo < variantFrom)
+            throw tapsim::InputError("options --variant-from and --variant-to: an empty range of X");
+        std::vector<std::vector<std::string>> sceneParts;  // power: XI, BASE, VARIANT
+        std::vector<std::string> inputs = {base, variant, baseMu, variantMu};
+        for (const auto& a : sceneArgs) {
+            sceneParts.push_back(splitColons(a, "option --scene"));
+            inputs.insert(inputs.end(), {sceneParts.back()[1], sceneParts.back()[2]});
+        }
+        tapsim::checkOutput("--out", out, inputs);
         if (shifting->parsed()) {
             bool known = false;
             for (const auto& n : tapsim::lawNames()) known = known || n == model;
@@ -509,10 +527,15 @@ int main(int argc, char** argv) {
                         replicas, seed, out);
         }
         std::vector<Scene> scenes;
-        for (const auto& a : sceneArgs) {
-            const auto p = splitColons(a, "option --scene");
+        for (std::size_t k = 0; k < sceneArgs.size(); ++k) {
+            const auto& a = sceneArgs[k];
+            const auto& p = sceneParts[k];
             Scene s = pairedScene(readReading(p[1], x, y, baseFrom, baseTo), readReading(p[2], x, y, variantFrom, variantTo));
-            s.xi = tapsim::parseNumber(p[0], "option --scene " + a + ": XI", 1e-12, 1e12);
+            s.xi = tapsim::parseNumber(p[0], "option --scene " + a + ": XI (percent)", 1e-12, 100);
+            for (const auto& other : scenes)
+                if (other.xi == s.xi)
+                    throw tapsim::InputError("option --scene " + a + ": xi " + p[0] +
+                                             " is given twice; the power law needs one scene per xi");
             scenes.push_back(std::move(s));
         }
         if (scenes.size() < 3) throw tapsim::InputError("option --scene: the power law needs at least 3 scenes");

@@ -3,9 +3,11 @@
 // runs) or as the mean over runs with its standard error (for plotting);
 // `collect tail`: the tail constant v0_pore of P(v) pooled over runs and taps;
 // `collect states`: the equal-density states A1 and A2 of the memory effect.
+#include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <functional>
 #include <map>
 #include <optional>
@@ -62,12 +64,30 @@ analysed with different tail settings, taps A..B at several intensities
 without --every).
 )";
 
-std::vector<std::string> split(const std::string& s) {
+// The comma-separated names of option `option`: InputError for an empty
+// item ("a,,b", "a,") or a name given twice.
+std::vector<std::string> split(const std::string& s, const std::string& option) {
     std::vector<std::string> out;
     std::stringstream in(s);
-    for (std::string item; std::getline(in, item, ',');)
-        if (!item.empty()) out.push_back(item);
+    for (std::string item; std::getline(in, item, ',');) {
+        if (item.empty()) throw tapsim::InputError("option " + option + ": \"" + s + "\" holds an empty name");
+        if (std::find(out.begin(), out.end(), item) != out.end())
+            throw tapsim::InputError("option " + option + ": \"" + item + "\" is given twice");
+        out.push_back(item);
+    }
+    if (!s.empty() && s.back() == ',') throw tapsim::InputError("option " + option + ": \"" + s + "\" ends with a comma");
     return out;
+}
+
+// InputError if two of the run files are one file (by any path): it would
+// count twice.
+void checkDistinct(const std::vector<std::string>& runs) {
+    for (std::size_t i = 0; i < runs.size(); ++i)
+        for (std::size_t j = 0; j < i; ++j) {
+            std::error_code ec;
+            if (runs[i] == runs[j] || std::filesystem::equivalent(runs[i], runs[j], ec))
+                throw tapsim::InputError(runs[i] + " and " + runs[j] + ": the same run file twice; give each run once");
+        }
 }
 
 bool isIdentifier(const std::string& s) {
@@ -127,6 +147,7 @@ int runStates(int argc, char** argv) {
     app.add_option("--constant", constant, "mean rho(t) of the runs at constant xi_2")->type_name("MEAN.tsv")->required();
     app.add_option("--out", out, "the TSV file to write")->type_name("FILE.tsv")->required();
     tapsim::parseOptions(app, argc - 1, argv + 1);
+    tapsim::checkOutput("--out", out, {switched, constant});
     std::optional<double> a1;
     for (const auto& [tap, rho] : readMeanRho(switched))
         if (tap == static_cast<double>(tw)) a1 = rho;
@@ -184,6 +205,8 @@ int runTail(int argc, char** argv) {
     app.add_option("--out", out, "the TSV file to write")->type_name("FILE.tsv")->required();
     app.add_option("RUN.db", runs, "the run files")->type_name("")->required();
     tapsim::parseOptions(app, argc - 1, argv + 1);
+    checkDistinct(runs);
+    tapsim::checkOutput("--out", out, runs);
     const auto colon = taps.find(':');
     if (colon == std::string::npos) throw tapsim::InputError("option --taps: expected A:B, got \"" + taps + "\"");
     const auto first = tapsim::parseInteger(taps.substr(0, colon), "option --taps", -1, 1LL << 40);
@@ -273,7 +296,9 @@ int main(int argc, char** argv) {
         app.add_option("RUN.db", runs, "the run files")->type_name("")->required();
         tapsim::parseOptions(app, argc, argv);
         const std::optional<std::string> where = whereOption->count() ? std::optional<std::string>(whereText) : std::nullopt;
-        const auto ys = split(yList);
+        const auto ys = split(yList, "--y");
+        checkDistinct(runs);
+        tapsim::checkOutput("--out", out, runs);
         if (xMax < xMin) throw tapsim::InputError("options --x-min and --x-max: an empty range");
         if (ys.empty()) throw tapsim::InputError("option --y: expected one or more column names");
         std::string sql = "SELECT " + x;
@@ -323,8 +348,12 @@ int main(int argc, char** argv) {
             for (const auto& y : ys) tsv << "\t" << y;
             tsv << "\n";
         }
+        std::map<int, std::string> runIndices;  // each run once: the output names runs by their index
         for (const auto& path : runs) {
             const tapsim::RunFile file(path);  // checks that it is a run file
+            if (const auto [it, fresh] = runIndices.emplace(file.runIndex(), path); !fresh)
+                throw tapsim::InputError(path + " and " + it->second + ": both are run " + std::to_string(file.runIndex()) +
+                                         " (the same run, or runs of two scenes): collect the runs of one scene, each once");
             int matched = 0, complete = 0;  // rows in range; those without a NULL value
             auto value = [&](sqlite3_stmt* st, int column, const std::string& name) {
                 const int type = sqlite3_column_type(st, column);
@@ -333,7 +362,11 @@ int main(int argc, char** argv) {
                                              (type == SQLITE_TEXT ? "the text \"" +
                                                   std::string(reinterpret_cast<const char*>(sqlite3_column_text(st, column))) + "\""
                                                                   : std::string("a blob")));
-                return sqlite3_column_double(st, column);
+                const double v = sqlite3_column_double(st, column);
+                if (!std::isfinite(v))
+                    throw tapsim::InputError(path + ": table " + table + ", column " + name + ": " + number(v) +
+                                             " is not a finite number");
+                return v;
             };
             auto row = [&](sqlite3_stmt* st) {
                 if (sqlite3_column_type(st, 0) == SQLITE_NULL) return;

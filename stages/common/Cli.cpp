@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <ctime>
+#include <filesystem>
 #include <iostream>
 #include <unistd.h>
 
@@ -28,6 +29,23 @@ void parseOptions(CLI::App& app, int argc, char** argv) {
         throw InputError((extra.rfind('-', 0) == 0 ? "unknown option " + extra : "unexpected argument \"" + extra + "\"") +
                          " (see --help)");
     }
+}
+
+void checkOutput(const std::string& option, const std::string& path, const std::vector<std::string>& inputs) {
+    namespace fs = std::filesystem;
+    std::error_code ec;
+    const fs::path out(path);
+    if (fs::is_directory(out, ec))
+        throw InputError("option " + option + ": " + path + " is a folder; give the path of the file to write");
+    const fs::path folder = out.parent_path().empty() ? fs::path(".") : out.parent_path();
+    if (!fs::is_directory(folder, ec))
+        throw InputError("option " + option + ": the folder " + folder.string() + " of " + path +
+                         " does not exist; create it first");
+    if (!fs::exists(out, ec)) return;
+    for (const auto& in : inputs)
+        if (fs::exists(in, ec) && fs::equivalent(in, out, ec))
+            throw InputError("option " + option + ": " + path + " is also an input (" + in +
+                             "); writing it would destroy it: give another file");
 }
 
 CLI::Option* addParsed(CLI::App& app, const std::string& name, const std::function<void(const std::string&)>& read,

@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <functional>
 #include <string>
+#include <vector>
 
 #include <CLI/CLI.hpp>
 
@@ -46,6 +47,12 @@ CLI::Option* addInteger(CLI::App& app, const std::string& name, Integer& value, 
     };
     return addParsed(app, name, read, description)->type_name("N");
 }
+
+// Checks a file that option `option` names to be written, before anything is
+// read or written: InputError unless its folder exists, it is not a folder,
+// and it is none of `inputs` (the same file by any path: writing it would
+// destroy what is read).
+void checkOutput(const std::string& option, const std::string& path, const std::vector<std::string>& inputs);
 
 // Runs body(); maps InputError to status 2 and other exceptions to status 1,
 // printing "<program>: <message>" on standard error.

@@ -103,9 +103,19 @@ int runCoverage(const CoverageOptions& o) {
     if (!ref["converged"].get<bool>())
         throw tapsim::InputError(o.reference + ": the reference fit did not converge: " +
                                  ref["message"].get<std::string>());
+    if (o.sets.size() < 2)
+        throw tapsim::InputError("fit coverage: a spread needs at least 2 sets of runs, got " +
+                                 std::to_string(o.sets.size()));
+    tapsim::checkOutput("--out", o.out, o.sets);
     std::vector<nlohmann::json> fits;
     int runsPerSet = -1;
-    for (const auto& f : o.sets) {
+    for (std::size_t k = 0; k < o.sets.size(); ++k) {
+        const auto& f = o.sets[k];
+        for (std::size_t i = 0; i < k; ++i) {
+            std::error_code ec;
+            if (f == o.sets[i] || std::filesystem::equivalent(f, o.sets[i], ec))
+                throw tapsim::InputError(f + ": given twice; the sets must be disjoint");
+        }
         auto j = tapsim::readFitResult(f);
         if (j["model"] != ref["model"])
             throw tapsim::InputError(f + ": a " + j["model"].get<std::string>() + " fit, the reference is " +
@@ -117,6 +127,11 @@ int runCoverage(const CoverageOptions& o) {
         runsPerSet = runs;
         if (j["converged"].get<bool>()) fits.push_back(std::move(j));
     }
+    if (const int total = runsPerSet * static_cast<int>(o.sets.size()); total > ref["runs"].get<int>())
+        throw tapsim::InputError("fit coverage: " + std::to_string(o.sets.size()) + " sets of " +
+                                 std::to_string(runsPerSet) + " runs are " + std::to_string(total) + " runs, more than " +
+                                 o.reference + "'s " + std::to_string(ref["runs"].get<int>()) +
+                                 ": the sets must be disjoint sets of the reference's runs");
     std::ostringstream tsv;
     tsv.precision(6);
     tsv << "# The runs split into disjoint sets of runs_per_set runs, each fitted on its own (of_sets sets; those "
@@ -206,6 +221,16 @@ int runFit(const CLI::App& app, const FitCommand& c) {
     const auto cache = given("--cache", c.cache);
     const auto cacheFrom = given("--cache-from", c.cacheFrom);
     if (cacheFrom && !cache) throw tapsim::InputError("option --cache-from needs --cache DIR");
+    tapsim::checkOutput("--out", out, {in});
+    if (curve) {
+        tapsim::checkOutput("--curve", *curve, {in});
+        std::error_code ec;
+        if (*curve == out || std::filesystem::equivalent(*curve, out, ec))
+            throw tapsim::InputError("options --out and --curve: both name " + out + "; give two files");
+    }
+    for (const auto& [option, dir] : {std::pair{"--cache", cache}, std::pair{"--cache-from", cacheFrom}})
+        if (dir && std::filesystem::exists(*dir) && !std::filesystem::is_directory(*dir))
+            throw tapsim::InputError(std::string("option ") + option + ": " + *dir + " is a file, not a folder");
 
     // The name of this fit's result: code, options and input, not file names.
     std::string key;

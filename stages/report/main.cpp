@@ -155,21 +155,42 @@ int main(int argc, char** argv) {
             ->type_name("NAME RUN.db...")
             ->expected(1, CLI::detail::expected_max_vector_size);
         tapsim::parseOptions(app, argc, argv);
-        const auto titled = [](const std::vector<std::string>& args, const char* option) {
+        if (scale != "smoke" && scale != "quick" && scale != "paper")
+            throw tapsim::InputError("option --scale: expected smoke, quick or paper, got \"" + scale + "\"");
+        {
+            std::vector<std::string> inputs = includes;
+            for (const auto& group : sceneArgs) inputs.insert(inputs.end(), group.begin() + 1, group.end());
+            tapsim::checkOutput("--out", out, inputs);
+        }
+        const auto titled = [](const std::vector<std::string>& args, const char* option, const char* form) {
             std::vector<std::pair<std::string, std::string>> pairs;  // title, file or value
             for (const auto& arg : args) {
                 const auto eq = arg.rfind('=');  // the title may hold '=', the file name does not
                 if (eq == std::string::npos)
-                    throw tapsim::InputError(std::string("option ") + option + ": expected 'TITLE=FILE', got \"" + arg +
-                                             "\"");
+                    throw tapsim::InputError(std::string("option ") + option + ": expected '" + form + "', got \"" +
+                                             arg + "\"");
                 pairs.emplace_back(arg.substr(0, eq), arg.substr(eq + 1));
             }
             return pairs;
         };
-        const auto tables = titled(tableArgs, "--tsv"), images = titled(imageArgs, "--image"),
-                   provenance = titled(provenanceArgs, "--provenance");
+        const auto tables = titled(tableArgs, "--tsv", "TITLE=FILE.tsv"),
+                   images = titled(imageArgs, "--image", "TITLE=FILE.png"),
+                   provenance = titled(provenanceArgs, "--provenance", "WHAT=VALUE");
+        for (const auto& [title, file] : images)
+            if (!std::filesystem::is_regular_file(file))
+                throw tapsim::InputError("option --image " + title + "=" + file + ": no such image file");
         std::vector<SceneRuns> scenes;
-        for (const auto& group : sceneArgs) scenes.push_back({group.front(), {group.begin() + 1, group.end()}});
+        for (const auto& group : sceneArgs) {
+            if (group.size() < 2)
+                throw tapsim::InputError("option --scene " + group.front() + ": no run files (NAME RUN.db...)");
+            for (const auto& s : scenes)
+                if (s.name == group.front()) throw tapsim::InputError("option --scene " + s.name + ": given twice");
+            scenes.push_back({group.front(), {group.begin() + 1, group.end()}});
+            const auto& runs = scenes.back().runs;
+            for (std::size_t i = 0; i < runs.size(); ++i)
+                if (std::find(runs.begin(), runs.begin() + static_cast<long>(i), runs[i]) != runs.begin() + static_cast<long>(i))
+                    throw tapsim::InputError("option --scene " + group.front() + ": " + runs[i] + " is given twice");
+        }
         const std::optional<std::string> figures =
             figuresOption->count() > 0 ? std::optional(figureDir) : std::nullopt;
         const std::filesystem::path fits = fitDir;

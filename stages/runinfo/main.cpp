@@ -71,7 +71,11 @@ int main(int argc, char** argv) {
         if (int(digest) + int(name) + int(exports) > 1)
             throw tapsim::InputError("options --digest, --name and --export: one at a time");
         if (outOption->count() > 0 && !exports) throw tapsim::InputError("option --out: only with --export TAP");
+        if (outOption->count() > 0) tapsim::checkOutput("--out", out, {path});
         tapsim::RunFile file(path);
+        if (!file.archiveRecord().empty() && !exports)
+            throw tapsim::InputError(path + ": is an archive entry (a run reduced to what the figures keep), not a "
+                                     "run file; `archive scene` gives its scene, --export TAP the positions it keeps");
         if (digest) {
             std::cout << file.resultsDigest() << "\n";
             return 0;

@@ -1,5 +1,6 @@
 // tap: appends taps to a run file, resuming from its last complete tap.
 #include <algorithm>
+#include <iostream>
 
 #include "Cli.h"
 #include "Errors.h"
@@ -46,8 +47,14 @@ int main(int argc, char** argv) {
         if (!file.archiveRecord().empty())
             throw tapsim::InputError(file.path() + ": is an archive entry (positions only at the taps figures "
                                      "draw), not a run to continue; `make runs` re-simulates it");
+        if (until > scene.taps)
+            throw tapsim::InputError("option --until: " + std::to_string(until) + " is beyond the scene's " +
+                                     std::to_string(scene.taps) + " taps (its \"taps\"); give T <= " +
+                                     std::to_string(scene.taps));
         const int last = file.lastTap();
         if (last < 0) throw tapsim::InputError(file.path() + ": holds no zero tap; re-create it with settle");
+        if (until <= last)
+            std::cerr << "tap: " << file.path() << " holds taps up to " << last << " already; nothing to do\n";
         tapsim::DiskSet disks(file.statePositions(), file.scene().d);
         tapsim::TapProgress progress(last + 1, until);
         for (int t = last + 1; t <= until; ++t) {

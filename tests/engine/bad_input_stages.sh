@@ -92,6 +92,50 @@ unchanged seed expect 2 "run key seed: expected a decimal integer" "$bin/runinfo
 damage notaps "DROP TABLE taps"
 unchanged notaps expect 2 "no such table: taps" "$bin/tap" "$work/notaps.db" --until 2
 
+# Session 9 audit: an output that is an input, a missing folder or a folder,
+# duplicated data, a tap beyond the scene: exit 2, naming the option or
+# file, the inputs left as they were and nothing half-written.
+"$bin/analyse" "$work/good.db" --observables mobility --out "$work/good.an.db" || fail "analyse --out of the good run failed"
+cp "$work/good.db" "$work/an.db" && "$bin/analyse" "$work/an.db" --observables mobility || fail "analyse of a copy failed"
+unchanged good expect 2 "option --out: $work/good.db is also an input" "$bin/analyse" "$work/good.db" --out "$work/good.db"
+unchanged good expect 2 "is also an input" "$bin/runinfo" "$work/good.db" --export 1 --out "$work/good.db"
+unchanged good expect 2 "is also an input" "$bin/collect" --table analysis_rho --x tap --y rho --out "$work/good.db" "$work/good.db"
+unchanged good expect 2 "is also an input" "$bin/archtrack" --taps 1 --out "$work/./good.db" "$work/good.db"
+mkdir "$work/adir"
+expect 2 "option --out: $work/adir is a folder" "$bin/analyse" "$work/good.db" --out "$work/adir"
+expect 2 "the folder $work/nodir of $work/nodir/x.tsv does not exist" \
+  "$bin/collect" --table analysis_rho --x tap --y rho --out "$work/nodir/x.tsv" "$work/good.db"
+ls "$work"/adir.tmp "$work"/*.tmp > /dev/null 2>&1 && fail "a refused output left $(ls "$work"/*.tmp)"
+mu=(--table analysis_mobility --x tap --out "$work/c.tsv")
+expect 2 "the same run file twice" "$bin/collect" "${mu[@]}" --y mobility "$work/an.db" "$work/./an.db"
+cp "$work/an.db" "$work/copy.db"
+expect 2 "both are run 0" "$bin/collect" "${mu[@]}" --y mobility "$work/an.db" "$work/copy.db"
+expect 2 "option --y: \"mobility\" is given twice" "$bin/collect" "${mu[@]}" --y mobility,mobility "$work/an.db"
+expect 2 "option --y: \"mobility,\" ends with a comma" "$bin/collect" "${mu[@]}" --y mobility, "$work/an.db"
+damage inf "UPDATE taps SET com_height = 9e999 WHERE tap = 1"
+expect 2 "column com_height: inf is not a finite number" "$bin/collect" --table taps --x tap --y com_height --out "$work/c.tsv" "$work/inf.db"
+[ -e "$work/c.tsv" ] && fail "collect wrote a table it refused"
+expect 2 "expected increasing taps, got 1 after 2" "$bin/archtrack" --taps 2,1 --out "$work/t.tsv" "$work/good.db"
+unchanged good expect 2 "option --until: 9 is beyond the scene's" "$bin/tap" "$work/good.db" --until 9
+expect 2 "holds no analysis tables" "$bin/analyse" "$work/good.db" --digest
+expect 2 "excludes --digest" "$bin/analyse" "$work/good.db" --digest --scene "$scene"
+"$bin/archive" pack "$work/good.db" --analysis "$work/good.an.db" --scene "$scene" --out "$work/entry.db" \
+  --position-taps 1 > /dev/null 2>&1 || true
+expect 2 "names taps the run does not hold" "$bin/archive" pack "$work/good.db" --analysis "$work/good.an.db" \
+  --scene "$scene" --out "$work/e2.db" --position-taps 99
+expect 2 "ends with a comma" "$bin/archive" pack "$work/good.db" --analysis "$work/good.an.db" --scene "$scene" \
+  --out "$work/e2.db" --position-taps 1,
+[ -e "$work/e2.db" ] && fail "archive pack wrote an entry it refused"
+printf 'x\tx\ty\n1\t1\t2\n' > "$work/dupcol.tsv"
+expect 2 "the header names column \"x\" twice" "$bin/fit" --model power --in "$work/dupcol.tsv" --x x --y y --out "$work/f.json"
+printf 'run\tt\trho\n0\t1\t0.8\n0\t1\t0.8\n1\t1\t0.8\n' > "$work/duprow.tsv"
+expect 2 "run \"0\" holds t = 1 twice" "$bin/fit" --model mittag-leffler --in "$work/duprow.tsv" --x t --y rho --run run --out "$work/f.json"
+printf 'x\ty\n0x1p-1\t1\n' > "$work/hex.tsv"
+expect 2 "expected a finite number, got \"0x1p-1\"" "$bin/fit" --model power --in "$work/hex.tsv" --x x --y y --out "$work/f.json"
+printf 'x\ty\n1\t2\n2\t1\n3\t0.7\n' > "$work/pw.tsv"
+expect 2 "options --out and --curve: both name" "$bin/fit" --model power --in "$work/pw.tsv" --x x --y y --out "$work/f.json" --curve "$work/f.json"
+unchanged good expect 2 "is also an input" "$bin/fit" --model power --in "$work/good.db" --table taps --x tap --y xi --out "$work/good.db"
+
 # F17: a write that fails (file size limit: EFBIG, as a full disk) is told as such, exit 1, nothing left
 ( trap '' XFSZ; ulimit -f 12; exec "$bin/settle" --scene "$scene" --run 0 --out "$work/full.db" ) 2> "$work/err"
 status=$?

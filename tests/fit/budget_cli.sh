@@ -120,6 +120,20 @@ bad "bad scene" "XI:BASE.tsv:VARIANT.tsv" power --scene "1:$work/p1.tsv" --base-
 awk 'NR == 1 || $1 != 3' "$work/mu2.tsv" > "$work/mu-three.tsv"
 bad "unpaired mu" "the same runs" mobility --base "$work/base.tsv" --variant "$work/base.tsv" --base-mu "$work/mu2.tsv" \
   --variant-mu "$work/mu-three.tsv" --base-from 5 --variant-from 5
-bad "mean out of range" "no points" mean --name N_c --y N_c --base "$work/nc.tsv" --variant "$work/nc2.tsv" --base-from 300 --variant-from 50
+bad "mean out of range" "no point with tap in the reading's range (tap >= 300" mean --name N_c --y N_c --base "$work/nc.tsv" --variant "$work/nc2.tsv" --base-from 300 --variant-from 50
 bad "unknown weights" "sem or uniform" shift "${common[@]}" --variant "$work/base.tsv" --variant-weights equal
-echo "bad input: 9 cases refused with status 2, nothing written"
+bad "shift out of range" "no point with tap in the reading's range" shift --model mittag-leffler --base "$work/base.tsv" \
+  --variant "$work/base.tsv" --base-from 500 --variant-from 5
+bad "one xi twice" "xi 1 is given twice" power --scene "1:$work/p1.tsv:$work/q1.tsv" --scene "1:$work/p2.tsv:$work/q2.tsv" \
+  --scene "2:$work/p4.tsv:$work/q4.tsv" --base-from 5 --variant-from 5
+bad "xi above 100 %" "XI (percent): expected a number in" power --scene "150:$work/p1.tsv:$work/q1.tsv" \
+  --scene "1:$work/p2.tsv:$work/q2.tsv" --scene "2:$work/p4.tsv:$work/q4.tsv" --base-from 5 --variant-from 5
+awk 'NR == 2 { print } { print }' "$work/base.tsv" > "$work/duprow.tsv"
+bad "a row twice" "holds tap = .* twice" shift --model mittag-leffler --base "$work/duprow.tsv" --variant "$work/base.tsv" \
+  --base-from 5 --variant-from 5
+cp "$work/base.tsv" "$work/own.tsv"
+"$budget" shift --model mittag-leffler --base "$work/own.tsv" --variant "$work/base.tsv" --base-from 5 --variant-from 5 \
+  --out "$work/own.tsv" 2> "$work/err" && fail "out = base: exit status 0"
+grep -q "is also an input" "$work/err" || fail "out = base: the message does not say so: $(cat "$work/err")"
+cmp -s "$work/own.tsv" "$work/base.tsv" || fail "out = base: the base reading was overwritten"
+echo "bad input: 14 cases refused with status 2, nothing written"

@@ -24,7 +24,11 @@ sqlite3 "$r" "DELETE FROM analysis_pore_histogram; INSERT INTO analysis_pore_his
 "$bin/collect" tail --taps 2:4 --every 2 --out "$work/each.tsv" "$r" || fail "collect tail --every"
 [ "$(cat "$work/each.tsv")" = "$(printf 'tap\tv0_pore (v_d)\tv0_pore_error (v_d)\ttail triangles\n2\t0.04\t0.00632\t40\n4\t0.04\t0.00632\t40')" ] ||
   fail "collect tail --every: $(cat "$work/each.tsv")"
-"$bin/collect" tail --taps 2:4 --every 2 --out "$work/twice.tsv" "$r" "$r" || fail "collect tail, two runs"
+cp "$r" "$work/run2.db"  # the same histograms in a second run file
+"$bin/collect" tail --taps 2:4 --every 2 --out "$work/twice.tsv" "$r" "$work/run2.db" || fail "collect tail, two runs"
+"$bin/collect" tail --taps 2:4 --every 2 --out "$work/same.tsv" "$r" "$work/./run.db" 2> "$work/err" &&
+  fail "collect tail pooled one run file twice"
+grep -q "the same run file twice" "$work/err" || fail "collect tail, one file twice: $(cat "$work/err")"
 grep -q "^2	0.04	0.00447	80$" "$work/twice.tsv" || fail "two runs pooled: $(cat "$work/twice.tsv")"
 # without --every: every tap of 2..4 must have a histogram; tap 3 has none
 "$bin/collect" tail --taps 2:4 --out "$work/none.tsv" "$r" 2> "$work/err"; s=$?

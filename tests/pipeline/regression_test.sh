@@ -152,8 +152,23 @@ F4)  # names reach Make and the shell only from a safe alphabet; free text never
   cp "$repo/tests/data/dag-scenes/small-b.json" "$work/scenes/A_xi3.json"
   expect 2 "A_xi3.json: its Make variable name A_xi3 is that of .*A-xi3.json .*rename one of them" \
     plan_ --runs-dir "$work/runs"
+  # two files of one scene (the same runs and analysis): refused, and a
+  # refused plan writes nothing (a plan that was there is left as it was)
+  rm -f "$work/scenes/"*.json
+  cp "$repo/tests/data/dag-scenes/small-a.json" "$work/scenes/A-xi3.json"
+  plan_ --runs-dir "$work/runs" || fail "plan of one scene"
+  before=$(cat "$work/plan/plan.mk" "$work/plan/A-xi3.json" | sha256sum)
+  cp "$repo/tests/data/dag-scenes/small-a.json" "$work/scenes/B.json"
+  expect 2 "scenes A-xi3 and B are one scene \(the same simulation and analysis" plan_ --runs-dir "$work/runs"
+  rm "$work/scenes/B.json"
+  sed -i 's/"seed": 1,/"seed": 99,/' "$work/scenes/A-xi3.json"
+  echo '{"extends": "A-xi3.json", "N": -1}' > "$work/scenes/C.json"
+  expect 2 "C.json" plan_ --runs-dir "$work/runs"
+  [ "$before" = "$(cat "$work/plan/plan.mk" "$work/plan/A-xi3.json" | sha256sum)" ] ||
+    fail "a refused plan rewrote the plan folder"
+  rm -f "$work/scenes/C.json"
+  cp "$repo/tests/data/dag-scenes/small-a.json" "$work/scenes/A-xi3.json"
   # a folder with a space (Make splits it) or a character the shell reads
-  rm -f "$work/scenes/A_xi3.json"
   expect 2 'plan: option --runs-dir: ".*/runs dir" holds a character Make or the shell would read' \
     make_ runs RUNS_DIR="$work/runs dir"
   [ ! -e "$work/runs" ] || fail "RUNS_DIR with a space wrote to $work/runs"
