@@ -159,7 +159,11 @@ $(foreach p,$(BUDGET_K_PAIRS),$(eval $(call budget_k,$(basename $(p)),$(subst .,
 # arch rule's contact cut-off (Fig. 6; default 1.02 d: X.arches against
 # X.arches-tight and X.arches-loose, the same runs analysed again) on the
 # share of disks in arches and the arches per tap of grains A at 0.1 %.
+# The system size (BUDGET_SIZES, whose runs analyse order and contacts too)
+# on <N_c>, N_c^(6) and the bulk's share of six-fold ordered disks of the
+# same scenes, against X.creep's first as many runs.
 BUDGET_CONTACTS ?= A-xi3
+BUDGET_SIZES := N500 N2000
 BUDGET_CUTOFFS := 1.02 1.06
 BUDGET_ARCHES ?= A-xi0.1
 BUDGET_ARCH_RULES := arches-tight arches-loose
@@ -171,8 +175,20 @@ BUDGET_MEAN_mean_coordination := <N_c>
 BUDGET_MEAN_n6 := N_c^(6)
 BUDGET_MEAN_share := share of disks in arches
 BUDGET_MEAN_arches := arches per tap
+BUDGET_MEAN_ordered_fraction := share of six-fold ordered bulk disks
+contacts_at = --table analysis_contacts --x tap --y mean_coordination$(comma)n6 --where cutoff=$(1)
+bulk_order = --table analysis_order --x tap --y ordered_fraction --where region=bulk
+# size_runs(scene, size): the runs of that size, if planned
+size_runs = $(if $(call planned,$(1).$(2)),$(call runs_of,$(1).$(2)))
 $(foreach s,$(BUDGET_CONTACTS),$(foreach c,1.04 $(BUDGET_CUTOFFS),$(eval $(call budget_collect,$(BUDGET)/$(s).dc$(c).tsv,$(call \
-  runs_of,$(s).creep),--table analysis_contacts --x tap --y mean_coordination$(comma)n6 --where cutoff=$(c)))))
+  runs_of,$(s).creep),$(call contacts_at,$(c))))) \
+  $(eval $(call budget_collect,$(BUDGET)/$(s).order.tsv,$(call runs_of,$(s).creep),$(bulk_order))) \
+  $(foreach c,$(BUDGET_SIZES),$(if $(call size_runs,$(s),$(c)),\
+    $(eval $(call budget_collect,$(BUDGET)/$(s).$(c).dc1.04.tsv,$(call size_runs,$(s),$(c)),$(call contacts_at,1.04))) \
+    $(eval $(call budget_collect,$(BUDGET)/$(s).$(c).order.tsv,$(call size_runs,$(s),$(c)),$(bulk_order))))) \
+  $(foreach n,$(sort $(foreach c,$(BUDGET_SIZES),$(words $(call size_runs,$(s),$(c))))),$(if $(filter-out 0,$(n)),\
+    $(eval $(call budget_collect,$(BUDGET)/$(s).first$(n).dc1.04.tsv,$(call first_of,$(s).first$(n),creep),$(call contacts_at,1.04))) \
+    $(eval $(call budget_collect,$(BUDGET)/$(s).first$(n).order.tsv,$(call first_of,$(s).first$(n),creep),$(bulk_order))))))
 budget_arches = $(call budget_collect,$(BUDGET)/$(1).tsv,$(call runs_of,$(1)),--table analysis_arches --x tap --y share$(comma)arches)
 $(foreach s,$(BUDGET_ARCHES),$(eval $(call budget_arches,$(s).arches)) $(foreach c,$(BUDGET_ARCH_RULES),$(if \
   $(call planned,$(s).$(c)),$(eval $(call budget_arches,$(s).$(c))))))
@@ -190,7 +206,15 @@ endef
 BUDGET_MEANS := $(foreach s,$(BUDGET_CONTACTS),$(foreach y,mean_coordination n6,$(foreach c,$(BUDGET_CUTOFFS),\
     $(s)|$(y)|dc$(c)|$(BUDGET)/$(s).dc1.04.tsv|$(BUDGET)/$(s).dc$(c).tsv))) \
   $(foreach s,$(BUDGET_ARCHES),$(foreach y,share arches,$(foreach c,$(BUDGET_ARCH_RULES),$(if $(call planned,$(s).$(c)),\
-    $(s)|$(y)|$(c)|$(BUDGET)/$(s).arches.tsv|$(BUDGET)/$(s).$(c).tsv))))
+    $(s)|$(y)|$(c)|$(BUDGET)/$(s).arches.tsv|$(BUDGET)/$(s).$(c).tsv)))) \
+  $(foreach s,$(BUDGET_CONTACTS),$(foreach c,$(BUDGET_SIZES),$(if $(call size_runs,$(s),$(c)),$(foreach y,mean_coordination \
+    n6,$(s)|$(y)|$(c)|$(BUDGET)/$(s).first$(words $(call size_runs,$(s),$(c))).dc1.04.tsv|$(BUDGET)/$(s).$(c).dc1.04.tsv) \
+    $(s)|ordered_fraction|$(c)|$(BUDGET)/$(s).first$(words $(call size_runs,$(s),$(c))).order.tsv|$(BUDGET)/$(s).$(c).order.tsv)))
+# the full base reading of each (scene, y) of a mean, whose own error the
+# shifts are judged by (as scene|y|reading words)
+BUDGET_MEAN_BASES := $(foreach s,$(BUDGET_CONTACTS),$(foreach y,mean_coordination n6,$(s)|$(y)|$(BUDGET)/$(s).dc1.04.tsv) \
+    $(if $(filter $(s)|ordered_fraction|%,$(BUDGET_MEANS)),$(s)|ordered_fraction|$(BUDGET)/$(s).order.tsv)) \
+  $(foreach s,$(BUDGET_ARCHES),$(foreach y,share arches,$(s)|$(y)|$(BUDGET)/$(s).arches.tsv))
 mean_field = $(word $(2),$(subst |, ,$(1)))
 $(foreach m,$(BUDGET_MEANS),$(eval $(call budget_mean,$(call mean_field,$(m),1),$(call mean_field,$(m),2),$(call \
   mean_field,$(m),3),$(call mean_field,$(m),4),$(call mean_field,$(m),5))))
@@ -224,13 +248,12 @@ BUDGET_LABEL_own := its own bootstrap error (base against itself)
 BUDGET_OWN := $(foreach s,$(BUDGET_SCENES),$(BUDGET)/shift/$(s).own.tsv) \
   $(foreach g,$(BUDGET_GRAINS),$(BUDGET)/shift/power-$(g).own.tsv) \
   $(foreach s,$(BUDGET_K_SCENES),$(BUDGET)/shift/$(s).own.k.tsv) \
-  $(sort $(foreach m,$(BUDGET_MEANS),$(BUDGET)/shift/$(call mean_field,$(m),1).$(call mean_field,$(m),2).own.mean.tsv))
+  $(foreach m,$(BUDGET_MEAN_BASES),$(BUDGET)/shift/$(call mean_field,$(m),1).$(call mean_field,$(m),2).own.mean.tsv)
 $(foreach s,$(BUDGET_SCENES),$(eval $(call budget_shift,$(s),own)))
 $(foreach g,$(BUDGET_GRAINS),$(eval $(call budget_power,$(g),own)))
 $(foreach s,$(BUDGET_K_SCENES),$(eval $(call budget_k,$(s),own)))
-$(foreach m,$(sort $(foreach m,$(BUDGET_MEANS),$(call mean_field,$(m),1)|$(call mean_field,$(m),2)|own|$(call \
-  mean_field,$(m),4)|$(call mean_field,$(m),4))),$(eval $(call budget_mean,$(call mean_field,$(m),1),$(call \
-  mean_field,$(m),2),own,$(call mean_field,$(m),4),$(call mean_field,$(m),4))))
+$(foreach m,$(BUDGET_MEAN_BASES),$(eval $(call budget_mean,$(call mean_field,$(m),1),$(call mean_field,$(m),2),own,$(call \
+  mean_field,$(m),3),$(call mean_field,$(m),3))))
 
 # Only the shifts (of BUDGET_SCENES and the power laws of BUDGET_GRAINS;
 # these, BUDGET_SIMULATION and CREEP_SCENES can be given on the command line:
@@ -266,7 +289,8 @@ $(FIG_OUT)/budget.tsv: $(BUDGET_SHIFTS) $(BUDGET_OWN)
 	     $(call budget_rows,k ($(call xi_label,$(s))),$(call choice_of,$(p)),$(call kind_of,$(call choice_of,$(p))),k,\
 	       $(BUDGET)/shift/$(p).k.tsv,$(BUDGET)/shift/$(s).own.k.tsv))) \
 	   $(foreach m,$(BUDGET_MEANS),$(call budget_rows,$(BUDGET_MEAN_$(call mean_field,$(m),2)) ($(call xi_label,$(call \
-	     mean_field,$(m),1)), steady state),$(call mean_field,$(m),3),analysis,$(call mean_field,$(m),2),$(call \
+	     mean_field,$(m),1)), steady state),$(call mean_field,$(m),3),$(if $(filter $(call mean_field,$(m),3),\
+	     $(BUDGET_SIMULATION)),simulation,analysis),$(call mean_field,$(m),2),$(call \
 	     mean_shift,$(m)),$(BUDGET)/shift/$(call mean_field,$(m),1).$(call mean_field,$(m),2).own.mean.tsv)) \
 	   true; } > $@.tmp && mv $@.tmp $@
 
