@@ -202,6 +202,12 @@ RunFile::RunFile(const std::string& path, const std::string& openPath, bool crea
                          "): the file is damaged; re-create it with settle");
     Statement a(db_->get(), "SELECT value FROM run WHERE key = 'archive'", path_);
     if (a.step()) archive_ = a.text(0);
+    // every tap from -1 (the poured packing) to the last, each once
+    Statement t(db_->get(), "SELECT count(*), min(tap), max(tap) FROM taps", path_);
+    if (t.step() && t.integer(0) > 0 && (t.integer(1) != -1 || t.integer(2) - t.integer(1) + 1 != t.integer(0)))
+        throw InputError(path + ": its taps table holds " + std::to_string(t.integer(0)) + " taps from " +
+                         std::to_string(t.integer(1)) + " to " + std::to_string(t.integer(2)) +
+                         ", not every tap from -1: the file is damaged; re-create it with settle");
 }
 
 RunFile::~RunFile() = default;

@@ -89,6 +89,9 @@ damage index "UPDATE run SET value = 'abc' WHERE key = 'run_index'"
 unchanged index expect 2 "run key run_index: expected a decimal integer" "$bin/tap" "$work/index.db"
 damage seed "UPDATE run SET value = '-5x' WHERE key = 'seed'"
 unchanged seed expect 2 "run key seed: expected a decimal integer" "$bin/runinfo" "$work/seed.db"
+damage gap "DELETE FROM taps WHERE tap = 1"
+unchanged gap expect 2 "its taps table holds 3 taps from -1 to 2, not every tap from -1" "$bin/tap" "$work/gap.db"
+unchanged gap expect 2 "not every tap from -1" "$bin/runinfo" "$work/gap.db"
 damage notaps "DROP TABLE taps"
 unchanged notaps expect 2 "no such table: taps" "$bin/tap" "$work/notaps.db" --until 2
 
