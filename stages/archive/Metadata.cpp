@@ -1,5 +1,6 @@
 #include "Metadata.h"
 
+#include <cctype>
 #include <cmath>
 #include <filesystem>
 #include <map>
@@ -175,10 +176,28 @@ json roCrate(const std::vector<EntrySummary>& entries, const Totals& t, const st
 
 }  // namespace
 
+void checkDatasetOptions(const std::string& commit, const std::string& date) {
+    const auto digits = [&](std::size_t from, std::size_t n) {
+        for (std::size_t k = from; k < from + n; ++k)
+            if (!std::isdigit(static_cast<unsigned char>(date[k]))) return -1;
+        return std::stoi(date.substr(from, n));
+    };
+    const bool shaped = date.size() == 10 && date[4] == '-' && date[7] == '-';
+    const int year = shaped ? digits(0, 4) : -1, month = shaped ? digits(5, 2) : -1, day = shaped ? digits(8, 2) : -1;
+    const bool leap = year % 4 == 0 && (year % 100 != 0 || year % 400 == 0);
+    const int days[] = {31, leap ? 29 : 28, 31, 30, 31, 30, 31, 31, 30, 31, 30, 31};
+    if (year < 0 || month < 1 || month > 12 || day < 1 || day > days[month - 1])
+        throw InputError("option --date: expected a date YYYY-MM-DD, got \"" + date + "\"");
+    if (commit.empty() || commit.find_first_of(" \t\n\"") != std::string::npos)
+        throw InputError("option --commit: expected a commit id (git describe), got \"" + commit + "\"");
+}
+
 void writeDatasetMetadata(const std::string& outDir, const std::string& commit, const std::string& date,
                           const std::vector<EntrySummary>& entries) {
-    if (date.size() != 10 || date[4] != '-' || date[7] != '-')
-        throw InputError("option --date: expected YYYY-MM-DD, got \"" + date + "\"");
+    checkDatasetOptions(commit, date);
+    for (const auto& e : entries)
+        if (!std::filesystem::is_regular_file(e.compressedPath))
+            throw InputError(e.compressedPath + ": no such compressed entry (option --entries names its folder)");
     const std::filesystem::path dir(outDir);
     const Totals t = totalsOf(entries);
     std::uintmax_t bytes = 0;

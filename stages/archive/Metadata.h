@@ -22,6 +22,10 @@ struct EntrySummary {
     std::string modelVersion;
 };
 
+// InputError unless `commit` is a commit id (no white space or quotes) and
+// `date` a date YYYY-MM-DD.
+void checkDatasetOptions(const std::string& commit, const std::string& date);
+
 // Writes outDir/datacite.json and outDir/ro-crate-metadata.json (each whole,
 // then renamed). `commit` names the source that made the archive and `date`
 // (YYYY-MM-DD) its date; the scene files are expected in outDir/scenes/.

@@ -646,6 +646,7 @@ int check(const std::string& dir, const std::string& model) {
 
 int metadata(const std::string& outDir, const std::string& commit, const std::string& date,
              const std::string& entriesDir, const std::vector<std::string>& paths) {
+    tapsim::checkDatasetOptions(commit, date);
     std::vector<tapsim::EntrySummary> entries;
     for (const auto& path : paths) {
         const auto record = recordOf(path);

@@ -106,6 +106,9 @@ unchanged good expect 2 "is also an input" "$bin/collect" --table analysis_rho -
 unchanged good expect 2 "is also an input" "$bin/archtrack" --taps 1 --out "$work/./good.db" "$work/good.db"
 mkdir "$work/adir"
 expect 2 "option --out: $work/adir is a folder" "$bin/analyse" "$work/good.db" --out "$work/adir"
+expect 2 "$work/adir: is a folder, not a file" "$bin/settle" --scene "$work/adir" --run 0 --out "$work/s.db"
+expect 2 "option --date: expected a date YYYY-MM-DD, got \"2024-13-45\"" "$bin/archive" metadata --out-dir "$work/adir" \
+  --commit abc --date 2024-13-45 --entries "$work/adir" "$work/good.db"
 expect 2 "the folder $work/nodir of $work/nodir/x.tsv does not exist" \
   "$bin/collect" --table analysis_rho --x tap --y rho --out "$work/nodir/x.tsv" "$work/good.db"
 ls "$work"/adir.tmp "$work"/*.tmp > /dev/null 2>&1 && fail "a refused output left $(ls "$work"/*.tmp)"
