@@ -210,7 +210,8 @@ F10)  # fit writes --curve and --out together: both or neither
   "$bin/fit" --model mittag-leffler --in "$work/rho.tsv" --x t --y rho --run run --bootstrap 0 \
     --out "$work/missing/ml.json" --curve "$work/curve.tsv" > "$work/fit.log" 2>&1 &&
     fail "fit with an --out it cannot write exited 0"
-  grep -q "cannot write $work/missing/ml.json.tmp" "$work/fit.log" || fail "the message does not name --out: $(cat "$work/fit.log")"
+  grep -q "option --out: the folder $work/missing of $work/missing/ml.json does not exist" "$work/fit.log" ||
+    fail "the message does not name --out: $(cat "$work/fit.log")"
   [ ! -e "$work/curve.tsv" ] && [ ! -e "$work/curve.tsv.tmp" ] || fail "the curve was written without its result"
   # a cached result: the same
   "$bin/fit" --model mittag-leffler --in "$work/rho.tsv" --x t --y rho --run run --bootstrap 0 --cache "$work/cache" \
