@@ -110,11 +110,8 @@ const Archived kArchived[] = {
 // (only integers go in).
 std::string tapCondition(const std::string& list, const std::string& where, long lastTap) {
     if (list.empty()) return "0";
-    if (list.back() == ',') throw tapsim::InputError(where + ": \"" + list + "\" ends with a comma");
     std::string sql;
-    std::stringstream in(list);
-    for (std::string item; std::getline(in, item, ',');) {
-        if (item.empty()) throw tapsim::InputError(where + ": \"" + list + "\" holds an empty item");
+    for (const auto& item : tapsim::splitList(list, where)) {
         std::vector<long> v;
         std::stringstream parts(item);
         for (std::string p; std::getline(parts, p, ':');) {

@@ -110,11 +110,8 @@ int main(int argc, char** argv) {
         tapsim::checkOutput("--out", out, {path});
         const tapsim::RunFile file(path);
         std::vector<Snapshot> snaps;
-        std::stringstream list(tapList);
-        if (!tapList.empty() && tapList.back() == ',')
-            throw tapsim::InputError("option --taps: \"" + tapList + "\" ends with a comma");
         std::vector<int> taps;
-        for (std::string t; std::getline(list, t, ',');) {
+        for (const auto& t : tapsim::splitList(tapList, "option --taps")) {
             taps.push_back(static_cast<int>(tapsim::parseInteger(t, "option --taps", -1, 1 << 30)));
             if (taps.size() > 1 && taps.back() <= taps[taps.size() - 2])
                 throw tapsim::InputError("option --taps: expected increasing taps, got " + std::to_string(taps.back()) +
@@ -127,7 +124,6 @@ int main(int argc, char** argv) {
             s.members = readMembers(path, s.tap);
             snaps.push_back(std::move(s));
         }
-        if (snaps.empty()) throw tapsim::InputError("option --taps: no taps given");
         // the followed arch at every snapshot
         std::vector<std::set<int>> followed(snaps.size());
         {

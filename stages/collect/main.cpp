@@ -3,11 +3,9 @@
 // runs) or as the mean over runs with its standard error (for plotting);
 // `collect tail`: the tail constant v0_pore of P(v) pooled over runs and taps;
 // `collect states`: the equal-density states A1 and A2 of the memory effect.
-#include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <cstdio>
-#include <filesystem>
 #include <functional>
 #include <map>
 #include <optional>
@@ -63,32 +61,6 @@ const char* kTailExit = R"(Exit status: 0 done; 2 bad input (no histogram at a t
 analysed with different tail settings, taps A..B at several intensities
 without --every).
 )";
-
-// The comma-separated names of option `option`: InputError for an empty
-// item ("a,,b", "a,") or a name given twice.
-std::vector<std::string> split(const std::string& s, const std::string& option) {
-    std::vector<std::string> out;
-    std::stringstream in(s);
-    for (std::string item; std::getline(in, item, ',');) {
-        if (item.empty()) throw tapsim::InputError("option " + option + ": \"" + s + "\" holds an empty name");
-        if (std::find(out.begin(), out.end(), item) != out.end())
-            throw tapsim::InputError("option " + option + ": \"" + item + "\" is given twice");
-        out.push_back(item);
-    }
-    if (!s.empty() && s.back() == ',') throw tapsim::InputError("option " + option + ": \"" + s + "\" ends with a comma");
-    return out;
-}
-
-// InputError if two of the run files are one file (by any path): it would
-// count twice.
-void checkDistinct(const std::vector<std::string>& runs) {
-    for (std::size_t i = 0; i < runs.size(); ++i)
-        for (std::size_t j = 0; j < i; ++j) {
-            std::error_code ec;
-            if (runs[i] == runs[j] || std::filesystem::equivalent(runs[i], runs[j], ec))
-                throw tapsim::InputError(runs[i] + " and " + runs[j] + ": the same run file twice; give each run once");
-        }
-}
 
 bool isIdentifier(const std::string& s) {
     if (s.empty()) return false;
@@ -205,7 +177,7 @@ int runTail(int argc, char** argv) {
     app.add_option("--out", out, "the TSV file to write")->type_name("FILE.tsv")->required();
     app.add_option("RUN.db", runs, "the run files")->type_name("")->required();
     tapsim::parseOptions(app, argc - 1, argv + 1);
-    checkDistinct(runs);
+    tapsim::checkDistinctFiles(runs, "the run files");
     tapsim::checkOutput("--out", out, runs);
     const auto colon = taps.find(':');
     if (colon == std::string::npos) throw tapsim::InputError("option --taps: expected A:B, got \"" + taps + "\"");
@@ -296,8 +268,8 @@ int main(int argc, char** argv) {
         app.add_option("RUN.db", runs, "the run files")->type_name("")->required();
         tapsim::parseOptions(app, argc, argv);
         const std::optional<std::string> where = whereOption->count() ? std::optional<std::string>(whereText) : std::nullopt;
-        const auto ys = split(yList, "--y");
-        checkDistinct(runs);
+        const auto ys = tapsim::splitList(yList, "option --y");
+        tapsim::checkDistinctFiles(runs, "the run files");
         tapsim::checkOutput("--out", out, runs);
         if (xMax < xMin) throw tapsim::InputError("options --x-min and --x-max: an empty range");
         if (ys.empty()) throw tapsim::InputError("option --y: expected one or more column names");
@@ -316,7 +288,6 @@ int main(int argc, char** argv) {
             if (eq == std::string::npos || !isIdentifier(col))
                 throw tapsim::InputError("option --where: expected COLUMN=NUMBER, got \"" + *where + "\"");
             const std::string value = where->substr(eq + 1);
-            const auto colon = value.find(':');
             const std::string what = "option --where " + *where;
             if (!value.empty() && std::isalpha(static_cast<unsigned char>(value[0]))) {
                 if (!isIdentifier(value))

@@ -1,5 +1,6 @@
 #include "Cli.h"
 
+#include <algorithm>
 #include <cctype>
 #include <cerrno>
 #include <cmath>
@@ -31,6 +32,33 @@ void parseOptions(CLI::App& app, int argc, char** argv) {
     }
 }
 
+std::vector<std::string> splitList(const std::string& text, const std::string& what) {
+    std::vector<std::string> items;
+    std::size_t from = 0;
+    while (true) {
+        const auto comma = text.find(',', from);
+        const std::string item = text.substr(from, comma == std::string::npos ? std::string::npos : comma - from);
+        if (item.empty()) throw InputError(what + ": \"" + text + "\" holds an empty item");
+        if (std::find(items.begin(), items.end(), item) != items.end())
+            throw InputError(what + ": \"" + item + "\" is given twice");
+        items.push_back(item);
+        if (comma == std::string::npos) return items;
+        from = comma + 1;
+    }
+}
+
+bool sameFile(const std::string& a, const std::string& b) {
+    std::error_code ec;
+    return a == b || std::filesystem::equivalent(a, b, ec);
+}
+
+void checkDistinctFiles(const std::vector<std::string>& files, const std::string& what) {
+    for (std::size_t i = 0; i < files.size(); ++i)
+        for (std::size_t j = 0; j < i; ++j)
+            if (sameFile(files[i], files[j]))
+                throw InputError(what + ": " + files[j] + " and " + files[i] + " are one file; give each once");
+}
+
 void checkOutput(const std::string& option, const std::string& path, const std::vector<std::string>& inputs) {
     namespace fs = std::filesystem;
     std::error_code ec;
@@ -43,7 +71,7 @@ void checkOutput(const std::string& option, const std::string& path, const std::
                          " does not exist; create it first");
     if (!fs::exists(out, ec)) return;
     for (const auto& in : inputs)
-        if (fs::exists(in, ec) && fs::equivalent(in, out, ec))
+        if (!in.empty() && sameFile(in, path))
             throw InputError("option " + option + ": " + path + " is also an input (" + in +
                              "); writing it would destroy it: give another file");
 }

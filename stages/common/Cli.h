@@ -48,6 +48,20 @@ CLI::Option* addInteger(CLI::App& app, const std::string& name, Integer& value, 
     return addParsed(app, name, read, description)->type_name("N");
 }
 
+// The scales every scene file gives a patch for, smallest first.
+inline const std::vector<std::string> kScales = {"smoke", "quick", "paper"};
+
+// The items of a comma-separated list (option or key `what`): InputError for
+// an empty item ("a,,b", "a,", "") or an item given twice.
+std::vector<std::string> splitList(const std::string& text, const std::string& what);
+
+// Whether two paths name one file (the same path, or one file by two paths).
+bool sameFile(const std::string& a, const std::string& b);
+
+// InputError if two of `files` (what they are: `what`) are one file: it would
+// be read, or counted, twice.
+void checkDistinctFiles(const std::vector<std::string>& files, const std::string& what);
+
 // Checks a file that option `option` names to be written, before anything is
 // read or written: InputError unless its folder exists, it is not a folder,
 // and it is none of `inputs` (the same file by any path: writing it would

@@ -238,7 +238,7 @@ int main(int argc, char** argv) {
             throw tapsim::InputError("option --model: expected one of " + known + " (engine/ModelVersion.h), got \"" +
                                      model + "\"");
         }
-        const std::vector<std::string> scales{"smoke", "quick", "paper"};
+        const auto& scales = tapsim::kScales;
         if (std::find(scales.begin(), scales.end(), scale) == scales.end())
             throw tapsim::InputError("option --scale: expected smoke, quick or paper, got \"" + scale + "\"");
         if (!std::filesystem::is_directory(scenes))

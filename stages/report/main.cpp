@@ -155,7 +155,7 @@ int main(int argc, char** argv) {
             ->type_name("NAME RUN.db...")
             ->expected(1, CLI::detail::expected_max_vector_size);
         tapsim::parseOptions(app, argc, argv);
-        if (scale != "smoke" && scale != "quick" && scale != "paper")
+        if (std::find(tapsim::kScales.begin(), tapsim::kScales.end(), scale) == tapsim::kScales.end())
             throw tapsim::InputError("option --scale: expected smoke, quick or paper, got \"" + scale + "\"");
         {
             std::vector<std::string> inputs = includes;
@@ -186,10 +186,7 @@ int main(int argc, char** argv) {
             for (const auto& s : scenes)
                 if (s.name == group.front()) throw tapsim::InputError("option --scene " + s.name + ": given twice");
             scenes.push_back({group.front(), {group.begin() + 1, group.end()}});
-            const auto& runs = scenes.back().runs;
-            for (std::size_t i = 0; i < runs.size(); ++i)
-                if (std::find(runs.begin(), runs.begin() + static_cast<long>(i), runs[i]) != runs.begin() + static_cast<long>(i))
-                    throw tapsim::InputError("option --scene " + group.front() + ": " + runs[i] + " is given twice");
+            tapsim::checkDistinctFiles(scenes.back().runs, "option --scene " + group.front());
         }
         const std::optional<std::string> figures =
             figuresOption->count() > 0 ? std::optional(figureDir) : std::nullopt;

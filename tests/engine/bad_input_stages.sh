@@ -113,11 +113,11 @@ expect 2 "the folder $work/nodir of $work/nodir/x.tsv does not exist" \
   "$bin/collect" --table analysis_rho --x tap --y rho --out "$work/nodir/x.tsv" "$work/good.db"
 ls "$work"/adir.tmp "$work"/*.tmp > /dev/null 2>&1 && fail "a refused output left $(ls "$work"/*.tmp)"
 mu=(--table analysis_mobility --x tap --out "$work/c.tsv")
-expect 2 "the same run file twice" "$bin/collect" "${mu[@]}" --y mobility "$work/an.db" "$work/./an.db"
+expect 2 "are one file; give each once" "$bin/collect" "${mu[@]}" --y mobility "$work/an.db" "$work/./an.db"
 cp "$work/an.db" "$work/copy.db"
 expect 2 "both are run 0" "$bin/collect" "${mu[@]}" --y mobility "$work/an.db" "$work/copy.db"
 expect 2 "option --y: \"mobility\" is given twice" "$bin/collect" "${mu[@]}" --y mobility,mobility "$work/an.db"
-expect 2 "option --y: \"mobility,\" ends with a comma" "$bin/collect" "${mu[@]}" --y mobility, "$work/an.db"
+expect 2 "option --y: \"mobility,\" holds an empty item" "$bin/collect" "${mu[@]}" --y mobility, "$work/an.db"
 damage inf "UPDATE taps SET com_height = 9e999 WHERE tap = 1"
 expect 2 "column com_height: inf is not a finite number" "$bin/collect" --table taps --x tap --y com_height --out "$work/c.tsv" "$work/inf.db"
 [ -e "$work/c.tsv" ] && fail "collect wrote a table it refused"
@@ -129,7 +129,7 @@ expect 2 "excludes --digest" "$bin/analyse" "$work/good.db" --digest --scene "$s
   --position-taps 1 > /dev/null 2>&1 || true
 expect 2 "names taps the run does not hold" "$bin/archive" pack "$work/good.db" --analysis "$work/good.an.db" \
   --scene "$scene" --out "$work/e2.db" --position-taps 99
-expect 2 "ends with a comma" "$bin/archive" pack "$work/good.db" --analysis "$work/good.an.db" --scene "$scene" \
+expect 2 "option --position-taps: \"1,\" holds an empty item" "$bin/archive" pack "$work/good.db" --analysis "$work/good.an.db" --scene "$scene" \
   --out "$work/e2.db" --position-taps 1,
 [ -e "$work/e2.db" ] && fail "archive pack wrote an entry it refused"
 printf 'x\tx\ty\n1\t1\t2\n' > "$work/dupcol.tsv"

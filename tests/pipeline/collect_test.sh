@@ -28,7 +28,7 @@ cp "$r" "$work/run2.db"  # the same histograms in a second run file
 "$bin/collect" tail --taps 2:4 --every 2 --out "$work/twice.tsv" "$r" "$work/run2.db" || fail "collect tail, two runs"
 "$bin/collect" tail --taps 2:4 --every 2 --out "$work/same.tsv" "$r" "$work/./run.db" 2> "$work/err" &&
   fail "collect tail pooled one run file twice"
-grep -q "the same run file twice" "$work/err" || fail "collect tail, one file twice: $(cat "$work/err")"
+grep -q "are one file; give each once" "$work/err" || fail "collect tail, one file twice: $(cat "$work/err")"
 grep -q "^2	0.04	0.00447	80$" "$work/twice.tsv" || fail "two runs pooled: $(cat "$work/twice.tsv")"
 # without --every: every tap of 2..4 must have a histogram; tap 3 has none
 "$bin/collect" tail --taps 2:4 --out "$work/none.tsv" "$r" 2> "$work/err"; s=$?
