@@ -109,8 +109,13 @@ int runCoverage(const CoverageOptions& o) {
     tapsim::checkOutput("--out", o.out, o.sets);
     std::vector<nlohmann::json> fits;
     int runsPerSet = -1;
-    tapsim::checkDistinctFiles(o.sets, "fit coverage: the sets (disjoint sets of runs)");
-    for (const auto& f : o.sets) {
+    for (std::size_t k = 0; k < o.sets.size(); ++k) {
+        const auto& f = o.sets[k];
+        for (std::size_t i = 0; i < k; ++i) {
+            std::error_code ec;
+            if (f == o.sets[i] || std::filesystem::equivalent(f, o.sets[i], ec))
+                throw tapsim::InputError(f + ": given twice; the sets must be disjoint");
+        }
         auto j = tapsim::readFitResult(f);
         if (j["model"] != ref["model"])
             throw tapsim::InputError(f + ": a " + j["model"].get<std::string>() + " fit, the reference is " +
@@ -219,7 +224,8 @@ int runFit(const CLI::App& app, const FitCommand& c) {
     tapsim::checkOutput("--out", out, {in});
     if (curve) {
         tapsim::checkOutput("--curve", *curve, {in});
-        if (tapsim::sameFile(*curve, out))
+        std::error_code ec;
+        if (*curve == out || std::filesystem::equivalent(*curve, out, ec))
             throw tapsim::InputError("options --out and --curve: both name " + out + "; give two files");
     }
     for (const auto& [option, dir] : {std::pair{"--cache", cache}, std::pair{"--cache-from", cacheFrom}})
