@@ -6,7 +6,7 @@
 #   make test-fast              the fast tier of the tests (kernels, rules, fits, analysis on small inputs)
 #   make runs | analyses | report | figN | clean-figures   parts of the figure pipeline
 #   make convergence            the artificial stopping thresholds tightened by 10 (data/convergence)
-#   make budget                 what each open choice does to the headline numbers (data/budget)
+#   make budget | budget-status  what each open choice does to the headline numbers (data/budget) | what of it is stored
 #   make bench | bench-lammps | bench-analyse | bench-fit  benchmarks (they print figures)
 # Binaries are built by CMake into $(BUILD); run files go to $(RUNS_DIR);
 # the figure layer is figures/figures.mk.
@@ -124,11 +124,15 @@ bench-analyse: build
 comma := ,
 space := $(subst ,, )
 
-ifneq ($(filter runs analyses fig% figures clean-figures report archive archive-entries archive-index archive-scenes verify-% check-table budget-%,$(MAKECMDGOALS)),)
+# (the budget's own goals, which `make budget` and `make budget-status` call)
+BUDGET_GOALS := budget-page budget-shifts budget-stored
+ifneq ($(filter runs analyses fig% figures clean-figures report archive archive-entries archive-index archive-scenes verify-% check-table $(BUDGET_GOALS),$(MAKECMDGOALS)),)
 include $(PLAN)
 include figures/figures.mk
 include figures/stopping.mk
+ifneq ($(filter $(BUDGET_GOALS),$(MAKECMDGOALS)),)
 include figures/budget.mk
+endif
 current_paper = $(if $(filter $(CURRENT_MODEL),$(MODEL_paper)),archived in $(ARCHIVE_DIR_paper),$(if \
   $(wildcard $(ARCHIVE_DIR_next)/SHA256SUMS),archived scene by scene in $(ARCHIVE_DIR_next) while it is simulated \
   (README: The archive),not archived))
@@ -226,14 +230,16 @@ convergence core-check:
 # every headline number's shift by each choice the study leaves open, with
 # its paired error (figures/budget.mk), as paper/budget-$(BUDGET_SCALE).md
 # and figures/budget-$(BUDGET_SCALE)/budget.png. At the paper scale it reads
-# the paper-scale runs of data/scenes from data/runs (their own analysis files
-# beside them) and simulates 16 runs per simulation choice: hours if the
-# paper-scale runs are not there.
+# the bases from the archive, and keeps every result it computes in
+# figures/budget-$(BUDGET_SCALE)/shifts (committed): only what a change
+# touches is computed again, and only its runs simulated (a window choice
+# analyses the runs again, so it simulates its scenes' runs: about 40 CPU
+# min for the 48 runs of grains B). `make budget-status` lists what is stored.
 BUDGET_SCALE ?= paper
-.PHONY: budget
-budget:
-	@$(MAKE) --no-print-directory budget-page SCALE=$(BUDGET_SCALE) SCENES_DIR=data/budget \
-	   PLAN_DIR=$(BUILD)/plan/budget-$(BUDGET_SCALE) ARCHIVE_DIR= MODEL= \
+.PHONY: budget budget-status
+budget budget-status:
+	@$(MAKE) --no-print-directory $(if $(filter budget,$@),budget-page,budget-stored) SCALE=$(BUDGET_SCALE) SCENES_DIR=data/budget \
+	   PLAN_DIR=$(BUILD)/plan/budget-$(BUDGET_SCALE) ARCHIVE_DIR=$(ARCHIVE_DIR_$(BUDGET_SCALE)) MODEL= \
 	   FIG_OUT=figures/budget-$(BUDGET_SCALE) FIG_WORK=$(BUILD)/figures/budget-$(BUDGET_SCALE)
 
 # ---- the archive (data/archive/README.md) ------------------------------------

@@ -2,12 +2,14 @@
 # README, "The uncertainty budget"): what each choice the study leaves open
 # does to the headline numbers, each shift with its error from a bootstrap
 # over runs paired between the two readings (stages/budget). The scenes are
-# those of data/budget: X.base (scene X of data/scenes, rho only, the default
-# window) and X.<choice>, the same scene with one choice changed: a window
-# margin (the same runs, analysed again), or a rule of the simulation (16 runs
-# on the seeds of X's first 16). The fit choices refit X.base's reading.
-# Writes $(FIG_OUT)/budget.tsv, the tornado chart $(FIG_OUT)/budget.png and
-# the page paper/budget-$(SCALE).md.
+# those of data/budget: X.base (scene X of data/scenes as the archive holds
+# it: the same entries) and X.<choice>, the same scene with one choice
+# changed: a window margin (the same runs, analysed again), or a rule of the
+# simulation (16 runs on the seeds of X's first 16, read on the seeds the two
+# share). The fit choices refit X.base's reading.
+# Every result is kept with the figures (the store, below), so that a fresh
+# clone computes only what a change touched. Writes $(FIG_OUT)/budget.tsv,
+# the tornado chart $(FIG_OUT)/budget.png and the page paper/budget-$(SCALE).md.
 
 BUDGET := $(FIG_WORK)/budget
 BUDGET_TOOL := $(BIN)/budget
@@ -17,6 +19,40 @@ BUDGET_BOOTSTRAP_quick := 20
 BUDGET_BOOTSTRAP_paper := 50
 BUDGET_BOOTSTRAP ?= $(BUDGET_BOOTSTRAP_$(SCALE))
 BUDGET_PAGE := paper/budget-$(SCALE).md
+
+# The store. Each result (a shift, a mean, the creep's series) is a committed
+# file whose first line is "# key K": K is the SHA-256 (16 hex digits) of the
+# command that made it (its files named without their folders), of what each
+# input was collected from (collect's options and the entries' names, which
+# name the runs' scene, seed, model version and analysis: stages/plan), and
+# of the sources that compute the numbers (BUDGET_CODE). A stored result whose
+# key is the one this plan gives is up to date whether or not its inputs are
+# here; any other is made again (budget-force), its runs simulated if they
+# are missing. `make budget-status` lists which are which.
+BUDGET_STORE := $(FIG_OUT)/shifts
+BUDGET_CODE := $(shell cat stages/budget/main.cpp stages/collect/main.cpp $(sort $(wildcard fit/*.cpp fit/*.h)) | \
+  sha256sum | cut -c1-16)
+hash := \#
+budget_key = $(shell printf '%s' '$(subst ','\'',$(BUDGET_CODE) $(notdir $(1)))' | sha256sum | cut -c1-16)
+stored_key = $(word 3,$(file <$(1)))
+is_stored = $(filter $(KEY_$(1)),$(call stored_key,$(1)))
+# store_rule(file, inputs, identity): the first line of a stored result's
+# rule (inputs and order-only prerequisites follow); identity is the command
+# and what the inputs that are not readings were made from
+readings_id = $(foreach f,$(1),$(READING_$(f)))
+store_rule = $(eval KEY_$(1) := $(call budget_key,$(3) $(call readings_id,$(2))))$(eval \
+  STORED += $(1))$(1): $(if $(call is_stored,$(1)),,$(2) budget-force)
+# store_write(result): the recipe's last step, the result under its key
+store_write = { echo '$(hash) key $(KEY_$@)'; cat $(1); } > $@.tmp && mv $@.tmp $@
+# the stored file and the work file of a named result
+store = $(BUDGET_STORE)/$(1).tsv
+work = $(BUDGET)/shift/$(1).tsv
+.PHONY: budget-force budget-stored
+budget-stored:
+	@printf '%s\n' $(foreach f,$(STORED),'$(if $(call is_stored,$(f)),stored    ,to compute) $(f)') $(foreach \
+	  f,$(filter-out $(STORED),$(wildcard $(BUDGET_STORE)/*.tsv)),'no rule    $(f) (a choice no longer measured: git rm it)')
+	@echo "budget-status: $(words $(foreach f,$(STORED),$(call is_stored,$(f)))) of $(words $(STORED)) results stored \
+	  (under the key this plan gives); make budget computes the others" | tr -s ' '
 
 # The choices, by kind: data/budget/<choice>.json for the window and the
 # simulation (no '.' in their names: a scene is <scene>.<choice>); the fit
@@ -70,21 +106,28 @@ BUDGET_PAIRS := $(budget_pairs)
 BUDGET_END_PAIRS := $(foreach s,$(filter-out A-xi5,$(BUDGET_SCENES)),$(foreach e,$(BUDGET_ENDS),$(s).end$(e)))
 
 # budget_collect(file, runs, collect's options): a per-run reading of those
-# runs; rewritten only when its content changes, so that a rebuilt collect
-# refits nothing.
+# runs, READING_<file> what it is collected from (the store's keys);
+# rewritten only when its content changes, so that a rebuilt collect refits
+# nothing.
 define budget_collect
+READING_$(1) := $(3) $(notdir $(2))
 $(1): $(2) $(FIGURE_TOOLS)
 	@mkdir -p $(BUDGET)
 	@$(COLLECT) $(3) --out $$@.new $(2) && { cmp -s $$@.new $$@ && rm $$@.new || mv $$@.new $$@; }
 endef
 # reading(scene, its runs): the per-run rho(t) of those runs
 budget_reading = $(call budget_collect,$(BUDGET)/$(1).rho.tsv,$(2),--table analysis_rho --x tap --y rho)
-$(foreach s,$(filter %.base $(foreach c,$(BUDGET_WINDOW) $(BUDGET_SIMULATION),%.$(c)),$(PLANNED_SCENES)),$(eval \
+$(foreach s,$(filter %.base $(foreach c,$(BUDGET_WINDOW),%.$(c)),$(PLANNED_SCENES)),$(eval \
   $(call budget_reading,$(s),$(call runs_of,$(s)))))
-# the base of a simulation choice: the first runs of X.base, as many as the
-# variant has, on the same seeds. BUDGET_FIRSTS names each such set once, as
-# X.firstN; first_of(X.firstN, reading) lists the first N runs of X.<reading>.
-first_runs = $(words $(call runs_of,$(1).$(2)))
+# A simulation choice c of scene X is read on the seeds it shares with X:
+# its first first_runs(X, c) runs (its own, at most as many as X has), and
+# X.base's as many. BUDGET_FIRSTS names each such set of X.base once, as
+# X.firstN; first_of(X.firstN, reading) lists the first N runs of X.<reading>;
+# paired_runs(X, c) the runs of X.c read.
+first_runs = $(words $(wordlist 1,$(words $(call runs_of,$(1).$(2))),$(call runs_of,$(1).base)))
+paired_runs = $(wordlist 1,$(call first_runs,$(1),$(2)),$(call runs_of,$(1).$(2)))
+$(foreach s,$(filter $(foreach c,$(BUDGET_SIMULATION),%.$(c)),$(PLANNED_SCENES)),$(eval \
+  $(call budget_reading,$(s),$(call paired_runs,$(basename $(s)),$(subst .,,$(suffix $(s)))))))
 BUDGET_FIRSTS := $(sort $(foreach p,$(filter $(foreach c,$(BUDGET_SIMULATION),%.$(c)),$(BUDGET_PAIRS)),$(basename \
   $(p)).first$(call first_runs,$(basename $(p)),$(subst .,,$(suffix $(p))))))
 first_of = $(wordlist 1,$(subst .first,,$(suffix $(1))),$(call runs_of,$(basename $(1)).$(2)))
@@ -118,37 +161,40 @@ budget_readings = \
   $(if $(filter plateau,$(2)),--variant-to $$$$(cat $(BUDGET)/$(1).base.plateau)) \
   $(if $(filter end%,$(2)),--variant-to $$$$(( $(TAPS_$(call var,$(1).base)) * $(2:end%=%) / 100 )))
 # shift(scene, choice): the shift of scene's numbers by the choice
+shift_command = $(BUDGET_TOOL) shift --model mittag-leffler $(budget_options) --out $(call work,$(1).$(2)) \
+  $(call budget_readings,$(1),$(2)) $(if $(filter uniform,$(2)),--variant-weights uniform)
 define budget_shift
-$(BUDGET)/shift/$(1).$(2).tsv: $(call budget_inputs,$(1),$(2)) | $(BUDGET_TOOL)
+$(call store_rule,$(call store,$(1).$(2)),$(call budget_inputs,$(1),$(2)),$(call shift_command,$(1),$(2))) | $(BUDGET_TOOL)
 	@echo "budget   $(1): $(or $(BUDGET_LABEL_$(2)),fit ends at $(2:end%=%) % of the taps)"
-	@mkdir -p $(BUDGET)/shift
-	@$(BUDGET_TOOL) shift --model mittag-leffler $(budget_options) --out $$@ $(call budget_readings,$(1),$(2)) \
-	  $(if $(filter uniform,$(2)),--variant-weights uniform)
+	@mkdir -p $(BUDGET)/shift $(BUDGET_STORE)
+	@$(call shift_command,$(1),$(2)) && $$(call store_write,$(call work,$(1).$(2)))
 endef
 $(foreach p,$(BUDGET_PAIRS) $(BUDGET_END_PAIRS),$(eval $(call budget_shift,$(basename $(p)),$(subst .,,$(suffix $(p))))))
 
 # k of Eq. 13 (Fig. 3's scenes): through the Mittag-Leffler tau and alpha of
-# each rho reading, with the mu(t) of the scene's runs (X.mu, data/budget/mu.json;
-# mu needs no window: a window or fit choice moves k through tau and alpha
-# alone), or of a simulation choice's runs against X.mu's first as many.
+# each rho reading, with the mu(t) of the scene's runs (X.base's; mu needs no
+# window: a window or fit choice moves k through tau and alpha alone), or of
+# a simulation choice's runs against X.base's first as many.
 BUDGET_K_SCENES ?= A-xi0.5 A-xi3
 BUDGET_K_PAIRS := $(foreach p,$(BUDGET_PAIRS),$(if $(and $(filter $(basename $(p)),$(BUDGET_K_SCENES)),$(filter-out \
   uniform,$(subst .,,$(suffix $(p))))),$(p)))
 budget_mu = $(call budget_collect,$(BUDGET)/$(1).mu.tsv,$(2),--table analysis_mobility --x tap --y mobility)
-$(foreach s,$(BUDGET_K_SCENES),$(eval $(call budget_mu,$(s),$(call runs_of,$(s).mu))))
+$(foreach s,$(BUDGET_K_SCENES),$(eval $(call budget_mu,$(s),$(call runs_of,$(s).base))))
 $(foreach p,$(filter $(foreach c,$(BUDGET_SIMULATION),%.$(c)),$(BUDGET_K_PAIRS)),$(eval $(call budget_mu,$(p),$(call \
-  runs_of,$(p)))))
+  paired_runs,$(basename $(p)),$(subst .,,$(suffix $(p)))))))
 $(foreach f,$(filter $(addsuffix .first%,$(BUDGET_K_SCENES)),$(BUDGET_FIRSTS)),$(eval $(call budget_mu,$(f),$(call \
-  first_of,$(f),mu))))
+  first_of,$(f),base))))
 # the mu readings of (scene, choice): base, variant
 budget_mus = $(if $(filter $(2),$(BUDGET_SIMULATION)),$(BUDGET)/$(1).first$(call first_runs,$(1),$(2)).mu.tsv \
   $(BUDGET)/$(1).$(2).mu.tsv,$(BUDGET)/$(1).mu.tsv $(BUDGET)/$(1).mu.tsv)
+k_command = $(BUDGET_TOOL) mobility $(budget_options) --out $(call work,$(1).$(2).k) $(call budget_readings,$(1),$(2)) \
+  --base-mu $(word 1,$(call budget_mus,$(1),$(2))) --variant-mu $(word 2,$(call budget_mus,$(1),$(2)))
 define budget_k
-$(BUDGET)/shift/$(1).$(2).k.tsv: $(call budget_inputs,$(1),$(2)) $(call budget_mus,$(1),$(2)) | $(BUDGET_TOOL)
+$(call store_rule,$(call store,$(1).$(2).k),$(call budget_inputs,$(1),$(2)) $(call budget_mus,$(1),$(2)),$(call \
+  k_command,$(1),$(2))) | $(BUDGET_TOOL)
 	@echo "budget   $(1), k: $(BUDGET_LABEL_$(2))"
-	@mkdir -p $(BUDGET)/shift
-	@$(BUDGET_TOOL) mobility $(budget_options) --out $$@ $(call budget_readings,$(1),$(2)) \
-	  --base-mu $(word 1,$(call budget_mus,$(1),$(2))) --variant-mu $(word 2,$(call budget_mus,$(1),$(2)))
+	@mkdir -p $(BUDGET)/shift $(BUDGET_STORE)
+	@$(call k_command,$(1),$(2)) && $$(call store_write,$(call work,$(1).$(2).k))
 endef
 $(foreach p,$(BUDGET_K_PAIRS),$(eval $(call budget_k,$(basename $(p)),$(subst .,,$(suffix $(p))))))
 
@@ -156,7 +202,7 @@ $(foreach p,$(BUDGET_K_PAIRS),$(eval $(call budget_k,$(basename $(p)),$(subst .,
 # the last fifth of the taps, plan: STEADY) of a per-tap number: the contact
 # cut-off d_c (Figs. 4-5 and 10; default 1.04 d, Fig. 5's) on <N_c> and
 # N_c^(6) of grains A at 3 % (X.creep's contacts, at every cut-off), and the
-# arch rule's contact cut-off (Fig. 6; default 1.02 d: X.arches against
+# arch rule's contact cut-off (Fig. 6; default 1.02 d: X.base against
 # X.arches-tight and X.arches-loose, the same runs analysed again) on the
 # share of disks in arches and the arches per tap of grains A at 0.1 %.
 # The system size (BUDGET_SIZES, whose runs analyse order and contacts too)
@@ -189,18 +235,20 @@ $(foreach s,$(BUDGET_CONTACTS),$(foreach c,1.04 $(BUDGET_CUTOFFS),$(eval $(call 
   $(foreach n,$(sort $(foreach c,$(BUDGET_SIZES),$(words $(call size_runs,$(s),$(c))))),$(if $(filter-out 0,$(n)),\
     $(eval $(call budget_collect,$(BUDGET)/$(s).first$(n).dc1.04.tsv,$(call first_of,$(s).first$(n),creep),$(call contacts_at,1.04))) \
     $(eval $(call budget_collect,$(BUDGET)/$(s).first$(n).order.tsv,$(call first_of,$(s).first$(n),creep),$(bulk_order))))))
-budget_arches = $(call budget_collect,$(BUDGET)/$(1).tsv,$(call runs_of,$(1)),--table analysis_arches --x tap --y share$(comma)arches)
-$(foreach s,$(BUDGET_ARCHES),$(eval $(call budget_arches,$(s).arches)) $(foreach c,$(BUDGET_ARCH_RULES),$(if \
-  $(call planned,$(s).$(c)),$(eval $(call budget_arches,$(s).$(c))))))
-# budget_mean(scene, y column, choice, base reading, variant reading): a shift
-# file $(BUDGET)/shift/<scene>.<y>.<choice>.mean.tsv
+# (budget_arches(reading, scene): X.arches.tsv is X.base's arches)
+budget_arches = $(call budget_collect,$(BUDGET)/$(1).tsv,$(call runs_of,$(2)),--table analysis_arches --x tap --y share$(comma)arches)
+$(foreach s,$(BUDGET_ARCHES),$(eval $(call budget_arches,$(s).arches,$(s).base)) $(foreach c,$(BUDGET_ARCH_RULES),$(if \
+  $(call planned,$(s).$(c)),$(eval $(call budget_arches,$(s).$(c),$(s).$(c))))))
+# budget_mean(scene, y column, choice, base reading, variant reading): the
+# stored shift <scene>.<y>.<choice>.mean, over the scene's last fifth
+mean_command = $(BUDGET_TOOL) mean --name '$(2)' --y $(2) --bootstrap $(BUDGET_BOOTSTRAP) --base $(4) --variant $(5) \
+  $(foreach r,base variant,--$(r)-from $(firstword $(subst :, ,$(STEADY_$(call var,$(1).base)))) \
+  --$(r)-to $(lastword $(subst :, ,$(STEADY_$(call var,$(1).base))))) --out $(call work,$(1).$(2).$(3).mean)
 define budget_mean
-$(BUDGET)/shift/$(1).$(2).$(3).mean.tsv: $(4) $(5) | $(BUDGET_TOOL)
+$(call store_rule,$(call store,$(1).$(2).$(3).mean),$(4) $(5),$(call mean_command,$(1),$(2),$(3),$(4),$(5))) | $(BUDGET_TOOL)
 	@echo "budget   $(1), $(BUDGET_MEAN_$(2)): $(BUDGET_LABEL_$(3))"
-	@mkdir -p $(BUDGET)/shift
-	@steady='$(STEADY_$(call var,$(1).base))'; $(BUDGET_TOOL) mean --name '$(2)' --y $(2) --bootstrap $(BUDGET_BOOTSTRAP) \
-	  --base $(4) --variant $(5) --base-from $$$${steady%:*} --base-to $$$${steady#*:} \
-	  --variant-from $$$${steady%:*} --variant-to $$$${steady#*:} --out $$@
+	@mkdir -p $(BUDGET)/shift $(BUDGET_STORE)
+	@$(call mean_command,$(1),$(2),$(3),$(4),$(5)) && $$(call store_write,$(call work,$(1).$(2).$(3).mean))
 endef
 # the (scene, y, choice, base, variant) of every mean, as scene|y|choice|base|variant words
 BUDGET_MEANS := $(foreach s,$(BUDGET_CONTACTS),$(foreach y,mean_coordination n6,$(foreach c,$(BUDGET_CUTOFFS),\
@@ -218,7 +266,7 @@ BUDGET_MEAN_BASES := $(foreach s,$(BUDGET_CONTACTS),$(foreach y,mean_coordinatio
 mean_field = $(word $(2),$(subst |, ,$(1)))
 $(foreach m,$(BUDGET_MEANS),$(eval $(call budget_mean,$(call mean_field,$(m),1),$(call mean_field,$(m),2),$(call \
   mean_field,$(m),3),$(call mean_field,$(m),4),$(call mean_field,$(m),5))))
-mean_shift = $(BUDGET)/shift/$(call mean_field,$(1),1).$(call mean_field,$(1),2).$(call mean_field,$(1),3).mean.tsv
+mean_shift = $(call store,$(call mean_field,$(1),1).$(call mean_field,$(1),2).$(call mean_field,$(1),3).mean)
 
 # power(grains, choice): the shift of K and gamma; the window choices need
 # every scene of the power law analysed again, the fit choices refit.
@@ -227,15 +275,17 @@ BUDGET_POWER_CHOICES := $(BUDGET_WINDOW) from10 from15 covariance
 # power law's choices, for a budget still being measured)
 power_choices = $(or $(BUDGET_POWER_CHOICES_$(1)),$(BUDGET_POWER_CHOICES))
 power_planned = $(if $(filter $(BUDGET_WINDOW),$(2)),$(if $(filter-out $(PLANNED_SCENES),$(addsuffix .$(2),$(BUDGET_POWER_$(1)))),,y),y)
+power_variant = $(BUDGET)/$(1).$(if $(filter $(2),$(BUDGET_WINDOW)),$(2),base).rho.tsv
+power_command = $(BUDGET_TOOL) power $(budget_options) --out $(call work,power-$(1).$(2)) \
+  $(if $(filter from%,$(2)),--variant-from $(2:from%=%)) $(if $(filter covariance,$(2)),--variant-weights covariance) \
+  $(foreach s,$(BUDGET_POWER_$(1)),--scene $(XI_PERCENT_$(call var,$(s).base)):$(BUDGET)/$(s).base.rho.tsv:$(call \
+    power_variant,$(s),$(2)))
 define budget_power
-$(BUDGET)/shift/power-$(1).$(2).tsv: $(foreach s,$(BUDGET_POWER_$(1)),$(BUDGET)/$(s).base.rho.tsv \
-    $(if $(filter $(2),$(BUDGET_WINDOW)),$(BUDGET)/$(s).$(2).rho.tsv)) | $(BUDGET_TOOL)
+$(call store_rule,$(call store,power-$(1).$(2)),$(sort $(foreach s,$(BUDGET_POWER_$(1)),$(BUDGET)/$(s).base.rho.tsv $(call \
+  power_variant,$(s),$(2)))),$(call power_command,$(1),$(2))) | $(BUDGET_TOOL)
 	@echo "budget   grains $(1), the power law: $(BUDGET_LABEL_$(2))"
-	@mkdir -p $(BUDGET)/shift
-	@$(BUDGET_TOOL) power $(budget_options) --out $$@ \
-	  $(if $(filter from%,$(2)),--variant-from $(2:from%=%)) $(if $(filter covariance,$(2)),--variant-weights covariance) \
-	  $(foreach s,$(BUDGET_POWER_$(1)),--scene $(XI_PERCENT_$(call var,$(s).base)):$(BUDGET)/$(s).base.rho.tsv:$(BUDGET)/$(s).$(if \
-	    $(filter $(2),$(BUDGET_WINDOW)),$(2),base).rho.tsv)
+	@mkdir -p $(BUDGET)/shift $(BUDGET_STORE)
+	@$(call power_command,$(1),$(2)) && $$(call store_write,$(call work,power-$(1).$(2)))
 endef
 BUDGET_POWER_PAIRS := $(foreach g,$(BUDGET_GRAINS),$(foreach c,$(call power_choices,$(g)),$(if $(call power_planned,$(g),$(c)),power-$(g).$(c))))
 $(foreach p,$(BUDGET_POWER_PAIRS),$(eval $(call budget_power,$(subst power-,,$(basename $(p))),$(subst .,,$(suffix $(p))))))
@@ -245,10 +295,10 @@ $(foreach p,$(BUDGET_POWER_PAIRS),$(eval $(call budget_power,$(subst power-,,$(b
 # whose base_error is the standard deviation of the number over the same
 # replicas that give the shifts' errors). A shift matters when it exceeds it.
 BUDGET_LABEL_own := its own bootstrap error (base against itself)
-BUDGET_OWN := $(foreach s,$(BUDGET_SCENES),$(BUDGET)/shift/$(s).own.tsv) \
-  $(foreach g,$(BUDGET_GRAINS),$(BUDGET)/shift/power-$(g).own.tsv) \
-  $(foreach s,$(BUDGET_K_SCENES),$(BUDGET)/shift/$(s).own.k.tsv) \
-  $(foreach m,$(BUDGET_MEAN_BASES),$(BUDGET)/shift/$(call mean_field,$(m),1).$(call mean_field,$(m),2).own.mean.tsv)
+BUDGET_OWN := $(foreach s,$(BUDGET_SCENES),$(call store,$(s).own)) \
+  $(foreach g,$(BUDGET_GRAINS),$(call store,power-$(g).own)) \
+  $(foreach s,$(BUDGET_K_SCENES),$(call store,$(s).own.k)) \
+  $(foreach m,$(BUDGET_MEAN_BASES),$(call store,$(call mean_field,$(m),1).$(call mean_field,$(m),2).own.mean))
 $(foreach s,$(BUDGET_SCENES),$(eval $(call budget_shift,$(s),own)))
 $(foreach g,$(BUDGET_GRAINS),$(eval $(call budget_power,$(g),own)))
 $(foreach s,$(BUDGET_K_SCENES),$(eval $(call budget_k,$(s),own)))
@@ -259,14 +309,14 @@ $(foreach m,$(BUDGET_MEAN_BASES),$(eval $(call budget_mean,$(call mean_field,$(m
 # these, BUDGET_SIMULATION and CREEP_SCENES can be given on the command line:
 # a part of the budget whose runs are complete).
 .PHONY: budget-shifts
-budget-shifts: $(foreach p,$(BUDGET_PAIRS) $(BUDGET_POWER_PAIRS) $(BUDGET_END_PAIRS),$(BUDGET)/shift/$(p).tsv) $(BUDGET_OWN) \
-  $(foreach p,$(BUDGET_K_PAIRS),$(BUDGET)/shift/$(p).k.tsv) $(foreach m,$(BUDGET_MEANS),$(call mean_shift,$(m)))
+budget-shifts: $(foreach p,$(BUDGET_PAIRS) $(BUDGET_POWER_PAIRS) $(BUDGET_END_PAIRS),$(call store,$(p))) $(BUDGET_OWN) \
+  $(foreach p,$(BUDGET_K_PAIRS),$(call store,$(p).k)) $(foreach m,$(BUDGET_MEANS),$(call mean_shift,$(m)))
 
 # The table: one row per (number, choice), the numbers in the order of the
 # headline list, the choices by kind, each row with the number's own error.
 xi_label = $(if $(filter A-% B-%,$(1)),$(firstword $(subst -, ,$(1))) $(XI_PERCENT_$(call var,$(1).base)) %)
-BUDGET_SHIFTS := $(foreach p,$(BUDGET_PAIRS) $(BUDGET_POWER_PAIRS),$(BUDGET)/shift/$(p).tsv) \
-  $(foreach p,$(BUDGET_K_PAIRS),$(BUDGET)/shift/$(p).k.tsv) $(foreach m,$(BUDGET_MEANS),$(call mean_shift,$(m)))
+BUDGET_SHIFTS := $(foreach p,$(BUDGET_PAIRS) $(BUDGET_POWER_PAIRS),$(call store,$(p))) \
+  $(foreach p,$(BUDGET_K_PAIRS),$(call store,$(p).k)) $(foreach m,$(BUDGET_MEANS),$(call mean_shift,$(m)))
 # budget_rows(number, choice, kind, quantity, shift file, own file): the row of
 # the table for that quantity of that shift file (awk reads the own file
 # first): values to 5 significant digits, shifts to 3, errors to 2
@@ -281,17 +331,17 @@ $(FIG_OUT)/budget.tsv: $(BUDGET_SHIFTS) $(BUDGET_OWN)
 	@{ printf 'number\tchoice (default)\tkind\tbase\tvariant\tshift\tshift_error\treplicas\town_error\n'; \
 	   $(foreach s,$(BUDGET_SCENES),$(foreach q,$(call BUDGET_NUMBERS,$(s)),$(foreach p,$(filter $(s).%,$(BUDGET_PAIRS)),\
 	     $(call budget_rows,$(q) ($(call xi_label,$(s))),$(call choice_of,$(p)),$(call kind_of,$(call choice_of,$(p))),$(q),\
-	       $(BUDGET)/shift/$(p).tsv,$(BUDGET)/shift/$(s).own.tsv)))) \
+	       $(call store,$(p)),$(call store,$(s).own))))) \
 	   $(foreach g,$(BUDGET_GRAINS),$(foreach q,K gamma,$(foreach p,$(filter power-$(g).%,$(BUDGET_POWER_PAIRS)),\
 	     $(call budget_rows,$(q) (grains $(g)),$(call choice_of,$(p)),$(call kind_of,$(call choice_of,$(p))),$(q),\
-	       $(BUDGET)/shift/$(p).tsv,$(BUDGET)/shift/power-$(g).own.tsv)))) \
+	       $(call store,$(p)),$(call store,power-$(g).own))))) \
 	   $(foreach s,$(BUDGET_K_SCENES),$(foreach p,$(filter $(s).%,$(BUDGET_K_PAIRS)),\
 	     $(call budget_rows,k ($(call xi_label,$(s))),$(call choice_of,$(p)),$(call kind_of,$(call choice_of,$(p))),k,\
-	       $(BUDGET)/shift/$(p).k.tsv,$(BUDGET)/shift/$(s).own.k.tsv))) \
+	       $(call store,$(p).k),$(call store,$(s).own.k)))) \
 	   $(foreach m,$(BUDGET_MEANS),$(call budget_rows,$(BUDGET_MEAN_$(call mean_field,$(m),2)) ($(call xi_label,$(call \
 	     mean_field,$(m),1)), steady state),$(call mean_field,$(m),3),$(if $(filter $(call mean_field,$(m),3),\
 	     $(BUDGET_SIMULATION)),simulation,analysis),$(call mean_field,$(m),2),$(call \
-	     mean_shift,$(m)),$(BUDGET)/shift/$(call mean_field,$(m),1).$(call mean_field,$(m),2).own.mean.tsv)) \
+	     mean_shift,$(m)),$(call store,$(call mean_field,$(m),1).$(call mean_field,$(m),2).own.mean))) \
 	   true; } > $@.tmp && mv $@.tmp $@
 
 # What holds: per number, its value and own error, the range of its value
@@ -316,12 +366,12 @@ $(FIG_OUT)/budget-holds.tsv: $(FIG_OUT)/budget.tsv
 
 # Where the fit ends: rho_inf, tau and alpha of the fits ending at 20 .. 80 %
 # of the taps, beside the fit to the last tap (base).
-$(FIG_OUT)/budget-ends.tsv: $(foreach p,$(BUDGET_END_PAIRS),$(BUDGET)/shift/$(p).tsv)
+$(FIG_OUT)/budget-ends.tsv: $(foreach p,$(BUDGET_END_PAIRS),$(call store,$(p)))
 	@mkdir -p $(FIG_OUT)
 	@{ printf 'scene\tfit ends at tap\tquantity\tvalue\tshift from the fit to the last tap\tshift_error\n'; \
 	   $(foreach p,$(BUDGET_END_PAIRS),awk -F'\t' -v OFS='\t' -v s='$(basename $(p))' \
 	     -v t=$$(( $(TAPS_$(call var,$(basename $(p)).base)) * $(subst .end,,$(suffix $(p))) / 100 )) \
-	     '$$1 == "rho_inf" || $$1 == "tau" || $$1 == "alpha" { print s, t, $$1, sprintf("%.5g", $$3), sprintf("%.3g", $$4), sprintf("%.2g", $$5) }' $(BUDGET)/shift/$(p).tsv &&) \
+	     '$$1 == "rho_inf" || $$1 == "tau" || $$1 == "alpha" { print s, t, $$1, sprintf("%.5g", $$3), sprintf("%.3g", $$4), sprintf("%.2g", $$5) }' $(call store,$(p)) &&) \
 	   true; } > $@.tmp && mv $@.tmp $@
 
 # The slow creep (data/budget/creep.json: X.creep, the runs of X analysed for
@@ -335,12 +385,19 @@ creep_series = $(COLLECT) --table analysis_rho --x tap --y rho --mean --out $(BU
   $(foreach r,floor walls bulk,$(COLLECT) --table analysis_order --x tap --y ordered_fraction,global_psi6 --where region=$(r) \
     --mean --out $(BUDGET)/$(1).creep.$(r).tsv $(2) && ) \
   $(COLLECT) --table analysis_contacts --x tap --y n6 --where cutoff=1.04 --mean --out $(BUDGET)/$(1).creep.n6.tsv $(2)
-$(FIG_OUT)/creep.png: $(foreach s,$(CREEP_SCENES),$(call runs_of,$(s).creep)) figures/creep.gp $(FIGURE_SOURCES) $(FIGURE_TOOLS)
+CREEP_RUNS = $(foreach s,$(CREEP_SCENES),$(call runs_of,$(s).creep))
+creep_command = $(foreach s,$(CREEP_SCENES),$(call creep_series,$(s),$(call runs_of,$(s).creep)) && ) true
+define creep_rule
+$(call store_rule,$(FIG_OUT)/creep.tsv,$(CREEP_RUNS),$(creep_command) $(CREEP_SERIES)) | $(FIGURE_TOOLS)
 	@echo "budget   the slow creep: order and contacts of $(CREEP_SCENES)"
 	@mkdir -p $(BUDGET) $(FIG_OUT)
-	@$(foreach s,$(CREEP_SCENES),$(call creep_series,$(s),$(call runs_of,$(s).creep)) && ) true
-	@$(call blocks,$(FIG_OUT)/creep.tsv,$(foreach s,$(CREEP_SCENES),$(foreach k,$(CREEP_SERIES),$(BUDGET)/$(s).creep.$(k).tsv)))
-	@gnuplot -e "data='$(FIG_OUT)/creep.tsv'; out='$(FIG_OUT)/creep'; scenes='$(CREEP_SCENES)'" figures/creep.gp
+	@$(creep_command)
+	@$$(call blocks,$(BUDGET)/creep.tsv,$(foreach s,$(CREEP_SCENES),$(foreach k,$(CREEP_SERIES),$(BUDGET)/$(s).creep.$(k).tsv)))
+	@$$(call store_write,$(BUDGET)/creep.tsv)
+endef
+$(eval $(creep_rule))
+$(FIG_OUT)/creep.png: $(FIG_OUT)/creep.tsv figures/creep.gp $(FIGURE_SOURCES)
+	@gnuplot -e "data='$<'; out='$(FIG_OUT)/creep'; scenes='$(CREEP_SCENES)'" figures/creep.gp
 
 # The tornado charts: per number a block of its choices (choice, shift, error,
 # the number's own error; a choice whose fit did not converge labelled so, at
