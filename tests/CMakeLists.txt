@@ -47,6 +47,11 @@ add_test(NAME pipeline_archive
 add_test(NAME pipeline_paper_figures
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/pipeline/paper_figures_test.sh ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR})
 set_tests_properties(pipeline_paper_figures PROPERTIES SKIP_RETURN_CODE 77)
+# The committed uncertainty budget against its store and the archive, and the
+# store's keys (tests/pipeline/budget_store_test.sh; skipped without an archive).
+add_test(NAME pipeline_budget_store
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/pipeline/budget_store_test.sh ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR})
+set_tests_properties(pipeline_budget_store PROPERTIES SKIP_RETURN_CODE 77)
 # The pipeline through a one-node Slurm cluster of its own (tests/pipeline/slurm_test.sh);
 # skipped, with the reason, where slurm-wlm and munge are not installed
 # (`make deps` installs them) or the test does not run as root.
