@@ -128,7 +128,7 @@ first_runs = $(words $(wordlist 1,$(words $(call runs_of,$(1).$(2))),$(call runs
 paired_runs = $(wordlist 1,$(call first_runs,$(1),$(2)),$(call runs_of,$(1).$(2)))
 $(foreach s,$(filter $(foreach c,$(BUDGET_SIMULATION),%.$(c)),$(PLANNED_SCENES)),$(eval \
   $(call budget_reading,$(s),$(call paired_runs,$(basename $(s)),$(subst .,,$(suffix $(s)))))))
-BUDGET_FIRSTS := $(sort $(foreach p,$(filter $(foreach c,$(BUDGET_SIMULATION),%.$(c)),$(BUDGET_PAIRS)),$(basename \
+BUDGET_FIRSTS := $(sort $(foreach p,$(filter $(foreach c,$(BUDGET_SIMULATION),%.$(c)),$(PLANNED_SCENES)),$(basename \
   $(p)).first$(call first_runs,$(basename $(p)),$(subst .,,$(suffix $(p))))))
 first_of = $(wordlist 1,$(subst .first,,$(suffix $(1))),$(call runs_of,$(basename $(1)).$(2)))
 $(foreach f,$(BUDGET_FIRSTS),$(eval $(call budget_reading,$(basename $(f)).base$(suffix $(f)),$(call first_of,$(f),base))))
@@ -269,20 +269,25 @@ $(foreach m,$(BUDGET_MEANS),$(eval $(call budget_mean,$(call mean_field,$(m),1),
 mean_shift = $(call store,$(call mean_field,$(1),1).$(call mean_field,$(1),2).$(call mean_field,$(1),3).mean)
 
 # power(grains, choice): the shift of K and gamma; the window choices need
-# every scene of the power law analysed again, the fit choices refit.
-BUDGET_POWER_CHOICES := $(BUDGET_WINDOW) from10 from15 covariance
+# every scene of the power law analysed again, the fit choices refit, and a
+# simulation choice is measured where its file names every scene of the
+# power law (each read on the seeds it shares with the scene, as above).
+BUDGET_POWER_CHOICES := $(BUDGET_WINDOW) $(BUDGET_SIMULATION) from10 from15 covariance
 # (per grains, BUDGET_POWER_CHOICES_A or _B on the command line: a part of the
 # power law's choices, for a budget still being measured)
 power_choices = $(or $(BUDGET_POWER_CHOICES_$(1)),$(BUDGET_POWER_CHOICES))
-power_planned = $(if $(filter $(BUDGET_WINDOW),$(2)),$(if $(filter-out $(PLANNED_SCENES),$(addsuffix .$(2),$(BUDGET_POWER_$(1)))),,y),y)
-power_variant = $(BUDGET)/$(1).$(if $(filter $(2),$(BUDGET_WINDOW)),$(2),base).rho.tsv
+power_planned = $(if $(filter $(BUDGET_WINDOW) $(BUDGET_SIMULATION),$(2)),$(if $(filter-out \
+  $(PLANNED_SCENES),$(addsuffix .$(2),$(BUDGET_POWER_$(1)))),,y),y)
+# power_readings(scene, choice): its base and variant reading, as base:variant
+power_readings = $(if $(filter $(2),$(BUDGET_SIMULATION)),$(BUDGET)/$(1).base.first$(call \
+  first_runs,$(1),$(2)).rho.tsv,$(BUDGET)/$(1).base.rho.tsv):$(BUDGET)/$(1).$(if $(filter $(2),$(BUDGET_WINDOW) \
+  $(BUDGET_SIMULATION)),$(2),base).rho.tsv
 power_command = $(BUDGET_TOOL) power $(budget_options) --out $(call work,power-$(1).$(2)) \
   $(if $(filter from%,$(2)),--variant-from $(2:from%=%)) $(if $(filter covariance,$(2)),--variant-weights covariance) \
-  $(foreach s,$(BUDGET_POWER_$(1)),--scene $(XI_PERCENT_$(call var,$(s).base)):$(BUDGET)/$(s).base.rho.tsv:$(call \
-    power_variant,$(s),$(2)))
+  $(foreach s,$(BUDGET_POWER_$(1)),--scene $(XI_PERCENT_$(call var,$(s).base)):$(call power_readings,$(s),$(2)))
 define budget_power
-$(call store_rule,$(call store,power-$(1).$(2)),$(sort $(foreach s,$(BUDGET_POWER_$(1)),$(BUDGET)/$(s).base.rho.tsv $(call \
-  power_variant,$(s),$(2)))),$(call power_command,$(1),$(2))) | $(BUDGET_TOOL)
+$(call store_rule,$(call store,power-$(1).$(2)),$(sort $(foreach s,$(BUDGET_POWER_$(1)),$(subst :, ,$(call \
+  power_readings,$(s),$(2))))),$(call power_command,$(1),$(2))) | $(BUDGET_TOOL)
 	@echo "budget   grains $(1), the power law: $(BUDGET_LABEL_$(2))"
 	@mkdir -p $(BUDGET)/shift $(BUDGET_STORE)
 	@$(call power_command,$(1),$(2)) && $$(call store_write,$(call work,power-$(1).$(2)))
