@@ -22,7 +22,7 @@ BUDGET_PAGE := paper/budget-$(SCALE).md
 
 # The store. Each result (a shift, a mean, the creep's series) is a committed
 # file whose first line is "# key K": K is the SHA-256 (16 hex digits) of the
-# command that made it (its files named without their folders), of what each
+# command that made it (its files named without the build's folders), of what each
 # input was collected from (collect's options and the entries' names, which
 # name the runs' scene, seed, model version and analysis: stages/plan), and
 # of the sources that compute the numbers (BUDGET_CODE). A stored result whose
@@ -33,7 +33,9 @@ BUDGET_STORE := $(FIG_OUT)/shifts
 BUDGET_CODE := $(shell cat stages/budget/main.cpp stages/collect/main.cpp $(sort $(wildcard fit/*.cpp fit/*.h)) | \
   sha256sum | cut -c1-16)
 hash := \#
-budget_key = $(shell printf '%s' '$(subst ','\'',$(BUDGET_CODE) $(notdir $(1)))' | sha256sum | cut -c1-16)
+budget_key = $(shell printf '%s' '$(subst ','\'',$(BUDGET_CODE) $(call unfoldered,$(1)))' | sha256sum | cut -c1-16)
+# (the build's folders left out: another BUILD or FIG_WORK gives the same keys)
+unfoldered = $(subst $(BUDGET)/,,$(subst $(BIN)/,,$(subst $(ARCHIVE_WORK)/,,$(subst $(ARCHIVE_UNPACKED)/,,$(1)))))
 stored_key = $(word 3,$(file <$(1)))
 is_stored = $(filter $(KEY_$(1)),$(call stored_key,$(1)))
 # store_rule(file, inputs, identity): the first line of a stored result's
@@ -128,8 +130,19 @@ first_runs = $(words $(wordlist 1,$(words $(call runs_of,$(1).$(2))),$(call runs
 paired_runs = $(wordlist 1,$(call first_runs,$(1),$(2)),$(call runs_of,$(1).$(2)))
 $(foreach s,$(filter $(foreach c,$(BUDGET_SIMULATION),%.$(c)),$(PLANNED_SCENES)),$(eval \
   $(call budget_reading,$(s),$(call paired_runs,$(basename $(s)),$(subst .,,$(suffix $(s)))))))
+# The power law under a simulation choice reads the first BUDGET_POWER_RUNS
+# of those runs at each intensity (most of Fig. 2's scenes have 8), as
+# X.c.firstN against X.firstN: BUDGET_POWER_SIMS lists the X.c.
+BUDGET_POWER_RUNS := 8
+power_runs = $(words $(wordlist 1,$(BUDGET_POWER_RUNS),$(call paired_runs,$(1),$(2))))
+BUDGET_POWER_SIMS := $(filter $(foreach s,$(BUDGET_POWER_A) $(BUDGET_POWER_B),$(foreach \
+  c,$(BUDGET_SIMULATION),$(s).$(c))),$(PLANNED_SCENES))
+power_first = $(basename $(1)).first$(call power_runs,$(basename $(1)),$(subst .,,$(suffix $(1))))
+$(foreach p,$(BUDGET_POWER_SIMS),$(eval $(call budget_reading,$(p)$(suffix $(call power_first,$(p))),$(wordlist 1,$(subst \
+  .first,,$(suffix $(call power_first,$(p)))),$(call runs_of,$(p))))))
 BUDGET_FIRSTS := $(sort $(foreach p,$(filter $(foreach c,$(BUDGET_SIMULATION),%.$(c)),$(PLANNED_SCENES)),$(basename \
-  $(p)).first$(call first_runs,$(basename $(p)),$(subst .,,$(suffix $(p))))))
+  $(p)).first$(call first_runs,$(basename $(p)),$(subst .,,$(suffix $(p))))) $(foreach \
+  p,$(BUDGET_POWER_SIMS),$(call power_first,$(p))))
 first_of = $(wordlist 1,$(subst .first,,$(suffix $(1))),$(call runs_of,$(basename $(1)).$(2)))
 $(foreach f,$(BUDGET_FIRSTS),$(eval $(call budget_reading,$(basename $(f)).base$(suffix $(f)),$(call first_of,$(f),base))))
 
@@ -271,7 +284,7 @@ mean_shift = $(call store,$(call mean_field,$(1),1).$(call mean_field,$(1),2).$(
 # power(grains, choice): the shift of K and gamma; the window choices need
 # every scene of the power law analysed again, the fit choices refit, and a
 # simulation choice is measured where its file names every scene of the
-# power law (each read on the seeds it shares with the scene, as above).
+# power law (BUDGET_POWER_RUNS runs of each, as above).
 BUDGET_POWER_CHOICES := $(BUDGET_WINDOW) $(BUDGET_SIMULATION) from10 from15 covariance
 # (per grains, BUDGET_POWER_CHOICES_A or _B on the command line: a part of the
 # power law's choices, for a budget still being measured)
@@ -280,8 +293,8 @@ power_planned = $(if $(filter $(BUDGET_WINDOW) $(BUDGET_SIMULATION),$(2)),$(if $
   $(PLANNED_SCENES),$(addsuffix .$(2),$(BUDGET_POWER_$(1)))),,y),y)
 # power_readings(scene, choice): its base and variant reading, as base:variant
 power_readings = $(if $(filter $(2),$(BUDGET_SIMULATION)),$(BUDGET)/$(1).base.first$(call \
-  first_runs,$(1),$(2)).rho.tsv,$(BUDGET)/$(1).base.rho.tsv):$(BUDGET)/$(1).$(if $(filter $(2),$(BUDGET_WINDOW) \
-  $(BUDGET_SIMULATION)),$(2),base).rho.tsv
+  power_runs,$(1),$(2)).rho.tsv:$(BUDGET)/$(1).$(2).first$(call power_runs,$(1),$(2)).rho.tsv,$(BUDGET)/$(1).base.rho.tsv:$(BUDGET)/$(1).$(if \
+  $(filter $(2),$(BUDGET_WINDOW)),$(2),base).rho.tsv)
 power_command = $(BUDGET_TOOL) power $(budget_options) --out $(call work,power-$(1).$(2)) \
   $(if $(filter from%,$(2)),--variant-from $(2:from%=%)) $(if $(filter covariance,$(2)),--variant-weights covariance) \
   $(foreach s,$(BUDGET_POWER_$(1)),--scene $(XI_PERCENT_$(call var,$(s).base)):$(call power_readings,$(s),$(2)))

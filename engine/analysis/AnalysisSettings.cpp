@@ -123,6 +123,9 @@ std::vector<std::string> parseObservableList(const std::string& list, const std:
     std::vector<std::string> names;
     std::stringstream in(list);
     for (std::string name; std::getline(in, name, ',');) names.push_back(name);
+    // (getline drops a trailing empty item: "rho," would read as "rho")
+    if (std::find(names.begin(), names.end(), "") != names.end() || (!list.empty() && list.back() == ','))
+        throw InputError(where + ": \"" + list + "\" holds an empty item");
     return canonicalObservables(names, where);
 }
 

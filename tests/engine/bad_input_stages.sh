@@ -124,6 +124,8 @@ expect 2 "column com_height: inf is not a finite number" "$bin/collect" --table 
 expect 2 "expected increasing taps, got 1 after 2" "$bin/archtrack" --taps 2,1 --out "$work/t.tsv" "$work/good.db"
 unchanged good expect 2 "option --until: 9 is beyond the scene's" "$bin/tap" "$work/good.db" --until 9
 expect 2 "holds no analysis tables" "$bin/analyse" "$work/good.db" --digest
+unchanged an expect 2 "option --observables: \"mobility,\" holds an empty item" "$bin/analyse" "$work/an.db" --observables mobility,
+unchanged an expect 2 "option --observables: \"rho,,mobility\" holds an empty item" "$bin/analyse" "$work/an.db" --observables rho,,mobility
 expect 2 "excludes --digest" "$bin/analyse" "$work/good.db" --digest --scene "$scene"
 "$bin/archive" pack "$work/good.db" --analysis "$work/good.an.db" --scene "$scene" --out "$work/entry.db" \
   --position-taps 1 > /dev/null 2>&1 || true
