@@ -367,20 +367,24 @@ $(FIG_OUT)/budget.tsv: $(BUDGET_SHIFTS) $(BUDGET_OWN)
 # by more than its own error and by more than twice the shift's error, those
 # whose shift exceeds its own error but not twice the shift's error (not
 # resolved: more runs would tell), and whether it holds under every choice.
+# The range adds each shift to the value of all the base's runs (a number
+# measured on simulation choices alone takes the value of their base, the
+# first runs); alpha's ends at 1, the law's bound (Eq. 6).
 $(FIG_OUT)/budget-holds.tsv: $(FIG_OUT)/budget.tsv
 	@awk -F'\t' -v OFS='\t' 'NR == 1 { print "number", "value", "its own error", "value under the choices (from, to)", \
 	     "moved beyond its own error by", "not resolved (shift above its own error, below twice the shift error)", \
 	     "holds under every choice"; next } \
 	  !($$1 in seen) { seen[$$1] = ++n; name[n] = $$1; own[n] = $$9; lo[n] = hi[n] = 0 } \
-	  { k = seen[$$1] } $$3 != "simulation" && !(k in value) { value[k] = $$4 } \
+	  { k = seen[$$1] } $$3 != "simulation" && !(k in value) { value[k] = $$4 } !(k in first) { first[k] = $$4 } \
 	  $$6 != "NaN" { if ($$6 + 0 < lo[k]) lo[k] = $$6 + 0; if ($$6 + 0 > hi[k]) hi[k] = $$6 + 0 } \
 	  { s = $$6 < 0 ? -$$6 : $$6; \
 	    if ($$6 == "NaN") un[k] = un[k] (un[k] == "" ? "" : "; ") $$2 " (no fit)"; \
 	    else if (s > own[k] && s > 2 * $$7) mv[k] = mv[k] (mv[k] == "" ? "" : "; ") $$2 ": " $$6; \
 	    else if (s > own[k]) un[k] = un[k] (un[k] == "" ? "" : "; ") $$2 ": " $$6 " +- " $$7 } \
-	  END { for (k = 1; k <= n; k++) print name[k], value[k], own[k], \
+	  END { for (k = 1; k <= n; k++) { if (!(k in value)) value[k] = first[k]; \
+	    if (name[k] ~ /^alpha/ && value[k] + hi[k] > 1) hi[k] = 1 - value[k]; print name[k], value[k], own[k], \
 	    sprintf("%.4g .. %.4g", value[k] + lo[k], value[k] + hi[k]), mv[k] == "" ? "-" : mv[k], \
-	    un[k] == "" ? "-" : un[k], mv[k] != "" ? "no" : un[k] != "" ? "not resolved" : "yes" }' $< > $@.tmp && mv $@.tmp $@
+	    un[k] == "" ? "-" : un[k], mv[k] != "" ? "no" : un[k] != "" ? "not resolved" : "yes" } }' $< > $@.tmp && mv $@.tmp $@
 
 # Where the fit ends: rho_inf, tau and alpha of the fits ending at 20 .. 80 %
 # of the taps, beside the fit to the last tap (base).
