@@ -426,6 +426,7 @@ $(FIG_OUT)/creep.png: $(FIG_OUT)/creep.tsv figures/creep.gp $(FIGURE_SOURCES)
 # 0), the numbers' names
 # one a line in $(BUDGET)/numbers.txt.
 $(FIG_OUT)/budget.png: $(FIG_OUT)/budget.tsv figures/budget.gp $(FIGURE_SOURCES)
+	@mkdir -p $(BUDGET)
 	@awk -F'\t' 'NR > 1 { if (!($$1 in seen)) { seen[$$1] = ++n; name[n] = $$1 } \
 	   if ($$6 == "NaN") { $$2 = $$2 ": no fit"; $$6 = 0; $$7 = 0 } rows[seen[$$1]] = rows[seen[$$1]] $$2 "\t" $$6 "\t" $$7 "\t" $$9 "\n" } \
 	   END { for (k = 1; k <= n; k++) { print name[k] > "$(BUDGET)/numbers.txt"; printf "%s\n\n", rows[k] } }' $< > $(BUDGET)/tornado.tsv
