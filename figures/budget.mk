@@ -49,6 +49,14 @@ store_write = { echo '$(hash) key $(KEY_$@)'; cat $(1); } > $@.tmp && mv $@.tmp 
 # the stored file and the work file of a named result
 store = $(BUDGET_STORE)/$(1).tsv
 work = $(BUDGET)/shift/$(1).tsv
+# stored_shift(name, inputs, command, message): the rule of the stored
+# result <name> (a shift or a mean), which command writes to its work file
+define stored_shift
+$(call store_rule,$(call store,$(1)),$(2),$(3)) | $(BUDGET_TOOL)
+	@echo "budget   $(4)"
+	@mkdir -p $(BUDGET)/shift $(BUDGET_STORE)
+	@$(3) && $$(call store_write,$(call work,$(1)))
+endef
 .PHONY: budget-force budget-stored
 budget-stored:
 	@printf '%s\n' $(foreach f,$(STORED),'$(if $(call is_stored,$(f)),stored    ,to compute) $(f)') $(foreach \
@@ -176,12 +184,8 @@ budget_readings = \
 # shift(scene, choice): the shift of scene's numbers by the choice
 shift_command = $(BUDGET_TOOL) shift --model mittag-leffler $(budget_options) --out $(call work,$(1).$(2)) \
   $(call budget_readings,$(1),$(2)) $(if $(filter uniform,$(2)),--variant-weights uniform)
-define budget_shift
-$(call store_rule,$(call store,$(1).$(2)),$(call budget_inputs,$(1),$(2)),$(call shift_command,$(1),$(2))) | $(BUDGET_TOOL)
-	@echo "budget   $(1): $(or $(BUDGET_LABEL_$(2)),fit ends at $(2:end%=%) % of the taps)"
-	@mkdir -p $(BUDGET)/shift $(BUDGET_STORE)
-	@$(call shift_command,$(1),$(2)) && $$(call store_write,$(call work,$(1).$(2)))
-endef
+budget_shift = $(call stored_shift,$(1).$(2),$(call budget_inputs,$(1),$(2)),$(call shift_command,$(1),$(2)),$(1): $(or \
+  $(BUDGET_LABEL_$(2)),fit ends at $(2:end%=%) % of the taps))
 $(foreach p,$(BUDGET_PAIRS) $(BUDGET_END_PAIRS),$(eval $(call budget_shift,$(basename $(p)),$(subst .,,$(suffix $(p))))))
 
 # k of Eq. 13 (Fig. 3's scenes): through the Mittag-Leffler tau and alpha of
@@ -202,13 +206,8 @@ budget_mus = $(if $(filter $(2),$(BUDGET_SIMULATION)),$(BUDGET)/$(1).first$(call
   $(BUDGET)/$(1).$(2).mu.tsv,$(BUDGET)/$(1).mu.tsv $(BUDGET)/$(1).mu.tsv)
 k_command = $(BUDGET_TOOL) mobility $(budget_options) --out $(call work,$(1).$(2).k) $(call budget_readings,$(1),$(2)) \
   --base-mu $(word 1,$(call budget_mus,$(1),$(2))) --variant-mu $(word 2,$(call budget_mus,$(1),$(2)))
-define budget_k
-$(call store_rule,$(call store,$(1).$(2).k),$(call budget_inputs,$(1),$(2)) $(call budget_mus,$(1),$(2)),$(call \
-  k_command,$(1),$(2))) | $(BUDGET_TOOL)
-	@echo "budget   $(1), k: $(BUDGET_LABEL_$(2))"
-	@mkdir -p $(BUDGET)/shift $(BUDGET_STORE)
-	@$(call k_command,$(1),$(2)) && $$(call store_write,$(call work,$(1).$(2).k))
-endef
+budget_k = $(call stored_shift,$(1).$(2).k,$(call budget_inputs,$(1),$(2)) $(call budget_mus,$(1),$(2)),$(call \
+  k_command,$(1),$(2)),$(1)$(comma) k: $(BUDGET_LABEL_$(2)))
 $(foreach p,$(BUDGET_K_PAIRS),$(eval $(call budget_k,$(basename $(p)),$(subst .,,$(suffix $(p))))))
 
 # The other figures' analysis choices, each read as a steady-state mean (over
@@ -257,12 +256,8 @@ $(foreach s,$(BUDGET_ARCHES),$(eval $(call budget_arches,$(s).arches,$(s).base))
 mean_command = $(BUDGET_TOOL) mean --name '$(2)' --y $(2) --bootstrap $(BUDGET_BOOTSTRAP) --base $(4) --variant $(5) \
   $(foreach r,base variant,--$(r)-from $(firstword $(subst :, ,$(STEADY_$(call var,$(1).base)))) \
   --$(r)-to $(lastword $(subst :, ,$(STEADY_$(call var,$(1).base))))) --out $(call work,$(1).$(2).$(3).mean)
-define budget_mean
-$(call store_rule,$(call store,$(1).$(2).$(3).mean),$(4) $(5),$(call mean_command,$(1),$(2),$(3),$(4),$(5))) | $(BUDGET_TOOL)
-	@echo "budget   $(1), $(BUDGET_MEAN_$(2)): $(BUDGET_LABEL_$(3))"
-	@mkdir -p $(BUDGET)/shift $(BUDGET_STORE)
-	@$(call mean_command,$(1),$(2),$(3),$(4),$(5)) && $$(call store_write,$(call work,$(1).$(2).$(3).mean))
-endef
+budget_mean = $(call stored_shift,$(1).$(2).$(3).mean,$(4) $(5),$(call mean_command,$(1),$(2),$(3),$(4),$(5)),$(1)$(comma) \
+  $(BUDGET_MEAN_$(2)): $(BUDGET_LABEL_$(3)))
 # the (scene, y, choice, base, variant) of every mean, as scene|y|choice|base|variant words
 BUDGET_MEANS := $(foreach s,$(BUDGET_CONTACTS),$(foreach y,mean_coordination n6,$(foreach c,$(BUDGET_CUTOFFS),\
     $(s)|$(y)|dc$(c)|$(BUDGET)/$(s).dc1.04.tsv|$(BUDGET)/$(s).dc$(c).tsv))) \
@@ -298,13 +293,8 @@ power_readings = $(if $(filter $(2),$(BUDGET_SIMULATION)),$(BUDGET)/$(1).base.fi
 power_command = $(BUDGET_TOOL) power $(budget_options) --out $(call work,power-$(1).$(2)) \
   $(if $(filter from%,$(2)),--variant-from $(2:from%=%)) $(if $(filter covariance,$(2)),--variant-weights covariance) \
   $(foreach s,$(BUDGET_POWER_$(1)),--scene $(XI_PERCENT_$(call var,$(s).base)):$(call power_readings,$(s),$(2)))
-define budget_power
-$(call store_rule,$(call store,power-$(1).$(2)),$(sort $(foreach s,$(BUDGET_POWER_$(1)),$(subst :, ,$(call \
-  power_readings,$(s),$(2))))),$(call power_command,$(1),$(2))) | $(BUDGET_TOOL)
-	@echo "budget   grains $(1), the power law: $(BUDGET_LABEL_$(2))"
-	@mkdir -p $(BUDGET)/shift $(BUDGET_STORE)
-	@$(call power_command,$(1),$(2)) && $$(call store_write,$(call work,power-$(1).$(2)))
-endef
+budget_power = $(call stored_shift,power-$(1).$(2),$(sort $(foreach s,$(BUDGET_POWER_$(1)),$(subst :, ,$(call \
+  power_readings,$(s),$(2))))),$(call power_command,$(1),$(2)),grains $(1)$(comma) the power law: $(BUDGET_LABEL_$(2)))
 BUDGET_POWER_PAIRS := $(foreach g,$(BUDGET_GRAINS),$(foreach c,$(call power_choices,$(g)),$(if $(call power_planned,$(g),$(c)),power-$(g).$(c))))
 $(foreach p,$(BUDGET_POWER_PAIRS),$(eval $(call budget_power,$(subst power-,,$(basename $(p))),$(subst .,,$(suffix $(p))))))
 
