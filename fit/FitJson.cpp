@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 
-#include "AtomicFile.h"
 #include "Errors.h"
 #include "JsonReader.h"
 
@@ -40,7 +39,7 @@ nlohmann::json fitReportJson(const FitReport& r) {
 }
 
 nlohmann::json readFitResult(const std::string& path) {
-    const auto j = parseJson(readWholeFile(path), path);
+    const auto j = readJsonFile(path);
     auto refuse = [&](const std::string& what) {
         throw InputError(path + ": not a fit result (the JSON `fit --out` writes): " + what);
     };
@@ -60,7 +59,24 @@ nlohmann::json readFitResult(const std::string& path) {
                 refuse("parameters." + name + "." + key + ": expected a number, got " + p[key].dump());
         if (!p.contains("value")) refuse("parameters." + name + ": has no value");
     }
+    if (!j.contains("runs") || !j["runs"].is_number_integer() || j["runs"].get<long long>() < 0 ||
+        j["runs"].get<long long>() > 1000000000)
+        refuse("key runs: expected the number of runs fitted (an integer, 0 or more)");
+    if (j.contains("notes") && (!j["notes"].is_array() || !std::all_of(j["notes"].begin(), j["notes"].end(),
+                                                                      [](const auto& n) { return n.is_string(); })))
+        refuse("key notes: expected a list of texts");
     return j;
+}
+
+const nlohmann::json& parameterOf(const nlohmann::json& result, const std::string& name, const std::string& path) {
+    const auto& p = result["parameters"];
+    if (!p.contains(name)) {
+        std::string names;
+        for (const auto& [n, v] : p.items()) names += (names.empty() ? "" : ", ") + n;
+        throw InputError(path + ": parameters." + name + ": missing (this " + result["model"].get<std::string>() +
+                         " fit has " + names + ")");
+    }
+    return p[name];
 }
 
 double fitParameter(const nlohmann::json& parameter, const std::string& key, const std::string& what) {

@@ -13,10 +13,15 @@ nlohmann::json fitReportJson(const FitReport& report);
 
 // A fit result file as fitReportJson writes it (fit/README.md, "Output"):
 // an object with "model" (one of lawNames()), "converged" (true or false),
-// "message" (text) and "parameters" (an object of parameters, each an object
+// "message" (text), "parameters" (an object of parameters, each an object
 // whose "value", "error" and "bootstrap_error" are numbers, or null where
-// NaN). InputError naming the file and what is wrong otherwise.
+// NaN), "runs" (an integer, 0 or more) and, if any, "notes" (texts).
+// InputError naming the file and what is wrong otherwise.
 nlohmann::json readFitResult(const std::string& path);
+
+// Parameter `name` of a result read by readFitResult from `path`: InputError
+// naming the file when the result has no such parameter.
+const nlohmann::json& parameterOf(const nlohmann::json& result, const std::string& name, const std::string& path);
 
 // A number of a parameter of a result read by readFitResult: "value" (an
 // InputError naming `what` when it is null) or "error" (NaN for a fixed

@@ -1,5 +1,6 @@
 #include "AtomicFile.h"
 
+#include <algorithm>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
@@ -68,14 +69,19 @@ void writeThroughTemporary(const std::string& path, const std::function<void(con
     }
 }
 
-std::string readWholeFile(const std::string& path) {
+std::string readWholeFile(const std::string& path, std::size_t maxBytes) {
     std::error_code ec;
     if (std::filesystem::is_directory(path, ec)) throw InputError(path + ": is a folder, not a file");
     std::ifstream in(path, std::ios::binary);
     if (!in) throw InputError(path + ": cannot open for reading");
-    std::ostringstream s;
-    s << in.rdbuf();
-    return s.str();
+    std::string text;
+    std::vector<char> buffer(1 << 16);
+    while (text.size() < maxBytes) {
+        in.read(buffer.data(), static_cast<std::streamsize>(std::min(buffer.size(), maxBytes - text.size())));
+        if (in.gcount() == 0) break;
+        text.append(buffer.data(), static_cast<std::size_t>(in.gcount()));
+    }
+    return text;
 }
 
 }  // namespace tapsim

@@ -23,7 +23,8 @@ void writeFilesAtomically(const std::vector<std::pair<std::string, std::string>>
 // so that path holds its whole new content or is left as it was.
 void writeThroughTemporary(const std::string& path, const std::function<void(const std::string& tmp)>& write);
 
-// The whole content of a file; InputError naming the path if it cannot be read.
-std::string readWholeFile(const std::string& path);
+// The whole content of a file, or its first maxBytes; InputError naming the
+// path if it cannot be read.
+std::string readWholeFile(const std::string& path, std::size_t maxBytes = std::string::npos);
 
 }  // namespace tapsim

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "AtomicFile.h"
 #include "Errors.h"
 
 namespace tapsim {
@@ -213,15 +214,29 @@ void JsonReader::finish() const {
     }
 }
 
+namespace {
+// (size: the text's length, or "" where the file was read no further)
+[[noreturn]] void tooLong(const std::string& where, const std::string& size) {
+    throw InputError(where + ": " + (size.empty() ? "" : size + " bytes, ") + "more than the " +
+                     std::to_string(kMaxJsonBytes) + " bytes (1 MiB) a JSON input may have (data/README.md); "
+                     "write long tap lists as {\"from\", \"to\", \"step\"} ranges");
+}
+}  // namespace
+
 nlohmann::json parseJson(const std::string& text, const std::string& where) {
-    if (text.size() > kMaxJsonBytes)
-        throw InputError(where + ": " + std::to_string(text.size()) + " bytes, more than the " +
-                         std::to_string(kMaxJsonBytes) + " (1 MiB) a JSON input may have (data/README.md); "
-                         "write long tap lists as {\"from\", \"to\", \"step\"} ranges");
+    if (text.size() > kMaxJsonBytes) tooLong(where, std::to_string(text.size()));
     DocumentBuilder builder(where);
     nlohmann::json::sax_parse(text, &builder);
     return builder.take();
 }
+
+std::string readJsonText(const std::string& path) {
+    std::string text = readWholeFile(path, kMaxJsonBytes + 1);
+    if (text.size() > kMaxJsonBytes) tooLong(path, "");
+    return text;
+}
+
+nlohmann::json readJsonFile(const std::string& path) { return parseJson(readJsonText(path), path); }
 
 std::string canonicalJson(const nlohmann::json& j) { return j.dump(); }
 

@@ -58,6 +58,14 @@ private:
 // Parses JSON text; InputError naming `where` and the position on a syntax error.
 nlohmann::json parseJson(const std::string& text, const std::string& where);
 
+// The text of a JSON input file, read no further than the limit of a JSON
+// input (InputError beyond it: a huge file, /dev/zero or a FIFO never fills
+// the memory).
+std::string readJsonText(const std::string& path);
+
+// A JSON input file, parsed: parseJson(readJsonText(path), path).
+nlohmann::json readJsonFile(const std::string& path);
+
 // JSON as canonical text: keys sorted, no spaces, numbers in shortest
 // round-trip form. Equal values give equal bytes.
 std::string canonicalJson(const nlohmann::json& j);

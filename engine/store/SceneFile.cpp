@@ -162,7 +162,7 @@ SceneFile parseScene(const std::string& text, const std::string& where, const st
 }
 
 SceneFile readScene(const std::string& path, const std::string& model) {
-    return parseScene(readWholeFile(path), path, model);
+    return parseScene(readJsonText(path), path, model);
 }
 
 }  // namespace tapsim

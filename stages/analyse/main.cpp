@@ -66,7 +66,8 @@ int main(int argc, char** argv) {
             ->excludes(observablesOption)
             ->excludes(outOption);
         tapsim::parseOptions(app, argc, argv);
-        if (!outPath.empty()) tapsim::checkOutput("--out", outPath, {runPath, scenePath});
+        const bool toFile = outOption->count() > 0;  // else into RUN.db
+        if (toFile) tapsim::checkOutput("--out", outPath, {runPath, scenePath});
         const tapsim::RunFile run(runPath);
         if (!run.archiveRecord().empty())
             throw tapsim::InputError(runPath + ": is an archive entry, already analysed, with positions only at "
@@ -110,7 +111,7 @@ int main(int argc, char** argv) {
                 throw tapsim::InputError(runPath + ": mobility needs two consecutive taps t >= 0; the run has " +
                                          std::to_string(run.lastTap() + 1) + " (append taps with `tap`)");
         }
-        if (outPath.empty()) {
+        if (!toFile) {
             tapsim::writeAnalysisTables(runPath, settings, taps, mobility, scene.N);
             return 0;
         }

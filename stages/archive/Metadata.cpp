@@ -54,10 +54,6 @@ std::string summary(const Totals& t, const std::string& commit) {
            " CPU seconds; model version " + modelList(t) + "; made by tapsim at commit " + commit + ".";
 }
 
-void writeJson(const std::filesystem::path& path, const json& j) {
-    writeFileAtomically(path.string(), j.dump(2) + "\n");
-}
-
 json dataCite(const Totals& t, const std::string& commit, const std::string& date, std::uintmax_t bytes,
               std::size_t files) {
     return {
@@ -202,8 +198,8 @@ void writeDatasetMetadata(const std::string& outDir, const std::string& commit, 
     const Totals t = totalsOf(entries);
     std::uintmax_t bytes = 0;
     for (const auto& e : entries) bytes += std::filesystem::file_size(e.compressedPath);
-    writeJson(dir / "ro-crate-metadata.json", roCrate(entries, t, commit, date, dir));
-    writeJson(dir / "datacite.json", dataCite(t, commit, date, bytes, entries.size()));
+    writeFilesAtomically({{(dir / "ro-crate-metadata.json").string(), roCrate(entries, t, commit, date, dir).dump(2) + "\n"},
+                          {(dir / "datacite.json").string(), dataCite(t, commit, date, bytes, entries.size()).dump(2) + "\n"}});
 }
 
 }  // namespace tapsim

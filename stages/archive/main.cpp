@@ -335,11 +335,26 @@ int pack(const std::string& runPath, const std::string& analysisOption, const st
     return 0;
 }
 
+// The record of an archive entry (as `pack` writes it), every key checked.
 nlohmann::json recordOf(const std::string& entryPath) {
     const tapsim::RunFile entry(entryPath);
     if (entry.archiveRecord().empty())
         throw tapsim::InputError(entryPath + ": is a run file, not an archive entry (run key \"archive\" missing)");
-    return nlohmann::json::parse(entry.archiveRecord());
+    const std::string where = entryPath + ": run key \"archive\"";
+    const auto record = tapsim::parseJson(entry.archiveRecord(), where);
+    const auto refuse = [&](const std::string& key, const char* expected) {
+        throw tapsim::InputError(where + ": key " + key + ": expected " + expected +
+                                 ": the entry is damaged; restore it from the archive (git checkout)");
+    };
+    if (!record.is_object()) refuse("(the record)", "an object");
+    for (const char* key : {"scene_name", "source", "results_digest", "analysis_digest", "histogram_taps", "position_taps"})
+        if (!record.contains(key) || !record[key].is_string()) refuse(key, "a text");
+    if (!record.contains("last_tap") || !record["last_tap"].is_number_integer() ||
+        record["last_tap"].get<long long>() < 0 || record["last_tap"].get<long long>() > (1 << 30))
+        refuse("last_tap", "the last tap (an integer, 0 or more)");
+    if (!record.contains("cpu_seconds") || !record["cpu_seconds"].is_number()) refuse("cpu_seconds", "a number");
+    if (!record.contains("analysis") || !record["analysis"].is_object()) refuse("analysis", "the analysis settings (an object)");
+    return record;
 }
 
 int scene(const std::string& entryPath, const std::string& out) {
@@ -644,6 +659,7 @@ int check(const std::string& dir, const std::string& model) {
 int metadata(const std::string& outDir, const std::string& commit, const std::string& date,
              const std::string& entriesDir, const std::vector<std::string>& paths) {
     tapsim::checkDatasetOptions(commit, date);
+    tapsim::checkDistinctFiles(paths, "the entries");
     std::vector<tapsim::EntrySummary> entries;
     for (const auto& path : paths) {
         const auto record = recordOf(path);
@@ -724,6 +740,9 @@ int main(int argc, char** argv) {
         }
         if (comparing->parsed()) return compare(entry, run, analysis);
         if (describing->parsed()) return metadata(outDir, commit, date, entriesDir, entries);
+        if (!tapsim::knownModel(model))
+            throw tapsim::InputError("option --model: expected one of " + tapsim::knownModels() +
+                                     " (engine/ModelVersion.h), got \"" + model + "\"");
         return check(dir, model);
     });
 }

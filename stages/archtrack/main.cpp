@@ -37,7 +37,8 @@ struct Snapshot {
     std::map<int, Member> members;  // disk -> its arch and supports
 };
 
-std::map<int, Member> readMembers(const std::string& path, int tap) {
+// The arch members of run file `path` (of n disks) at `tap`, by disk.
+std::map<int, Member> readMembers(const std::string& path, int tap, sqlite3_int64 n) {
     sqlite3* db = nullptr;
     sqlite3_open_v2(path.c_str(), &db, SQLITE_OPEN_READONLY, nullptr);
     sqlite3_stmt* st = nullptr;
@@ -48,9 +49,24 @@ std::map<int, Member> readMembers(const std::string& path, int tap) {
     }
     sqlite3_bind_int(st, 1, tap);
     std::map<int, Member> m;
-    while (sqlite3_step(st) == SQLITE_ROW)
-        m[sqlite3_column_int(st, 0)] = {sqlite3_column_int(st, 1), sqlite3_column_int(st, 2), sqlite3_column_int(st, 3)};
+    std::string bad;  // the first row naming no disk of the run (the file is damaged)
+    while (bad.empty() && sqlite3_step(st) == SQLITE_ROW) {
+        const sqlite3_int64 disk = sqlite3_column_int64(st, 0), left = sqlite3_column_int64(st, 2),
+                            right = sqlite3_column_int64(st, 3);
+        const auto support = [n](sqlite3_int64 s) { return (s >= -4 && s <= -2) || (s >= 0 && s < n); };
+        if (disk < 0 || disk >= n || !support(left) || !support(right))
+            bad = "disk " + std::to_string(disk) + " with supports " + std::to_string(left) + ", " + std::to_string(right);
+        else
+            m[static_cast<int>(disk)] = {sqlite3_column_int(st, 1), static_cast<int>(left), static_cast<int>(right)};
+    }
     sqlite3_finalize(st);
+    if (!bad.empty()) {
+        sqlite3_close(db);
+        throw tapsim::InputError(path + ": analysis_arch_members at tap " + std::to_string(tap) + ": " + bad +
+                                 ", expected disks 0.." + std::to_string(n - 1) +
+                                 " and supports among them or -2, -3, -4 (floor, walls): the file is damaged; "
+                                 "analyse the run again");
+    }
     sqlite3_close(db);
     return m;
 }
@@ -121,7 +137,7 @@ int main(int argc, char** argv) {
             Snapshot s;
             s.tap = tap;
             s.position = file.snapshot(s.tap);
-            s.members = readMembers(path, s.tap);
+            s.members = readMembers(path, s.tap, static_cast<sqlite3_int64>(s.position.size()));
             snaps.push_back(std::move(s));
         }
         // the followed arch at every snapshot

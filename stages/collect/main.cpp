@@ -16,10 +16,12 @@
 #include <nlohmann/json.hpp>
 #include <sqlite3.h>
 
+#include "AnalysisSettings.h"
 #include "AtomicFile.h"
 #include "Cli.h"
 #include "Errors.h"
 #include "FreeVolumes.h"
+#include "JsonReader.h"
 #include "RunFile.h"
 
 namespace {
@@ -187,6 +189,7 @@ int runTail(int argc, char** argv) {
     // per group (the tap with --every, else one): the pooled bin counts
     std::map<long long, std::vector<long long>> bins;
     std::optional<std::string> settings;  // the runs' pore settings, canonical JSON
+    tapsim::AnalysisSettings pores;        // those settings, read
     std::set<double> xis;
     for (const auto& path : runs) {
         const tapsim::RunFile file(path);  // checks that it is a run file
@@ -197,6 +200,14 @@ int runTail(int argc, char** argv) {
         if (settings && *settings != own)
             throw tapsim::InputError(path + ": analysed with the pore settings " + own + ", " + runs.front() +
                                      " with " + *settings + ": pool runs of one analysis only");
+        if (!settings) {  // (the same text for every run)
+            const std::string where = path + ": analysis_settings, observable pores";
+            const auto parsed = tapsim::parseJson(own, where);
+            if (!parsed.is_object() || !parsed.contains("pores"))
+                throw tapsim::InputError(where + ": expected the pore settings {\"pores\": {...}}, got " + own +
+                                         ": the file is damaged; analyse the run again");
+            pores = tapsim::readAnalysisSettings(parsed, where);
+        }
         settings = own;
         const std::string range = " WHERE tap >= " + std::to_string(first) + " AND tap <= " + std::to_string(last) +
                                   (step ? " AND (tap - " + std::to_string(first) + ") % " + std::to_string(step) + " = 0" : "");
@@ -221,14 +232,11 @@ int runTail(int argc, char** argv) {
     if (!step && xis.size() != 1)
         throw tapsim::InputError("taps " + taps + " ran at " + std::to_string(xis.size()) +
                                  " intensities: pool them per tap (--every) or narrow --taps");
-    const auto j = nlohmann::json::parse(*settings);
-    const double tailFrom = j.at("pores").at("tail_from").get<double>();
-    const int minCount = j.at("pores").at("tail_min_count").get<int>();
     std::ostringstream tsv;
     tsv << (step ? "tap" : "xi") << "\tv0_pore (v_d)\tv0_pore_error (v_d)\ttail triangles\n";
     char line[128];
     for (const auto& [key, count] : bins) {
-        const auto t = tapsim::exponentialTailOfBins(count, tailFrom, minCount);
+        const auto t = tapsim::exponentialTailOfBins(count, pores.tailFrom, pores.tailMinCount);
         tsv << (step ? std::to_string(key) : number(*xis.begin()));
         if (t.v0)
             std::snprintf(line, sizeof line, "\t%.6g\t%.3g\t%d\n", *t.v0, *t.error, t.count);
@@ -277,6 +285,7 @@ int main(int argc, char** argv) {
         for (const auto& y : ys) sql += ", " + y;
         sql += " FROM " + table;
         double whereLo = 0, whereHi = 0;
+        bool whereRange = false;  // COL=A:B: a run may hold several rows at one x
         std::string whereWord;  // COL=WORD: a text value
         for (const auto& name : std::vector<std::string>{table, x})
             if (!isIdentifier(name)) throw tapsim::InputError("\"" + name + "\" is not a table or column name");
@@ -303,8 +312,8 @@ int main(int argc, char** argv) {
             const auto colon = value.find(':');
             const std::string what = "option --where " + *where;
             whereLo = tapsim::parseNumber(value.substr(0, colon), what, -1e300, 1e300);
-            whereHi = colon == std::string::npos ? whereLo
-                                                 : tapsim::parseNumber(value.substr(colon + 1), what, -1e300, 1e300);
+            whereRange = colon != std::string::npos;
+            whereHi = whereRange ? tapsim::parseNumber(value.substr(colon + 1), what, -1e300, 1e300) : whereLo;
             if (whereHi < whereLo)
                 throw tapsim::InputError(what + ": expected LOW:HIGH with LOW <= HIGH");
             sql += " WHERE " + col + " >= ?1 - 1e-9 AND " + col + " <= ?2 + 1e-9";
@@ -326,6 +335,7 @@ int main(int argc, char** argv) {
                 throw tapsim::InputError(path + " and " + it->second + ": both are run " + std::to_string(file.runIndex()) +
                                          " (the same run, or runs of two scenes): collect the runs of one scene, each once");
             int matched = 0, complete = 0;  // rows in range; those without a NULL value
+            std::set<double> xsSeen;  // this run's x values (each once, unless --where gives a range)
             auto value = [&](sqlite3_stmt* st, int column, const std::string& name) {
                 const int type = sqlite3_column_type(st, column);
                 if (type == SQLITE_TEXT || type == SQLITE_BLOB)
@@ -343,6 +353,10 @@ int main(int argc, char** argv) {
                 if (sqlite3_column_type(st, 0) == SQLITE_NULL) return;
                 const double xv = value(st, 0, x);
                 if (xv < xMin || xv > xMax) return;
+                if (!xsSeen.insert(xv).second && !whereRange)
+                    throw tapsim::InputError(path + ": table " + table + " holds " + x + " = " + number(xv) +
+                                             " in more than one row (rows that differ in another column, e.g. the "
+                                             "cutoff of analysis_contacts): keep one of them with --where COL=V");
                 ++matched;
                 std::vector<double> v;
                 bool null = false;

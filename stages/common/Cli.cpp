@@ -62,6 +62,7 @@ void checkDistinctFiles(const std::vector<std::string>& files, const std::string
 void checkOutput(const std::string& option, const std::string& path, const std::vector<std::string>& inputs) {
     namespace fs = std::filesystem;
     std::error_code ec;
+    if (path.empty()) throw InputError("option " + option + ": expected the path of a file to write, got \"\"");
     const fs::path out(path);
     if (fs::is_directory(out, ec))
         throw InputError("option " + option + ": " + path + " is a folder; give the path of the file to write");

@@ -83,10 +83,9 @@ int runParam(const ParamOptions& o) {
     const auto j = tapsim::readFitResult(o.file);
     if (!j["converged"].get<bool>())
         throw tapsim::InputError(o.file + ": the fit did not converge: " + j["message"].get<std::string>());
-    const auto& p = j["parameters"];
-    if (!p.contains(o.name)) throw tapsim::InputError(o.file + ": no parameter \"" + o.name + "\"");
     const char* key = o.error ? "error" : o.bootstrapError ? "bootstrap_error" : "value";
-    std::printf("%.17g\n", tapsim::fitParameter(p[o.name], key, o.file + ": parameter " + o.name));
+    std::printf("%.17g\n", tapsim::fitParameter(tapsim::parameterOf(j, o.name, o.file), key,
+                                                o.file + ": parameter " + o.name));
     return 0;
 }
 
@@ -106,9 +105,12 @@ int runCoverage(const CoverageOptions& o) {
     if (o.sets.size() < 2)
         throw tapsim::InputError("fit coverage: a spread needs at least 2 sets of runs, got " +
                                  std::to_string(o.sets.size()));
-    tapsim::checkOutput("--out", o.out, o.sets);
+    auto inputs = o.sets;
+    inputs.push_back(o.reference);
+    tapsim::checkOutput("--out", o.out, inputs);
     std::vector<nlohmann::json> fits;
     int runsPerSet = -1;
+    std::vector<std::string> fitFiles;  // the files of `fits`
     for (std::size_t k = 0; k < o.sets.size(); ++k) {
         const auto& f = o.sets[k];
         for (std::size_t i = 0; i < k; ++i) {
@@ -125,7 +127,10 @@ int runCoverage(const CoverageOptions& o) {
             throw tapsim::InputError(f + ": fitted to " + std::to_string(runs) + " runs, the sets before it to " +
                                      std::to_string(runsPerSet) + ": the sets must be of equal size");
         runsPerSet = runs;
-        if (j["converged"].get<bool>()) fits.push_back(std::move(j));
+        if (j["converged"].get<bool>()) {
+            fits.push_back(std::move(j));
+            fitFiles.push_back(f);
+        }
     }
     if (const int total = runsPerSet * static_cast<int>(o.sets.size()); total > ref["runs"].get<int>())
         throw tapsim::InputError("fit coverage: " + std::to_string(o.sets.size()) + " sets of " +
@@ -145,9 +150,9 @@ int runCoverage(const CoverageOptions& o) {
         if (p.value("fixed", false)) continue;
         const double reference = tapsim::fitParameter(p, "value", o.reference + ": parameter " + name);
         std::vector<tapsim::SetFit> boot, cov;
-        for (const auto& j : fits) {
-            const auto& q = j["parameters"][name];
-            const std::string what = "a set fit: parameter " + name;
+        for (std::size_t k = 0; k < fits.size(); ++k) {
+            const auto& q = tapsim::parameterOf(fits[k], name, fitFiles[k]);
+            const std::string what = fitFiles[k] + ": parameter " + name;
             const double v = tapsim::fitParameter(q, "value", what);
             boot.push_back({v, tapsim::fitParameter(q, "bootstrap_error", what)});
             cov.push_back({v, tapsim::fitParameter(q, "error", what)});
@@ -231,6 +236,8 @@ int runFit(const CLI::App& app, const FitCommand& c) {
     for (const auto& [option, dir] : {std::pair{"--cache", cache}, std::pair{"--cache-from", cacheFrom}})
         if (dir && std::filesystem::exists(*dir) && !std::filesystem::is_directory(*dir))
             throw tapsim::InputError(std::string("option ") + option + ": " + *dir + " is a file, not a folder");
+    if (std::error_code ec; cache && !std::filesystem::create_directories(*cache, ec) && ec)
+        throw tapsim::InputError("option --cache: cannot create the folder " + *cache + ": " + ec.message());
 
     // The name of this fit's result: code, options and input, not file names.
     std::string key;
@@ -282,14 +289,10 @@ int runFit(const CLI::App& app, const FitCommand& c) {
         if (report.converged)
             for (double x : xs) tsv << x << "\t" << tapsim::evaluateLaw(report, x) << "\n";
         curveText = tsv.str();
-        if (cache) {
-            std::filesystem::create_directories(*cache);
-            tapsim::writeFileAtomically(*cache + "/" + key + ".curve.tsv", tsv.str());
-        }
+        if (cache) tapsim::writeFileAtomically(*cache + "/" + key + ".curve.tsv", tsv.str());
     }
     if (cache) {
         j["cache_key"] = key;
-        std::filesystem::create_directories(*cache);
         tapsim::writeFileAtomically(*cache + "/" + key + ".json", j.dump(2) + "\n");
     }
     writeResult(out, j, curve, curveText);

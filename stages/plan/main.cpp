@@ -96,7 +96,8 @@ bool isSafe(const std::string& s, bool folder) {
 
 // A folder option's value, refused if Make or the shell would read a character of it.
 std::filesystem::path safeFolder(const std::string& option, const std::string& dir) {
-    if (!dir.empty() && !isSafe(dir, true))
+    if (dir.empty()) throw tapsim::InputError("option " + option + ": expected a folder, got \"\"");
+    if (!isSafe(dir, true))
         throw tapsim::InputError("option " + option + ": \"" + dir + "\" holds a character Make or the shell would "
                                  "read (folders are limited to letters, digits and . _ - / +); use another folder");
     return dir;
@@ -115,16 +116,13 @@ struct NamedScene {
     std::string name;       // the scene's name: the file's stem, or <base stem>.<file stem>
     std::string where;      // for messages: the file (and base)
     nlohmann::json scene;   // the scene with its "scales"
+    std::vector<std::filesystem::path> read;  // the files it was read from (the scene file, its base)
 };
-
-nlohmann::json readJsonFile(const std::filesystem::path& f) {
-    return tapsim::parseJson(tapsim::readWholeFile(f.string()), f.string());
-}
 
 // `base` with `patch` applied as a JSON merge patch (RFC 7386); a base that
 // extends another is refused (one level only).
 nlohmann::json patched(const std::filesystem::path& f, const std::filesystem::path& basePath, nlohmann::json patch) {
-    auto b = readJsonFile(basePath);
+    auto b = tapsim::readJsonFile(basePath.string());
     if (b.is_object() && (b.contains("extends") || b.contains("variant_of")))
         throw tapsim::InputError(f.string() + ": extends " + basePath.string() +
                                  ", which extends another (one level only)");
@@ -139,9 +137,9 @@ nlohmann::json patched(const std::filesystem::path& f, const std::filesystem::pa
 // scene files, one scene each, named <their stem>.<its stem> (data/budget:
 // one choice, the scenes it is measured on).
 std::vector<NamedScene> readSceneFile(const std::filesystem::path& f) {
-    auto j = readJsonFile(f);
+    auto j = tapsim::readJsonFile(f.string());
     const std::string stem = f.stem().string();
-    if (!j.is_object() || (!j.contains("extends") && !j.contains("variant_of"))) return {{stem, f.string(), j}};
+    if (!j.is_object() || (!j.contains("extends") && !j.contains("variant_of"))) return {{stem, f.string(), j, {f}}};
     if (j.contains("extends") && j.contains("variant_of"))
         throw tapsim::InputError(f.string() + ": extends and variant_of: give one of them");
     if (j.contains("extends")) {
@@ -149,7 +147,7 @@ std::vector<NamedScene> readSceneFile(const std::filesystem::path& f) {
             throw tapsim::InputError(f.string() + ": extends: expected the path of a scene file, got " + j["extends"].dump());
         const auto base = f.parent_path() / j["extends"].get<std::string>();
         j.erase("extends");
-        return {{stem, f.string(), patched(f, base, j)}};
+        return {{stem, f.string(), patched(f, base, j), {f, base}}};
     }
     const auto& list = j["variant_of"];
     if (!list.is_array() || list.empty() ||
@@ -161,7 +159,7 @@ std::vector<NamedScene> readSceneFile(const std::filesystem::path& f) {
     for (const auto& e : list) {
         const auto base = f.parent_path() / e.get<std::string>();
         out.push_back({base.stem().string() + "." + stem, f.string() + " (variant of " + base.string() + ")",
-                       patched(f, base, patch)});
+                       patched(f, base, patch), {f, base}});
     }
     return out;
 }
@@ -232,12 +230,9 @@ int main(int argc, char** argv) {
                        "one); written into each scale's scene file")
             ->type_name("VERSION");
         tapsim::parseOptions(app, argc, argv);
-        if (!tapsim::knownModel(model)) {
-            std::string known = tapsim::kModelVersion;
-            for (const auto& m : tapsim::kPastModels) known += std::string(", ") + m.version;
-            throw tapsim::InputError("option --model: expected one of " + known + " (engine/ModelVersion.h), got \"" +
-                                     model + "\"");
-        }
+        if (!tapsim::knownModel(model))
+            throw tapsim::InputError("option --model: expected one of " + tapsim::knownModels() +
+                                     " (engine/ModelVersion.h), got \"" + model + "\"");
         const auto& scales = tapsim::kScales;
         if (std::find(scales.begin(), scales.end(), scale) == scales.end())
             throw tapsim::InputError("option --scale: expected smoke, quick or paper, got \"" + scale + "\"");
@@ -279,7 +274,7 @@ int main(int argc, char** argv) {
         };
         std::vector<Planned> planned;
         int total = 0;
-        for (const auto& [sceneName, where, j] : named) {
+        for (const auto& [sceneName, where, j, readFrom] : named) {
             if (!j.is_object() || !j.contains("scales") || !j["scales"].is_object())
                 throw tapsim::InputError(where + ": scales: missing (every scene file gives a patch per scale: "
                                          "\"scales\": {\"smoke\": {...}, \"quick\": {...}, \"paper\": {...}})");
@@ -314,6 +309,12 @@ int main(int argc, char** argv) {
                 }
             }
             Planned p{sceneName, outDir / (sceneName + ".json"), std::move(atScale), 0};
+            for (const auto& n : named)
+                for (const auto& r : n.read)
+                    if (tapsim::sameFile(p.file.string(), r.string()))
+                        throw tapsim::InputError("option --out-dir: " + outDir.string() + " would receive " +
+                                                 p.file.string() + ", which is the scene file " + r.string() +
+                                                 " that plan reads; give another folder (build/plan)");
             p.smokeTaps = std::min(p.scene.taps, smokeTaps);
             if (!std::filesystem::exists(p.file) || tapsim::readWholeFile(p.file.string()) != text)
                 writes.emplace_back(p.file.string(), text);
@@ -389,7 +390,9 @@ int main(int argc, char** argv) {
            << allAnalyses << "\nPLANNED_ENTRIES :=" << allEntries << "\nARCHIVED_RUNS := " << archived
            << "\nVERIFY_SAMPLE :=" << sample << "\nVERIFY_ALL :=" << all << "\n.PHONY:" << all << "\n";
         writes.emplace_back((outDir / "plan.mk").string(), mk.str());
-        std::filesystem::create_directories(outDir);
+        if (std::error_code ec; !std::filesystem::create_directories(outDir, ec) && ec)
+            throw tapsim::InputError("option --out-dir: cannot create the folder " + outDir.string() + ": " +
+                                     ec.message());
         tapsim::writeFilesAtomically(writes);
         return 0;
     });

@@ -157,11 +157,6 @@ int main(int argc, char** argv) {
         tapsim::parseOptions(app, argc, argv);
         if (std::find(tapsim::kScales.begin(), tapsim::kScales.end(), scale) == tapsim::kScales.end())
             throw tapsim::InputError("option --scale: expected smoke, quick or paper, got \"" + scale + "\"");
-        {
-            std::vector<std::string> inputs = includes;
-            for (const auto& group : sceneArgs) inputs.insert(inputs.end(), group.begin() + 1, group.end());
-            tapsim::checkOutput("--out", out, inputs);
-        }
         const auto titled = [](const std::vector<std::string>& args, const char* option, const char* form) {
             std::vector<std::pair<std::string, std::string>> pairs;  // title, file or value
             for (const auto& arg : args) {
@@ -191,6 +186,17 @@ int main(int argc, char** argv) {
         const std::optional<std::string> figures =
             figuresOption->count() > 0 ? std::optional(figureDir) : std::nullopt;
         const std::filesystem::path fits = fitDir;
+        {  // every file read: the page must be none of them
+            std::vector<std::string> inputs = includes;
+            for (const auto& s : scenes) {
+                inputs.insert(inputs.end(), s.runs.begin(), s.runs.end());
+                inputs.push_back((fits / (s.name + ".ml.json")).string());
+            }
+            for (const auto& pairs : {tables, images})
+                for (const auto& [title, file] : pairs) inputs.push_back(file);
+            for (const auto& arg : extras) inputs.push_back(arg.substr(0, arg.find('=')));
+            tapsim::checkOutput("--out", out, inputs);
+        }
         const std::string pageTitle = titleOption->count() > 0 ? titleArg : "Reproduction at scale `" + scale + "`";
 
         std::map<std::string, RunCost> costs;  // by run file
@@ -232,11 +238,12 @@ int main(int argc, char** argv) {
             if (!drift.note.empty()) drifting[s.name] = drift.note;
             md << "| " << s.name << " | " << s.runs.size() << " | " << taps << " | " << std::lround(cpu) << " | ";
             if (j["converged"].get<bool>()) {
-                const auto& p = j["parameters"];
                 if (j["model"] != "mittag-leffler")
                     throw tapsim::InputError(path.string() + ": expected a mittag-leffler fit, got model " +
                                              j["model"].dump());
-                auto param = [&](const char* name) { return valueWithError(p[name], path.string() + ": parameter " + name); };
+                auto param = [&](const char* name) {
+                    return valueWithError(tapsim::parameterOf(j, name, path.string()), path.string() + ": parameter " + name);
+                };
                 md << param("rho_inf") << " | " << param("rho_0") << " | " << param("tau") << " | " << param("alpha")
                    << " | " << chi2PerDof(j) << " | " << drift.cell << " | ";
                 std::string notes;

@@ -144,6 +144,99 @@ printf 'x\ty\n1\t2\n2\t1\n3\t0.7\n' > "$work/pw.tsv"
 expect 2 "options --out and --curve: both name" "$bin/fit" --model power --in "$work/pw.tsv" --x x --y y --out "$work/f.json" --curve "$work/f.json"
 unchanged good expect 2 "is also an input" "$bin/fit" --model power --in "$work/good.db" --table taps --x tap --y xi --out "$work/good.db"
 
+# Session 11 audit: an output that is an input of plan, fit coverage or
+# report; an empty or impossible output path; damaged fit results, arch
+# members, archive records and pore settings; rows that are not one per run
+# and x; a JSON input without end. Exit 2 naming the file and key, every
+# input as it was, nothing half-written.
+mkdir -p "$work/sc" && cp "$(dirname "$0")/../../data/scenes/A-xi3.json" "$work/sc/"
+before=$(sha256sum < "$work/sc/A-xi3.json")
+expect 2 "which is the scene file $work/sc/A-xi3.json that plan reads" "$bin/plan" --scale smoke --scenes "$work/sc" \
+  --out-dir "$work/sc" --runs-dir "$work/runs"
+[ "$before" = "$(sha256sum < "$work/sc/A-xi3.json")" ] || fail "plan --out-dir SCENES rewrote a scene file"
+expect 2 "option --out-dir: expected a folder, got \"\"" "$bin/plan" --scale smoke --scenes "$work/sc" --out-dir "" --runs-dir "$work/runs"
+touch "$work/afile"
+expect 2 "option --out-dir: cannot create the folder $work/afile/sub" "$bin/plan" --scale smoke --scenes "$work/sc" \
+  --out-dir "$work/afile/sub" --runs-dir "$work/runs"
+expect 2 "option --out: expected the path of a file to write, got \"\"" "$bin/settle" --scene "$scene" --run 0 --out ""
+unchanged good expect 2 "option --out: expected the path of a file to write" "$bin/analyse" "$work/good.db" --observables mobility --out ""
+expect 2 "option --cache: cannot create the folder $work/afile/sub" "$bin/fit" --model power --in "$work/pw.tsv" --x x --y y \
+  --out "$work/f.json" --cache "$work/afile/sub"
+[ -e "$work/f.json" ] && fail "fit wrote a result with a --cache it refused"
+"$bin/fit" --model power --in "$work/pw.tsv" --x x --y y --out "$work/ref.json" 2> /dev/null || fail "fit of pw.tsv failed"
+# (fit results edited: a key gone or of another type)
+edit() { python3 -c "import json,sys; j=json.load(open(sys.argv[1])); $2; json.dump(j,open(sys.argv[2],'w'))" "$work/ref.json" "$work/$1"; }
+edit ref10.json "j['runs']=10"; edit noruns.json "del j['runs']"; edit negruns.json "j['runs']=-1"
+edit lacking.json "del j['parameters']['K']"; edit notes.json "j['notes']=[3]"
+cp "$work/ref.json" "$work/s1.json"; cp "$work/ref.json" "$work/refcopy.json"
+expect 2 "option --out: $work/refcopy.json is also an input" "$bin/fit" coverage --reference "$work/refcopy.json" --scene X \
+  --out "$work/refcopy.json" "$work/s1.json" "$work/ref.json"
+cmp -s "$work/ref.json" "$work/refcopy.json" || fail "fit coverage --out REFERENCE overwrote the reference"
+expect 2 "noruns.json: not a fit result (the JSON \`fit --out\` writes): key runs: expected the number of runs fitted" \
+  "$bin/fit" coverage --reference "$work/noruns.json" --scene X --out "$work/c.tsv" "$work/s1.json" "$work/ref.json"
+expect 2 "negruns.json: not a fit result (the JSON \`fit --out\` writes): key runs" \
+  "$bin/fit" coverage --reference "$work/ref10.json" --scene X --out "$work/c.tsv" "$work/s1.json" "$work/negruns.json"
+expect 2 "lacking.json: parameters.K: missing (this power fit has gamma)" \
+  "$bin/fit" coverage --reference "$work/ref10.json" --scene X --out "$work/c.tsv" "$work/s1.json" "$work/lacking.json"
+mkdir -p "$work/fits"
+edit fits/A.ml.json "j['model']='mittag-leffler'"
+expect 2 "fits/A.ml.json: parameters.rho_inf: missing (this mittag-leffler fit has K, gamma)" \
+  "$bin/report" --scale smoke --fits "$work/fits" --out "$work/r.md" --scene A "$work/good.db"
+cp "$work/notes.json" "$work/fits/A.ml.json"
+expect 2 "A.ml.json: not a fit result (the JSON \`fit --out\` writes): key notes: expected a list of texts" \
+  "$bin/report" --scale smoke --fits "$work/fits" --out "$work/r.md" --scene A "$work/good.db"
+cp "$work/pw.tsv" "$work/table.tsv"
+expect 2 "option --out: $work/table.tsv is also an input" "$bin/report" --scale smoke --fits "$work/fits" \
+  --out "$work/table.tsv" --tsv "T=$work/table.tsv"
+cmp -s "$work/pw.tsv" "$work/table.tsv" || fail "report --out TSV overwrote its --tsv"
+expect 2 "option --out: $work/ref10.json is also an input" "$bin/report" --scale smoke --fits "$work/fits" \
+  --out "$work/ref10.json" --extra "$work/ref10.json"
+[ -e "$work/r.md" ] && fail "report wrote a page it refused"
+# an analysed copy of the run (the golden scene's window holds no bulk: margins 0)
+python3 -c "import json,sys; s=json.load(open(sys.argv[1])); s['analysis']={'window':{'wall_margin':0,'floor_margin':0,'surface_margin':0.5}}; json.dump(s,open(sys.argv[2],'w'))" \
+  "$scene" "$work/open.json"
+cp "$work/good.db" "$work/arch.db" && "$bin/analyse" "$work/arch.db" --scene "$work/open.json" --observables arches,contacts,pores ||
+  fail "analyse of arches, contacts and pores failed"
+cp "$work/arch.db" "$work/far.db" && sqlite3 "$work/far.db" "UPDATE analysis_arch_members SET disk = disk + 100000000 WHERE tap = 0"
+expect 2 "analysis_arch_members at tap 0: disk 1000000" "$bin/archtrack" --taps 0,2 --out "$work/t.tsv" "$work/far.db"
+cp "$work/arch.db" "$work/neg.db" && sqlite3 "$work/neg.db" "UPDATE analysis_arch_members SET disk = -5 - disk WHERE tap = 0"
+expect 2 "expected disks 0..39 and supports among them or -2, -3, -4" "$bin/archtrack" --taps 0,2 --out "$work/t.tsv" "$work/neg.db"
+[ -e "$work/t.tsv" ] && fail "archtrack wrote a track of damaged arches"
+expect 0 "" "$bin/archtrack" --taps 0,2 --out "$work/t.tsv" "$work/arch.db"
+expect 2 "holds tap = 0 in more than one row" "$bin/collect" --table analysis_contacts --x tap --y mean_coordination --mean \
+  --out "$work/cm.tsv" "$work/arch.db"
+expect 0 "" "$bin/collect" --table analysis_contacts --x cutoff --y mean_coordination --where tap=0:2 --mean --out "$work/cm.tsv" "$work/arch.db"
+for settings in '{bad' '{}' '{"pores":{"tail_from":"x","tail_min_count":20}}'; do
+  cp "$work/arch.db" "$work/pores.db" && sqlite3 "$work/pores.db" "UPDATE analysis_settings SET settings = '$settings' WHERE observable = 'pores'"
+  expect 2 "pores.db: analysis_settings, observable pores: " "$bin/collect" tail --taps 2:2 --out "$work/tl.tsv" "$work/pores.db"
+done
+expect 0 "" "$bin/collect" tail --taps 2:2 --out "$work/tl.tsv" "$work/arch.db"
+# archive entries with a damaged record
+python3 -c "import json,sys; s=json.load(open(sys.argv[1])); s['analysis']={'observables':['mobility']}; json.dump(s,open(sys.argv[2],'w'))" \
+  "$scene" "$work/mu.json"
+cp "$work/good.db" "$work/fin.db" && "$bin/tap" "$work/fin.db" && "$bin/analyse" "$work/fin.db" --scene "$work/mu.json" --out "$work/fin.an.db" &&
+  "$bin/archive" pack "$work/fin.db" --analysis "$work/fin.an.db" --scene "$work/mu.json" --out "$work/entry4.db" --position-taps 0,2 ||
+  fail "archive pack of the finished run failed"
+for record in '{not json' '{"format": 1}' "json_set(value, '\$.position_taps', 3)"; do
+  cp "$work/entry4.db" "$work/damaged.db"
+  case $record in json_set*) sqlite3 "$work/damaged.db" "UPDATE run SET value = $record WHERE key = 'archive'" ;;
+                 *) sqlite3 "$work/damaged.db" "UPDATE run SET value = '$record' WHERE key = 'archive'" ;; esac
+  expect 2 "damaged.db: run key \"archive\": " "$bin/archive" compare "$work/damaged.db" "$work/fin.db" --analysis "$work/fin.an.db"
+  expect 2 "damaged.db: run key \"archive\": " "$bin/archive" scene "$work/damaged.db" --out "$work/s.json"
+done
+expect 0 "" "$bin/archive" compare "$work/entry4.db" "$work/fin.db" --analysis "$work/fin.an.db"
+expect 2 "option --model: expected one of" "$bin/archive" check "$work/sc" --model bogus-model
+mkdir -p "$work/entries" "$work/md/scenes" && xz -k -c "$work/entry4.db" > "$work/entries/entry4.db.xz" && cp "$work/mu.json" "$work/md/scenes/"
+expect 2 "the entries: $work/entry4.db and $work/./entry4.db are one file" "$bin/archive" metadata --out-dir "$work/md" \
+  --commit abc --date 2024-01-02 --entries "$work/entries" "$work/entry4.db" "$work/./entry4.db"
+mkdir "$work/md/datacite.json.tmp"
+expect 1 "cannot write $work/md/datacite.json.tmp" "$bin/archive" metadata --out-dir "$work/md" --commit abc --date 2024-01-02 \
+  --entries "$work/entries" "$work/entry4.db"
+[ -e "$work/md/ro-crate-metadata.json" ] && fail "archive metadata left one of its two records"
+( ulimit -v 400000; exec "$bin/settle" --scene /dev/zero --run 0 --out "$work/z.db" ) 2> "$work/err"
+[ $? = 2 ] && grep -qF "/dev/zero: more than the 1048576 bytes (1 MiB) a JSON input may have" "$work/err" ||
+  fail "settle --scene /dev/zero: $(cat "$work/err")"
+
 # F17: a write that fails (file size limit: EFBIG, as a full disk) is told as such, exit 1, nothing left
 ( trap '' XFSZ; ulimit -f 12; exec "$bin/settle" --scene "$scene" --run 0 --out "$work/full.db" ) 2> "$work/err"
 status=$?

@@ -69,7 +69,7 @@ expect2 'no column "zz"' --model power --in "$work/rho.tsv" --x t --y zz --out "
 printf 't\trho\n1\t0.8\n2\tnan\n' > "$work/nan.tsv"
 expect2 'nan.tsv' --model power --in "$work/nan.tsv" --x t --y rho --out "$work/bad.json"
 expect2 'missing.tsv' --model power --in "$work/missing.tsv" --x t --y rho --out "$work/bad.json"
-expect2 'no parameter "nope"' param "$work/ml.json" nope
+expect2 'parameters.nope: missing (this mittag-leffler fit has alpha, rho_0, rho_inf, tau)' param "$work/ml.json" nope
 expect2 'excludes' param "$work/ml.json" tau --error --bootstrap-error
 expect2 'the sets must be of equal size' coverage --reference "$work/all.json" --scene S --out "$work/bad.json" \
   "$work/set0.json" "$work/all.json"
