@@ -21,31 +21,39 @@ BUDGET_BOOTSTRAP ?= $(BUDGET_BOOTSTRAP_$(SCALE))
 BUDGET_PAGE := paper/budget-$(SCALE).md
 
 # The store. Each result (a shift, a mean, the creep's series) is a committed
-# file whose first line is "# key K": K is the SHA-256 (16 hex digits) of the
-# command that made it (its files named without the build's folders), of what each
-# input was collected from (collect's options and the entries' names, which
-# name the runs' scene, seed, model version and analysis: stages/plan), and
-# of the sources that compute the numbers (BUDGET_CODE). A stored result whose
-# key is the one this plan gives is up to date whether or not its inputs are
-# here; any other is made again (budget-force), its runs simulated if they
-# are missing. `make budget-status` lists which are which.
+# file whose first lines are "# key K" and "# code C". K is the SHA-256 (16
+# hex digits) of the command that made it (its files named without the
+# build's folders) and of what each input was collected from (collect's
+# options and the entries' names, which name the runs' scene, seed, model
+# version and analysis: stages/plan); C is that of the sources that computed
+# its numbers (BUDGET_CODE) when it was made. A stored result whose key is
+# the one this plan gives is up to date whether or not its inputs are here;
+# any other is made again (budget-force), its runs simulated if they are
+# missing. A change to those sources alone (a message, a check of bad input)
+# recomputes nothing: `make budget-status` lists the results made by other
+# code ("older code"), the page counts them, BUDGET_RECOMPUTE=code makes them
+# again, and the test pipeline_budget_store recomputes one with the current
+# code and compares it, byte for byte, with the stored one.
 BUDGET_STORE := $(FIG_OUT)/shifts
 BUDGET_CODE := $(shell cat stages/budget/main.cpp stages/collect/main.cpp $(sort $(wildcard fit/*.cpp fit/*.h)) | \
   sha256sum | cut -c1-16)
 hash := \#
-budget_key = $(shell printf '%s' '$(subst ','\'',$(BUDGET_CODE) $(call unfoldered,$(1)))' | sha256sum | cut -c1-16)
+budget_key = $(shell printf '%s' '$(subst ','\'',$(call unfoldered,$(1)))' | sha256sum | cut -c1-16)
 # (the build's folders left out: another BUILD or FIG_WORK gives the same keys)
 unfoldered = $(subst $(BUDGET)/,,$(subst $(BIN)/,,$(subst $(ARCHIVE_WORK)/,,$(subst $(ARCHIVE_UNPACKED)/,,$(1)))))
 stored_key = $(word 3,$(file <$(1)))
+stored_code = $(word 6,$(file <$(1)))
 is_stored = $(filter $(KEY_$(1)),$(call stored_key,$(1)))
+is_current = $(and $(call is_stored,$(1)),$(filter $(BUDGET_CODE),$(call stored_code,$(1))))
+up_to_date = $(if $(filter code,$(BUDGET_RECOMPUTE)),$(call is_current,$(1)),$(call is_stored,$(1)))
 # store_rule(file, inputs, identity): the first line of a stored result's
 # rule (inputs and order-only prerequisites follow); identity is the command
 # and what the inputs that are not readings were made from
 readings_id = $(foreach f,$(1),$(READING_$(f)))
 store_rule = $(eval KEY_$(1) := $(call budget_key,$(3) $(call readings_id,$(2))))$(eval \
-  STORED += $(1))$(1): $(if $(call is_stored,$(1)),,$(2) budget-force)
-# store_write(result): the recipe's last step, the result under its key
-store_write = { echo '$(hash) key $(KEY_$@)'; cat $(1); } > $@.tmp && mv $@.tmp $@
+  STORED += $(1))$(1): $(if $(call up_to_date,$(1)),,$(2) budget-force)
+# store_write(result): the recipe's last step, the result under its key and code
+store_write = { echo '$(hash) key $(KEY_$@)'; echo '$(hash) code $(BUDGET_CODE)'; cat $(1); } > $@.tmp && mv $@.tmp $@
 # the stored file and the work file of a named result
 store = $(BUDGET_STORE)/$(1).tsv
 work = $(BUDGET)/shift/$(1).tsv
@@ -58,11 +66,15 @@ $(call store_rule,$(call store,$(1)),$(2),$(3)) | $(BUDGET_TOOL)
 	@$(3) && $$(call store_write,$(call work,$(1)))
 endef
 .PHONY: budget-force budget-stored
+# (older: the stored results made by other code than the current)
+BUDGET_OLDER = $(foreach f,$(STORED),$(if $(call is_stored,$(f)),$(if $(call is_current,$(f)),,$(f))))
 budget-stored:
-	@printf '%s\n' $(foreach f,$(STORED),'$(if $(call is_stored,$(f)),stored    ,to compute) $(f)') $(foreach \
+	@printf '%s\n' $(foreach f,$(STORED),'$(if $(call up_to_date,$(f)),$(if $(call \
+	  is_current,$(f)),stored    ,older code),to compute) $(f)') $(foreach \
 	  f,$(filter-out $(STORED),$(wildcard $(BUDGET_STORE)/*.tsv)),'no rule    $(f) (a choice no longer measured: git rm it)')
 	@echo "budget-status: $(words $(foreach f,$(STORED),$(call is_stored,$(f)))) of $(words $(STORED)) results stored \
-	  (under the key this plan gives); make budget computes the others" | tr -s ' '
+	  (under the key this plan gives), $(words $(BUDGET_OLDER)) of them made by older code of budget, collect or \
+	  fit (make budget BUDGET_RECOMPUTE=code makes them again); make budget computes the others" | tr -s ' '
 
 # The choices, by kind: data/budget/<choice>.json for the window and the
 # simulation (no '.' in their names: a scene is <scene>.<choice>); the fit
@@ -435,6 +447,7 @@ $(BUDGET_PAGE): $(FIG_OUT)/budget.tsv $(FIG_OUT)/budget-holds.tsv $(FIG_OUT)/bud
 	   --image "The budget as tornado charts: each shift with its error bar, per number; the grey band is the number's own bootstrap error=$(FIG_OUT)/budget.png" \
 	   --tsv "Where the fit ends (the slow creep): the Mittag-Leffler fit from the default first tap (fit --help) to a fraction of the taps, against the fit to the last tap=$(FIG_OUT)/budget-ends.tsv" \
 	   --provenance "measured=the scenes $(BUDGET_SCENES); the power laws of grains $(or $(foreach g,$(BUDGET_GRAINS),$(g) (choices $(call power_choices,$(g)))),(none)); k of $(BUDGET_K_SCENES); the contact cut-offs of $(BUDGET_CONTACTS) and the arch cut-offs of $(BUDGET_ARCHES); the simulation choices $(or $(BUDGET_SIMULATION),(none)); the creep of $(or $(CREEP_SCENES),(none))" \
+	   --provenance "stored results made by older code=$(words $(BUDGET_OLDER)) of $(words $(STORED)), by other sources of budget$(comma) collect and fit than the current ones (make budget-status lists them$(comma) BUDGET_RECOMPUTE=code makes them again)" \
 	   --image "The slow creep: rho, the share of six-fold ordered disks by region, the bulk's |mean psi6| and the bulk disks with six contacts within 1.04 d, against t=$(FIG_OUT)/creep.png"
 .PHONY: budget-page
 budget-page: $(BUDGET_PAGE)
