@@ -234,7 +234,9 @@ convergence core-check:
 # figures/budget-$(BUDGET_SCALE)/shifts (committed): only what a change
 # touches is computed again, and only its runs simulated (a window choice
 # analyses the runs again, so it simulates its scenes' runs: about 40 CPU
-# min for the 48 runs of grains B). `make budget-status` lists what is stored.
+# min for the 48 runs of grains B). `make budget-status` lists what is stored
+# and what was made by older code of budget, collect or fit, which
+# BUDGET_RECOMPUTE=code makes again.
 BUDGET_SCALE ?= paper
 .PHONY: budget budget-status
 budget budget-status:
