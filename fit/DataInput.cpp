@@ -81,6 +81,8 @@ std::vector<DataPoint> readTsvPoints(const std::string& path, const ColumnChoice
     while (std::getline(in, line)) {
         ++lineNo;
         if (!line.empty() && line.back() == '\r') line.pop_back();
+        if (lineNo == 1 && line.rfind("\xEF\xBB\xBF", 0) == 0)
+            throw InputError(path + ": starts with a byte-order mark (UTF-8 BOM): save it without one");
         if (line.empty() || line[0] == '#') continue;
         header = splitTabs(line);
         break;

@@ -58,6 +58,8 @@ nlohmann::json readFitResult(const std::string& path) {
             if (p.contains(key) && !p[key].is_number() && !p[key].is_null())
                 refuse("parameters." + name + "." + key + ": expected a number, got " + p[key].dump());
         if (!p.contains("value")) refuse("parameters." + name + ": has no value");
+        if (p.contains("fixed") && !p["fixed"].is_boolean())
+            refuse("parameters." + name + ".fixed: expected true or false, got " + p["fixed"].dump());
     }
     if (!j.contains("runs") || !j["runs"].is_number_integer() || j["runs"].get<long long>() < 0 ||
         j["runs"].get<long long>() > 1000000000)

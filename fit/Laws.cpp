@@ -584,11 +584,13 @@ double evaluateLaw(const FitReport& r, double x) {
     const std::string& m = r.model;
     if (m == "mittag-leffler" || m == "stretched") {
         const bool ml = m == "mittag-leffler";
-        const double shape = v(ml ? "alpha" : "beta"), u = std::pow(x / v("tau"), shape);
+        // (t <= 0: rho_0, as the fit reads such points)
+        const double shape = v(ml ? "alpha" : "beta"), u = x > 0.0 ? std::pow(x / v("tau"), shape) : 0.0;
         const double k = ml ? MittagLeffler(shape, 1.0)(-u) : std::exp(-u);
         return v("rho_inf") - (v("rho_inf") - v("rho_0")) * k;
     }
     if (m == "power") return v("K") * std::pow(x, -0.5 * v("gamma"));
+    if (m == "mobility" && x <= 0.0) return std::nan("");  // (the fit leaves t <= 0 out)
     if (m == "mobility")
         return -MittagLeffler(v("alpha"), 0.0)(-std::pow(x / v("tau"), v("alpha"))) / (v("k") * x);
     if (m == "mobility-density") return v("c") * std::pow(x, v("m"));

@@ -93,7 +93,9 @@ FitReport fitReplica(const std::string& model, const std::vector<DataPoint>& poi
                      const FitReport& reference);
 
 // The fitted law of a converged report at x (the formulas of the table above,
-// with the report's parameter values; mobility-density gives c x^m).
+// with the report's parameter values; mobility-density gives c x^m). At
+// t <= 0 the relaxation laws give rho_0 and mobility NaN, as their fits read
+// such points; NaN or inf where a law has no value (a power law at x <= 0).
 double evaluateLaw(const FitReport& report, double x);
 
 }  // namespace tapsim

@@ -72,6 +72,8 @@ void writeThroughTemporary(const std::string& path, const std::function<void(con
 std::string readWholeFile(const std::string& path, std::size_t maxBytes) {
     std::error_code ec;
     if (std::filesystem::is_directory(path, ec)) throw InputError(path + ": is a folder, not a file");
+    if (std::filesystem::exists(path, ec) && !std::filesystem::is_regular_file(path, ec))
+        throw InputError(path + ": is not a regular file (a FIFO or a device, which may never end); give a file");
     std::ifstream in(path, std::ios::binary);
     if (!in) throw InputError(path + ": cannot open for reading");
     std::string text;

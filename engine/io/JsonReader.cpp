@@ -58,7 +58,11 @@ public:
         if (e.id == 406)  // out_of_range: a number beyond the doubles
             throw InputError(where_ + ": " + path() + ": the number " +
                              token + " is beyond the range of a double (about 1.8e308)");
-        throw InputError(where_ + ": not valid JSON at byte " + std::to_string(position) + at + ": " + e.what());
+        // (the library's message without its "[json.exception.parse_error.101] " tag)
+        const std::string what = e.what(), tag = "] ";
+        const auto end = what.rfind("[json.exception", 0) == 0 ? what.find(tag) : std::string::npos;
+        throw InputError(where_ + ": not valid JSON at byte " + std::to_string(position) + at + ": " +
+                         (end == std::string::npos ? what : what.substr(end + tag.size())));
     }
 
 private:

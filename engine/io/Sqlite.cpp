@@ -1,6 +1,7 @@
 #include "Sqlite.h"
 
 #include <bit>
+#include <filesystem>
 #include <stdexcept>
 
 #include <sqlite3.h>
@@ -37,6 +38,9 @@ Database::Database(const std::string& path, Mode mode) : path_(path) {
     const int flags = mode == Mode::ReadOnly    ? SQLITE_OPEN_READONLY
                       : mode == Mode::ReadWrite ? SQLITE_OPEN_READWRITE
                                                 : SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE;
+    if (std::error_code ec; mode != Mode::Create && std::filesystem::exists(path, ec) &&
+                            !std::filesystem::is_regular_file(path, ec))
+        throw InputError(path + ": is not a regular file (a FIFO or a device): a SQLite database file is expected");
     const int rc = sqlite3_open_v2(path.c_str(), &db_, flags, nullptr);
     if (rc != SQLITE_OK) {
         sqlite3_close(db_);

@@ -131,7 +131,7 @@ SceneFile parseScene(const std::string& text, const std::string& where, const st
         JsonReader s = r.element("intensity", i);
         IntensityStep st;
         const std::int64_t lo = i == 0 ? 0 : sc.intensity.back().fromTap + 1;
-        const std::int64_t hi = i == 0 ? 0 : kMaxTaps;
+        const std::int64_t hi = i == 0 ? 0 : sc.taps;  // (a step after the last tap would never run)
         st.fromTap = static_cast<int>(s.integer("from_tap", lo, hi));
         st.xi = s.number("xi", 0.0, 1.0);
         s.finish();

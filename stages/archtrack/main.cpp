@@ -50,7 +50,8 @@ std::map<int, Member> readMembers(const std::string& path, int tap, sqlite3_int6
     sqlite3_bind_int(st, 1, tap);
     std::map<int, Member> m;
     std::string bad;  // the first row naming no disk of the run (the file is damaged)
-    while (bad.empty() && sqlite3_step(st) == SQLITE_ROW) {
+    int rc;
+    while (bad.empty() && (rc = sqlite3_step(st)) == SQLITE_ROW) {
         const sqlite3_int64 disk = sqlite3_column_int64(st, 0), left = sqlite3_column_int64(st, 2),
                             right = sqlite3_column_int64(st, 3);
         const auto support = [n](sqlite3_int64 s) { return (s >= -4 && s <= -2) || (s >= 0 && s < n); };
@@ -59,15 +60,16 @@ std::map<int, Member> readMembers(const std::string& path, int tap, sqlite3_int6
         else
             m[static_cast<int>(disk)] = {sqlite3_column_int(st, 1), static_cast<int>(left), static_cast<int>(right)};
     }
+    // (a damaged file ends the rows with an error, not with fewer members)
+    const std::string unread = bad.empty() && rc != SQLITE_DONE ? sqlite3_errmsg(db) : "";
     sqlite3_finalize(st);
-    if (!bad.empty()) {
-        sqlite3_close(db);
-        throw tapsim::InputError(path + ": analysis_arch_members at tap " + std::to_string(tap) + ": " + bad +
-                                 ", expected disks 0.." + std::to_string(n - 1) +
+    sqlite3_close(db);
+    const std::string at = path + ": analysis_arch_members at tap " + std::to_string(tap) + ": ";
+    if (!unread.empty()) throw tapsim::InputError(at + unread + ": the file is damaged; analyse the run again");
+    if (!bad.empty())
+        throw tapsim::InputError(at + bad + ", expected disks 0.." + std::to_string(n - 1) +
                                  " and supports among them or -2, -3, -4 (floor, walls): the file is damaged; "
                                  "analyse the run again");
-    }
-    sqlite3_close(db);
     return m;
 }
 

@@ -454,7 +454,8 @@ int main(int argc, char** argv) {
                               "the variant fit's last X (default: the last)")
                 ->type_name("X");
             tapsim::addInteger(*c, "--bootstrap", replicas, 2, 100000, "paired bootstrap replicas (default 200)");
-            tapsim::addInteger(*c, "--seed", seed, 0, 4294967295LL, "seed of the draws (default 1)");
+            tapsim::addInteger(*c, "--seed", seed, 1, 4294967295LL,
+                               "seed of the draws (default 1; GSL's mt19937 takes 32 bits and reads 0 as 4357)");
         };
         auto* shifting = app.add_subcommand("shift", "one law fitted to one scene, two readings");
         shifting->add_option("--model", model, "the law (fit --help lists them)")->type_name("NAME")->required();

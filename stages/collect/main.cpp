@@ -106,7 +106,11 @@ std::vector<std::pair<double, double>> readMeanRho(const std::string& path) {
         std::getline(cells, tap, '\t');
         std::getline(cells, rho, '\t');
         const std::string at = path + ", line " + std::to_string(n);
-        rows.emplace_back(tapsim::parseNumber(tap, at + ": tap", -1, 1e300), tapsim::parseNumber(rho, at + ": rho", 0, 1));
+        const auto t = tapsim::parseInteger(tap, at + ": tap", -1, 1LL << 40);
+        if (!rows.empty() && static_cast<double>(t) <= rows.back().first)
+            throw tapsim::InputError(at + ": tap " + tap + " after tap " + number(rows.back().first) +
+                                     ": expected one row per tap, in increasing order (collect --mean)");
+        rows.emplace_back(static_cast<double>(t), tapsim::parseNumber(rho, at + ": rho", 0, 1));
     }
     return rows;
 }
@@ -161,7 +165,10 @@ void query(const std::string& path, const std::string& sql, const std::string& h
         }
     } close{db, st};
     if (bind) bind(st);
-    while (sqlite3_step(st) == SQLITE_ROW) row(st);
+    int rc;
+    while ((rc = sqlite3_step(st)) == SQLITE_ROW) row(st);
+    if (rc != SQLITE_DONE)  // a damaged file: not a shorter table
+        throw tapsim::InputError(path + ": " + sqlite3_errmsg(db) + " while reading it (" + hint + ")");
 }
 
 const char* kPoresHint = "has `analyse` computed the pores of this run?";

@@ -71,6 +71,9 @@ void checkOutput(const std::string& option, const std::string& path, const std::
         throw InputError("option " + option + ": the folder " + folder.string() + " of " + path +
                          " does not exist; create it first");
     if (!fs::exists(out, ec)) return;
+    if (!fs::is_regular_file(out, ec))
+        throw InputError("option " + option + ": " + path + " is not a regular file (a FIFO, a device or a link to "
+                         "one), which writing would replace; give the path of a file");
     for (const auto& in : inputs)
         if (!in.empty() && sameFile(in, path))
             throw InputError("option " + option + ": " + path + " is also an input (" + in +

@@ -63,7 +63,8 @@ bool sameFile(const std::string& a, const std::string& b);
 void checkDistinctFiles(const std::vector<std::string>& files, const std::string& what);
 
 // Checks a file that option `option` names to be written, before anything is
-// read or written: InputError unless it is not empty, its folder exists, it is not a folder,
+// read or written: InputError unless it is not empty, its folder exists, it is
+// a regular file if it exists (not a folder, FIFO or device),
 // and it is none of `inputs` (the same file by any path: writing it would
 // destroy what is read).
 void checkOutput(const std::string& option, const std::string& path, const std::vector<std::string>& inputs);

@@ -287,7 +287,8 @@ int runFit(const CLI::App& app, const FitCommand& c) {
         std::sort(xs.begin(), xs.end());
         xs.erase(std::unique(xs.begin(), xs.end()), xs.end());
         if (report.converged)
-            for (double x : xs) tsv << x << "\t" << tapsim::evaluateLaw(report, x) << "\n";
+            for (double x : xs)  // (but where the law has no value: x <= 0 of a power law, which the fit left out)
+                if (const double y = tapsim::evaluateLaw(report, x); std::isfinite(y)) tsv << x << "\t" << y << "\n";
         curveText = tsv.str();
         if (cache) tapsim::writeFileAtomically(*cache + "/" + key + ".curve.tsv", tsv.str());
     }
@@ -337,8 +338,9 @@ int main(int argc, char** argv) {
             ->type_name("A");
         tapsim::addInteger(app, "--bootstrap", c.bootstrap, 0, 100000,
                            "bootstrap replicas over runs (default 200; 0 = none; needs --run)");
-        tapsim::addInteger(app, "--seed", c.seed, 0, 1LL << 62,
-                           "seed of the bootstrap's random stream (default 1; needs --run)")
+        tapsim::addInteger(app, "--seed", c.seed, 1, 4294967295LL,
+                           "seed of the bootstrap's random stream (default 1; needs --run;\n"
+                           "GSL's mt19937 takes 32 bits and reads 0 as its default 4357)")
             ->type_name("S");
         app.add_option("--cache", c.cache,
                        "reuse a result of the same fit: named by the SHA-256 of the\n"

@@ -121,7 +121,11 @@ struct NamedScene {
 
 // `base` with `patch` applied as a JSON merge patch (RFC 7386); a base that
 // extends another is refused (one level only).
-nlohmann::json patched(const std::filesystem::path& f, const std::filesystem::path& basePath, nlohmann::json patch) {
+nlohmann::json patched(const std::filesystem::path& f, const char* key, const std::filesystem::path& basePath,
+                       nlohmann::json patch) {
+    if (std::error_code ec; !std::filesystem::is_regular_file(basePath, ec))
+        throw tapsim::InputError(f.string() + ": " + key + ": " + basePath.string() +
+                                 " is not a scene file (no such file; paths are relative to the file's folder)");
     auto b = tapsim::readJsonFile(basePath.string());
     if (b.is_object() && (b.contains("extends") || b.contains("variant_of")))
         throw tapsim::InputError(f.string() + ": extends " + basePath.string() +
@@ -147,7 +151,7 @@ std::vector<NamedScene> readSceneFile(const std::filesystem::path& f) {
             throw tapsim::InputError(f.string() + ": extends: expected the path of a scene file, got " + j["extends"].dump());
         const auto base = f.parent_path() / j["extends"].get<std::string>();
         j.erase("extends");
-        return {{stem, f.string(), patched(f, base, j), {f, base}}};
+        return {{stem, f.string(), patched(f, "extends", base, j), {f, base}}};
     }
     const auto& list = j["variant_of"];
     if (!list.is_array() || list.empty() ||
@@ -156,10 +160,12 @@ std::vector<NamedScene> readSceneFile(const std::filesystem::path& f) {
     std::vector<NamedScene> out;
     auto patch = j;
     patch.erase("variant_of");
-    for (const auto& e : list) {
-        const auto base = f.parent_path() / e.get<std::string>();
+    for (auto e = list.begin(); e != list.end(); ++e) {
+        if (std::find(list.begin(), e, *e) != e)
+            throw tapsim::InputError(f.string() + ": variant_of: " + e->dump() + " is given twice");
+        const auto base = f.parent_path() / e->get<std::string>();
         out.push_back({base.stem().string() + "." + stem, f.string() + " (variant of " + base.string() + ")",
-                       patched(f, base, patch), {f, base}});
+                       patched(f, "variant_of", base, patch), {f, base}});
     }
     return out;
 }

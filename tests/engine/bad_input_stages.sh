@@ -233,9 +233,60 @@ mkdir "$work/md/datacite.json.tmp"
 expect 1 "cannot write $work/md/datacite.json.tmp" "$bin/archive" metadata --out-dir "$work/md" --commit abc --date 2024-01-02 \
   --entries "$work/entries" "$work/entry4.db"
 [ -e "$work/md/ro-crate-metadata.json" ] && fail "archive metadata left one of its two records"
-( ulimit -v 400000; exec "$bin/settle" --scene /dev/zero --run 0 --out "$work/z.db" ) 2> "$work/err"
-[ $? = 2 ] && grep -qF "/dev/zero: more than the 1048576 bytes (1 MiB) a JSON input may have" "$work/err" ||
-  fail "settle --scene /dev/zero: $(cat "$work/err")"
+head -c 3000000 /dev/zero | tr '\0' ' ' > "$work/huge.json"
+( ulimit -v 400000; exec "$bin/settle" --scene "$work/huge.json" --run 0 --out "$work/z.db" ) 2> "$work/err"
+[ $? = 2 ] && grep -qF "huge.json: more than the 1048576 bytes (1 MiB) a JSON input may have" "$work/err" ||
+  fail "settle --scene huge.json: $(cat "$work/err")"
+
+# Session 11, second audit: FIFOs and devices, a damaged database, a fit
+# result's "fixed", seeds beyond the generator's 32 bits, curves where a law
+# has no value, collect states on a table out of order, plan's bases, an
+# intensity step after the last tap, a byte-order mark.
+mkfifo "$work/fifo"
+unchanged good expect 2 "option --out: $work/fifo is not a regular file" "$bin/runinfo" "$work/good.db" --export 0 --out "$work/fifo"
+[ -p "$work/fifo" ] || fail "runinfo --out FIFO replaced the FIFO"
+expect 2 "$work/fifo: is not a regular file" timeout 20 "$bin/settle" --scene "$work/fifo" --run 0 --out "$work/ff.db"
+expect 2 "$work/fifo: is not a regular file" timeout 20 "$bin/fit" --model power --in "$work/fifo" --x x --y y --out "$work/f.json"
+expect 2 "$work/fifo: is not a regular file (a FIFO or a device): a SQLite database file is expected" timeout 20 "$bin/tap" "$work/fifo"
+expect 2 "/dev/zero: is not a regular file" timeout 20 "$bin/settle" --scene /dev/zero --run 0 --out "$work/z.db"
+cp "$work/good.db" "$work/big.db"
+sqlite3 "$work/big.db" "CREATE TABLE big (tap INTEGER, v REAL); WITH RECURSIVE c(x) AS (SELECT 0 UNION ALL SELECT x + 1 FROM c WHERE x < 3000) INSERT INTO big SELECT x, x * 0.5 FROM c"
+page=$(sqlite3 "$work/big.db" "SELECT pageno FROM dbstat WHERE name = 'big' AND pagetype = 'leaf' LIMIT 1 OFFSET 5")
+printf '\001' | dd of="$work/big.db" bs=1 seek=$(( (page - 1) * 4096 )) conv=notrunc 2> /dev/null  # (no page type)
+expect 2 "big.db: database disk image is malformed while reading it" "$bin/collect" --table big --x tap --y v --out "$work/c.tsv" "$work/big.db"
+[ -e "$work/c.tsv" ] && fail "collect wrote a table from a damaged file"
+edit fixed.json "j['parameters']['K']['fixed']='no'"
+expect 2 "fixed.json: not a fit result (the JSON \`fit --out\` writes): parameters.K.fixed: expected true or false" \
+  "$bin/fit" coverage --reference "$work/fixed.json" --scene X --out "$work/c.tsv" "$work/s1.json" "$work/ref.json"
+expect 2 "option --seed: expected an integer in [1, 4294967295], got \"4294967297\"" "$bin/fit" --model power --in "$work/pw.tsv" \
+  --x x --y y --seed 4294967297 --out "$work/f.json"
+expect 2 "option --seed: expected an integer in [1, 4294967295], got \"0\"" "$bin/budget" mean --name n --y y --base "$work/pw.tsv" \
+  --variant "$work/pw.tsv" --seed 0 --out "$work/m.tsv"
+printf 'x\ty\n-2\t3\n0\t2\n1\t2\n2\t1\n3\t0.7\n' > "$work/negx.tsv"
+expect 0 "" "$bin/fit" --model power --in "$work/negx.tsv" --x x --y y --x-min -5 --out "$work/f.json" --curve "$work/curve.tsv"
+grep -qiE 'nan|inf' "$work/curve.tsv" && fail "fit --curve wrote where the power law has no value: $(cat "$work/curve.tsv")"
+printf 'run\tt\trho\n' > "$work/mlneg.tsv"
+for r in 0 1 2; do for t in -3 0 1 2 3 5 8 12 20 30 50 80 100; do
+  awk -v r=$r -v t=$t 'BEGIN { x = t > 0 ? t : 0; printf "%d\t%d\t%.6f\n", r, t, 0.84 - 0.04 * exp(-x / 10) + 0.001 * (r - 1) }'
+done; done >> "$work/mlneg.tsv"
+expect 0 "" "$bin/fit" --model mittag-leffler --in "$work/mlneg.tsv" --x t --y rho --run run --bootstrap 0 --x-min -10 \
+  --out "$work/f.json" --curve "$work/curve.tsv"
+printf 'tap\trho\trho_sem\trows\n0\t0.8\t0\t1\n2\t0.81\t0\t1\n2\t0.5\t0\t1\n' > "$work/dup.tsv"
+expect 2 "dup.tsv, line 4: tap 2 after tap 2: expected one row per tap" "$bin/collect" states --tw 2 --switched "$work/dup.tsv" \
+  --constant "$work/dup.tsv" --out "$work/st.tsv"
+mkdir -p "$work/pl"
+echo '{"extends": "nope.json"}' > "$work/pl/v.json"
+expect 2 "pl/v.json: extends: $work/pl/nope.json is not a scene file" "$bin/plan" --scale smoke --scenes "$work/pl" --out-dir "$work/plo" --runs-dir "$work/runs"
+echo '{"variant_of": ["../sc/A-xi3.json", "../sc/A-xi3.json"], "seed": 5}' > "$work/pl/v.json"
+expect 2 "pl/v.json: variant_of: \"../sc/A-xi3.json\" is given twice" "$bin/plan" --scale smoke --scenes "$work/pl" --out-dir "$work/plo" --runs-dir "$work/runs"
+python3 -c "import json,sys; s=json.load(open(sys.argv[1])); s['intensity'].append({'from_tap': s['taps'] + 1, 'xi': 0.005}); json.dump(s,open(sys.argv[2],'w'))" \
+  "$scene" "$work/late.json"
+expect 2 ".from_tap: expected an integer in [4, 4], got 5" "$bin/settle" --scene "$work/late.json" --run 0 --out "$work/late.db"
+printf '\357\273\277x\ty\n1\t2\n' > "$work/bom.tsv"
+expect 2 "bom.tsv: starts with a byte-order mark" "$bin/fit" --model power --in "$work/bom.tsv" --x x --y y --out "$work/f.json"
+echo '{not json' > "$work/nj.json"
+expect 2 "nj.json: not valid JSON at byte 3 (near the top level): parse error at line 1" "$bin/settle" --scene "$work/nj.json" --run 0 --out "$work/nj.db"
+grep -q 'json.exception' "$work/err" && fail "settle printed the JSON library's tag: $(cat "$work/err")"
 
 # F17: a write that fails (file size limit: EFBIG, as a full disk) is told as such, exit 1, nothing left
 ( trap '' XFSZ; ulimit -f 12; exec "$bin/settle" --scene "$scene" --run 0 --out "$work/full.db" ) 2> "$work/err"
