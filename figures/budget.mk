@@ -447,7 +447,7 @@ $(BUDGET_PAGE): $(FIG_OUT)/budget.tsv $(FIG_OUT)/budget-holds.tsv $(FIG_OUT)/bud
 	   --image "The budget as tornado charts: each shift with its error bar, per number; the grey band is the number's own bootstrap error=$(FIG_OUT)/budget.png" \
 	   --tsv "Where the fit ends (the slow creep): the Mittag-Leffler fit from the default first tap (fit --help) to a fraction of the taps, against the fit to the last tap=$(FIG_OUT)/budget-ends.tsv" \
 	   --provenance "measured=the scenes $(BUDGET_SCENES); the power laws of grains $(or $(foreach g,$(BUDGET_GRAINS),$(g) (choices $(call power_choices,$(g)))),(none)); k of $(BUDGET_K_SCENES); the contact cut-offs of $(BUDGET_CONTACTS) and the arch cut-offs of $(BUDGET_ARCHES); the simulation choices $(or $(BUDGET_SIMULATION),(none)); the creep of $(or $(CREEP_SCENES),(none))" \
-	   --provenance "stored results made by older code=$(words $(BUDGET_OLDER)) of $(words $(STORED)), by other sources of budget$(comma) collect and fit than the current ones (make budget-status lists them$(comma) BUDGET_RECOMPUTE=code makes them again)" \
+	   --provenance "stored results made by older code=$(words $(BUDGET_OLDER)) of $(words $(STORED)), by other sources of budget$(comma) collect and fit than the current ones (make budget-status lists them; the variable BUDGET_RECOMPUTE set to code makes them again)" \
 	   --image "The slow creep: rho, the share of six-fold ordered disks by region, the bulk's |mean psi6| and the bulk disks with six contacts within 1.04 d, against t=$(FIG_OUT)/creep.png"
 .PHONY: budget-page
 budget-page: $(BUDGET_PAGE)
