@@ -278,7 +278,7 @@ F15)  # collect refuses columns it cannot read as numbers
   ;;
 
 F16)  # fit param reads a fit result, or says what is wrong with it
-  fitjson() { printf '{"model": "power", "converged": true, "message": "", "parameters": {"K": %s}}\n' "$1" > "$work/f.json"; }
+  fitjson() { printf '{"model": "power", "converged": true, "message": "", "runs": 8, "parameters": {"K": %s}}\n' "$1" > "$work/f.json"; }
   fitjson '{"error": 1}'
   expect 2 "$work/f.json: not a fit result .*parameters.K: has no value" "$bin/fit" param "$work/f.json" K
   fitjson '{"value": "3"}'
@@ -308,7 +308,7 @@ F21)  # a LAUNCH the shell cannot read fails the run like any failure: the FAILE
 F22)  # report reads only fit results
   mkdir -p "$work/fits" "$work/figures"
   analysed_run
-  printf '{"model": "mittag-leffler", "converged": false, "message": "too few points", "parameters": {"tau": {"value": null}}}\n' \
+  printf '{"model": "mittag-leffler", "converged": false, "message": "too few points", "runs": 1, "parameters": {"tau": {"value": null}}}\n' \
     > "$work/fits/s.ml.json"
   report_() { "$bin/report" --scale smoke --out "$work/r.md" --figures "$work/figures" --fits "$work/fits" "$@" \
                 --scene s "$work/run.db"; }
@@ -320,7 +320,7 @@ F22)  # report reads only fit results
   expect 2 "$work/x.json: not a fit result .*expected an object" report_ --extra "$work/x.json"
   printf '{"model": "power", "converged": true, "message": "", "parameters": {"K": {"value": "big"}}}\n' > "$work/x.json"
   expect 2 "$work/x.json: not a fit result .*parameters.K.value: expected a number" report_ --extra "$work/x.json"
-  printf '{"model": "power", "converged": true, "message": "", "parameters": {"K": {"value": 1, "error": 1}}}\n' \
+  printf '{"model": "power", "converged": true, "message": "", "runs": 8, "parameters": {"K": {"value": 1, "error": 1}}}\n' \
     > "$work/fits/s.ml.json"
   expect 2 "$work/fits/s.ml.json: expected a mittag-leffler fit" report_
   [ ! -e "$work/r.md" ] || fail "report wrote its output"
