@@ -45,13 +45,6 @@ inline const PastModel* pastModel(const std::string& version) {
 // Does `version` name a model whose runs this program reads (the current one or a past one)?
 inline bool knownModel(const std::string& version) { return version == kModelVersion || pastModel(version); }
 
-// Those versions, for messages: "current, past, ...".
-inline std::string knownModels() {
-    std::string known = kModelVersion;
-    for (const PastModel& m : kPastModels) known += std::string(", ") + m.version;
-    return known;
-}
-
 // Why this engine does not simulate `version` (empty if it does): the
 // message for a scene or run of a past model version.
 inline std::string notSimulated(const std::string& version) {

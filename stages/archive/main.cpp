@@ -740,9 +740,7 @@ int main(int argc, char** argv) {
         }
         if (comparing->parsed()) return compare(entry, run, analysis);
         if (describing->parsed()) return metadata(outDir, commit, date, entriesDir, entries);
-        if (!tapsim::knownModel(model))
-            throw tapsim::InputError("option --model: expected one of " + tapsim::knownModels() +
-                                     " (engine/ModelVersion.h), got \"" + model + "\"");
+        tapsim::checkModelOption(model);
         return check(dir, model);
     });
 }

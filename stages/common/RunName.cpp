@@ -1,10 +1,18 @@
 #include "RunName.h"
 
+#include "Errors.h"
 #include "JsonReader.h"
 #include "ModelVersion.h"
 #include "Sha256.h"
 
 namespace tapsim {
+
+void checkModelOption(const std::string& model) {
+    if (knownModel(model)) return;
+    std::string known = kModelVersion;
+    for (const PastModel& m : kPastModels) known += std::string(", ") + m.version;
+    throw InputError("option --model: expected one of " + known + " (engine/ModelVersion.h), got \"" + model + "\"");
+}
 
 std::string runName(const SceneFile& scene, int index) {
     Sha256 h;

@@ -10,6 +10,10 @@
 
 namespace tapsim {
 
+// InputError unless `model` (option --model) names a model version whose
+// runs this program reads (engine/ModelVersion.h), the first part of a run's name.
+void checkModelOption(const std::string& model);
+
 // Run `index` of a scene: the first 20 hex digits of the SHA-256 of the
 // scene's model version, its simulation part and the index.
 std::string runName(const SceneFile& scene, int index);

@@ -236,9 +236,7 @@ int main(int argc, char** argv) {
                        "one); written into each scale's scene file")
             ->type_name("VERSION");
         tapsim::parseOptions(app, argc, argv);
-        if (!tapsim::knownModel(model))
-            throw tapsim::InputError("option --model: expected one of " + tapsim::knownModels() +
-                                     " (engine/ModelVersion.h), got \"" + model + "\"");
+        tapsim::checkModelOption(model);
         const auto& scales = tapsim::kScales;
         if (std::find(scales.begin(), scales.end(), scale) == scales.end())
             throw tapsim::InputError("option --scale: expected smoke, quick or paper, got \"" + scale + "\"");
