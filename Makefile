@@ -126,7 +126,7 @@ space := $(subst ,, )
 
 # (the budget's own goals, which `make budget` and `make budget-status` call)
 BUDGET_GOALS := budget-page budget-shifts budget-stored
-ifneq ($(filter runs analyses fig% figures clean-figures report archive archive-entries archive-index archive-scenes verify-% check-table $(BUDGET_GOALS),$(MAKECMDGOALS)),)
+ifneq ($(filter runs analyses fig% figures clean-figures report archive archive-entries archive-index archive-fits archive-scenes verify-% check-table $(BUDGET_GOALS),$(MAKECMDGOALS)),)
 include $(PLAN)
 include figures/figures.mk
 include figures/stopping.mk
@@ -307,10 +307,7 @@ archive:
 	@rm -rf $(ARCHIVE_WORK)
 	@$(MAKE) --no-print-directory archive-entries
 	@$(MAKE) --no-print-directory figures
-	@mkdir -p $(ARCHIVE_WORK)/fits && \
-	 for k in $$(grep -rhoE '"cache_key": "[0-9a-f]{64}"' $(FIG_WORK) | grep -oE '[0-9a-f]{64}' | sort -u); do \
-	   for f in $(ARCHIVE_DIR)/fits/$$k.json $(ARCHIVE_DIR)/fits/$$k.curve.tsv $(FIT_CACHE)/$$k.json $(FIT_CACHE)/$$k.curve.tsv; do \
-	     [ ! -f $$f ] || cp $$f $(ARCHIVE_WORK)/fits/; done; done
+	@$(call collect_fits,$(FIG_WORK))
 	@$(MAKE) --no-print-directory archive-index
 	@$(MAKE) --no-print-directory report
 
@@ -332,6 +329,32 @@ archive-index: archive-entries $(PLANNED_INPUTS)
 	@$(write_sums)
 	@echo "archive: $(words $(PLANNED_ENTRIES)) runs in $(ARCHIVE_DIR), $$(du -sb $(ARCHIVE_DIR) | cut -f1) bytes; largest file $$(find $(ARCHIVE_DIR) -type f -printf '%s\n' | sort -n | tail -1) bytes"
 archive-entries: $(call compressed,$(UNARCHIVED_ENTRIES))
+
+# collect_fits(work folder): the fits the figures drawn there read (the
+# cache keys of their fit results), from the archive's fits/ or FIT_CACHE,
+# into $(ARCHIVE_WORK)/fits.
+collect_fits = rm -rf $(ARCHIVE_WORK)/fits && mkdir -p $(ARCHIVE_WORK)/fits && \
+  for k in $$(grep -rhoE '"cache_key": "[0-9a-f]{64}"' $(1) | grep -oE '[0-9a-f]{64}' | sort -u); do \
+    for f in $(ARCHIVE_DIR)/fits/$$k.json $(ARCHIVE_DIR)/fits/$$k.curve.tsv $(FIT_CACHE)/$$k.json $(FIT_CACHE)/$$k.curve.tsv; do \
+      [ ! -f $$f ] || cp $$f $(ARCHIVE_WORK)/fits/; done; done
+
+# archive-fits: the archive's fits made again by the current fit code, its
+# runs, scenes and metadata left as they are. The hash of the fit code
+# (fit/, stages/fit/main.cpp) names every cached fit, so after a change there
+# a fresh clone's `make figures` finds none in the archive and refits them all
+# (about 20 min; pipeline_paper_figures fails on it). The figures are drawn,
+# the fits they read replace the archive's, SHA256SUMS is rewritten and the
+# report, which cites it, remade: commit data/archive, figures/paper and
+# paper/paper.md.
+.PHONY: archive-fits
+archive-fits:
+	@test -n "$(ARCHIVE_DIR)" || { echo "make archive-fits: SCALE=$(SCALE) has no archive; the archive ($(ARCHIVE_DIR_paper)) holds SCALE=paper" >&2; exit 2; }
+	@$(MAKE) --no-print-directory figures
+	@$(call collect_fits,$(FIG_WORK))
+	@rm -rf $(ARCHIVE_DIR)/fits && mv $(ARCHIVE_WORK)/fits $(ARCHIVE_DIR)/fits
+	@$(write_sums)
+	@echo "archive: $$(ls $(ARCHIVE_DIR)/fits | grep -c '\.json$$') fits in $(ARCHIVE_DIR)/fits, SHA256SUMS rewritten"
+	@$(MAKE) --no-print-directory report
 
 # write_sums: SHA256SUMS of every other file of the archive, written whole.
 write_sums = cd $(ARCHIVE_DIR) && find . -type f ! -name SHA256SUMS ! -name '*.tmp' | sed 's|^\./||' | LC_ALL=C sort | \

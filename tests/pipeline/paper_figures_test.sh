@@ -4,7 +4,9 @@
 # without simulating, each data file equals the committed one under
 # figures/paper/, and the report equals paper/paper.md (but for where its
 # figures are: it holds nothing of the checkout, so a fresh clone's make
-# figures leaves git status clean). Skipped (status 77) while the repository holds no archive.
+# figures leaves git status clean), and every fit is read from the archive's
+# fits/ (none computed, which would cost a fresh clone about 20 min).
+# Skipped (status 77) while the repository holds no archive.
 set -euo pipefail
 repo=$1 build=$2
 archive="$repo/data/archive"
@@ -18,9 +20,21 @@ trap 'rm -rf "$work"' EXIT
 start=$(date +%s)
 make -s -C "$repo" -j2 figures SCALE=paper BUILD="$build" RUNS_DIR="$work/no-runs" PLAN_DIR="$work/plan" \
   FIG_OUT="$work/figures" FIG_WORK="$work/work" REPORT="$work/paper.md" ARCHIVE_UNPACKED="$work/unpacked" \
+  FIT_CACHE="$work/fit-cache" \
   > "$work/log" 2>&1 || { tail -30 "$work/log"; echo "FAIL: make figures SCALE=paper from the archive"; exit 1; }
 echo "paper-scale figures and report from the archive in $(( $(date +%s) - start )) s"
 if grep -q '^run ' "$work/log"; then echo "FAIL: drawing from the archive simulated:"; grep '^run ' "$work/log" | head; exit 1; fi
+# (a fit read from the archive is not written to FIT_CACHE: what is there was
+# fitted, which a change of the fit code, whose hash names every cached fit,
+# causes for all of them)
+fitted=$(find "$work/fit-cache" -name '*.json' 2>/dev/null | wc -l)
+if [ "$fitted" -gt 0 ]; then
+  echo "FAIL: $fitted fits were computed instead of read from $archive/fits: the fit code (fit/, stages/fit/main.cpp)"
+  echo "      or a fit's input changed since they were made; refresh them (make archive-fits), then commit"
+  echo "      data/archive and paper/paper.md"
+  exit 1
+fi
+echo "every fit read from $archive/fits"
 n=0
 for f in "$work"/figures/*.tsv; do
   committed="$repo/figures/paper/$(basename "$f")"
