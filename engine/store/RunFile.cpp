@@ -329,6 +329,9 @@ void RunFile::appendTap(const TapRecord& r, const std::vector<Vec2>& positions) 
         tm.bind(2, r.cpuSeconds);
         tm.bind(3, hostName());
         tm.step();
+        // An analysis kept in the run file describes the taps it was made of:
+        // once the run grows it would be read as the run's, so it goes.
+        for (const auto& table : analysisTables()) exec("DROP TABLE " + table);
         exec("COMMIT");
     } catch (...) {
         // SQLite may have rolled back already (a full disk does): then there is
@@ -354,6 +357,14 @@ std::vector<Vec2> RunFile::statePositions() const {
                          (sqlite3_column_type(t.get(), 0) == SQLITE_NULL ? std::string("no tap") : t.text(0)) +
                          ": the file is damaged; re-create it with settle");
     return checkedPacking(s.text(1), scene_, path_ + ": state (tap " + std::to_string(tap) + ")");
+}
+
+std::vector<std::string> RunFile::analysisTables() const {
+    Statement s(db_->get(), "SELECT name FROM sqlite_master WHERE type = 'table' AND name LIKE 'analysis\\_%' "
+                            "ESCAPE '\\' ORDER BY name", path_);
+    std::vector<std::string> names;
+    while (s.step()) names.push_back(s.text(0));
+    return names;
 }
 
 std::vector<int> RunFile::keptTaps() const {

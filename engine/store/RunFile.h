@@ -68,7 +68,8 @@ public:
     // Appends a complete tap in one transaction: its row, its snapshot if the
     // scene keeps that tap, the state and the timing. InputError, writing
     // nothing, if the state is no longer tap record.tap - 1 (another process
-    // appended taps meanwhile).
+    // appended taps meanwhile). An analysis the file holds (analysisTables())
+    // is deleted in the same transaction.
     void appendTap(const TapRecord& record, const std::vector<Vec2>& positions);
 
     // The last complete tap and its positions; -2 if the file holds no tap.
@@ -77,6 +78,9 @@ public:
     // taps table; InputError naming what is wrong otherwise.
     std::vector<Vec2> statePositions() const;
     std::vector<int> keptTaps() const;
+    // The tables of an analysis made in the file (`analyse RUN.db`: the
+    // analysis_* tables), of the taps it held then.
+    std::vector<std::string> analysisTables() const;
     // Checked like statePositions(); InputError if the tap was not kept.
     std::vector<Vec2> snapshot(int tap) const;
 

@@ -126,6 +126,7 @@ int runStates(int argc, char** argv) {
     app.add_option("--out", out, "the TSV file to write")->type_name("FILE.tsv")->required();
     tapsim::parseOptions(app, argc - 1, argv + 1);
     tapsim::checkOutput("--out", out, {switched, constant});
+    tapsim::checkDistinctFiles({switched, constant}, "options --switched and --constant");
     std::optional<double> a1;
     for (const auto& [tap, rho] : readMeanRho(switched))
         if (tap == static_cast<double>(tw)) a1 = rho;
@@ -296,8 +297,10 @@ int main(int argc, char** argv) {
         std::string whereWord;  // COL=WORD: a text value
         for (const auto& name : std::vector<std::string>{table, x})
             if (!isIdentifier(name)) throw tapsim::InputError("\"" + name + "\" is not a table or column name");
-        for (const auto& y : ys)
+        for (const auto& y : ys) {
             if (!isIdentifier(y)) throw tapsim::InputError("option --y: \"" + y + "\" is not a column name");
+            if (y == x) throw tapsim::InputError("option --y: " + y + " is the abscissa (--x) too");
+        }
         if (where) {
             const auto eq = where->find('=');
             const std::string col = where->substr(0, eq);
@@ -308,6 +311,10 @@ int main(int argc, char** argv) {
             if (!value.empty() && std::isalpha(static_cast<unsigned char>(value[0]))) {
                 if (!isIdentifier(value))
                     throw tapsim::InputError(what + ": expected a number, A:B or a name (letters, digits, _)");
+                std::string lower;
+                for (char ch : value) lower += static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
+                if (lower == "nan" || lower == "inf" || lower == "infinity")
+                    throw tapsim::InputError(what + ": expected a finite number");
                 whereWord = value;
                 sql += " WHERE " + col + " = ?1";
             }
@@ -392,7 +399,9 @@ int main(int argc, char** argv) {
                 sqlite3_bind_double(st, 2, whereHi);
             });
             if (matched == 0)
-                throw tapsim::InputError(path + ": table " + table + " has no rows in the range asked for");
+                throw tapsim::InputError(path + ": table " + table + " has no rows in the range asked for" +
+                                         (whereWord.empty() ? "" : " (--where " + *where + " matches text; for a "
+                                                                    "column of numbers give a number)"));
             if (complete == 0)
                 throw tapsim::InputError(path + ": table " + table + ": every one of its " + std::to_string(matched) +
                                          " rows in the range asked for has a NULL in " + yList +

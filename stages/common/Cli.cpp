@@ -9,9 +9,11 @@
 #include <ctime>
 #include <filesystem>
 #include <iostream>
+#include <stdexcept>
 #include <unistd.h>
 
 #include "Errors.h"
+#include "Sqlite.h"
 
 namespace tapsim {
 
@@ -59,6 +61,29 @@ void checkDistinctFiles(const std::vector<std::string>& files, const std::string
                 throw InputError(what + ": " + files[j] + " and " + files[i] + " are one file; give each once");
 }
 
+namespace {
+// True if `path` is an SQLite file with the tables of a run file (run and
+// state) that is not an archive entry (run key "archive"): a simulation,
+// which cannot be made again cheaply. A damaged or foreign file is none.
+bool isRunFile(const std::string& path) {
+    char header[16] = {};
+    std::FILE* f = std::fopen(path.c_str(), "rb");
+    if (!f) return false;
+    const auto got = std::fread(header, 1, sizeof header, f);
+    std::fclose(f);
+    if (got != sizeof header || std::string(header, sizeof header) != std::string("SQLite format 3", 16)) return false;
+    try {
+        Database db(path, Database::Mode::ReadOnly);
+        Statement s(db, "SELECT count(*) FROM sqlite_master WHERE type = 'table' AND name IN ('run', 'state')");
+        if (!s.step() || s.integer(0) != 2) return false;
+        Statement entry(db, "SELECT 1 FROM run WHERE key = 'archive'");
+        return !entry.step();
+    } catch (const std::exception&) {
+        return false;
+    }
+}
+}  // namespace
+
 void checkOutput(const std::string& option, const std::string& path, const std::vector<std::string>& inputs) {
     namespace fs = std::filesystem;
     std::error_code ec;
@@ -78,6 +103,9 @@ void checkOutput(const std::string& option, const std::string& path, const std::
         if (!in.empty() && sameFile(in, path))
             throw InputError("option " + option + ": " + path + " is also an input (" + in +
                              "); writing it would destroy it: give another file");
+    if (isRunFile(path))
+        throw InputError("option " + option + ": " + path + " is a run file, whose simulation writing it would "
+                         "destroy; give another file");
 }
 
 CLI::Option* addParsed(CLI::App& app, const std::string& name, const std::function<void(const std::string&)>& read,
@@ -130,7 +158,11 @@ std::int64_t parseInteger(const std::string& text, const std::string& what, std:
 
 int runMain(const char* program, const std::function<int()>& body) {
     try {
-        return body();
+        const int status = body();
+        // (what a stage prints is its answer: one lost on a full disk is a failure)
+        if (!std::cout.flush())
+            throw std::runtime_error("cannot write standard output (a full disk, a file size limit?)");
+        return status;
     } catch (const InputError& e) {
         std::cerr << program << ": " << e.what() << "\n";
         return 2;

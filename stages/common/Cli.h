@@ -65,12 +65,14 @@ void checkDistinctFiles(const std::vector<std::string>& files, const std::string
 // Checks a file that option `option` names to be written, before anything is
 // read or written: InputError unless it is not empty, its folder exists, it is
 // a regular file if it exists (not a folder, FIFO or device),
-// and it is none of `inputs` (the same file by any path: writing it would
-// destroy what is read).
+// it is none of `inputs` (the same file by any path: writing it would
+// destroy what is read), and it is no run file (a simulation; an archive
+// entry may be replaced).
 void checkOutput(const std::string& option, const std::string& path, const std::vector<std::string>& inputs);
 
 // Runs body(); maps InputError to status 2 and other exceptions to status 1,
-// printing "<program>: <message>" on standard error.
+// printing "<program>: <message>" on standard error; status 1 too when what
+// body() printed on standard output could not be written.
 int runMain(const char* program, const std::function<int()>& body);
 
 // True when standard error is a terminal (progress is shown only then).

@@ -51,15 +51,27 @@ struct RunCost {
     double cpuSeconds = 0;
     int taps = 0;
     std::string model;
+    nlohmann::json simulation;  // what determines its results (SceneFile::simulation)
+    int runIndex = 0;
 };
 
-// CPU seconds and taps of one run file (its timings table), and its model version.
+// CPU seconds and taps of one complete run file (its timings table), and
+// what it is a run of.
 RunCost runCost(const std::string& path) {
     const tapsim::RunFile file(path);  // checks it is a run file
+    if (file.lastTap() != file.scene().taps)
+        throw tapsim::InputError(path + ": holds taps up to " + std::to_string(file.lastTap()) + " of its scene's " +
+                                 std::to_string(file.scene().taps) + "; finish it (tap " + path + ")");
     tapsim::Database db(path, tapsim::Database::Mode::ReadOnly);
+    tapsim::Statement bad(db, "SELECT tap, cpu_seconds FROM timings WHERE NOT (typeof(cpu_seconds) IN ('real', "
+                              "'integer') AND cpu_seconds BETWEEN 0 AND 1e12) LIMIT 1");
+    if (bad.step())
+        throw tapsim::InputError(path + ": timings.cpu_seconds of tap " + bad.text(0) + " is \"" + bad.text(1) +
+                                 "\", expected a number of seconds in [0, 1e12]: the file is damaged");
     tapsim::Statement s(db, "SELECT total(cpu_seconds), max(tap) FROM timings");
     s.step();
-    return {s.number(0), static_cast<int>(s.integer(1)), file.modelVersion()};
+    return {s.number(0), static_cast<int>(s.integer(1)), file.modelVersion(), file.scene().simulation,
+            file.runIndex()};
 }
 
 // rho(t) of one run file (its analysis_rho table).
@@ -161,9 +173,9 @@ int main(int argc, char** argv) {
             std::vector<std::pair<std::string, std::string>> pairs;  // title, file or value
             for (const auto& arg : args) {
                 const auto eq = arg.rfind('=');  // the title may hold '=', the file name does not
-                if (eq == std::string::npos)
-                    throw tapsim::InputError(std::string("option ") + option + ": expected '" + form + "', got \"" +
-                                             arg + "\"");
+                if (eq == std::string::npos || eq == 0 || eq + 1 == arg.size())
+                    throw tapsim::InputError(std::string("option ") + option + ": expected '" + form +
+                                             "' (neither part empty), got \"" + arg + "\"");
                 pairs.emplace_back(arg.substr(0, eq), arg.substr(eq + 1));
             }
             return pairs;
@@ -185,6 +197,11 @@ int main(int argc, char** argv) {
         }
         const std::optional<std::string> figures =
             figuresOption->count() > 0 ? std::optional(figureDir) : std::nullopt;
+        for (int n = 1; figures && n <= 11; ++n)  // (the page links them: none may be missing)
+            if (const auto png = std::filesystem::path(*figures) / ("fig" + std::to_string(n) + ".png");
+                !std::filesystem::is_regular_file(png))
+                throw tapsim::InputError("option --figures " + *figures + ": " + png.string() +
+                                         " is missing; draw the figures first (make figures)");
         const std::filesystem::path fits = fitDir;
         {  // every file read: the page must be none of them
             std::vector<std::string> inputs = includes;
@@ -197,16 +214,27 @@ int main(int argc, char** argv) {
             for (const auto& arg : extras) inputs.push_back(arg.substr(0, arg.find('=')));
             tapsim::checkOutput("--out", out, inputs);
         }
+        if (fitDir.empty()) throw tapsim::InputError("option --fits: expected the folder of the fits, got \"\"");
+        if (titleOption->count() > 0 && titleArg.empty())
+            throw tapsim::InputError("option --title: expected the page's title, got \"\"");
         const std::string pageTitle = titleOption->count() > 0 ? titleArg : "Reproduction at scale `" + scale + "`";
 
         std::map<std::string, RunCost> costs;  // by run file
         std::string models;
-        for (const auto& s : scenes)
+        for (const auto& s : scenes) {
+            std::map<int, std::string> byIndex;  // (the runs of one scene: one simulation, each index once)
             for (const auto& r : s.runs) {
                 const auto& c = costs[r] = runCost(r);
                 if (models.find("`" + c.model + "`") == std::string::npos)
                     models += (models.empty() ? "`" : ", `") + c.model + "`";
+                if (c.simulation != costs[s.runs.front()].simulation)
+                    throw tapsim::InputError("option --scene " + s.name + ": " + r + " is a run of another scene than " +
+                                             s.runs.front() + " (runinfo shows each one's)");
+                if (const auto [it, fresh] = byIndex.emplace(c.runIndex, r); !fresh)
+                    throw tapsim::InputError("option --scene " + s.name + ": " + r + " and " + it->second +
+                                             " are both its run " + std::to_string(c.runIndex));
             }
+        }
         std::ostringstream md;
         md << "# " << pageTitle << "\n\n"
            << "Generated by `make` at scale `" << scale << "` from the fit results and run files; "
@@ -234,6 +262,9 @@ int main(int argc, char** argv) {
             total += cpu;
             const auto path = fits / (s.name + ".ml.json");
             const auto j = tapsim::readFitResult(path.string());
+            if (const auto fitted = j["runs"].get<std::size_t>(); fitted > 0 && fitted != s.runs.size())
+                throw tapsim::InputError(path.string() + ": fitted to " + std::to_string(fitted) + " runs, but --scene " +
+                                         s.name + " gives " + std::to_string(s.runs.size()) + " run files");
             const auto drift = sceneDrift(s.runs, taps);
             if (!drift.note.empty()) drifting[s.name] = drift.note;
             md << "| " << s.name << " | " << s.runs.size() << " | " << taps << " | " << std::lround(cpu) << " | ";
@@ -270,6 +301,9 @@ int main(int argc, char** argv) {
                     const auto comma = rest.find(',');
                     const std::string scene = rest.substr(0, comma);
                     rest = comma == std::string::npos ? "" : rest.substr(comma + 1);
+                    if (std::none_of(scenes.begin(), scenes.end(), [&](const auto& s) { return s.name == scene; }))
+                        throw tapsim::InputError("option --extra " + arg + ": \"" + scene +
+                                                 "\" is no --scene of this page (its drift is not known)");
                     if (drifting.count(scene) > 0) still += (still.empty() ? "" : ", ") + scene;
                 }
                 const std::string note =
@@ -290,22 +324,29 @@ int main(int argc, char** argv) {
         for (const auto& [title, file] : tables) {
             md << "## " << title << "\n\n";
             std::istringstream in(tapsim::readWholeFile(file));
-            bool header = true;
+            long columns = 0;  // the header's
+            int number = 0;
             for (std::string line; std::getline(in, line);) {
+                ++number;
                 if (line.empty()) continue;
                 if (line[0] == '#') {  // a comment of the table's maker: a line of text under the title
                     md << line.substr(line.rfind("# ", 0) == 0 ? 2 : 1) << "\n\n";
                     continue;
                 }
+                const auto cells = std::count(line.begin(), line.end(), '\t') + 1;
+                if (columns > 0 && cells != columns)
+                    throw tapsim::InputError("option --tsv: " + file + ", line " + std::to_string(number) + ": " +
+                                             std::to_string(cells) + " columns, the header has " +
+                                             std::to_string(columns));
                 std::string row = "| ";
-                for (char ch : line) row += ch == '\t' ? std::string(" | ") : std::string(1, ch);
+                for (char ch : line)  // (a '|' in a cell would end it: escaped)
+                    row += ch == '\t' ? std::string(" | ") : ch == '|' ? std::string("\\|") : std::string(1, ch);
                 md << row << " |\n";
-                if (header) {
-                    const auto columns = std::count(line.begin(), line.end(), '\t') + 1;
+                if (columns == 0) {
+                    columns = cells;
                     md << "|";
                     for (long k = 0; k < columns; ++k) md << "---|";
                     md << "\n";
-                    header = false;
                 }
             }
             md << "\n";

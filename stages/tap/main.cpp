@@ -55,6 +55,9 @@ int main(int argc, char** argv) {
         if (last < 0) throw tapsim::InputError(file.path() + ": holds no zero tap; re-create it with settle");
         if (until <= last)
             std::cerr << "tap: " << file.path() << " holds taps up to " << last << " already; nothing to do\n";
+        else if (!file.analysisTables().empty())
+            std::cerr << "tap: " << file.path() << " holds an analysis of taps 0.." << last
+                      << ", which tapping on deletes (with the first new tap): analyse the run again\n";
         tapsim::DiskSet disks(file.statePositions(), file.scene().d);
         tapsim::TapProgress progress(last + 1, until);
         for (int t = last + 1; t <= until; ++t) {

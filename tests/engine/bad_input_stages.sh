@@ -179,18 +179,53 @@ expect 2 "negruns.json: not a fit result (the JSON \`fit --out\` writes): key ru
 expect 2 "lacking.json: parameters.K: missing (this power fit has gamma)" \
   "$bin/fit" coverage --reference "$work/ref10.json" --scene X --out "$work/c.tsv" "$work/s1.json" "$work/lacking.json"
 mkdir -p "$work/fits"
+# (the report reads complete runs: whole.db is the good run tapped to its end)
+cp "$work/good.db" "$work/whole.db" && "$bin/tap" "$work/whole.db" 2> /dev/null || fail "tap of a copy of the good run failed"
 edit fits/A.ml.json "j['model']='mittag-leffler'"
 expect 2 "fits/A.ml.json: parameters.rho_inf: missing (this mittag-leffler fit has K, gamma)" \
-  "$bin/report" --scale smoke --fits "$work/fits" --out "$work/r.md" --scene A "$work/good.db"
+  "$bin/report" --scale smoke --fits "$work/fits" --out "$work/r.md" --scene A "$work/whole.db"
 cp "$work/notes.json" "$work/fits/A.ml.json"
 expect 2 "A.ml.json: not a fit result (the JSON \`fit --out\` writes): key notes: expected a list of texts" \
+  "$bin/report" --scale smoke --fits "$work/fits" --out "$work/r.md" --scene A "$work/whole.db"
+# audit 2026-12-21 (report): the runs of one scene are complete runs of one
+# simulation, each run index once, as many as its fit has; damaged timings;
+# ragged tables; parts of an option left empty
+expect 2 "$work/good.db: holds taps up to 2 of its scene's 4; finish it" \
   "$bin/report" --scale smoke --fits "$work/fits" --out "$work/r.md" --scene A "$work/good.db"
+expect 2 "option --scene A: $work/plastic.db is a run of another scene than $work/whole.db" \
+  "$bin/report" --scale smoke --fits "$work/fits" --out "$work/r.md" --scene A "$work/whole.db" "$work/plastic.db"
+cp "$work/whole.db" "$work/whole2.db"
+expect 2 "option --scene A: $work/whole2.db and $work/whole.db are both its run 0" \
+  "$bin/report" --scale smoke --fits "$work/fits" --out "$work/r.md" --scene A "$work/whole.db" "$work/whole2.db"
+cp "$work/ref10.json" "$work/fits/A.ml.json"
+expect 2 "fits/A.ml.json: fitted to 10 runs, but --scene A gives 1 run files" \
+  "$bin/report" --scale smoke --fits "$work/fits" --out "$work/r.md" --scene A "$work/whole.db"
+cp "$work/whole.db" "$work/inf.db" && sqlite3 "$work/inf.db" "UPDATE timings SET cpu_seconds = 9e999 WHERE tap = 1"
+expect 2 "inf.db: timings.cpu_seconds of tap 1 is" \
+  "$bin/report" --scale smoke --fits "$work/fits" --out "$work/r.md" --scene A "$work/inf.db"
+printf 'a\tb\n1\t2\t3\n' > "$work/ragged.tsv"
+expect 2 "option --tsv: $work/ragged.tsv, line 2: 3 columns, the header has 2" \
+  "$bin/report" --scale smoke --fits "$work/fits" --out "$work/r.md" --tsv "T=$work/ragged.tsv"
+expect 2 "option --extra $work/ref10.json=NOPE: \"NOPE\" is no --scene of this page" \
+  "$bin/report" --scale smoke --fits "$work/fits" --out "$work/r.md" --extra "$work/ref10.json=NOPE"
+expect 2 "option --tsv: expected 'TITLE=FILE.tsv' (neither part empty)" \
+  "$bin/report" --scale smoke --fits "$work/fits" --out "$work/r.md" --tsv "=$work/ragged.tsv"
+expect 2 "option --title: expected the page's title" "$bin/report" --scale smoke --fits "$work/fits" --out "$work/r.md" --title ""
+expect 2 "option --fits: expected the folder of the fits" "$bin/report" --scale smoke --fits "" --out "$work/r.md"
+printf 'a\tb\nx|y\t2\n' > "$work/pipe.tsv"
+expect 0 "" "$bin/report" --scale smoke --fits "$work/fits" --out "$work/pipe.md" --tsv "T=$work/pipe.tsv"
+grep -qF '| x\|y | 2 |' "$work/pipe.md" || fail "report did not escape a '|' in a table cell: $(cat "$work/pipe.md")"
 cp "$work/pw.tsv" "$work/table.tsv"
 expect 2 "option --out: $work/table.tsv is also an input" "$bin/report" --scale smoke --fits "$work/fits" \
   --out "$work/table.tsv" --tsv "T=$work/table.tsv"
 cmp -s "$work/pw.tsv" "$work/table.tsv" || fail "report --out TSV overwrote its --tsv"
 expect 2 "option --out: $work/ref10.json is also an input" "$bin/report" --scale smoke --fits "$work/fits" \
   --out "$work/ref10.json" --extra "$work/ref10.json"
+mkdir -p "$work/figs" && touch "$work/figs/fig1.png"
+expect 2 "option --figures $work/figs: $work/figs/fig2.png is missing; draw the figures first" "$bin/report" \
+  --scale smoke --fits "$work/fits" --out "$work/r.md" --figures "$work/figs"
+expect 2 "option --figures $work/nofigs: $work/nofigs/fig1.png is missing" "$bin/report" \
+  --scale smoke --fits "$work/fits" --out "$work/r.md" --figures "$work/nofigs"
 [ -e "$work/r.md" ] && fail "report wrote a page it refused"
 # an analysed copy of the run (the golden scene's window holds no bulk: margins 0)
 python3 -c "import json,sys; s=json.load(open(sys.argv[1])); s['analysis']={'window':{'wall_margin':0,'floor_margin':0,'surface_margin':0.5}}; json.dump(s,open(sys.argv[2],'w'))" \
@@ -272,8 +307,9 @@ done; done >> "$work/mlneg.tsv"
 expect 0 "" "$bin/fit" --model mittag-leffler --in "$work/mlneg.tsv" --x t --y rho --run run --bootstrap 0 --x-min -10 \
   --out "$work/f.json" --curve "$work/curve.tsv"
 printf 'tap\trho\trho_sem\trows\n0\t0.8\t0\t1\n2\t0.81\t0\t1\n2\t0.5\t0\t1\n' > "$work/dup.tsv"
+cp "$work/dup.tsv" "$work/dup2.tsv"
 expect 2 "dup.tsv, line 4: tap 2 after tap 2: expected one row per tap" "$bin/collect" states --tw 2 --switched "$work/dup.tsv" \
-  --constant "$work/dup.tsv" --out "$work/st.tsv"
+  --constant "$work/dup2.tsv" --out "$work/st.tsv"
 mkdir -p "$work/pl"
 echo '{"extends": "nope.json"}' > "$work/pl/v.json"
 expect 2 "pl/v.json: extends: $work/pl/nope.json is not a scene file" "$bin/plan" --scale smoke --scenes "$work/pl" --out-dir "$work/plo" --runs-dir "$work/runs"
@@ -287,6 +323,34 @@ expect 2 "bom.tsv: starts with a byte-order mark" "$bin/fit" --model power --in 
 echo '{not json' > "$work/nj.json"
 expect 2 "nj.json: not valid JSON at byte 3 (near the top level): parse error at line 1" "$bin/settle" --scene "$work/nj.json" --run 0 --out "$work/nj.db"
 grep -q 'json.exception' "$work/err" && fail "settle printed the JSON library's tag: $(cat "$work/err")"
+
+# audit 2026-12-21 (tap, analyse, collect; every stage's standard output):
+# tapping on a run deletes the analysis it holds, which no longer describes it
+cp "$work/good.db" "$work/stale.db" && "$bin/analyse" "$work/stale.db" --observables mobility 2> /dev/null ||
+  fail "analyse of a copy of the good run failed"
+expect 0 "holds an analysis of taps 0..2, which tapping on deletes" "$bin/tap" "$work/stale.db"
+[ "$(sqlite3 "$work/stale.db" "SELECT count(*) FROM sqlite_master WHERE name LIKE 'analysis%'")" = 0 ] ||
+  fail "tap left the analysis of fewer taps in the run"
+cp "$work/good.db" "$work/victim.db"
+unchanged victim expect 2 "option --out: $work/victim.db is a run file" "$bin/analyse" "$work/good.db" --observables mobility \
+  --out "$work/victim.db"
+unchanged victim expect 2 "option --out: $work/victim.db is a run file" "$bin/collect" --table taps --x tap --y xi \
+  --out "$work/victim.db" "$work/good.db"
+# (an archive entry is no run: packed again, it is replaced)
+expect 0 "" "$bin/archive" pack "$work/fin.db" --analysis "$work/fin.an.db" --scene "$work/mu.json" --out "$work/entry4.db" \
+  --position-taps 0,2
+expect 2 "option --scene: expected the path of a scene file, got \"\"" "$bin/analyse" "$work/good.db" --scene ""
+expect 2 "option --y: tap is the abscissa (--x) too" "$bin/collect" --table taps --x tap --y xi,tap --out "$work/c.tsv" "$work/good.db"
+expect 2 "option --where tap=nan: expected a finite number" "$bin/collect" --table taps --x tap --y xi --where tap=nan \
+  --out "$work/c.tsv" "$work/good.db"
+expect 2 "(--where tap=abc matches text; for a column of numbers give a number)" "$bin/collect" --table analysis_mobility \
+  --x tap --y mobility --where tap=abc --out "$work/c.tsv" "$work/an.db"
+expect 2 "options --switched and --constant" "$bin/collect" states --tw 2 --switched "$work/pw.tsv" --constant "$work/./pw.tsv" \
+  --out "$work/c.tsv"
+"$bin/runinfo" "$work/good.db" --digest > /dev/full 2> "$work/err"
+status=$?
+[ "$status" = 1 ] && grep -q "runinfo: error: cannot write standard output" "$work/err" ||
+  fail "runinfo --digest > /dev/full exited $status: $(cat "$work/err")"
 
 # F17: a write that fails (file size limit: EFBIG, as a full disk) is told as such, exit 1, nothing left
 ( trap '' XFSZ; ulimit -f 12; exec "$bin/settle" --scene "$scene" --run 0 --out "$work/full.db" ) 2> "$work/err"
