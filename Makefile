@@ -137,9 +137,11 @@ current_paper = $(if $(filter $(CURRENT_MODEL),$(MODEL_paper)),archived in $(ARC
   $(wildcard $(ARCHIVE_DIR_next)/SHA256SUMS),archived scene by scene in $(ARCHIVE_DIR_next) while it is simulated \
   (README: The archive),not archived))
 $(info tapsim: SCALE=$(SCALE) under model $(or $(MODEL),$(CURRENT_MODEL))$(if $(ARCHIVE_DIR),$(if \
+  $(wildcard $(ARCHIVE_DIR)),$(if \
   $(filter-out $(CURRENT_MODEL),$(MODEL)), (the runs archived in $(ARCHIVE_DIR); the engine's current model \
   is $(CURRENT_MODEL), whose paper scale is $(current_paper): SCALE=quick simulates it in about 15 min with \
-  -j2),$(comma) reading the runs archived in $(ARCHIVE_DIR) and simulating the rest)))
+  -j2),$(comma) reading the runs archived in $(ARCHIVE_DIR) and simulating the rest),$(comma) $(ARCHIVE_DIR) \
+  does not exist (no archive yet): every run is simulated)))
 endif
 
 ANALYSIS_TOOLS   := $(BIN)/analyse
@@ -160,9 +162,10 @@ quote = '$(subst ','\'',$(1))'
 SCENE_FILES := $(foreach f,$(wildcard $(SCENES_DIR)/*.json data/scenes/*.json),$(if $(findstring :,$(f))$(findstring ;,$(f)),,$(wildcard $(f))))
 # The plan's options are a prerequisite too (PLAN_DIR/plan.args, rewritten
 # only when they change): another RUNS_DIR or ARCHIVE_DIR on the command line
-# replans.
+# replans. An ARCHIVE_DIR that does not exist yet (a new model's, README: The
+# archive) is left out, and replans when it is made.
 PLAN_ARGS = --scale $(call quote,$(SCALE)) --scenes $(call quote,$(SCENES_DIR)) --out-dir $(call quote,$(PLAN_DIR)) \
-  --runs-dir $(call quote,$(RUNS_DIR)) $(if $(ARCHIVE_DIR),--archive-dir $(call quote,$(ARCHIVE_DIR))) \
+  --runs-dir $(call quote,$(RUNS_DIR)) $(if $(wildcard $(ARCHIVE_DIR)),--archive-dir $(call quote,$(ARCHIVE_DIR))) \
   $(if $(MODEL),--model $(call quote,$(MODEL)))
 .PHONY: plan-args
 $(PLAN_DIR)/plan.args: plan-args

@@ -51,15 +51,19 @@ double finiteNumber(const std::string& text, const std::string& where) {
 }
 
 // InputError if a run holds one x twice (duplicated rows would count twice
-// in the mean over runs). Without a run column, points may share an x.
+// in the mean over runs), or, without a run column, if two points share an x
+// (they would be averaged silently, and lose their sigmas).
 void checkOnePointPerRunAndX(const std::vector<DataPoint>& points, const ColumnChoice& columns,
                              const std::string& path) {
-    if (!columns.run) return;
     std::set<std::pair<std::string, double>> seen;
-    for (const auto& p : points)
-        if (!seen.emplace(p.run, p.x).second)
-            throw InputError(path + ": run " + quoted(p.run) + " holds " + columns.x + " = " + cell(p.x) +
-                             " twice (each run gives one point per " + columns.x + ")");
+    for (const auto& p : points) {
+        if (seen.emplace(p.run, p.x).second) continue;
+        if (!columns.run)
+            throw InputError(path + ": " + columns.x + " = " + cell(p.x) +
+                             " twice; give --run COLUMN for several runs");
+        throw InputError(path + ": run " + quoted(p.run) + " holds " + columns.x + " = " + cell(p.x) +
+                         " twice (each run gives one point per " + columns.x + ")");
+    }
 }
 
 std::size_t columnIndex(const std::vector<std::string>& header, const std::string& name,

@@ -5,7 +5,8 @@
 // point; lines starting with '#' are comments. SQLite: any table; columns
 // are read as numbers (the run column as text). Every value must be a finite
 // number: a NaN, an empty cell or text throws InputError naming the file,
-// the line (or row) and the column.
+// the line (or row) and the column. Each x comes once per run (once, without
+// a run column).
 #pragma once
 
 #include <optional>

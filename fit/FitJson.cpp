@@ -57,6 +57,9 @@ nlohmann::json readFitResult(const std::string& path) {
         for (const char* key : {"value", "error", "bootstrap_error"})
             if (p.contains(key) && !p[key].is_number() && !p[key].is_null())
                 refuse("parameters." + name + "." + key + ": expected a number, got " + p[key].dump());
+        for (const char* key : {"error", "bootstrap_error"})
+            if (p.contains(key) && p[key].is_number() && p[key].get<double>() < 0)
+                refuse("parameters." + name + "." + key + ": expected an error (0 or more), got " + p[key].dump());
         if (!p.contains("value")) refuse("parameters." + name + ": has no value");
         if (p.contains("fixed") && !p["fixed"].is_boolean())
             refuse("parameters." + name + ".fixed: expected true or false, got " + p["fixed"].dump());
@@ -64,6 +67,11 @@ nlohmann::json readFitResult(const std::string& path) {
     if (!j.contains("runs") || !j["runs"].is_number_integer() || j["runs"].get<long long>() < 0 ||
         j["runs"].get<long long>() > 1000000000)
         refuse("key runs: expected the number of runs fitted (an integer, 0 or more)");
+    for (const char* key : {"chi2", "chi2_per_dof"})
+        if (j.contains(key) && !j[key].is_null() && !(j[key].is_number() && j[key].get<double>() >= 0))
+            refuse(std::string("key ") + key + ": expected a number, 0 or more, got " + j[key].dump());
+    if (j.contains("dof") && !(j["dof"].is_number_integer() && j["dof"].get<long long>() >= 0))
+        refuse("key dof: expected the degrees of freedom (an integer, 0 or more), got " + j["dof"].dump());
     if (j.contains("notes") && (!j["notes"].is_array() || !std::all_of(j["notes"].begin(), j["notes"].end(),
                                                                       [](const auto& n) { return n.is_string(); })))
         refuse("key notes: expected a list of texts");

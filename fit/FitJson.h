@@ -14,8 +14,11 @@ nlohmann::json fitReportJson(const FitReport& report);
 // A fit result file as fitReportJson writes it (fit/README.md, "Output"):
 // an object with "model" (one of lawNames()), "converged" (true or false),
 // "message" (text), "parameters" (an object of parameters, each an object
-// whose "value", "error" and "bootstrap_error" are numbers, or null where
-// NaN), "runs" (an integer, 0 or more) and, if any, "notes" (texts).
+// whose "value", "error" and "bootstrap_error" are numbers, the errors 0 or
+// more, or null where NaN), "runs" (an integer, 0 or more), if any, "notes"
+// (texts) and, where present, "chi2" and "chi2_per_dof" (numbers 0 or more,
+// or null) and "dof" (an integer, 0 or more). (Every number is finite: the
+// JSON reader refuses one beyond a double.)
 // InputError naming the file and what is wrong otherwise.
 nlohmann::json readFitResult(const std::string& path);
 

@@ -75,7 +75,7 @@ FitReport failed(FitReport r, const std::string& why) {
 
 void copyStatistics(const LeastSquaresResult& ls, FitReport& r) {
     r.chi2 = ls.chi2;
-    r.dof = ls.dof;
+    r.dof = std::max(ls.dof, 0);  // (fewer points than parameters: the message says so)
     r.chi2PerDof = ls.dof > 0 ? ls.chi2 / ls.dof : 0.0;
     r.iterations = ls.iterations;
     r.converged = ls.converged;
@@ -301,6 +301,7 @@ FitReport fitPower(const Curve& c) {
         d.y.push_back(std::log(c.y[i]));
         d.sigma.push_back(c.weights.rfind("none", 0) == 0 ? 1.0 : c.sigma[i] / c.y[i]);
     }
+    r.leftOut = d.excluded;
     if (d.excluded) r.notes.push_back(std::to_string(d.excluded) + " points with x <= 0 or y <= 0 left out (log)");
     const LeastSquaresResult ls = linearLeastSquares(d.design, d.y, d.sigma, 2);
     copyStatistics(ls, r);
@@ -322,6 +323,7 @@ FitReport fitMobility(const Curve& c, double tau, double alpha) {
         d.y.push_back(c.y[i]);
         d.sigma.push_back(c.sigma[i]);
     }
+    r.leftOut = d.excluded;
     if (d.excluded) r.notes.push_back(std::to_string(d.excluded) + " points with t <= 0 left out");
     const LeastSquaresResult ls = linearLeastSquares(d.design, d.y, d.sigma, 1);
     copyStatistics(ls, r);
@@ -353,6 +355,7 @@ FitReport fitMobilityDensity(const Curve& c) {
         d.y.push_back(std::log(c.y[i]));
         d.sigma.push_back(c.weights.rfind("none", 0) == 0 ? 1.0 : c.sigma[i] / c.y[i]);
     }
+    r.leftOut = d.excluded;
     if (d.excluded)
         r.notes.push_back(std::to_string(d.excluded) + " points with mu <= 0 or rho~ >= 1 left out (log)");
     const LeastSquaresResult ls = linearLeastSquares(d.design, d.y, d.sigma, 2);
@@ -381,6 +384,7 @@ FitReport fitTail(const Curve& c) {
         d.y.push_back(std::log(c.y[i]));
         d.sigma.push_back(c.weights.rfind("none", 0) == 0 ? 1.0 : c.sigma[i] / c.y[i]);
     }
+    r.leftOut = d.excluded;
     if (d.excluded) r.notes.push_back(std::to_string(d.excluded) + " points with P <= 0 left out (log)");
     const LeastSquaresResult ls = linearLeastSquares(d.design, d.y, d.sigma, 2);
     copyStatistics(ls, r);
@@ -500,7 +504,7 @@ FitReport fitOnce(const std::string& model, const FitOptions& options, const std
     }
     r.weights = c.weights;
     r.runs = c.runs;
-    r.points = static_cast<int>(c.x.size());
+    r.points = static_cast<int>(c.x.size()) - r.leftOut;
     if (!c.x.empty()) {
         r.xMin = c.x.front();
         r.xMax = c.x.back();

@@ -56,7 +56,8 @@ struct FitReport {
     std::vector<std::string> covarianceOrder;     // names of the free parameters
     std::vector<std::vector<double>> covariance;  // of those, in that order
     double chi2 = 0.0, chi2PerDof = 0.0;
-    int dof = 0, points = 0, runs = 0, iterations = 0;
+    int dof = 0, points = 0, runs = 0, iterations = 0;  // points: those fitted (of the mean curve)
+    int leftOut = 0;  // points of the fit range the law cannot take (y <= 0 of a log, ...): notes.front() says why
     double xMin = 0.0, xMax = 0.0;  // the x range actually used
     bool converged = false;
     std::string message;  // why the fit failed, "" when it converged

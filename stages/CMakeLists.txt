@@ -1,10 +1,11 @@
 # The executables. Each stage is thin: parse options, call a library, write results.
 # tapsim_cli: options and --help (CLI11), exit statuses (common/Cli); tapsim_runs: running
-# taps and naming runs (common/RunDriver, common/RunName), on the run files.
+# taps and naming runs (common/RunDriver, common/RunName), on the run files, and the
+# archive's SHA256SUMS (common/Checksums).
 add_library(tapsim_cli STATIC common/Cli.cpp)
 target_include_directories(tapsim_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/common)
 target_link_libraries(tapsim_cli PUBLIC tapsim_io CLI11::CLI11)
-add_library(tapsim_runs STATIC common/RunDriver.cpp common/RunName.cpp)
+add_library(tapsim_runs STATIC common/RunDriver.cpp common/RunName.cpp common/Checksums.cpp)
 target_link_libraries(tapsim_runs PUBLIC tapsim_cli tapsim_store)
 
 foreach(stage settle tap runinfo plan collect archtrack report budget)

@@ -8,6 +8,13 @@
 
 namespace tapsim {
 
+std::string formatNumber(double x) {
+    std::ostringstream s;
+    s.precision(10);
+    s << x;
+    return s.str();
+}
+
 namespace {
 
 // Limits of every JSON input (data/README.md, "JSON inputs").
@@ -17,12 +24,6 @@ constexpr std::size_t kMaxJsonDepth = 64;
 std::string shortDump(const nlohmann::json& v) {
     std::string s = v.dump();
     return s.size() > 60 ? s.substr(0, 57) + "..." : s;
-}
-std::string formatNumber(double x) {
-    std::ostringstream s;
-    s.precision(10);
-    s << x;
-    return s.str();
 }
 
 // nlohmann's own DOM parser, plus what it lacks: a depth limit (its documents

@@ -66,6 +66,10 @@ std::string readJsonText(const std::string& path);
 // A JSON input file, parsed: parseJson(readJsonText(path), path).
 nlohmann::json readJsonFile(const std::string& path);
 
+// A number for a message: up to 10 significant digits, an exponent beyond
+// them ("0.03", "20000000", "1e+24").
+std::string formatNumber(double x);
+
 // JSON as canonical text: keys sorted, no spaces, numbers in shortest
 // round-trip form. Equal values give equal bytes.
 std::string canonicalJson(const nlohmann::json& j);

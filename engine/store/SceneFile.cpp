@@ -86,9 +86,10 @@ void readKeep(JsonReader& r, Scene& sc) {
         e.finish();
         for (auto t = from; t <= to; t += step) sc.keepPositions.push_back(static_cast<int>(t));
     }
+    // (a tap given twice would give the same runs other names)
     std::sort(sc.keepPositions.begin(), sc.keepPositions.end());
-    sc.keepPositions.erase(std::unique(sc.keepPositions.begin(), sc.keepPositions.end()),
-                           sc.keepPositions.end());
+    const auto twice = std::adjacent_find(sc.keepPositions.begin(), sc.keepPositions.end());
+    if (twice != sc.keepPositions.end()) r.fail("keep_positions", "tap " + std::to_string(*twice) + " given twice");
 }
 
 }  // namespace
@@ -116,8 +117,8 @@ SceneFile parseScene(const std::string& text, const std::string& where, const st
     if (sc.d >= sc.fillHeight) r.fail("d", "must be smaller than box.fill_height");
     const double cells = (sc.box.width / sc.d) * (sc.fillHeight / sc.d);
     if (cells > kMaxCells)
-        r.fail("box", "box.width / d x box.fill_height / d = " + std::to_string(std::llround(cells)) +
-                          " cells of side d, more than the 10^7 the engine's cell grids may take (8 bytes "
+        r.fail("box", "box.width / d x box.fill_height / d = " + formatNumber(cells) +
+                          " cells of side d, more than the 10^7 the engine's cell grids may take (4 bytes "
                           "each, data/README.md); lower box.width or box.fill_height, or raise d");
     const double fraction = sc.N * M_PI * sc.d * sc.d / 4 / (sc.box.width * sc.fillHeight);
     if (fraction > 0.52)
@@ -135,6 +136,12 @@ SceneFile parseScene(const std::string& text, const std::string& where, const st
         st.fromTap = static_cast<int>(s.integer("from_tap", lo, hi));
         st.xi = s.number("xi", 0.0, 1.0);
         s.finish();
+        // (a step that changes nothing would give the same runs other names)
+        if (i > 0 && st.xi == sc.intensity.back().xi)
+            r.fail("intensity[" + std::to_string(i) + "]", "xi " + formatNumber(st.xi) +
+                                                              " is the value already in force from tap " +
+                                                              std::to_string(sc.intensity.back().fromTap) +
+                                                              "; remove this step");
         sc.intensity.push_back(st);
     }
     sc.seed = static_cast<std::uint64_t>(r.integer("seed", 0, (1LL << 53)));

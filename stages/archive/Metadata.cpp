@@ -182,8 +182,9 @@ void checkDatasetOptions(const std::string& commit, const std::string& date) {
     const int year = shaped ? digits(0, 4) : -1, month = shaped ? digits(5, 2) : -1, day = shaped ? digits(8, 2) : -1;
     const bool leap = year % 4 == 0 && (year % 100 != 0 || year % 400 == 0);
     const int days[] = {31, leap ? 29 : 28, 31, 30, 31, 30, 31, 31, 30, 31, 30, 31};
-    if (year < 0 || month < 1 || month > 12 || day < 1 || day > days[month - 1])
-        throw InputError("option --date: expected a date YYYY-MM-DD, got \"" + date + "\"");
+    // (the dataset's publication date: a year before 1970 is a slip, "0000" no year at all)
+    if (year < 1970 || month < 1 || month > 12 || day < 1 || day > days[month - 1])
+        throw InputError("option --date: expected a date YYYY-MM-DD, got \"" + date + "\" (years from 1970 on)");
     if (commit.empty() || commit.find_first_of(" \t\n\"") != std::string::npos)
         throw InputError("option --commit: expected a commit id (git describe), got \"" + commit + "\"");
 }

@@ -23,7 +23,7 @@ struct EntrySummary {
 };
 
 // InputError unless `commit` is a commit id (no white space or quotes) and
-// `date` a date YYYY-MM-DD.
+// `date` a date YYYY-MM-DD, from 1970 on.
 void checkDatasetOptions(const std::string& commit, const std::string& date);
 
 // Writes outDir/datacite.json and outDir/ro-crate-metadata.json (each whole,

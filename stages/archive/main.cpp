@@ -26,6 +26,7 @@
 #include "Sha256.h"
 #include "Sqlite.h"
 
+#include "Checksums.h"
 #include "Metadata.h"
 #include "ModelVersion.h"
 #include "RunName.h"
@@ -153,6 +154,18 @@ bool hasTable(tapsim::Database& db, const std::string& schema, const std::string
     tapsim::Statement s(db, "SELECT 1 FROM " + schema + ".sqlite_master WHERE type = 'table' AND name = ?");
     s.bind(1, table);
     return s.step();
+}
+
+// The first tap of `condition` (tapCondition's, on taps -1 .. lastTap) at
+// which `table` of `db` holds no row, if any (a table it lacks holds none).
+std::optional<long> firstTapWithout(tapsim::Database& db, const std::string& table, const std::string& condition,
+                                    long lastTap) {
+    const std::string held = hasTable(db, "main", table) ? " AND tap NOT IN (SELECT tap FROM main." + table + ")" : "";
+    tapsim::Statement s(db, "WITH RECURSIVE t(tap) AS (SELECT -1 UNION ALL SELECT tap + 1 FROM t WHERE tap < " +
+                                std::to_string(lastTap) + ") SELECT tap FROM t WHERE (" + condition + ")" + held +
+                                " ORDER BY tap LIMIT 1");
+    if (!s.step()) return std::nullopt;
+    return s.integer(0);
 }
 
 // The archived columns of a table as they are in `schema`.
@@ -287,6 +300,16 @@ int pack(const std::string& runPath, const std::string& analysisOption, const st
                 throw tapsim::InputError(analysisPath + ": observable " + o + " is not analysed with the settings of " +
                                          scenePath + "; run `analyse` (make analyses) first");
         }
+        // The record names only taps the entry holds: histograms the analysis
+        // has (of pores the scene asks for), positions the run keeps.
+        const bool pores = asked("analysis_pore_histogram", settings.observables);
+        if (const auto t = firstTapWithout(db, pores ? "analysis_pore_histogram" : "", histogramTaps, run.lastTap()))
+            throw tapsim::InputError("option --histogram-taps: tap " + std::to_string(*t) + ": " + analysisPath +
+                                     " holds no pore histogram there" + (pores ? "" : " (its scene does not ask for pores)"));
+        tapsim::Database runDb(runPath, tapsim::Database::Mode::ReadOnly);
+        if (const auto t = firstTapWithout(runDb, "snapshots", positionTaps, run.lastTap()))
+            throw tapsim::InputError("option --position-taps: tap " + std::to_string(*t) + ": the run keeps no positions "
+                                     "there (" + runPath + ": its scene's keep_positions)");
     }
 
     nlohmann::json record = {{"format", kArchiveFormat},
@@ -460,21 +483,9 @@ public:
     // SHA256SUMS: every line well formed, every file it lists present with that
     // SHA-256, and no file of the folder unlisted.
     void checksums() {
-        std::istringstream in(tapsim::readWholeFile((dir_ / "SHA256SUMS").string()));
-        std::map<std::string, std::string> listed;
-        int n = 0;
-        for (std::string line; std::getline(in, line);) {
-            ++n;
-            const bool hex = line.size() > 66 && line.compare(64, 2, "  ") == 0 &&
-                             line.find_first_not_of("0123456789abcdef") >= 64;
-            if (!hex) {
-                problem("SHA256SUMS line " + std::to_string(n) + ": expected \"<64 hex digits>  <file>\", got \"" +
-                        line + "\"");
-                continue;
-            }
-            const std::string file = line.substr(66);
-            if (!listed.emplace(file, line.substr(0, 64)).second) problem("SHA256SUMS: lists " + file + " twice");
-        }
+        const auto listed = tapsim::parseChecksums(
+            tapsim::readWholeFile((dir_ / "SHA256SUMS").string()),
+            [this](int line, const std::string& what) { problem("SHA256SUMS line " + std::to_string(line) + ": " + what); });
         int matching = 0;
         for (const auto& [file, hash] : listed) {
             const auto path = dir_ / file;

@@ -50,7 +50,7 @@ bool endsWith(const std::string& s, const std::string& tail) {
     return s.size() >= tail.size() && s.compare(s.size() - tail.size(), tail.size(), tail) == 0;
 }
 
-double parseZ(const std::string& text) { return tapsim::parseNumber(text, "mlf: Z", -1e300, 0.0); }
+double parseZ(const std::string& text, const std::string& what) { return tapsim::parseNumber(text, what, -1e300, 0.0); }
 
 // fit mlf: E_{alpha,beta}(Z) of each Z, 17 significant digits.
 struct MlfOptions {
@@ -60,16 +60,18 @@ struct MlfOptions {
 
 int runMlf(const MlfOptions& o) {
     const tapsim::MittagLeffler e(o.alpha, o.beta);
-    auto print = [&](const std::string& text) {
-        std::printf("%.17g\n", e(parseZ(text)));
-    };
+    std::vector<double> zs;  // all read before any is printed: bad input prints nothing
     if (!o.z.empty()) {
-        for (const auto& z : o.z) print(z);
+        for (const auto& z : o.z) zs.push_back(parseZ(z, "mlf: Z"));
     } else {
+        // A blank line is refused, not skipped, so that the outputs line up with the inputs.
         std::string line;
-        while (std::getline(std::cin, line))
-            if (!line.empty()) print(line);
+        for (int lineNo = 1; std::getline(std::cin, line); ++lineNo) {
+            if (!line.empty() && line.back() == '\r') line.pop_back();  // (CRLF, as the TSV reader takes it)
+            zs.push_back(parseZ(line, "mlf: standard input, line " + std::to_string(lineNo)));
+        }
     }
+    for (double z : zs) std::printf("%.17g\n", e(z));
     return 0;
 }
 
@@ -98,6 +100,8 @@ struct CoverageOptions {
 };
 
 int runCoverage(const CoverageOptions& o) {
+    if (o.scene.empty() || o.scene.find_first_of("\t\n") != std::string::npos)
+        throw tapsim::InputError("option --scene: expected a name without tabs or newlines, got \"" + o.scene + "\"");
     const auto ref = tapsim::readFitResult(o.reference);
     if (!ref["converged"].get<bool>())
         throw tapsim::InputError(o.reference + ": the reference fit did not converge: " +
@@ -194,6 +198,7 @@ int runFit(const CLI::App& app, const FitCommand& c) {
     };
     for (const char* option : {"--model", "--in", "--out", "--x", "--y"})
         if (app.count(option) == 0) throw tapsim::InputError(std::string(option) + " is required (see --help)");
+    if (c.in.empty()) throw tapsim::InputError("option --in: expected the path of a file to read, got \"\"");
     const std::string& model = c.model;
     bool known = false;
     for (const auto& n : tapsim::lawNames()) known = known || n == model;
@@ -219,6 +224,15 @@ int runFit(const CLI::App& app, const FitCommand& c) {
     if (columns.run && columns.sigma)
         throw tapsim::InputError("options --run and --sigma: not together (with --run the errors are those of the "
                                  "mean over runs)");
+    // One column named twice would be fitted against itself, or group the runs by itself.
+    const std::pair<const char*, std::optional<std::string>> named[] = {
+        {"--x", columns.x}, {"--y", columns.y}, {"--run", columns.run}, {"--sigma", columns.sigma}};
+    for (std::size_t i = 0; i < std::size(named); ++i)
+        for (std::size_t k = 0; k < i; ++k)
+            if (named[i].second && named[i].second == named[k].second)
+                throw tapsim::InputError(std::string("options ") + named[k].first + " and " + named[i].first +
+                                         ": both name column \"" + *named[i].second +
+                                         "\"; the columns --x, --y, --run and --sigma must be distinct");
     for (const char* name : {"bootstrap", "seed"})
         if (!columns.run && app.count(std::string("--") + name) > 0)
             throw tapsim::InputError(std::string("option --") + name + ": the bootstrap is over runs; it needs --run");
@@ -271,6 +285,9 @@ int runFit(const CLI::App& app, const FitCommand& c) {
     const auto points = sqlite ? tapsim::readSqlitePoints(in, *table, columns) : tapsim::readTsvPoints(in, columns);
 
     const tapsim::FitReport report = tapsim::fitLaw(model, points, o);
+    // Points in the fit range, none of which the law can take (a log of P <= 0, ...): bad input, not a failed fit.
+    if (report.points == 0 && report.leftOut > 0)
+        throw tapsim::InputError(in + ": none of its points suits the " + model + " law: " + report.notes.front());
     nlohmann::json j = tapsim::fitReportJson(report);
     j["input"] = {{"file", in}, {"x", columns.x}, {"y", columns.y}};
     if (table) j["input"]["table"] = *table;

@@ -19,6 +19,7 @@
 #include "AnalysisSettings.h"
 #include "FreeVolumes.h"
 #include "AtomicFile.h"
+#include "Checksums.h"
 #include "Cli.h"
 #include "Drift.h"
 #include "Errors.h"
@@ -54,6 +55,8 @@ that is not listed there, or whose SHA-256 differs, is refused) is read by
 the figures from that entry (unpacked by the
 `unpack` macro to $(ARCHIVE_UNPACKED)/<hash>.<analysis hash>.db) instead of
 being simulated, and gets a target verify-<hash> (`verify_run` macro).
+ARCHIVE_DIR must be a folder, and OUT_DIR not in it; a SHA256SUMS with a
+malformed line or a file listed twice is refused.
 
 Names: a scene file's name (without .json) is made of letters, digits and
 . _ - and starts with a letter or digit; folders may also hold / and +. Any
@@ -177,15 +180,16 @@ std::string makeName(std::string s) {
     return s;
 }
 
-// Every file's hash in DIR/SHA256SUMS ("<hash>  <file>" lines), by file.
+// Every file's hash in DIR/SHA256SUMS, by file; a malformed line or a file
+// listed twice is refused (which of two hashes would be the entry's?).
 std::map<std::string, std::string> checksums(const std::filesystem::path& dir) {
-    std::map<std::string, std::string> sums;
     const auto file = dir / "SHA256SUMS";
-    if (!std::filesystem::exists(file)) return sums;
-    std::istringstream in(tapsim::readWholeFile(file.string()));
-    for (std::string line; std::getline(in, line);)
-        if (line.size() > 66 && line.compare(64, 2, "  ") == 0) sums[line.substr(66)] = line.substr(0, 64);
-    return sums;
+    if (!std::filesystem::exists(file)) return {};
+    return tapsim::parseChecksums(tapsim::readWholeFile(file.string()), [&](int line, const std::string& what) {
+        throw tapsim::InputError(file.string() + ": line " + std::to_string(line) + ": " + what +
+                                 ": restore it (git checkout -- " + file.string() + ") or rebuild the archive "
+                                 "(make archive)");
+    });
 }
 
 // Reading an entry checks its checksum first: one that SHA256SUMS does not
@@ -263,6 +267,18 @@ int main(int argc, char** argv) {
         }
         if (std::filesystem::exists(outDir) && !std::filesystem::is_directory(outDir))
             throw tapsim::InputError("option --out-dir: " + outDir.string() + " is a file, not a folder");
+        if (!archiveDir.empty()) {
+            if (!std::filesystem::is_directory(archiveDir))
+                throw tapsim::InputError("option --archive-dir: " + archiveDir.string() + " is not a folder");
+            // plan writes nothing into the archive, whose files are committed (its scenes/ holds files
+            // of the names plan writes).
+            const auto archive = std::filesystem::weakly_canonical(archiveDir),
+                       out = std::filesystem::weakly_canonical(outDir);
+            if (std::mismatch(archive.begin(), archive.end(), out.begin(), out.end()).first == archive.end())
+                throw tapsim::InputError("option --out-dir: " + outDir.string() + " is in the archive " +
+                                         archiveDir.string() + " (option --archive-dir), whose files plan does "
+                                         "not write; give another folder (build/plan)");
+        }
         // What plan writes, once every scene is checked: the scale's scene
         // files whose text changed, then plan.mk.
         std::vector<std::pair<std::string, std::string>> writes;

@@ -352,6 +352,100 @@ status=$?
 [ "$status" = 1 ] && grep -q "runinfo: error: cannot write standard output" "$work/err" ||
   fail "runinfo --digest > /dev/full exited $status: $(cat "$work/err")"
 
+# audit 2026-12-21 (plan, archive, settle): an archive folder that is missing or
+# receives the plan, a SHA256SUMS line malformed or twice, taps an entry would
+# not hold, a year 0000, a scene that names a tap or an intensity twice, a box
+# beyond int64 cells, an empty --scene.
+pa=(--scale smoke --scenes "$work/sc" --runs-dir "$work/runs")
+expect 2 "option --archive-dir: $work/noarchive is not a folder" "$bin/plan" "${pa[@]}" --out-dir "$work/plo6" --archive-dir "$work/noarchive"
+[ -e "$work/plo6" ] && fail "plan with a missing --archive-dir wrote a plan"
+mkdir -p "$work/arc/scenes" && cp "$work/sc/A-xi3.json" "$work/arc/scenes/" && : > "$work/arc/SHA256SUMS"
+for o in "$work/arc/scenes" "$work/arc" "$work/arc/../arc/new"; do
+  expect 2 "option --out-dir: $o is in the archive $work/arc (option --archive-dir)" "$bin/plan" "${pa[@]}" --out-dir "$o" --archive-dir "$work/arc"
+done
+cmp -s "$work/sc/A-xi3.json" "$work/arc/scenes/A-xi3.json" || fail "plan --out-dir ARCHIVE/scenes rewrote the archive's scene file"
+[ -e "$work/arc/new" ] && fail "plan --out-dir inside the archive made a folder there"
+sums() { printf "$@" > "$work/arc/SHA256SUMS"; }
+h0=$(printf '%064d' 0) h1=$(printf 'a%.0s' {1..64})
+sums '%s  runs/x.db.xz\n%s  runs/y.db.xz\n%s  runs/x.db.xz\n' "$h0" "$h1" "$h1"
+expect 2 "$work/arc/SHA256SUMS: line 3: lists runs/x.db.xz twice" "$bin/plan" "${pa[@]}" --out-dir "$work/plo6" --archive-dir "$work/arc"
+expect 1 "" "$bin/archive" check "$work/arc"
+grep -qF "PROBLEM SHA256SUMS line 3: lists runs/x.db.xz twice" "$work/out" || fail "archive check of a file listed twice: $(cat "$work/out")"
+for line in "$h0 runs/x.db.xz" "$h0 *runs/x.db.xz" "$h0  runs/x.db.xz "; do
+  sums '%s  scenes/A-xi3.json\n%s\n' "$h1" "$line"
+  expect 2 "$work/arc/SHA256SUMS: line 2: expected \"<64 hex digits>  <path>\" (two spaces between), got \"$line\"" \
+    "$bin/plan" "${pa[@]}" --out-dir "$work/plo6" --archive-dir "$work/arc"
+  expect 1 "" "$bin/archive" check "$work/arc"
+  grep -qF "PROBLEM SHA256SUMS line 2: expected" "$work/out" || fail "archive check of \"$line\": $(cat "$work/out")"
+done
+[ -e "$work/plo6" ] && fail "plan with a bad SHA256SUMS wrote a plan"
+"$bin/analyse" "$work/fin.db" --scene "$work/open.json" --out "$work/fin.op.db" || fail "analyse of the finished run (pores) failed"
+pk=("$bin/archive" pack "$work/fin.db" --out "$work/e6.db")
+expect 2 "option --position-taps: tap 1: the run keeps no positions there" "${pk[@]}" --analysis "$work/fin.an.db" --scene "$work/mu.json" --position-taps 1
+expect 2 "option --position-taps: tap -1: the run keeps no positions there" "${pk[@]}" --analysis "$work/fin.an.db" --scene "$work/mu.json" --position-taps -1:0
+expect 2 "option --histogram-taps: tap 0: $work/fin.an.db holds no pore histogram there (its scene does not ask for pores)" \
+  "${pk[@]}" --analysis "$work/fin.an.db" --scene "$work/mu.json" --histogram-taps 0
+expect 2 "option --histogram-taps: tap 3: $work/fin.op.db holds no pore histogram there" "${pk[@]}" --analysis "$work/fin.op.db" \
+  --scene "$work/open.json" --histogram-taps 0,2:4
+[ -e "$work/e6.db" ] && fail "archive pack wrote an entry it refused"
+expect 0 "" "${pk[@]}" --analysis "$work/fin.op.db" --scene "$work/open.json" --position-taps 0:4:2 --histogram-taps 0,2:4:2
+expect 2 "option --date: expected a date YYYY-MM-DD, got \"0000-01-01\" (years from 1970 on)" "$bin/archive" metadata \
+  --out-dir "$work/md" --commit abc --date 0000-01-01 --entries "$work/entries" "$work/entry4.db"
+scene_edit() { python3 -c "import json,sys; s=json.load(open(sys.argv[1])); $2; json.dump(s,open(sys.argv[2],'w'))" "$scene" "$work/$1"; }
+scene_edit keep2.json "s['keep_positions']=[0,0,2]"
+scene_edit keep3.json "s['keep_positions']=[2,{'from':0,'to':4,'step':2}]"
+scene_edit xi2.json "s['intensity'][1]['xi']=s['intensity'][0]['xi']"
+scene_edit wide.json "s.update(N=1, d=1e-6, box={'width':1e6,'fill_height':1e6})"
+expect 2 "keep2.json: keep_positions: tap 0 given twice" "$bin/settle" --scene "$work/keep2.json" --run 0 --out "$work/k.db"
+expect 2 "keep3.json: keep_positions: tap 2 given twice" "$bin/settle" --scene "$work/keep3.json" --run 0 --out "$work/k.db"
+expect 2 "xi2.json: intensity[1]: xi 0.03 is the value already in force from tap 0" "$bin/settle" --scene "$work/xi2.json" --run 0 --out "$work/k.db"
+expect 2 "= 1e+24 cells of side d, more than the 10^7 the engine's cell grids may take (4 bytes each" \
+  "$bin/settle" --scene "$work/wide.json" --run 0 --out "$work/k.db"
+expect 2 "settle: option --scene: expected a scene file, got \"\"" "$bin/settle" --scene "" --run 0 --out "$work/k.db"
+[ -e "$work/k.db" ] && fail "settle wrote a run of a scene it refused"
+
+# audit 2026-12-21 (fit): one column named by two options; fit results out of range (a result too
+# short of points to converge still reads); two rows at one x without --run; a --scene that would
+# break the coverage table; blank and CRLF lines of fit mlf; points the law leaves out, counted
+# as such; no point the law can take; an empty --in.
+rm -f "$work/f.json" "$work/c.tsv"
+expect 2 "options --y and --run: both name column \"y\"; the columns --x, --y, --run and --sigma must be distinct" \
+  "$bin/fit" --model power --in "$work/pw.tsv" --x x --y y --run y --out "$work/f.json"
+expect 2 "options --x and --y: both name column \"x\"" "$bin/fit" --model power --in "$work/pw.tsv" --x x --y x --out "$work/f.json"
+[ -e "$work/f.json" ] && fail "fit wrote a result of a column named twice"
+edit negerr.json "j['parameters']['K']['error']=-1"; edit negchi.json "j['chi2_per_dof']=-3"; edit negdof.json "j['dof']=-2"
+expect 2 "negerr.json: not a fit result (the JSON \`fit --out\` writes): parameters.K.error: expected an error (0 or more), got -1" \
+  "$bin/fit" param "$work/negerr.json" K --error
+expect 2 "negchi.json: not a fit result (the JSON \`fit --out\` writes): key chi2_per_dof: expected a number, 0 or more, got -3" \
+  "$bin/fit" param "$work/negchi.json" K
+expect 2 "negdof.json: not a fit result (the JSON \`fit --out\` writes): key dof: expected the degrees of freedom" \
+  "$bin/fit" param "$work/negdof.json" K
+printf 'x\ty\n1\t2\n' > "$work/one.tsv"
+expect 0 "power did not converge: 2 parameters need at least 3 points, got 1" "$bin/fit" --model power --in "$work/one.tsv" \
+  --x x --y y --out "$work/one.json"
+expect 2 "one.json: the fit did not converge: 2 parameters need at least 3 points, got 1" "$bin/fit" param "$work/one.json" K
+printf 'x\ty\n1\t2\n2\t1\n3\t0.7\n3\t0.1\n' > "$work/dupx.tsv"
+expect 2 "dupx.tsv: x = 3 twice; give --run COLUMN for several runs" "$bin/fit" --model power --in "$work/dupx.tsv" --x x --y y \
+  --out "$work/f.json"
+for name in "$(printf 'a\tb')" ""; do
+  expect 2 "option --scene: expected a name without tabs or newlines, got \"$name\"" "$bin/fit" coverage \
+    --reference "$work/ref10.json" --scene "$name" --out "$work/c.tsv" "$work/s1.json" "$work/ref.json"
+done
+[ -e "$work/c.tsv" ] && fail "fit coverage wrote a table with a bad --scene"
+expect 2 "mlf: standard input, line 2: expected a number in [-1e+300, 0], got \"\"" \
+  bash -c 'printf -- "-1\n\n-2\n" | "$0" mlf --alpha 0.5' "$bin/fit"
+[ -s "$work/out" ] && fail "fit mlf printed values of an input it refused: $(cat "$work/out")"
+[ "$(printf -- '-1\r\n-2\r\n' | "$bin/fit" mlf --alpha 1 | head -1)" = 0.36787944117144233 ] || fail "fit mlf of CRLF lines"
+printf 'x\ty\n1\t2\n2\t1\n3\t0.7\n4\t0.5\n5\t-1\n' > "$work/p5.tsv"
+expect 0 "power converged (4 points" "$bin/fit" --model power --in "$work/p5.tsv" --x x --y y --out "$work/p5.json"
+python3 -c "import json,sys; j=json.load(open(sys.argv[1])); sys.exit(not (j['range']['points'] == 4 and j['dof'] == 2 and
+  j['notes'] == ['1 points with x <= 0 or y <= 0 left out (log)']))" "$work/p5.json" || fail "p5.json: $(cat "$work/p5.json")"
+printf 'v\tP\n0.1\t-1\n0.2\t-2\n0.3\t-3\n0.4\t-4\n' > "$work/tn.tsv"
+expect 2 "tn.tsv: none of its points suits the tail law: 4 points with P <= 0 left out (log)" "$bin/fit" --model tail \
+  --in "$work/tn.tsv" --x v --y P --out "$work/tn.json"
+[ -e "$work/tn.json" ] && fail "fit wrote a result of no usable point"
+expect 2 "option --in: expected the path of a file to read, got \"\"" "$bin/fit" --model power --in "" --x x --y y --out "$work/f.json"
+
 # F17: a write that fails (file size limit: EFBIG, as a full disk) is told as such, exit 1, nothing left
 ( trap '' XFSZ; ulimit -f 12; exec "$bin/settle" --scene "$scene" --run 0 --out "$work/full.db" ) 2> "$work/err"
 status=$?
