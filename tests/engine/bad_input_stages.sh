@@ -179,18 +179,53 @@ expect 2 "negruns.json: not a fit result (the JSON \`fit --out\` writes): key ru
 expect 2 "lacking.json: parameters.K: missing (this power fit has gamma)" \
   "$bin/fit" coverage --reference "$work/ref10.json" --scene X --out "$work/c.tsv" "$work/s1.json" "$work/lacking.json"
 mkdir -p "$work/fits"
+# (the report reads complete runs: whole.db is the good run tapped to its end)
+cp "$work/good.db" "$work/whole.db" && "$bin/tap" "$work/whole.db" 2> /dev/null || fail "tap of a copy of the good run failed"
 edit fits/A.ml.json "j['model']='mittag-leffler'"
 expect 2 "fits/A.ml.json: parameters.rho_inf: missing (this mittag-leffler fit has K, gamma)" \
-  "$bin/report" --scale smoke --fits "$work/fits" --out "$work/r.md" --scene A "$work/good.db"
+  "$bin/report" --scale smoke --fits "$work/fits" --out "$work/r.md" --scene A "$work/whole.db"
 cp "$work/notes.json" "$work/fits/A.ml.json"
 expect 2 "A.ml.json: not a fit result (the JSON \`fit --out\` writes): key notes: expected a list of texts" \
+  "$bin/report" --scale smoke --fits "$work/fits" --out "$work/r.md" --scene A "$work/whole.db"
+# audit 2026-12-21 (report): the runs of one scene are complete runs of one
+# simulation, each run index once, as many as its fit has; damaged timings;
+# ragged tables; parts of an option left empty
+expect 2 "$work/good.db: holds taps up to 2 of its scene's 4; finish it" \
   "$bin/report" --scale smoke --fits "$work/fits" --out "$work/r.md" --scene A "$work/good.db"
+expect 2 "option --scene A: $work/plastic.db is a run of another scene than $work/whole.db" \
+  "$bin/report" --scale smoke --fits "$work/fits" --out "$work/r.md" --scene A "$work/whole.db" "$work/plastic.db"
+cp "$work/whole.db" "$work/whole2.db"
+expect 2 "option --scene A: $work/whole2.db and $work/whole.db are both its run 0" \
+  "$bin/report" --scale smoke --fits "$work/fits" --out "$work/r.md" --scene A "$work/whole.db" "$work/whole2.db"
+cp "$work/ref10.json" "$work/fits/A.ml.json"
+expect 2 "fits/A.ml.json: fitted to 10 runs, but --scene A gives 1 run files" \
+  "$bin/report" --scale smoke --fits "$work/fits" --out "$work/r.md" --scene A "$work/whole.db"
+cp "$work/whole.db" "$work/inf.db" && sqlite3 "$work/inf.db" "UPDATE timings SET cpu_seconds = 9e999 WHERE tap = 1"
+expect 2 "inf.db: timings.cpu_seconds of tap 1 is" \
+  "$bin/report" --scale smoke --fits "$work/fits" --out "$work/r.md" --scene A "$work/inf.db"
+printf 'a\tb\n1\t2\t3\n' > "$work/ragged.tsv"
+expect 2 "option --tsv: $work/ragged.tsv, line 2: 3 columns, the header has 2" \
+  "$bin/report" --scale smoke --fits "$work/fits" --out "$work/r.md" --tsv "T=$work/ragged.tsv"
+expect 2 "option --extra $work/ref10.json=NOPE: \"NOPE\" is no --scene of this page" \
+  "$bin/report" --scale smoke --fits "$work/fits" --out "$work/r.md" --extra "$work/ref10.json=NOPE"
+expect 2 "option --tsv: expected 'TITLE=FILE.tsv' (neither part empty)" \
+  "$bin/report" --scale smoke --fits "$work/fits" --out "$work/r.md" --tsv "=$work/ragged.tsv"
+expect 2 "option --title: expected the page's title" "$bin/report" --scale smoke --fits "$work/fits" --out "$work/r.md" --title ""
+expect 2 "option --fits: expected the folder of the fits" "$bin/report" --scale smoke --fits "" --out "$work/r.md"
+printf 'a\tb\nx|y\t2\n' > "$work/pipe.tsv"
+expect 0 "" "$bin/report" --scale smoke --fits "$work/fits" --out "$work/pipe.md" --tsv "T=$work/pipe.tsv"
+grep -qF '| x\|y | 2 |' "$work/pipe.md" || fail "report did not escape a '|' in a table cell: $(cat "$work/pipe.md")"
 cp "$work/pw.tsv" "$work/table.tsv"
 expect 2 "option --out: $work/table.tsv is also an input" "$bin/report" --scale smoke --fits "$work/fits" \
   --out "$work/table.tsv" --tsv "T=$work/table.tsv"
 cmp -s "$work/pw.tsv" "$work/table.tsv" || fail "report --out TSV overwrote its --tsv"
 expect 2 "option --out: $work/ref10.json is also an input" "$bin/report" --scale smoke --fits "$work/fits" \
   --out "$work/ref10.json" --extra "$work/ref10.json"
+mkdir -p "$work/figs" && touch "$work/figs/fig1.png"
+expect 2 "option --figures $work/figs: $work/figs/fig2.png is missing; draw the figures first" "$bin/report" \
+  --scale smoke --fits "$work/fits" --out "$work/r.md" --figures "$work/figs"
+expect 2 "option --figures $work/nofigs: $work/nofigs/fig1.png is missing" "$bin/report" \
+  --scale smoke --fits "$work/fits" --out "$work/r.md" --figures "$work/nofigs"
 [ -e "$work/r.md" ] && fail "report wrote a page it refused"
 # an analysed copy of the run (the golden scene's window holds no bulk: margins 0)
 python3 -c "import json,sys; s=json.load(open(sys.argv[1])); s['analysis']={'window':{'wall_margin':0,'floor_margin':0,'surface_margin':0.5}}; json.dump(s,open(sys.argv[2],'w'))" \
@@ -272,8 +307,9 @@ done; done >> "$work/mlneg.tsv"
 expect 0 "" "$bin/fit" --model mittag-leffler --in "$work/mlneg.tsv" --x t --y rho --run run --bootstrap 0 --x-min -10 \
   --out "$work/f.json" --curve "$work/curve.tsv"
 printf 'tap\trho\trho_sem\trows\n0\t0.8\t0\t1\n2\t0.81\t0\t1\n2\t0.5\t0\t1\n' > "$work/dup.tsv"
+cp "$work/dup.tsv" "$work/dup2.tsv"
 expect 2 "dup.tsv, line 4: tap 2 after tap 2: expected one row per tap" "$bin/collect" states --tw 2 --switched "$work/dup.tsv" \
-  --constant "$work/dup.tsv" --out "$work/st.tsv"
+  --constant "$work/dup2.tsv" --out "$work/st.tsv"
 mkdir -p "$work/pl"
 echo '{"extends": "nope.json"}' > "$work/pl/v.json"
 expect 2 "pl/v.json: extends: $work/pl/nope.json is not a scene file" "$bin/plan" --scale smoke --scenes "$work/pl" --out-dir "$work/plo" --runs-dir "$work/runs"
@@ -287,6 +323,128 @@ expect 2 "bom.tsv: starts with a byte-order mark" "$bin/fit" --model power --in 
 echo '{not json' > "$work/nj.json"
 expect 2 "nj.json: not valid JSON at byte 3 (near the top level): parse error at line 1" "$bin/settle" --scene "$work/nj.json" --run 0 --out "$work/nj.db"
 grep -q 'json.exception' "$work/err" && fail "settle printed the JSON library's tag: $(cat "$work/err")"
+
+# audit 2026-12-21 (tap, analyse, collect; every stage's standard output):
+# tapping on a run deletes the analysis it holds, which no longer describes it
+cp "$work/good.db" "$work/stale.db" && "$bin/analyse" "$work/stale.db" --observables mobility 2> /dev/null ||
+  fail "analyse of a copy of the good run failed"
+expect 0 "holds an analysis of taps 0..2, which tapping on deletes" "$bin/tap" "$work/stale.db"
+[ "$(sqlite3 "$work/stale.db" "SELECT count(*) FROM sqlite_master WHERE name LIKE 'analysis%'")" = 0 ] ||
+  fail "tap left the analysis of fewer taps in the run"
+cp "$work/good.db" "$work/victim.db"
+unchanged victim expect 2 "option --out: $work/victim.db is a run file" "$bin/analyse" "$work/good.db" --observables mobility \
+  --out "$work/victim.db"
+unchanged victim expect 2 "option --out: $work/victim.db is a run file" "$bin/collect" --table taps --x tap --y xi \
+  --out "$work/victim.db" "$work/good.db"
+# (an archive entry is no run: packed again, it is replaced)
+expect 0 "" "$bin/archive" pack "$work/fin.db" --analysis "$work/fin.an.db" --scene "$work/mu.json" --out "$work/entry4.db" \
+  --position-taps 0,2
+expect 2 "option --scene: expected the path of a scene file, got \"\"" "$bin/analyse" "$work/good.db" --scene ""
+expect 2 "option --y: tap is the abscissa (--x) too" "$bin/collect" --table taps --x tap --y xi,tap --out "$work/c.tsv" "$work/good.db"
+expect 2 "option --where tap=nan: expected a finite number" "$bin/collect" --table taps --x tap --y xi --where tap=nan \
+  --out "$work/c.tsv" "$work/good.db"
+expect 2 "(--where tap=abc matches text; for a column of numbers give a number)" "$bin/collect" --table analysis_mobility \
+  --x tap --y mobility --where tap=abc --out "$work/c.tsv" "$work/an.db"
+expect 2 "options --switched and --constant" "$bin/collect" states --tw 2 --switched "$work/pw.tsv" --constant "$work/./pw.tsv" \
+  --out "$work/c.tsv"
+"$bin/runinfo" "$work/good.db" --digest > /dev/full 2> "$work/err"
+status=$?
+[ "$status" = 1 ] && grep -q "runinfo: error: cannot write standard output" "$work/err" ||
+  fail "runinfo --digest > /dev/full exited $status: $(cat "$work/err")"
+
+# audit 2026-12-21 (plan, archive, settle): an archive folder that is missing or
+# receives the plan, a SHA256SUMS line malformed or twice, taps an entry would
+# not hold, a year 0000, a scene that names a tap or an intensity twice, a box
+# beyond int64 cells, an empty --scene.
+pa=(--scale smoke --scenes "$work/sc" --runs-dir "$work/runs")
+expect 2 "option --archive-dir: $work/noarchive is not a folder" "$bin/plan" "${pa[@]}" --out-dir "$work/plo6" --archive-dir "$work/noarchive"
+[ -e "$work/plo6" ] && fail "plan with a missing --archive-dir wrote a plan"
+mkdir -p "$work/arc/scenes" && cp "$work/sc/A-xi3.json" "$work/arc/scenes/" && : > "$work/arc/SHA256SUMS"
+for o in "$work/arc/scenes" "$work/arc" "$work/arc/../arc/new"; do
+  expect 2 "option --out-dir: $o is in the archive $work/arc (option --archive-dir)" "$bin/plan" "${pa[@]}" --out-dir "$o" --archive-dir "$work/arc"
+done
+cmp -s "$work/sc/A-xi3.json" "$work/arc/scenes/A-xi3.json" || fail "plan --out-dir ARCHIVE/scenes rewrote the archive's scene file"
+[ -e "$work/arc/new" ] && fail "plan --out-dir inside the archive made a folder there"
+sums() { printf "$@" > "$work/arc/SHA256SUMS"; }
+h0=$(printf '%064d' 0) h1=$(printf 'a%.0s' {1..64})
+sums '%s  runs/x.db.xz\n%s  runs/y.db.xz\n%s  runs/x.db.xz\n' "$h0" "$h1" "$h1"
+expect 2 "$work/arc/SHA256SUMS: line 3: lists runs/x.db.xz twice" "$bin/plan" "${pa[@]}" --out-dir "$work/plo6" --archive-dir "$work/arc"
+expect 1 "" "$bin/archive" check "$work/arc"
+grep -qF "PROBLEM SHA256SUMS line 3: lists runs/x.db.xz twice" "$work/out" || fail "archive check of a file listed twice: $(cat "$work/out")"
+for line in "$h0 runs/x.db.xz" "$h0 *runs/x.db.xz" "$h0  runs/x.db.xz "; do
+  sums '%s  scenes/A-xi3.json\n%s\n' "$h1" "$line"
+  expect 2 "$work/arc/SHA256SUMS: line 2: expected \"<64 hex digits>  <path>\" (two spaces between), got \"$line\"" \
+    "$bin/plan" "${pa[@]}" --out-dir "$work/plo6" --archive-dir "$work/arc"
+  expect 1 "" "$bin/archive" check "$work/arc"
+  grep -qF "PROBLEM SHA256SUMS line 2: expected" "$work/out" || fail "archive check of \"$line\": $(cat "$work/out")"
+done
+[ -e "$work/plo6" ] && fail "plan with a bad SHA256SUMS wrote a plan"
+"$bin/analyse" "$work/fin.db" --scene "$work/open.json" --out "$work/fin.op.db" || fail "analyse of the finished run (pores) failed"
+pk=("$bin/archive" pack "$work/fin.db" --out "$work/e6.db")
+expect 2 "option --position-taps: tap 1: the run keeps no positions there" "${pk[@]}" --analysis "$work/fin.an.db" --scene "$work/mu.json" --position-taps 1
+expect 2 "option --position-taps: tap -1: the run keeps no positions there" "${pk[@]}" --analysis "$work/fin.an.db" --scene "$work/mu.json" --position-taps -1:0
+expect 2 "option --histogram-taps: tap 0: $work/fin.an.db holds no pore histogram there (its scene does not ask for pores)" \
+  "${pk[@]}" --analysis "$work/fin.an.db" --scene "$work/mu.json" --histogram-taps 0
+expect 2 "option --histogram-taps: tap 3: $work/fin.op.db holds no pore histogram there" "${pk[@]}" --analysis "$work/fin.op.db" \
+  --scene "$work/open.json" --histogram-taps 0,2:4
+[ -e "$work/e6.db" ] && fail "archive pack wrote an entry it refused"
+expect 0 "" "${pk[@]}" --analysis "$work/fin.op.db" --scene "$work/open.json" --position-taps 0:4:2 --histogram-taps 0,2:4:2
+expect 2 "option --date: expected a date YYYY-MM-DD, got \"0000-01-01\" (years from 1970 on)" "$bin/archive" metadata \
+  --out-dir "$work/md" --commit abc --date 0000-01-01 --entries "$work/entries" "$work/entry4.db"
+scene_edit() { python3 -c "import json,sys; s=json.load(open(sys.argv[1])); $2; json.dump(s,open(sys.argv[2],'w'))" "$scene" "$work/$1"; }
+scene_edit keep2.json "s['keep_positions']=[0,0,2]"
+scene_edit keep3.json "s['keep_positions']=[2,{'from':0,'to':4,'step':2}]"
+scene_edit xi2.json "s['intensity'][1]['xi']=s['intensity'][0]['xi']"
+scene_edit wide.json "s.update(N=1, d=1e-6, box={'width':1e6,'fill_height':1e6})"
+expect 2 "keep2.json: keep_positions: tap 0 given twice" "$bin/settle" --scene "$work/keep2.json" --run 0 --out "$work/k.db"
+expect 2 "keep3.json: keep_positions: tap 2 given twice" "$bin/settle" --scene "$work/keep3.json" --run 0 --out "$work/k.db"
+expect 2 "xi2.json: intensity[1]: xi 0.03 is the value already in force from tap 0" "$bin/settle" --scene "$work/xi2.json" --run 0 --out "$work/k.db"
+expect 2 "= 1e+24 cells of side d, more than the 10^7 the engine's cell grids may take (4 bytes each" \
+  "$bin/settle" --scene "$work/wide.json" --run 0 --out "$work/k.db"
+expect 2 "settle: option --scene: expected a scene file, got \"\"" "$bin/settle" --scene "" --run 0 --out "$work/k.db"
+[ -e "$work/k.db" ] && fail "settle wrote a run of a scene it refused"
+
+# audit 2026-12-21 (fit): one column named by two options; fit results out of range (a result too
+# short of points to converge still reads); two rows at one x without --run; a --scene that would
+# break the coverage table; blank and CRLF lines of fit mlf; points the law leaves out, counted
+# as such; no point the law can take; an empty --in.
+rm -f "$work/f.json" "$work/c.tsv"
+expect 2 "options --y and --run: both name column \"y\"; the columns --x, --y, --run and --sigma must be distinct" \
+  "$bin/fit" --model power --in "$work/pw.tsv" --x x --y y --run y --out "$work/f.json"
+expect 2 "options --x and --y: both name column \"x\"" "$bin/fit" --model power --in "$work/pw.tsv" --x x --y x --out "$work/f.json"
+[ -e "$work/f.json" ] && fail "fit wrote a result of a column named twice"
+edit negerr.json "j['parameters']['K']['error']=-1"; edit negchi.json "j['chi2_per_dof']=-3"; edit negdof.json "j['dof']=-2"
+expect 2 "negerr.json: not a fit result (the JSON \`fit --out\` writes): parameters.K.error: expected an error (0 or more), got -1" \
+  "$bin/fit" param "$work/negerr.json" K --error
+expect 2 "negchi.json: not a fit result (the JSON \`fit --out\` writes): key chi2_per_dof: expected a number, 0 or more, got -3" \
+  "$bin/fit" param "$work/negchi.json" K
+expect 2 "negdof.json: not a fit result (the JSON \`fit --out\` writes): key dof: expected the degrees of freedom" \
+  "$bin/fit" param "$work/negdof.json" K
+printf 'x\ty\n1\t2\n' > "$work/one.tsv"
+expect 0 "power did not converge: 2 parameters need at least 3 points, got 1" "$bin/fit" --model power --in "$work/one.tsv" \
+  --x x --y y --out "$work/one.json"
+expect 2 "one.json: the fit did not converge: 2 parameters need at least 3 points, got 1" "$bin/fit" param "$work/one.json" K
+printf 'x\ty\n1\t2\n2\t1\n3\t0.7\n3\t0.1\n' > "$work/dupx.tsv"
+expect 2 "dupx.tsv: x = 3 twice; give --run COLUMN for several runs" "$bin/fit" --model power --in "$work/dupx.tsv" --x x --y y \
+  --out "$work/f.json"
+for name in "$(printf 'a\tb')" ""; do
+  expect 2 "option --scene: expected a name without tabs or newlines, got \"$name\"" "$bin/fit" coverage \
+    --reference "$work/ref10.json" --scene "$name" --out "$work/c.tsv" "$work/s1.json" "$work/ref.json"
+done
+[ -e "$work/c.tsv" ] && fail "fit coverage wrote a table with a bad --scene"
+expect 2 "mlf: standard input, line 2: expected a number in [-1e+300, 0], got \"\"" \
+  bash -c 'printf -- "-1\n\n-2\n" | "$0" mlf --alpha 0.5' "$bin/fit"
+[ -s "$work/out" ] && fail "fit mlf printed values of an input it refused: $(cat "$work/out")"
+[ "$(printf -- '-1\r\n-2\r\n' | "$bin/fit" mlf --alpha 1 | head -1)" = 0.36787944117144233 ] || fail "fit mlf of CRLF lines"
+printf 'x\ty\n1\t2\n2\t1\n3\t0.7\n4\t0.5\n5\t-1\n' > "$work/p5.tsv"
+expect 0 "power converged (4 points" "$bin/fit" --model power --in "$work/p5.tsv" --x x --y y --out "$work/p5.json"
+python3 -c "import json,sys; j=json.load(open(sys.argv[1])); sys.exit(not (j['range']['points'] == 4 and j['dof'] == 2 and
+  j['notes'] == ['1 points with x <= 0 or y <= 0 left out (log)']))" "$work/p5.json" || fail "p5.json: $(cat "$work/p5.json")"
+printf 'v\tP\n0.1\t-1\n0.2\t-2\n0.3\t-3\n0.4\t-4\n' > "$work/tn.tsv"
+expect 2 "tn.tsv: none of its points suits the tail law: 4 points with P <= 0 left out (log)" "$bin/fit" --model tail \
+  --in "$work/tn.tsv" --x v --y P --out "$work/tn.json"
+[ -e "$work/tn.json" ] && fail "fit wrote a result of no usable point"
+expect 2 "option --in: expected the path of a file to read, got \"\"" "$bin/fit" --model power --in "" --x x --y y --out "$work/f.json"
 
 # F17: a write that fails (file size limit: EFBIG, as a full disk) is told as such, exit 1, nothing left
 ( trap '' XFSZ; ulimit -f 12; exec "$bin/settle" --scene "$scene" --run 0 --out "$work/full.db" ) 2> "$work/err"
