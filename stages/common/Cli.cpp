@@ -17,7 +17,40 @@
 
 namespace tapsim {
 
+namespace {
+// A flag is given or not: "--flag=0" would read as not given, so that
+// `analyse RUN --digest=0` analysed the run instead. Refused, in `app` and
+// its subcommands.
+void refuseFlagValues(CLI::App& app) {
+    for (CLI::Option* o : app.get_options([](CLI::Option* o) { return o->get_expected_max() == 0; }))
+        o->disable_flag_override();
+    for (CLI::App* sub : app.get_subcommands([](CLI::App*) { return true; })) refuseFlagValues(*sub);
+}
+
+// True if `path` is an SQLite file with the tables of a run file (run and
+// state) that is not an archive entry (run key "archive"): a simulation,
+// which cannot be made again cheaply. A damaged or foreign file is none.
+bool isRunFile(const std::string& path) {
+    char header[16] = {};
+    std::FILE* f = std::fopen(path.c_str(), "rb");
+    if (!f) return false;
+    const auto got = std::fread(header, 1, sizeof header, f);
+    std::fclose(f);
+    if (got != sizeof header || std::string(header, sizeof header) != std::string("SQLite format 3", 16)) return false;
+    try {
+        Database db(path, Database::Mode::ReadOnly);
+        Statement s(db, "SELECT count(*) FROM sqlite_master WHERE type = 'table' AND name IN ('run', 'state')");
+        if (!s.step() || s.integer(0) != 2) return false;
+        Statement entry(db, "SELECT 1 FROM run WHERE key = 'archive'");
+        return !entry.step();
+    } catch (const std::exception&) {
+        return false;
+    }
+}
+}  // namespace
+
 void parseOptions(CLI::App& app, int argc, char** argv) {
+    refuseFlagValues(app);
     try {
         app.parse(argc, argv);
     } catch (const CLI::CallForHelp&) {
@@ -61,28 +94,6 @@ void checkDistinctFiles(const std::vector<std::string>& files, const std::string
                 throw InputError(what + ": " + files[j] + " and " + files[i] + " are one file; give each once");
 }
 
-namespace {
-// True if `path` is an SQLite file with the tables of a run file (run and
-// state) that is not an archive entry (run key "archive"): a simulation,
-// which cannot be made again cheaply. A damaged or foreign file is none.
-bool isRunFile(const std::string& path) {
-    char header[16] = {};
-    std::FILE* f = std::fopen(path.c_str(), "rb");
-    if (!f) return false;
-    const auto got = std::fread(header, 1, sizeof header, f);
-    std::fclose(f);
-    if (got != sizeof header || std::string(header, sizeof header) != std::string("SQLite format 3", 16)) return false;
-    try {
-        Database db(path, Database::Mode::ReadOnly);
-        Statement s(db, "SELECT count(*) FROM sqlite_master WHERE type = 'table' AND name IN ('run', 'state')");
-        if (!s.step() || s.integer(0) != 2) return false;
-        Statement entry(db, "SELECT 1 FROM run WHERE key = 'archive'");
-        return !entry.step();
-    } catch (const std::exception&) {
-        return false;
-    }
-}
-}  // namespace
 
 void checkOutput(const std::string& option, const std::string& path, const std::vector<std::string>& inputs) {
     namespace fs = std::filesystem;

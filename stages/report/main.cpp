@@ -58,10 +58,7 @@ struct RunCost {
 // CPU seconds and taps of one complete run file (its timings table), and
 // what it is a run of.
 RunCost runCost(const std::string& path) {
-    const tapsim::RunFile file(path);  // checks it is a run file
-    if (file.lastTap() != file.scene().taps)
-        throw tapsim::InputError(path + ": holds taps up to " + std::to_string(file.lastTap()) + " of its scene's " +
-                                 std::to_string(file.scene().taps) + "; finish it (tap " + path + ")");
+    const tapsim::RunFile file(path);  // checks it is a run file (or an archive entry, which has no state)
     tapsim::Database db(path, tapsim::Database::Mode::ReadOnly);
     tapsim::Statement bad(db, "SELECT tap, cpu_seconds FROM timings WHERE NOT (typeof(cpu_seconds) IN ('real', "
                               "'integer') AND cpu_seconds BETWEEN 0 AND 1e12) LIMIT 1");
@@ -70,8 +67,11 @@ RunCost runCost(const std::string& path) {
                                  "\", expected a number of seconds in [0, 1e12]: the file is damaged");
     tapsim::Statement s(db, "SELECT total(cpu_seconds), max(tap) FROM timings");
     s.step();
-    return {s.number(0), static_cast<int>(s.integer(1)), file.modelVersion(), file.scene().simulation,
-            file.runIndex()};
+    const int taps = static_cast<int>(s.integer(1));
+    if (taps != file.scene().taps)
+        throw tapsim::InputError(path + ": holds taps up to " + std::to_string(taps) + " of its scene's " +
+                                 std::to_string(file.scene().taps) + "; finish it (tap " + path + ")");
+    return {s.number(0), taps, file.modelVersion(), file.scene().simulation, file.runIndex()};
 }
 
 // rho(t) of one run file (its analysis_rho table).

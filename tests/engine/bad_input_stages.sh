@@ -347,6 +347,9 @@ expect 2 "(--where tap=abc matches text; for a column of numbers give a number)"
   --x tap --y mobility --where tap=abc --out "$work/c.tsv" "$work/an.db"
 expect 2 "options --switched and --constant" "$bin/collect" states --tw 2 --switched "$work/pw.tsv" --constant "$work/./pw.tsv" \
   --out "$work/c.tsv"
+# (a flag takes no value: --digest=0 analysed the run)
+unchanged good expect 2 "digest was given a disallowed flag override" "$bin/analyse" "$work/good.db" --digest=0
+expect 2 "name was given a disallowed flag override" "$bin/runinfo" "$work/good.db" --name=false
 "$bin/runinfo" "$work/good.db" --digest > /dev/full 2> "$work/err"
 status=$?
 [ "$status" = 1 ] && grep -q "runinfo: error: cannot write standard output" "$work/err" ||
