@@ -4,6 +4,7 @@
 // `collect tail`: the tail constant v0_pore of P(v) pooled over runs and taps;
 // `collect states`: the equal-density states A1 and A2 of the memory effect.
 #include <cctype>
+#include <cstdlib>
 #include <cmath>
 #include <cstdio>
 #include <functional>
@@ -311,10 +312,8 @@ int main(int argc, char** argv) {
             if (!value.empty() && std::isalpha(static_cast<unsigned char>(value[0]))) {
                 if (!isIdentifier(value))
                     throw tapsim::InputError(what + ": expected a number, A:B or a name (letters, digits, _)");
-                std::string lower;
-                for (char ch : value) lower += static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
-                if (lower == "nan" || lower == "inf" || lower == "infinity")
-                    throw tapsim::InputError(what + ": expected a finite number");
+                char* end = nullptr;  // (a word strtod reads whole, nan or inf: a number, which must be finite)
+                if (std::strtod(value.c_str(), &end); *end == '\0') tapsim::parseNumber(value, what, -1e300, 1e300);
                 whereWord = value;
                 sql += " WHERE " + col + " = ?1";
             }

@@ -28,8 +28,8 @@ void refuseFlagValues(CLI::App& app) {
 }
 
 // True if `path` is an SQLite file with the tables of a run file (run and
-// state) that is not an archive entry (run key "archive"): a simulation,
-// which cannot be made again cheaply. A damaged or foreign file is none.
+// state): a simulation, which cannot be made again cheaply. An archive entry
+// (no state) and a damaged or foreign file are none.
 bool isRunFile(const std::string& path) {
     char header[16] = {};
     std::FILE* f = std::fopen(path.c_str(), "rb");
@@ -40,9 +40,7 @@ bool isRunFile(const std::string& path) {
     try {
         Database db(path, Database::Mode::ReadOnly);
         Statement s(db, "SELECT count(*) FROM sqlite_master WHERE type = 'table' AND name IN ('run', 'state')");
-        if (!s.step() || s.integer(0) != 2) return false;
-        Statement entry(db, "SELECT 1 FROM run WHERE key = 'archive'");
-        return !entry.step();
+        return s.step() && s.integer(0) == 2;
     } catch (const std::exception&) {
         return false;
     }
@@ -171,7 +169,7 @@ int runMain(const char* program, const std::function<int()>& body) {
     try {
         const int status = body();
         // (what a stage prints is its answer: one lost on a full disk is a failure)
-        if (!std::cout.flush())
+        if (!std::cout.flush() || std::fflush(stdout) != 0 || std::ferror(stdout))
             throw std::runtime_error("cannot write standard output (a full disk, a file size limit?)");
         return status;
     } catch (const InputError& e) {

@@ -18,7 +18,8 @@ namespace tapsim {
 // Parses the command line into the options of `app` (and of its
 // subcommands). --help (-h) prints the help of the command or subcommand
 // given and exits with status 0. A command line that does not fit (an
-// unknown option, a missing value, an option given twice, a stray argument)
+// unknown option, a missing value, an option given twice, a stray argument,
+// a value given to a flag: --digest=0)
 // is an InputError naming the option or argument and what was expected.
 void parseOptions(CLI::App& app, int argc, char** argv);
 

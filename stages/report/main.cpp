@@ -35,9 +35,11 @@ compacting); then each --tsv as a Markdown table (its # lines as text) and
 each --image embedded, under its title; a list of the --provenance items
 (the archive's checksum, ...); each --include file verbatim (hand-written
 sections, such as where our choices differ from the study's); with
---figures, the figures DIR/figN.png embedded. Every fit file must be a
-result of `fit` (NAME.ml.json one of the mittag-leffler law); any other
-JSON is refused.
+--figures, the figures DIR/figN.png embedded (all eleven must be there).
+Every fit file must be a result of `fit` (NAME.ml.json one of the
+mittag-leffler law); any other JSON is refused. The run files of a --scene
+must be complete runs of one scene, each run index once, as many as its fit
+has runs; the scenes an --extra names must be --scenes of the page.
 )";
 
 const char* kExit = "Exit status: 0 done; 2 bad input (the message names the file and what is wrong).\n";

@@ -14,7 +14,9 @@ tap T (default: the scene's "taps"). Each tap (dilation, random kick,
 re-settling) is written in one transaction, so a `tap` killed at any moment
 and started again continues from the last complete tap, and the finished run
 is identical to one that was never interrupted: the random stream of tap t
-depends only on the run's seed and t.
+depends only on the run's seed and t. An analysis made in the run file
+(`analyse RUN.db`) describes the taps it held: the first new tap deletes it,
+and `tap` says so.
 
 On a terminal it shows progress (taps done, events per second, time left);
 otherwise it is silent but for errors.

@@ -341,7 +341,7 @@ expect 0 "" "$bin/archive" pack "$work/fin.db" --analysis "$work/fin.an.db" --sc
   --position-taps 0,2
 expect 2 "option --scene: expected the path of a scene file, got \"\"" "$bin/analyse" "$work/good.db" --scene ""
 expect 2 "option --y: tap is the abscissa (--x) too" "$bin/collect" --table taps --x tap --y xi,tap --out "$work/c.tsv" "$work/good.db"
-expect 2 "option --where tap=nan: expected a finite number" "$bin/collect" --table taps --x tap --y xi --where tap=nan \
+expect 2 "option --where tap=nan: expected a number in [-1e+300, 1e+300], got \"nan\"" "$bin/collect" --table taps --x tap --y xi --where tap=nan \
   --out "$work/c.tsv" "$work/good.db"
 expect 2 "(--where tap=abc matches text; for a column of numbers give a number)" "$bin/collect" --table analysis_mobility \
   --x tap --y mobility --where tap=abc --out "$work/c.tsv" "$work/an.db"
@@ -350,6 +350,11 @@ expect 2 "options --switched and --constant" "$bin/collect" states --tw 2 --swit
 # (a flag takes no value: --digest=0 analysed the run)
 unchanged good expect 2 "digest was given a disallowed flag override" "$bin/analyse" "$work/good.db" --digest=0
 expect 2 "name was given a disallowed flag override" "$bin/runinfo" "$work/good.db" --name=false
+# (and what printf wrote, past the buffer's first flush)
+seq -1 -1 -2000 | "$bin/fit" mlf --alpha 0.5 > /dev/full 2> "$work/err"
+status=$?
+[ "$status" = 1 ] && grep -q "fit: error: cannot write standard output" "$work/err" ||
+  fail "fit mlf > /dev/full exited $status: $(cat "$work/err")"
 "$bin/runinfo" "$work/good.db" --digest > /dev/full 2> "$work/err"
 status=$?
 [ "$status" = 1 ] && grep -q "runinfo: error: cannot write standard output" "$work/err" ||

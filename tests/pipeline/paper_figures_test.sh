@@ -27,7 +27,8 @@ if grep -q '^run ' "$work/log"; then echo "FAIL: drawing from the archive simula
 # (a fit read from the archive is not written to FIT_CACHE: what is there was
 # fitted, which a change of the fit code, whose hash names every cached fit,
 # causes for all of them)
-fitted=$(find "$work/fit-cache" -name '*.json' 2>/dev/null | wc -l)
+fitted=0
+[ ! -d "$work/fit-cache" ] || fitted=$(find "$work/fit-cache" -name '*.json' | wc -l)
 if [ "$fitted" -gt 0 ]; then
   echo "FAIL: $fitted fits were computed instead of read from $archive/fits: the fit code (fit/, stages/fit/main.cpp)"
   echo "      or a fit's input changed since they were made; refresh them (make archive-fits), then commit"

@@ -307,6 +307,7 @@ F21)  # a LAUNCH the shell cannot read fails the run like any failure: the FAILE
 
 F22)  # report reads only fit results
   mkdir -p "$work/fits" "$work/figures"
+  for n in $(seq 1 11); do touch "$work/figures/fig$n.png"; done  # (the page links them)
   analysed_run
   printf '{"model": "mittag-leffler", "converged": false, "message": "too few points", "runs": 1, "parameters": {"tau": {"value": null}}}\n' \
     > "$work/fits/s.ml.json"
@@ -320,7 +321,7 @@ F22)  # report reads only fit results
   expect 2 "$work/x.json: not a fit result .*expected an object" report_ --extra "$work/x.json"
   printf '{"model": "power", "converged": true, "message": "", "parameters": {"K": {"value": "big"}}}\n' > "$work/x.json"
   expect 2 "$work/x.json: not a fit result .*parameters.K.value: expected a number" report_ --extra "$work/x.json"
-  printf '{"model": "power", "converged": true, "message": "", "runs": 8, "parameters": {"K": {"value": 1, "error": 1}}}\n' \
+  printf '{"model": "power", "converged": true, "message": "", "runs": 1, "parameters": {"K": {"value": 1, "error": 1}}}\n' \
     > "$work/fits/s.ml.json"
   expect 2 "$work/fits/s.ml.json: expected a mittag-leffler fit" report_
   [ ! -e "$work/r.md" ] || fail "report wrote its output"
