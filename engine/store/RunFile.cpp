@@ -343,12 +343,7 @@ void RunFile::appendTap(const TapRecord& r, const std::vector<Vec2>& positions) 
 
 int RunFile::lastTap() const {
     Statement s(db_->get(), "SELECT tap FROM state WHERE id = 0", path_);
-    return s.step() ? static_cast<int>(s.integer(0)) : -2;
-}
-
-std::vector<Vec2> RunFile::statePositions() const {
-    Statement s(db_->get(), "SELECT tap, positions FROM state WHERE id = 0", path_);
-    if (!s.step()) throw InputError(path_ + ": holds no complete tap");
+    if (!s.step()) return -2;
     const auto tap = s.integer(0);
     Statement t(db_->get(), "SELECT max(tap) FROM taps", path_);
     t.step();
@@ -356,7 +351,15 @@ std::vector<Vec2> RunFile::statePositions() const {
         throw InputError(path_ + ": its state is tap " + std::to_string(tap) + " but its taps table ends at " +
                          (sqlite3_column_type(t.get(), 0) == SQLITE_NULL ? std::string("no tap") : t.text(0)) +
                          ": the file is damaged; re-create it with settle");
-    return checkedPacking(s.text(1), scene_, path_ + ": state (tap " + std::to_string(tap) + ")");
+    return static_cast<int>(tap);
+}
+
+std::vector<Vec2> RunFile::statePositions() const {
+    const int tap = lastTap();
+    if (tap == -2) throw InputError(path_ + ": holds no complete tap");
+    Statement s(db_->get(), "SELECT positions FROM state WHERE id = 0", path_);
+    s.step();
+    return checkedPacking(s.text(0), scene_, path_ + ": state (tap " + std::to_string(tap) + ")");
 }
 
 std::vector<std::string> RunFile::analysisTables() const {

@@ -72,10 +72,11 @@ public:
     // is deleted in the same transaction.
     void appendTap(const TapRecord& record, const std::vector<Vec2>& positions);
 
-    // The last complete tap and its positions; -2 if the file holds no tap.
+    // The last complete tap (the state's, which must be the last of the taps
+    // table: InputError otherwise); -2 if the file holds no tap.
     int lastTap() const;
-    // Checked (checkedPacking), and the state's tap must be the last of the
-    // taps table; InputError naming what is wrong otherwise.
+    // Its positions, checked (checkedPacking); InputError naming what is
+    // wrong otherwise.
     std::vector<Vec2> statePositions() const;
     std::vector<int> keptTaps() const;
     // The tables of an analysis made in the file (`analyse RUN.db`: the

@@ -741,6 +741,9 @@ int main(int argc, char** argv) {
             ->type_name("VERSION");
 
         tapsim::parseOptions(app, argc, argv);
+        for (const auto* sub : {packing, comparing})  // (an empty one would read as none: RUN.db's own tables)
+            if (sub->parsed() && sub->count("--analysis") > 0 && analysis.empty())
+                throw tapsim::InputError("option --analysis: expected the run's analysis file, got \"\"");
         if (packing->parsed()) {
             tapsim::checkOutput("--out", out, {run, analysis, sceneFile});
             return pack(run, analysis, sceneFile, out, histogramTaps, positionTaps);

@@ -347,6 +347,11 @@ expect 2 "(--where tap=abc matches text; for a column of numbers give a number)"
   --x tap --y mobility --where tap=abc --out "$work/c.tsv" "$work/an.db"
 expect 2 "options --switched and --constant" "$bin/collect" states --tw 2 --switched "$work/pw.tsv" --constant "$work/./pw.tsv" \
   --out "$work/c.tsv"
+# (a state that is not the last tap, which tap refuses, is damage to every reader)
+damage behind "UPDATE state SET tap = 1"
+unchanged behind expect 2 "its state is tap 1 but its taps table ends at 2" "$bin/runinfo" "$work/behind.db"
+expect 2 "option --analysis: expected the run's analysis file, got \"\"" "$bin/archive" pack "$work/fin.db" --analysis "" \
+  --scene "$work/mu.json" --out "$work/e5.db" --position-taps 0,2
 # (a flag takes no value: --digest=0 analysed the run)
 unchanged good expect 2 "digest was given a disallowed flag override" "$bin/analyse" "$work/good.db" --digest=0
 expect 2 "name was given a disallowed flag override" "$bin/runinfo" "$work/good.db" --name=false
