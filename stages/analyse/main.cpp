@@ -66,8 +66,7 @@ int main(int argc, char** argv) {
             ->excludes(observablesOption)
             ->excludes(outOption);
         tapsim::parseOptions(app, argc, argv);
-        if (sceneOption->count() > 0 && scenePath.empty())
-            throw tapsim::InputError("option --scene: expected the path of a scene file, got \"\"");
+        if (sceneOption->count() > 0) tapsim::checkGiven("--scene", scenePath, "the path of a scene file");
         const bool toFile = outOption->count() > 0;  // else into RUN.db
         if (toFile) tapsim::checkOutput("--out", outPath, {runPath, scenePath});
         const tapsim::RunFile run(runPath);

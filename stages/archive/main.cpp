@@ -742,8 +742,8 @@ int main(int argc, char** argv) {
 
         tapsim::parseOptions(app, argc, argv);
         for (const auto* sub : {packing, comparing})  // (an empty one would read as none: RUN.db's own tables)
-            if (sub->parsed() && sub->count("--analysis") > 0 && analysis.empty())
-                throw tapsim::InputError("option --analysis: expected the run's analysis file, got \"\"");
+            if (sub->parsed() && sub->count("--analysis") > 0)
+                tapsim::checkGiven("--analysis", analysis, "the run's analysis file");
         if (packing->parsed()) {
             tapsim::checkOutput("--out", out, {run, analysis, sceneFile});
             return pack(run, analysis, sceneFile, out, histogramTaps, positionTaps);

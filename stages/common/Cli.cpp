@@ -93,10 +93,14 @@ void checkDistinctFiles(const std::vector<std::string>& files, const std::string
 }
 
 
+void checkGiven(const std::string& option, const std::string& value, const std::string& what) {
+    if (value.empty()) throw InputError("option " + option + ": expected " + what + ", got \"\"");
+}
+
 void checkOutput(const std::string& option, const std::string& path, const std::vector<std::string>& inputs) {
     namespace fs = std::filesystem;
     std::error_code ec;
-    if (path.empty()) throw InputError("option " + option + ": expected the path of a file to write, got \"\"");
+    checkGiven(option, path, "the path of a file to write");
     const fs::path out(path);
     if (fs::is_directory(out, ec))
         throw InputError("option " + option + ": " + path + " is a folder; give the path of the file to write");

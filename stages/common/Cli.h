@@ -63,6 +63,10 @@ bool sameFile(const std::string& a, const std::string& b);
 // be read, or counted, twice.
 void checkDistinctFiles(const std::vector<std::string>& files, const std::string& what);
 
+// InputError unless option `option` was given a non-empty `value`; `what`
+// says what was expected ("the path of a scene file").
+void checkGiven(const std::string& option, const std::string& value, const std::string& what);
+
 // Checks a file that option `option` names to be written, before anything is
 // read or written: InputError unless it is not empty, its folder exists, it is
 // a regular file if it exists (not a folder, FIFO or device),

@@ -199,11 +199,13 @@ int main(int argc, char** argv) {
         }
         const std::optional<std::string> figures =
             figuresOption->count() > 0 ? std::optional(figureDir) : std::nullopt;
-        for (int n = 1; figures && n <= 11; ++n)  // (the page links them: none may be missing)
-            if (const auto png = std::filesystem::path(*figures) / ("fig" + std::to_string(n) + ".png");
-                !std::filesystem::is_regular_file(png))
-                throw tapsim::InputError("option --figures " + *figures + ": " + png.string() +
+        std::vector<std::filesystem::path> figurePngs;  // DIR/figN.png, which the page links: none may be missing
+        for (int n = 1; figures && n <= 11; ++n) {
+            figurePngs.push_back(std::filesystem::path(*figures) / ("fig" + std::to_string(n) + ".png"));
+            if (!std::filesystem::is_regular_file(figurePngs.back()))
+                throw tapsim::InputError("option --figures " + *figures + ": " + figurePngs.back().string() +
                                          " is missing; draw the figures first (make figures)");
+        }
         const std::filesystem::path fits = fitDir;
         {  // every file read: the page must be none of them
             std::vector<std::string> inputs = includes;
@@ -216,7 +218,7 @@ int main(int argc, char** argv) {
             for (const auto& arg : extras) inputs.push_back(arg.substr(0, arg.find('=')));
             tapsim::checkOutput("--out", out, inputs);
         }
-        if (fitDir.empty()) throw tapsim::InputError("option --fits: expected the folder of the fits, got \"\"");
+        tapsim::checkGiven("--fits", fitDir, "the folder of the fits");
         if (titleOption->count() > 0 && titleArg.empty())
             throw tapsim::InputError("option --title: expected the page's title, got \"\"");
         const std::string pageTitle = titleOption->count() > 0 ? titleArg : "Reproduction at scale `" + scale + "`";
@@ -364,13 +366,11 @@ int main(int argc, char** argv) {
         }
         for (const auto& f : includes) md << tapsim::readWholeFile(f) << "\n";
         if (figures) md << "## Figures\n\n";
-        for (int n = 1; figures && n <= 11; ++n) {
-            const auto png = std::filesystem::path(*figures) / ("fig" + std::to_string(n) + ".png");
-            md << "### Figure " << n << "\n\n![Figure " << n << "](" << std::filesystem::relative(
-                                                                            png, std::filesystem::path(out).parent_path())
-                                                                            .string()
-               << ")\n\nData: `" << (std::filesystem::path(*figures) / ("fig" + std::to_string(n) + ".tsv")).string()
-               << "`\n\n";
+        for (std::size_t k = 0; k < figurePngs.size(); ++k) {
+            const auto& png = figurePngs[k];
+            md << "### Figure " << k + 1 << "\n\n![Figure " << k + 1 << "]("
+               << std::filesystem::relative(png, std::filesystem::path(out).parent_path()).string()
+               << ")\n\nData: `" << std::filesystem::path(png).replace_extension(".tsv").string() << "`\n\n";
         }
         tapsim::writeFileAtomically(out, md.str());
         return 0;

@@ -39,7 +39,7 @@ int main(int argc, char** argv) {
             ->required();
         app.add_option("--out", out, "the run file to create (must not exist)")->type_name("FILE")->required();
         tapsim::parseOptions(app, argc, argv);
-        if (scenePath.empty()) throw tapsim::InputError("option --scene: expected a scene file, got \"\"");
+        tapsim::checkGiven("--scene", scenePath, "the path of a scene file");
         tapsim::checkOutput("--out", out, {scenePath});
         const tapsim::SceneFile scene = tapsim::readScene(scenePath);
         if (runIndex < 0 || runIndex >= scene.runs)

@@ -414,7 +414,7 @@ expect 2 "keep3.json: keep_positions: tap 2 given twice" "$bin/settle" --scene "
 expect 2 "xi2.json: intensity[1]: xi 0.03 is the value already in force from tap 0" "$bin/settle" --scene "$work/xi2.json" --run 0 --out "$work/k.db"
 expect 2 "= 1e+24 cells of side d, more than the 10^7 the engine's cell grids may take (4 bytes each" \
   "$bin/settle" --scene "$work/wide.json" --run 0 --out "$work/k.db"
-expect 2 "settle: option --scene: expected a scene file, got \"\"" "$bin/settle" --scene "" --run 0 --out "$work/k.db"
+expect 2 "settle: option --scene: expected the path of a scene file, got \"\"" "$bin/settle" --scene "" --run 0 --out "$work/k.db"
 [ -e "$work/k.db" ] && fail "settle wrote a run of a scene it refused"
 
 # audit 2026-12-21 (fit): one column named by two options; fit results out of range (a result too
