@@ -59,4 +59,8 @@ struct Scene {
     }
 };
 
+// Stored packings are static: every disk inside the box and no two
+// overlapping by more than this, in d (data/README.md, "Run file").
+inline constexpr double kPackingTolerance = 1e-9;
+
 }  // namespace tapsim

@@ -11,7 +11,9 @@
 #include <sqlite3.h>
 
 #include "Errors.h"
+#include "JsonReader.h"
 #include "Mobility.h"
+#include "Scene.h"
 #include "Sha256.h"
 #include "Sqlite.h"
 
@@ -167,15 +169,17 @@ void insertArches(Database& db, const std::vector<TapAnalysis>& taps, int diskCo
 
 }  // namespace
 
-std::vector<std::pair<int, double>> readComHeights(const std::string& runPath) {
+std::vector<std::pair<int, double>> readComHeights(const std::string& runPath, double d) {
     Database db(runPath, Database::Mode::ReadOnly);
     Statement s(db, "SELECT tap, com_height FROM taps WHERE tap >= 0 ORDER BY tap");
     std::vector<std::pair<int, double>> rows;
+    const double lowest = (0.5 - kPackingTolerance) * d;  // (as checkedPacking allows a centre)
     while (s.step()) {
         const int tap = sqlite3_column_int(s.get(), 0);
-        if (sqlite3_column_type(s.get(), 1) != SQLITE_FLOAT || !std::isfinite(s.number(1)))
+        if (sqlite3_column_type(s.get(), 1) != SQLITE_FLOAT || !std::isfinite(s.number(1)) || s.number(1) < lowest)
             throw InputError(runPath + ": taps.com_height of tap " + std::to_string(tap) + " is \"" + s.text(1) +
-                             "\", not a finite number: the file is damaged; re-create it with settle");
+                             "\", not a finite number of at least d / 2 = " + formatNumber(0.5 * d) +
+                             " L (no centre is below it): the file is damaged; re-create it with settle");
         rows.emplace_back(tap, s.number(1));
     }
     return rows;

@@ -28,8 +28,10 @@ struct MobilityRow {
     double mobility = 0;  // d per tap
 };
 
-// taps.com_height of the taps t >= 0 in order, as (tap, L).
-std::vector<std::pair<int, double>> readComHeights(const std::string& runPath);
+// taps.com_height of the taps t >= 0 in order, as (tap, L), of a run of
+// disks of diameter d; InputError for a height that is not a finite number
+// of at least d / 2 (no centre is below that).
+std::vector<std::pair<int, double>> readComHeights(const std::string& runPath, double d);
 
 // mu(t) for every t whose next tap t + 1 is in comHeights.
 std::vector<MobilityRow> mobilitySeries(const std::vector<std::pair<int, double>>& comHeights, double d);

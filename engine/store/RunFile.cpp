@@ -208,6 +208,15 @@ RunFile::RunFile(const std::string& path, const std::string& openPath, bool crea
         throw InputError(path + ": its taps table holds " + std::to_string(t.integer(0)) + " taps from " +
                          std::to_string(t.integer(1)) + " to " + std::to_string(t.integer(2)) +
                          ", not every tap from -1: the file is damaged; re-create it with settle");
+    // no snapshot of a tap not done (one query: one read of the file, which
+    // a tap changes in one transaction)
+    Statement k(db_->get(), "SELECT max(tap), (SELECT max(tap) FROM taps) FROM snapshots", path_);
+    if (k.step() && sqlite3_column_type(k.get(), 0) != SQLITE_NULL &&
+        (sqlite3_column_type(k.get(), 1) == SQLITE_NULL || k.integer(0) > k.integer(1)))
+        throw InputError(path + ": holds a snapshot of tap " + k.text(0) +
+                         (sqlite3_column_type(k.get(), 1) == SQLITE_NULL ? std::string(" but no tap")
+                                                                         : ", beyond its last tap " + k.text(1)) +
+                         ": the file is damaged; re-create it with settle");
 }
 
 RunFile::~RunFile() = default;
@@ -373,7 +382,14 @@ std::vector<std::string> RunFile::analysisTables() const {
 std::vector<int> RunFile::keptTaps() const {
     Statement s(db_->get(), "SELECT tap FROM snapshots ORDER BY tap", path_);
     std::vector<int> taps;
-    while (s.step()) taps.push_back(static_cast<int>(s.integer(0)));
+    while (s.step()) {
+        const auto tap = s.integer(0);
+        if (tap < 0 || tap > scene_.taps || !scene_.keepsPositionsAt(static_cast<int>(tap)))
+            throw InputError(path_ + ": holds a snapshot of tap " + s.text(0) +
+                             ", which its scene's keep_positions does not keep: the file is damaged; re-create it "
+                             "with settle");
+        taps.push_back(static_cast<int>(tap));
+    }
     return taps;
 }
 

@@ -41,8 +41,9 @@ struct TapRecord {
 class RunFile {
 public:
     // Opens an existing run file. InputError if it is missing, not SQLite,
-    // not a tapsim run file, or its run keys are damaged (run_index and seed
-    // must be decimal integers, the seed that of the run index).
+    // not a tapsim run file, its run keys are damaged (run_index and seed
+    // must be decimal integers, the seed that of the run index), its taps
+    // table is not every tap from -1 or a snapshot is of a tap beyond it.
     explicit RunFile(const std::string& path);
     ~RunFile();
     RunFile(const RunFile&) = delete;
@@ -78,6 +79,8 @@ public:
     // Its positions, checked (checkedPacking); InputError naming what is
     // wrong otherwise.
     std::vector<Vec2> statePositions() const;
+    // The taps of its snapshots, in order; InputError for one its scene
+    // does not keep.
     std::vector<int> keptTaps() const;
     // The tables of an analysis made in the file (`analyse RUN.db`: the
     // analysis_* tables), of the taps it held then.
@@ -109,10 +112,6 @@ private:
     std::uint64_t seed_ = 0;
     std::string archive_;
 };
-
-// Stored packings are static: every disk inside the box and no two
-// overlapping by more than this, in d (data/README.md, "Run file").
-inline constexpr double kPackingTolerance = 1e-9;
 
 // Decodes a stored packing of `scene` and checks it: N disks, finite, inside
 // the box, no overlap beyond kPackingTolerance d. InputError naming `where`,

@@ -86,10 +86,15 @@ void readKeep(JsonReader& r, Scene& sc) {
         e.finish();
         for (auto t = from; t <= to; t += step) sc.keepPositions.push_back(static_cast<int>(t));
     }
-    // (a tap given twice would give the same runs other names)
-    std::sort(sc.keepPositions.begin(), sc.keepPositions.end());
-    const auto twice = std::adjacent_find(sc.keepPositions.begin(), sc.keepPositions.end());
-    if (twice != sc.keepPositions.end()) r.fail("keep_positions", "tap " + std::to_string(*twice) + " given twice");
+    // (a tap given twice, or the taps in another order, would give the same
+    // runs other names)
+    for (std::size_t k = 1; k < sc.keepPositions.size(); ++k) {
+        const int before = sc.keepPositions[k - 1], tap = sc.keepPositions[k];
+        if (tap == before) r.fail("keep_positions", "tap " + std::to_string(tap) + " given twice");
+        if (tap < before)
+            r.fail("keep_positions", "tap " + std::to_string(tap) + " comes after tap " + std::to_string(before) +
+                                         "; list the taps in increasing order");
+    }
 }
 
 }  // namespace

@@ -107,7 +107,7 @@ int main(int argc, char** argv) {
         }
         std::vector<tapsim::MobilityRow> mobility;
         if (settings.wants("mobility")) {
-            mobility = tapsim::mobilitySeries(tapsim::readComHeights(runPath), scene.d);
+            mobility = tapsim::mobilitySeries(tapsim::readComHeights(runPath, scene.d), scene.d);
             if (mobility.empty())
                 throw tapsim::InputError(runPath + ": mobility needs two consecutive taps t >= 0; the run has " +
                                          std::to_string(run.lastTap() + 1) + " (append taps with `tap`)");

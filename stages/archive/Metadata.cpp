@@ -3,6 +3,7 @@
 #include <cctype>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <map>
 #include <set>
 
@@ -192,9 +193,15 @@ void checkDatasetOptions(const std::string& commit, const std::string& date) {
 void writeDatasetMetadata(const std::string& outDir, const std::string& commit, const std::string& date,
                           const std::vector<EntrySummary>& entries) {
     checkDatasetOptions(commit, date);
-    for (const auto& e : entries)
+    for (const auto& e : entries) {
         if (!std::filesystem::is_regular_file(e.compressedPath))
             throw InputError(e.compressedPath + ": no such compressed entry (option --entries names its folder)");
+        // (the .xz stream header; `archive check` decompresses every entry)
+        char magic[6] = {};
+        std::ifstream(e.compressedPath, std::ios::binary).read(magic, sizeof magic);
+        if (std::string(magic, sizeof magic) != std::string("\xFD" "7zXZ\0", 6))
+            throw InputError(e.compressedPath + ": not an xz file (it lacks the xz header); `make archive` compresses the entries");
+    }
     const std::filesystem::path dir(outDir);
     const Totals t = totalsOf(entries);
     std::uintmax_t bytes = 0;

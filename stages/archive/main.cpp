@@ -58,9 +58,10 @@ does not change a run).
 const char* kCompare = R"(Compares a re-simulated, analysed RUN.db (it may stop early: tap --until)
 with ENTRY.db, bit for bit, at every archived row up to RUN.db's last tap; a
 run of full length is also compared by its results and analysis digests.
+Prints one line: the tables compared and, if values differ, the tables where.
 )";
 const char* kMetadata = "Writes DIR/datacite.json and DIR/ro-crate-metadata.json for the entries\n"
-                        "(compressed copies in --entries DIR, named ENTRY.db.xz).\n";
+                        "(compressed copies in --entries DIR, named ENTRY.db.xz, each an xz file).\n";
 const char* kCheck = R"(Checks an archive folder without re-simulating it (make verify): SHA256SUMS
 lists every file but itself, each with its SHA-256; the RO-Crate's SHA-256
 and size of each entry; every run of every scene in DIR/scenes is an entry,
@@ -393,21 +394,27 @@ int scene(const std::string& entryPath, const std::string& out) {
     return 0;
 }
 
-// SHA-256 of the archived rows of every table (timings excepted: they are
-// not results) with tap <= lastTap, plus the run table without the record.
-// The analysis tables are read from `analysisSchema` (a run's analysis file,
-// or the run itself), the others from `schema`.
-std::string rowsDigest(tapsim::Database& db, const std::string& schema, const std::string& analysisSchema,
-                       const std::string& reference, const nlohmann::json& record, int lastTap, std::string& tables) {
+// SHA-256 of the archived rows of each table (timings excepted: they are
+// not results) with tap <= lastTap, by table, the first the run table
+// without the record. The analysis tables are read from `analysisSchema` (a
+// run's analysis file, or the run itself), the others from `schema`; the
+// tables are those `reference` holds.
+std::vector<std::pair<std::string, std::string>> rowsDigests(tapsim::Database& db, const std::string& schema,
+                                                             const std::string& analysisSchema,
+                                                             const std::string& reference, const nlohmann::json& record,
+                                                             int lastTap) {
     // (the entry's own lists, checked against its run when it was packed)
     const long entryLastTap = record.at("last_tap");
     const std::string histogramTaps = tapCondition(record.at("histogram_taps"), "histogram_taps", entryLastTap);
     const std::string positionTaps = tapCondition(record.at("position_taps"), "position_taps", entryLastTap);
-    tapsim::Sha256 h;
-    {
-        tapsim::Statement s(db, "SELECT key, value FROM " + schema + ".run WHERE key <> 'archive' ORDER BY key");
+    std::vector<std::pair<std::string, std::string>> digests;
+    const auto digest = [&](const std::string& table, const std::string& sql) {
+        tapsim::Sha256 h;
+        tapsim::Statement s(db, sql);
         tapsim::hashRows(h, s.get());
-    }
+        digests.emplace_back(table, h.hexDigest());
+    };
+    digest("run", "SELECT key, value FROM " + schema + ".run WHERE key <> 'archive' ORDER BY key");
     for (const auto& a : kArchived) {
         if (std::string(a.table) == "timings" || !hasTable(db, reference, a.table)) continue;
         const auto cols = archivedColumns(db, reference, a);
@@ -417,13 +424,9 @@ std::string rowsDigest(tapsim::Database& db, const std::string& schema, const st
         const std::string upTo = hasTapColumn(cols) ? "tap <= " + std::to_string(lastTap) + " AND tap <= (SELECT max(tap) FROM " +
                                                           (analysisTable ? "ana." : "run.") + a.table + ")"
                                                     : "";
-        h.update(std::string(a.table) + '\0');
-        tapsim::Statement s(db, selectRows(a, cols, analysisTable ? analysisSchema : schema, histogramTaps,
-                                           positionTaps, upTo));
-        tapsim::hashRows(h, s.get());
-        tables += (tables.empty() ? "" : ", ") + std::string(a.table);
+        digest(a.table, selectRows(a, cols, analysisTable ? analysisSchema : schema, histogramTaps, positionTaps, upTo));
     }
-    return h.hexDigest();
+    return digests;
 }
 
 int compare(const std::string& entryPath, const std::string& runPath, const std::string& analysisOption) {
@@ -449,12 +452,16 @@ int compare(const std::string& entryPath, const std::string& runPath, const std:
             throw tapsim::InputError((analysisTable ? analysisPath : runPath) + ": has no table " + a.table +
                                      " (analyse the run with the entry's scene)");
     }
-    std::string tables, ignored;
-    const bool rowsEqual = rowsDigest(db, "main", "main", "main", record, lastTap, tables) ==
-                           rowsDigest(db, "run", "ana", "main", record, lastTap, ignored);
+    const auto archived = rowsDigests(db, "main", "main", "main", record, lastTap),
+               rerun = rowsDigests(db, "run", "ana", "main", record, lastTap);
+    std::string tables, differ;
+    for (std::size_t k = 0; k < archived.size(); ++k) {
+        if (k > 0) tables += (k > 1 ? ", " : "") + archived[k].first;
+        if (archived[k].second != rerun[k].second) differ += (differ.empty() ? "" : ", ") + archived[k].first;
+    }
     std::cout << entryPath << " vs " << runPath << " (taps -1.." << lastTap << "; " << tables << "): "
-              << (rowsEqual ? "every archived value identical" : "archived values DIFFER");
-    bool equal = rowsEqual;
+              << (differ.empty() ? "every archived value identical" : "archived values DIFFER (in " + differ + ")");
+    bool equal = differ.empty();
     if (lastTap == record.at("last_tap").get<int>()) {
         const bool results = run.resultsDigest() == record.at("results_digest").get<std::string>();
         const auto observables = tapsim::readAnalysisSettings(record.at("analysis"), entryPath).observables;

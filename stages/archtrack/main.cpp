@@ -1,17 +1,17 @@
 // archtrack: the data of Fig. 6, one arch followed from snapshot to snapshot.
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <map>
 #include <set>
 #include <sstream>
 #include <vector>
 
-#include <sqlite3.h>
-
 #include "AtomicFile.h"
 #include "Cli.h"
 #include "Errors.h"
 #include "RunFile.h"
+#include "Sqlite.h"
 
 namespace {
 const char* kAbout = R"(Follows one arch through the kept snapshots T1, T2, ... of an analysed run
@@ -37,39 +37,39 @@ struct Snapshot {
     std::map<int, Member> members;  // disk -> its arch and supports
 };
 
-// The arch members of run file `path` (of n disks) at `tap`, by disk.
-std::map<int, Member> readMembers(const std::string& path, int tap, sqlite3_int64 n) {
-    sqlite3* db = nullptr;
-    sqlite3_open_v2(path.c_str(), &db, SQLITE_OPEN_READONLY, nullptr);
-    sqlite3_stmt* st = nullptr;
-    const char* sql = "SELECT disk, arch, support_left, support_right FROM analysis_arch_members WHERE tap = ?";
-    if (sqlite3_prepare_v2(db, sql, -1, &st, nullptr) != SQLITE_OK) {
-        sqlite3_close(db);
-        throw tapsim::InputError(path + ": no table analysis_arch_members (analyse it with arches)");
-    }
-    sqlite3_bind_int(st, 1, tap);
+// The arch members at `tap` in run file `db` (of n disks), by disk, checked
+// against the tap's counts in analysis_arches.
+std::map<int, Member> readMembers(tapsim::Database& db, int tap, std::int64_t n) {
+    const auto damaged = [&](const std::string& what) {
+        throw tapsim::InputError(db.path() + ": analysis_arch_members at tap " + std::to_string(tap) + ": " + what +
+                                 ": the file is damaged; analyse the run again");
+    };
+    tapsim::Statement s(db, "SELECT disk, arch, support_left, support_right FROM analysis_arch_members WHERE tap = ?");
+    s.bind(1, tap);
     std::map<int, Member> m;
-    std::string bad;  // the first row naming no disk of the run (the file is damaged)
-    int rc;
-    while (bad.empty() && (rc = sqlite3_step(st)) == SQLITE_ROW) {
-        const sqlite3_int64 disk = sqlite3_column_int64(st, 0), left = sqlite3_column_int64(st, 2),
-                            right = sqlite3_column_int64(st, 3);
-        const auto support = [n](sqlite3_int64 s) { return (s >= -4 && s <= -2) || (s >= 0 && s < n); };
+    std::map<int, std::int64_t> sizes;  // arch -> its members
+    while (s.step()) {
+        const std::int64_t disk = s.integer(0), left = s.integer(2), right = s.integer(3);
+        const auto support = [n](std::int64_t k) { return (k >= -4 && k <= -2) || (k >= 0 && k < n); };
         if (disk < 0 || disk >= n || !support(left) || !support(right))
-            bad = "disk " + std::to_string(disk) + " with supports " + std::to_string(left) + ", " + std::to_string(right);
-        else
-            m[static_cast<int>(disk)] = {sqlite3_column_int(st, 1), static_cast<int>(left), static_cast<int>(right)};
+            damaged("disk " + std::to_string(disk) + " with supports " + std::to_string(left) + ", " +
+                    std::to_string(right) + ", expected disks 0.." + std::to_string(n - 1) +
+                    " and supports among them or -2, -3, -4 (floor, walls)");
+        const int arch = static_cast<int>(s.integer(1));
+        m[static_cast<int>(disk)] = {arch, static_cast<int>(left), static_cast<int>(right)};
+        ++sizes[arch];
     }
-    // (a damaged file ends the rows with an error, not with fewer members)
-    const std::string unread = bad.empty() && rc != SQLITE_DONE ? sqlite3_errmsg(db) : "";
-    sqlite3_finalize(st);
-    sqlite3_close(db);
-    const std::string at = path + ": analysis_arch_members at tap " + std::to_string(tap) + ": ";
-    if (!unread.empty()) throw tapsim::InputError(at + unread + ": the file is damaged; analyse the run again");
-    if (!bad.empty())
-        throw tapsim::InputError(at + bad + ", expected disks 0.." + std::to_string(n - 1) +
-                                 " and supports among them or -2, -3, -4 (floor, walls): the file is damaged; "
-                                 "analyse the run again");
+    std::int64_t largest = 0;
+    for (const auto& [arch, size] : sizes) largest = std::max(largest, size);
+    tapsim::Statement a(db, "SELECT arches, disks_in_arches, largest FROM analysis_arches WHERE tap = ?");
+    a.bind(1, tap);
+    const std::string counted = std::to_string(sizes.size()) + " arches of " + std::to_string(m.size()) +
+                                " disks in all, the largest of " + std::to_string(largest);
+    if (!a.step()) damaged(counted + ", but analysis_arches has no row of this tap");
+    if (a.integer(0) != static_cast<std::int64_t>(sizes.size()) || a.integer(1) != static_cast<std::int64_t>(m.size()) ||
+        a.integer(2) != largest)
+        damaged(counted + ", but analysis_arches counts " + a.text(0) + " arches of " + a.text(1) +
+                " disks, the largest of " + a.text(2));
     return m;
 }
 
@@ -135,11 +135,15 @@ int main(int argc, char** argv) {
                 throw tapsim::InputError("option --taps: expected increasing taps, got " + std::to_string(taps.back()) +
                                          " after " + std::to_string(taps[taps.size() - 2]));
         }
+        const auto tables = file.analysisTables();
+        if (std::find(tables.begin(), tables.end(), "analysis_arch_members") == tables.end())
+            throw tapsim::InputError(path + ": no table analysis_arch_members (analyse it with arches)");
+        tapsim::Database db(path, tapsim::Database::Mode::ReadOnly);
         for (const int tap : taps) {
             Snapshot s;
             s.tap = tap;
             s.position = file.snapshot(s.tap);
-            s.members = readMembers(path, s.tap, static_cast<sqlite3_int64>(s.position.size()));
+            s.members = readMembers(db, s.tap, static_cast<std::int64_t>(s.position.size()));
             snaps.push_back(std::move(s));
         }
         // the followed arch at every snapshot

@@ -92,7 +92,6 @@ void checkDistinctFiles(const std::vector<std::string>& files, const std::string
                 throw InputError(what + ": " + files[j] + " and " + files[i] + " are one file; give each once");
 }
 
-
 void checkGiven(const std::string& option, const std::string& value, const std::string& what) {
     if (value.empty()) throw InputError("option " + option + ": expected " + what + ", got \"\"");
 }

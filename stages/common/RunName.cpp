@@ -14,9 +14,11 @@ void checkModelOption(const std::string& model) {
     throw InputError("option --model: expected one of " + known + " (engine/ModelVersion.h), got \"" + model + "\"");
 }
 
+std::string simulationKey(const SceneFile& scene) { return scene.model + '\n' + canonicalJson(scene.simulation); }
+
 std::string runName(const SceneFile& scene, int index) {
     Sha256 h;
-    h.update(scene.model + '\n' + canonicalJson(scene.simulation) + '\n' + std::to_string(index));
+    h.update(simulationKey(scene) + '\n' + std::to_string(index));
     return h.hexDigest().substr(0, 20);
 }
 

@@ -14,8 +14,13 @@ namespace tapsim {
 // runs this program reads (engine/ModelVersion.h), the first part of a run's name.
 void checkModelOption(const std::string& model);
 
-// Run `index` of a scene: the first 20 hex digits of the SHA-256 of the
-// scene's model version, its simulation part and the index.
+// What determines the runs of a scene: its model version and its
+// simulation part (canonical JSON). Two scenes with the same key have the
+// same runs.
+std::string simulationKey(const SceneFile& scene);
+
+// Run `index` of a scene: the first 20 hex digits of the SHA-256 of its
+// simulationKey and the index.
 std::string runName(const SceneFile& scene, int index);
 
 // The analysis of a run: the first 12 hex digits of the SHA-256 of the

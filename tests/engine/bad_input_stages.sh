@@ -192,7 +192,7 @@ expect 2 "A.ml.json: not a fit result (the JSON \`fit --out\` writes): key notes
 # ragged tables; parts of an option left empty
 expect 2 "$work/good.db: holds taps up to 2 of its scene's 4; finish it" \
   "$bin/report" --scale smoke --fits "$work/fits" --out "$work/r.md" --scene A "$work/good.db"
-expect 2 "option --scene A: $work/plastic.db is a run of another scene than $work/whole.db" \
+expect 2 "option --scene A: $work/plastic.db is a run of another scene or model version than $work/whole.db" \
   "$bin/report" --scale smoke --fits "$work/fits" --out "$work/r.md" --scene A "$work/whole.db" "$work/plastic.db"
 cp "$work/whole.db" "$work/whole2.db"
 expect 2 "option --scene A: $work/whole2.db and $work/whole.db are both its run 0" \
@@ -406,11 +406,11 @@ expect 2 "option --date: expected a date YYYY-MM-DD, got \"0000-01-01\" (years f
   --out-dir "$work/md" --commit abc --date 0000-01-01 --entries "$work/entries" "$work/entry4.db"
 scene_edit() { python3 -c "import json,sys; s=json.load(open(sys.argv[1])); $2; json.dump(s,open(sys.argv[2],'w'))" "$scene" "$work/$1"; }
 scene_edit keep2.json "s['keep_positions']=[0,0,2]"
-scene_edit keep3.json "s['keep_positions']=[2,{'from':0,'to':4,'step':2}]"
+scene_edit keep3.json "s['keep_positions']=[0,{'from':0,'to':4,'step':2}]"
 scene_edit xi2.json "s['intensity'][1]['xi']=s['intensity'][0]['xi']"
 scene_edit wide.json "s.update(N=1, d=1e-6, box={'width':1e6,'fill_height':1e6})"
 expect 2 "keep2.json: keep_positions: tap 0 given twice" "$bin/settle" --scene "$work/keep2.json" --run 0 --out "$work/k.db"
-expect 2 "keep3.json: keep_positions: tap 2 given twice" "$bin/settle" --scene "$work/keep3.json" --run 0 --out "$work/k.db"
+expect 2 "keep3.json: keep_positions: tap 0 given twice" "$bin/settle" --scene "$work/keep3.json" --run 0 --out "$work/k.db"
 expect 2 "xi2.json: intensity[1]: xi 0.03 is the value already in force from tap 0" "$bin/settle" --scene "$work/xi2.json" --run 0 --out "$work/k.db"
 expect 2 "= 1e+24 cells of side d, more than the 10^7 the engine's cell grids may take (4 bytes each" \
   "$bin/settle" --scene "$work/wide.json" --run 0 --out "$work/k.db"
@@ -458,6 +458,46 @@ expect 2 "tn.tsv: none of its points suits the tail law: 4 points with P <= 0 le
   --in "$work/tn.tsv" --x v --y P --out "$work/tn.json"
 [ -e "$work/tn.json" ] && fail "fit wrote a result of no usable point"
 expect 2 "option --in: expected the path of a file to read, got \"\"" "$bin/fit" --model power --in "" --x x --y y --out "$work/f.json"
+
+# audit 2026-12-21, the rest: a snapshot of a tap not made or not kept, a
+# centre height below the floor, arch members their counts do not match, taps
+# out of order, a file given twice to report, a page without runs (no model
+# version), an entry that is no xz file, archive compare naming the table
+# that differs.
+damage snapahead "INSERT INTO snapshots SELECT 4, positions FROM snapshots WHERE tap = 2"
+unchanged snapahead expect 2 "snapahead.db: holds a snapshot of tap 4, beyond its last tap 2: the file is damaged" \
+  "$bin/runinfo" "$work/snapahead.db"
+damage snapodd "INSERT INTO snapshots SELECT 1, positions FROM snapshots WHERE tap = 2"
+unchanged snapodd expect 2 "holds a snapshot of tap 1, which its scene's keep_positions does not keep" "$bin/runinfo" "$work/snapodd.db"
+damage low "UPDATE taps SET com_height = 0.001 WHERE tap = 1"
+unchanged low expect 2 "low.db: taps.com_height of tap 1 is \"0.001\", not a finite number of at least d / 2 = 0.00892 L" \
+  "$bin/analyse" "$work/low.db" --observables mobility
+rm -f "$work/t.tsv"
+cp "$work/arch.db" "$work/split.db" && sqlite3 "$work/split.db" \
+  "UPDATE analysis_arch_members SET arch = arch + 1000 WHERE tap = 0 AND disk = (SELECT min(disk) FROM analysis_arch_members WHERE tap = 0)"
+expect 2 "analysis_arch_members at tap 0: $(sqlite3 "$work/split.db" "SELECT count(DISTINCT arch) FROM analysis_arch_members WHERE tap = 0") arches" \
+  "$bin/archtrack" --taps 0,2 --out "$work/t.tsv" "$work/split.db"
+grep -qF "but analysis_arches counts $(sqlite3 "$work/arch.db" "SELECT arches FROM analysis_arches WHERE tap = 0") arches" "$work/err" ||
+  fail "archtrack of split arches: $(cat "$work/err")"
+[ -e "$work/t.tsv" ] && fail "archtrack wrote a track of arches its counts contradict"
+scene_edit keep4.json "s['keep_positions']=[2,0]"
+expect 2 "keep4.json: keep_positions: tap 0 comes after tap 2; list the taps in increasing order" \
+  "$bin/settle" --scene "$work/keep4.json" --run 0 --out "$work/k.db"
+for option in --tsv --image; do
+  expect 2 "option $option: $work/pipe.tsv and $work/./pipe.tsv are one file" "$bin/report" --scale smoke \
+    --fits "$work/fits" --out "$work/r.md" $option "A=$work/pipe.tsv" $option "B=$work/./pipe.tsv"
+done
+expect 2 "option --include: $work/pipe.md and $work/pipe.md are one file" "$bin/report" --scale smoke \
+  --fits "$work/fits" --out "$work/r.md" --include "$work/pipe.md" --include "$work/pipe.md"
+[ -e "$work/r.md" ] && fail "report wrote a page that shows a file twice"
+grep -qF "run files; no runs given (option --scene), analysis version" "$work/pipe.md" ||
+  fail "report without runs: $(head -3 "$work/pipe.md")"
+cp "$work/entry4.db" "$work/entries/entry4.db.xz"
+expect 2 "$work/entries/entry4.db.xz: not an xz file (it lacks the xz header)" "$bin/archive" metadata --out-dir "$work/md" \
+  --commit abc --date 2024-01-02 --entries "$work/entries" "$work/entry4.db"
+cp "$work/entry4.db" "$work/tamper.db" && sqlite3 "$work/tamper.db" "UPDATE taps SET xi = xi * 2 WHERE tap = 1"
+expect 1 "" "$bin/archive" compare "$work/tamper.db" "$work/fin.db" --analysis "$work/fin.an.db"
+grep -qF "archived values DIFFER (in taps)" "$work/out" || fail "archive compare of a changed xi: $(cat "$work/out")"
 
 # F17: a write that fails (file size limit: EFBIG, as a full disk) is told as such, exit 1, nothing left
 ( trap '' XFSZ; ulimit -f 12; exec "$bin/settle" --scene "$scene" --run 0 --out "$work/full.db" ) 2> "$work/err"

@@ -64,7 +64,7 @@ xz -dc "$work/archive/runs/$entry" > "$work/tampered.db"
   fail "the untouched entry does not compare identical"
 sqlite3 "$work/tampered.db" "UPDATE analysis_rho SET rho = rho * (1 + 1e-15) WHERE tap = 3"
 set +e; "$build/bin/archive" compare "$work/tampered.db" "$run" --analysis "$analysis" > "$work/compare" 2>&1; status=$?; set -e
-[ "$status" = 1 ] && grep -q DIFFER "$work/compare" || fail "a changed rho (1 ulp) was not found (status $status)"
+[ "$status" = 1 ] && grep -q 'DIFFER (in analysis_rho)' "$work/compare" || fail "a changed rho (1 ulp) was not found (status $status)"
 echo "a changed archived value is found: $(cat "$work/compare" | sed 's/.*): //')"
 # another run's analysis file is refused, naming it
 other=$(ls "$work/runs" | grep -E '^[0-9a-f]+\.[0-9a-f]+\.db$' | grep -v "^${entry%%.*}\." | head -1)
