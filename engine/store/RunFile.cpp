@@ -210,12 +210,10 @@ RunFile::RunFile(const std::string& path, const std::string& openPath, bool crea
                          ", not every tap from -1: the file is damaged; re-create it with settle");
     // no snapshot of a tap not done (one query: one read of the file, which
     // a tap changes in one transaction)
-    Statement k(db_->get(), "SELECT max(tap), (SELECT max(tap) FROM taps) FROM snapshots", path_);
-    if (k.step() && sqlite3_column_type(k.get(), 0) != SQLITE_NULL &&
-        (sqlite3_column_type(k.get(), 1) == SQLITE_NULL || k.integer(0) > k.integer(1)))
-        throw InputError(path + ": holds a snapshot of tap " + k.text(0) +
-                         (sqlite3_column_type(k.get(), 1) == SQLITE_NULL ? std::string(" but no tap")
-                                                                         : ", beyond its last tap " + k.text(1)) +
+    Statement k(db_->get(), "SELECT max(tap), coalesce((SELECT max(tap) FROM taps), 'none') AS last FROM snapshots "
+                            "HAVING max(tap) > coalesce((SELECT max(tap) FROM taps), -2)", path_);
+    if (k.step())
+        throw InputError(path + ": holds a snapshot of tap " + k.text(0) + ", beyond its last tap " + k.text(1) +
                          ": the file is damaged; re-create it with settle");
 }
 

@@ -200,7 +200,8 @@ void writeDatasetMetadata(const std::string& outDir, const std::string& commit, 
         char magic[6] = {};
         std::ifstream(e.compressedPath, std::ios::binary).read(magic, sizeof magic);
         if (std::string(magic, sizeof magic) != std::string("\xFD" "7zXZ\0", 6))
-            throw InputError(e.compressedPath + ": not an xz file (it lacks the xz header); `make archive` compresses the entries");
+            throw InputError(e.compressedPath + ": not an xz file (it lacks the xz header); `make archive` "
+                                                "compresses the entries");
     }
     const std::filesystem::path dir(outDir);
     const Totals t = totalsOf(entries);

@@ -455,9 +455,10 @@ int compare(const std::string& entryPath, const std::string& runPath, const std:
     const auto archived = rowsDigests(db, "main", "main", "main", record, lastTap),
                rerun = rowsDigests(db, "run", "ana", "main", record, lastTap);
     std::string tables, differ;
+    const auto add = [](std::string& list, const std::string& table) { list += (list.empty() ? "" : ", ") + table; };
     for (std::size_t k = 0; k < archived.size(); ++k) {
-        if (k > 0) tables += (k > 1 ? ", " : "") + archived[k].first;
-        if (archived[k].second != rerun[k].second) differ += (differ.empty() ? "" : ", ") + archived[k].first;
+        if (archived[k].first != "run") add(tables, archived[k].first);  // (the run table: the run's keys)
+        if (archived[k].second != rerun[k].second) add(differ, archived[k].first);
     }
     std::cout << entryPath << " vs " << runPath << " (taps -1.." << lastTap << "; " << tables << "): "
               << (differ.empty() ? "every archived value identical" : "archived values DIFFER (in " + differ + ")");

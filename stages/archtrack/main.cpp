@@ -35,19 +35,22 @@ struct Snapshot {
     int tap;
     std::vector<tapsim::Vec2> position;
     std::map<int, Member> members;  // disk -> its arch and supports
+    std::map<int, int> sizes;       // arch -> its members
 };
 
-// The arch members at `tap` in run file `db` (of n disks), by disk, checked
-// against the tap's counts in analysis_arches.
-std::map<int, Member> readMembers(tapsim::Database& db, int tap, std::int64_t n) {
+// The arch members of snapshot `snap` (its tap and positions read) from run
+// file `db`, checked against the tap's counts in analysis_arches.
+void readMembers(tapsim::Database& db, Snapshot& snap) {
+    const int tap = snap.tap;
+    const auto n = static_cast<std::int64_t>(snap.position.size());
     const auto damaged = [&](const std::string& what) {
         throw tapsim::InputError(db.path() + ": analysis_arch_members at tap " + std::to_string(tap) + ": " + what +
                                  ": the file is damaged; analyse the run again");
     };
     tapsim::Statement s(db, "SELECT disk, arch, support_left, support_right FROM analysis_arch_members WHERE tap = ?");
     s.bind(1, tap);
-    std::map<int, Member> m;
-    std::map<int, std::int64_t> sizes;  // arch -> its members
+    auto& m = snap.members;
+    auto& sizes = snap.sizes;
     while (s.step()) {
         const std::int64_t disk = s.integer(0), left = s.integer(2), right = s.integer(3);
         const auto support = [n](std::int64_t k) { return (k >= -4 && k <= -2) || (k >= 0 && k < n); };
@@ -59,7 +62,7 @@ std::map<int, Member> readMembers(tapsim::Database& db, int tap, std::int64_t n)
         m[static_cast<int>(disk)] = {arch, static_cast<int>(left), static_cast<int>(right)};
         ++sizes[arch];
     }
-    std::int64_t largest = 0;
+    int largest = 0;
     for (const auto& [arch, size] : sizes) largest = std::max(largest, size);
     tapsim::Statement a(db, "SELECT arches, disks_in_arches, largest FROM analysis_arches WHERE tap = ?");
     a.bind(1, tap);
@@ -70,7 +73,6 @@ std::map<int, Member> readMembers(tapsim::Database& db, int tap, std::int64_t n)
         a.integer(2) != largest)
         damaged(counted + ", but analysis_arches counts " + a.text(0) + " arches of " + a.text(1) +
                 " disks, the largest of " + a.text(2));
-    return m;
 }
 
 std::set<int> archDisks(const Snapshot& s, int arch) {
@@ -143,16 +145,14 @@ int main(int argc, char** argv) {
             Snapshot s;
             s.tap = tap;
             s.position = file.snapshot(s.tap);
-            s.members = readMembers(db, s.tap, static_cast<std::int64_t>(s.position.size()));
+            readMembers(db, s);
             snaps.push_back(std::move(s));
         }
         // the followed arch at every snapshot
         std::vector<std::set<int>> followed(snaps.size());
         {
-            std::map<int, int> size;
-            for (const auto& [disk, m] : snaps[0].members) ++size[m.arch];
             int first = -1, largest = 0;
-            for (const auto& [arch, n] : size)
+            for (const auto& [arch, n] : snaps[0].sizes)
                 if (n > largest) { first = arch; largest = n; }
             if (first < 0) throw tapsim::InputError(path + ": no arch at tap " + std::to_string(snaps[0].tap));
             followed[0] = archDisks(snaps[0], first);
