@@ -13,6 +13,13 @@ add_library(tapsim_fit STATIC
 )
 target_include_directories(tapsim_fit PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(tapsim_fit PUBLIC GSL::gsl tapsim_io PRIVATE SQLite::SQLite3)
+# The fit version (fit/VERSION, also read by the budget's Make fragment) names
+# cached fits and stored budget results: bumped when a fit's numbers can
+# change (tests/fit/golden_fit guards it), so that an edit that changes none
+# (a comment, a message, a check of bad input) keeps every archived fit.
+file(STRINGS ${CMAKE_CURRENT_SOURCE_DIR}/VERSION tapsim_fit_version LIMIT_COUNT 1)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/VERSION)
+target_compile_definitions(tapsim_fit PUBLIC TAPSIM_FIT_VERSION="${tapsim_fit_version}")
 
 # The MPFR reference table of E_{alpha,beta}(-x) (not part of the default build):
 #   cmake --build build --target mlf_reference_table

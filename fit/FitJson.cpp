@@ -12,7 +12,8 @@ nlohmann::json fitReportJson(const FitReport& r) {
     nlohmann::json params = nlohmann::json::object();
     for (const auto& p : r.parameters) {
         nlohmann::json j = {{"value", p.value}, {"unit", p.unit}, {"fixed", p.fixed}};
-        if (!p.fixed) j["error"] = p.error;
+        if (p.measured) j["measured"] = true;
+        if (!p.fixed || p.measured) j["error"] = p.error;
         if (p.bootstrapError) j["bootstrap_error"] = *p.bootstrapError;
         params[p.name] = j;
     }
@@ -20,6 +21,7 @@ nlohmann::json fitReportJson(const FitReport& r) {
         {"model", r.model},
         {"equation", r.equation},
         {"method", r.method},
+        {"units", r.units},
         {"converged", r.converged},
         {"message", r.message},
         {"parameters", params},
@@ -61,8 +63,9 @@ nlohmann::json readFitResult(const std::string& path) {
             if (p.contains(key) && p[key].is_number() && p[key].get<double>() < 0)
                 refuse("parameters." + name + "." + key + ": expected an error (0 or more), got " + p[key].dump());
         if (!p.contains("value")) refuse("parameters." + name + ": has no value");
-        if (p.contains("fixed") && !p["fixed"].is_boolean())
-            refuse("parameters." + name + ".fixed: expected true or false, got " + p["fixed"].dump());
+        for (const char* key : {"fixed", "measured"})
+            if (p.contains(key) && !p[key].is_boolean())
+                refuse("parameters." + name + "." + key + ": expected true or false, got " + p[key].dump());
     }
     if (!j.contains("runs") || !j["runs"].is_number_integer() || j["runs"].get<long long>() < 0 ||
         j["runs"].get<long long>() > 1000000000)

@@ -28,7 +28,7 @@ const nlohmann::json& parameterOf(const nlohmann::json& result, const std::strin
 
 // A number of a parameter of a result read by readFitResult: "value" (an
 // InputError naming `what` when it is null) or "error" (NaN for a fixed
-// parameter, which has none).
+// parameter, which has none, unless it is measured: fit/Laws.h).
 double fitParameter(const nlohmann::json& parameter, const std::string& key, const std::string& what);
 
 }  // namespace tapsim

@@ -7,9 +7,11 @@
 #include <map>
 #include <memory>
 #include <stdexcept>
+#include <variant>
 
 #include <gsl/gsl_rng.h>
 
+#include "Drift.h"
 #include "LeastSquares.h"
 #include "MittagLeffler.h"
 
@@ -154,22 +156,80 @@ Kernel kernel(const MittagLeffler* ml, double shape, double t, double logTau) {
     return {e, e * shape * u, -e * u * logRatio};
 }
 
-FitReport fitRelaxation(bool mittagLeffler, const Curve& c, std::optional<double> fixedShape,
+// A level of a relaxation law read off the data (Level::measured).
+struct MeasuredLevel {
+    double value, error;
+};
+struct Levels {
+    std::optional<MeasuredLevel> rhoInf, rho0;  // nullopt: fitted
+};
+
+// The mean over runs of each run's mean y over x in [first, last], with its
+// standard error over runs (NaN for one run); nullopt when no run has a point there.
+std::optional<MeasuredLevel> meanOverRuns(const std::vector<DataPoint>& points, double first, double last) {
+    std::map<std::string, std::pair<double, int>> runs;
+    for (const auto& p : points)
+        if (p.x >= first && p.x <= last) {
+            runs[p.run].first += p.y;
+            ++runs[p.run].second;
+        }
+    if (runs.empty()) return std::nullopt;
+    std::vector<double> means;
+    for (const auto& [run, s] : runs) means.push_back(s.first / s.second);
+    const double n = static_cast<double>(means.size());
+    double mean = 0.0;
+    for (double m : means) mean += m / n;
+    double ss = 0.0;
+    for (double m : means) ss += (m - mean) * (m - mean);
+    return MeasuredLevel{mean, means.size() >= 2 ? std::sqrt(ss / (n - 1.0) / n) : std::nan("")};
+}
+
+// The measured levels of `points` (all of the runs' points, not only the fit
+// range), or why one cannot be measured.
+std::variant<Levels, std::string> measureLevels(const std::vector<DataPoint>& points, const FitOptions& o) {
+    Levels l;
+    if (o.rho0 == Level::measured) {
+        l.rho0 = meanOverRuns(points, 0.0, 0.0);
+        if (!l.rho0)
+            return std::string("rho_0 is measured at t = 0 (Eq. 6: the initial packing fraction), but the data have "
+                               "no point at t = 0; give them, or fit rho_0 freely");
+    }
+    if (o.rhoInf == Level::measured) {
+        double last = -1e300;
+        for (const auto& p : points) last = std::max(last, p.x);
+        const TapWindow w = steadyState(static_cast<int>(std::floor(last)));
+        l.rhoInf = meanOverRuns(points, w.first, w.last);
+        if (!l.rhoInf || w.last < 5)
+            return std::string("rho_inf is measured over the steady state (the last fifth of the taps), but the "
+                               "data have too few taps for one");
+    }
+    return l;
+}
+
+// The fit of rho(t) = rho_inf - (rho_inf - rho_0) K(t) with the levels that
+// `levels` measures held fixed and the shape fixed where given. Internal
+// parameters, the free ones of (rho_inf, rho_0, log tau, theta) in that order.
+FitReport fitRelaxation(bool mittagLeffler, const Curve& c, const Levels& levels, std::optional<double> fixedShape,
                         const std::vector<double>* start) {
     FitReport r;
     const std::string shapeName = mittagLeffler ? "alpha" : "beta";
     const std::size_t m = c.x.size();
-    const bool free = !fixedShape.has_value();
+    const bool freeInf = !levels.rhoInf, free0 = !levels.rho0, freeShape = !fixedShape;
+    // where each internal parameter sits in q (or none)
+    const int iInf = freeInf ? 0 : -1, i0 = free0 ? iInf + 1 : -1, iTau = std::max(iInf, i0) + 1,
+              iShape = freeShape ? iTau + 1 : -1;
     NonlinearProblem prob;
     prob.points = m;
     prob.residuals = [&](const std::vector<double>& q, std::vector<double>& res, std::vector<double>* jac) {
-        const double rhoInf = q[0], rho0 = q[1], logTau = q[2];
-        const double shape = free ? shapeOf(mittagLeffler, q[3]) : *fixedShape;
+        const double rhoInf = freeInf ? q[iInf] : levels.rhoInf->value;
+        const double rho0 = free0 ? q[i0] : levels.rho0->value;
+        const double logTau = q[iTau];
+        const double shape = freeShape ? shapeOf(mittagLeffler, q[iShape]) : *fixedShape;
         if (!std::isfinite(shape) || !std::isfinite(logTau)) return false;
         std::unique_ptr<MittagLeffler> ml;
         // kFitTolerance (1e-7 relative, above): far below any density's noise.
         if (mittagLeffler) ml = std::make_unique<MittagLeffler>(shape, 1.0, kFitTolerance);
-        const double dShape = free ? shapeDerivative(mittagLeffler, q[3]) : 0.0;
+        const double dShape = freeShape ? shapeDerivative(mittagLeffler, q[iShape]) : 0.0;
         const double amplitude = rhoInf - rho0;
         const std::size_t n = q.size();
         for (std::size_t i = 0; i < m; ++i) {
@@ -177,10 +237,10 @@ FitReport fitRelaxation(bool mittagLeffler, const Curve& c, std::optional<double
             res[i] = (rhoInf - amplitude * k.value - c.y[i]) / c.sigma[i];
             if (!jac) continue;
             double* row = jac->data() + i * n;
-            row[0] = (1.0 - k.value) / c.sigma[i];
-            row[1] = k.value / c.sigma[i];
-            row[2] = -amplitude * k.dLogTau / c.sigma[i];
-            if (free) row[3] = -amplitude * k.dShape * dShape / c.sigma[i];
+            if (freeInf) row[iInf] = (1.0 - k.value) / c.sigma[i];
+            if (free0) row[i0] = k.value / c.sigma[i];
+            row[iTau] = -amplitude * k.dLogTau / c.sigma[i];
+            if (freeShape) row[iShape] = -amplitude * k.dShape * dShape / c.sigma[i];
         }
         return true;
     };
@@ -190,17 +250,20 @@ FitReport fitRelaxation(bool mittagLeffler, const Curve& c, std::optional<double
     if (start) {
         starts.push_back(*start);
     } else {
-        const double y0 = c.y.front(), y1 = c.y.back();
+        const double y0 = free0 ? c.y.front() : levels.rho0->value, y1 = freeInf ? c.y.back() : levels.rhoInf->value;
         double tauHalf = std::sqrt(std::max(c.x.front(), 1e-3) * c.x.back());
         for (std::size_t i = 0; i < m; ++i)
             if ((c.y[i] - y0) * (y1 - y0) >= 0.5 * (y1 - y0) * (y1 - y0)) {
                 tauHalf = std::max(c.x[i], 1e-3);
                 break;
             }
-        for (double shape : free ? std::vector<double>{0.3, 0.6, 0.9} : std::vector<double>{*fixedShape})
+        for (double shape : freeShape ? std::vector<double>{0.3, 0.6, 0.9} : std::vector<double>{*fixedShape})
             for (double f : {0.3, 1.0, 3.0}) {
-                std::vector<double> s = {y1, y0, std::log(tauHalf * f)};
-                if (free) s.push_back(thetaOf(mittagLeffler, shape));
+                std::vector<double> s;
+                if (freeInf) s.push_back(y1);
+                if (free0) s.push_back(y0);
+                s.push_back(std::log(tauHalf * f));
+                if (freeShape) s.push_back(thetaOf(mittagLeffler, shape));
                 starts.push_back(s);
             }
     }
@@ -217,35 +280,62 @@ FitReport fitRelaxation(bool mittagLeffler, const Curve& c, std::optional<double
     }
     copyStatistics(best, r);
     const auto& q = best.parameters;
-    std::vector<std::string> names = {"rho_inf", "rho_0", "tau"}, units = {"1", "1", "taps"};
-    std::vector<double> values = {q[0], q[1], std::exp(q[2])}, diag = {1.0, 1.0, std::exp(q[2])};
-    if (free) {
-        names.push_back(shapeName);
-        units.push_back("1");
-        values.push_back(shapeOf(mittagLeffler, q[3]));
-        diag.push_back(shapeDerivative(mittagLeffler, q[3]));
-    }
+    std::vector<std::string> names, units;
+    std::vector<double> values, diag;
+    auto add = [&](const char* name, const char* unit, double value, double d) {
+        names.push_back(name);
+        units.push_back(unit);
+        values.push_back(value);
+        diag.push_back(d);
+    };
+    if (freeInf) add("rho_inf", "1", q[iInf], 1.0);
+    if (free0) add("rho_0", "1", q[i0], 1.0);
+    add("tau", "taps", std::exp(q[iTau]), std::exp(q[iTau]));
+    if (freeShape) add(shapeName.c_str(), "1", shapeOf(mittagLeffler, q[iShape]), shapeDerivative(mittagLeffler, q[iShape]));
     setParameters(r, names, units, values, diag, best);
-    if (!free) {
+    auto held = [&](const std::string& name, double value, std::optional<double> error) {
         FittedParameter p;
-        p.name = shapeName;
+        p.name = name;
         p.unit = "1";
-        p.value = *fixedShape;
+        p.value = value;
         p.fixed = true;
+        p.measured = error.has_value();
+        p.error = error.value_or(0.0);
         r.parameters.push_back(p);
-    }
+    };
+    if (!freeInf) held("rho_inf", levels.rhoInf->value, levels.rhoInf->error);
+    if (!free0) held("rho_0", levels.rho0->value, levels.rho0->error);
+    if (!freeShape) held(shapeName, *fixedShape, std::nullopt);
     return r;
 }
 
+// The variance of a parameter of a relaxation fit: from the covariance when
+// fitted, its error squared when measured.
+double varianceOf(const FitReport& r, const std::string& name) {
+    const auto& p = r.parameter(name);
+    if (p.measured) return std::isfinite(p.error) ? p.error * p.error : 0.0;
+    const auto it = std::find(r.covarianceOrder.begin(), r.covarianceOrder.end(), name);
+    const auto i = static_cast<std::size_t>(it - r.covarianceOrder.begin());
+    return r.covariance[i][i];
+}
+double covarianceOf(const FitReport& r, const std::string& a, const std::string& b) {
+    const auto ia = std::find(r.covarianceOrder.begin(), r.covarianceOrder.end(), a);
+    const auto ib = std::find(r.covarianceOrder.begin(), r.covarianceOrder.end(), b);
+    if (ia == r.covarianceOrder.end() || ib == r.covarianceOrder.end()) return 0.0;
+    return r.covariance[static_cast<std::size_t>(ia - r.covarianceOrder.begin())]
+                       [static_cast<std::size_t>(ib - r.covarianceOrder.begin())];
+}
+
 // The Mittag-Leffler or stretched-exponential fit with its checks of degenerate data.
-FitReport fitRelaxationChecked(bool mittagLeffler, const Curve& c, const std::vector<double>* start) {
-    FitReport r = fitRelaxation(mittagLeffler, c, std::nullopt, start);
+FitReport fitRelaxationChecked(bool mittagLeffler, const Curve& c, const Levels& levels,
+                               const std::vector<double>* start) {
+    FitReport r = fitRelaxation(mittagLeffler, c, levels, std::nullopt, start);
     // alpha running to 1 makes its column of the Jacobian vanish, so such a
     // fit may end "singular": whether or not it converged, it is refitted as
     // the exponential law.
     if (mittagLeffler && !r.parameters.empty() && r.parameter("alpha").value > alphaAtOne) {
         const double alpha = r.parameter("alpha").value;
-        r = fitRelaxation(true, c, 1.0, nullptr);
+        r = fitRelaxation(true, c, levels, 1.0, nullptr);
         r.notes.push_back("alpha reached its upper bound 1 (" + std::to_string(alpha) +
                           "): refitted with alpha = 1, the exponential law");
     }
@@ -262,12 +352,9 @@ FitReport fitRelaxationChecked(bool mittagLeffler, const Curve& c, const std::ve
         }
         return r;
     }
-    const auto& inf = r.parameter("rho_inf");
-    const auto& zero = r.parameter("rho_0");
-    const double amplitude = inf.value - zero.value;
-    const std::size_t iInf = 0, i0 = 1;
+    const double amplitude = r.parameter("rho_inf").value - r.parameter("rho_0").value;
     const double varAmplitude =
-        r.covariance[iInf][iInf] + r.covariance[i0][i0] - 2.0 * r.covariance[iInf][i0];
+        varianceOf(r, "rho_inf") + varianceOf(r, "rho_0") - 2.0 * covarianceOf(r, "rho_inf", "rho_0");
     if (!(std::fabs(amplitude) > 2.0 * std::sqrt(std::max(varAmplitude, 0.0))))
         return failed(r, "no significant relaxation in the fit range: rho_inf - rho_0 = " +
                              std::to_string(amplitude) + " +- " +
@@ -396,25 +483,6 @@ FitReport fitTail(const Curve& c) {
     return r;
 }
 
-struct LawInfo {
-    std::string name, equation, method;
-};
-const std::vector<LawInfo>& laws() {
-    static const std::vector<LawInfo> l = {
-        {"mittag-leffler", "rho(t) = rho_inf - (rho_inf - rho_0) E_alpha[-(t/tau)^alpha] (Eq. 6)",
-         "nonlinear least squares (GSL multifit_nlinear, trust region LM, analytic Jacobian)"},
-        {"stretched", "rho(t) = rho_inf - (rho_inf - rho_0) exp[-(t/tau)^beta]",
-         "nonlinear least squares (GSL multifit_nlinear, trust region LM, analytic Jacobian)"},
-        {"power", "tau = K xi^(-gamma/2) (Eq. 9)", "weighted linear least squares of log tau on log xi"},
-        {"mobility", "mu(t) = -(1/k) (1/t) E_{alpha,0}[-(t/tau)^alpha] (Eq. 13), tau and alpha given",
-         "weighted linear least squares in 1/k"},
-        {"mobility-density", "mu = c (1 - rho~)^m, Eq. 18: m = 1 + 1/alpha",
-         "weighted linear least squares of log mu on log(1 - rho~)"},
-        {"tail", "P(v) = A exp(-v/v0) for v in the tail", "weighted linear least squares of log P on v"},
-    };
-    return l;
-}
-
 // Default range of the tail fit: from where P has fallen to half its maximum,
 // right of the maximum, to the end.
 double tailStart(const Curve& c) {
@@ -422,6 +490,88 @@ double tailStart(const Curve& c) {
     for (auto it = peak; it != c.y.end(); ++it)
         if (*it <= 0.5 * *peak) return c.x[static_cast<std::size_t>(it - c.y.begin())];
     return c.x.back();
+}
+
+// What one fit of a law gets: the mean curve of the fit range, the options,
+// the levels measured from the same runs, and the fit to all data when this
+// is a replica of it (or null).
+struct LawInput {
+    const Curve& curve;
+    const FitOptions& options;
+    const Levels& levels;
+    const FitReport* reference;
+};
+
+// A relaxation law's fit; a replica starts from the reference's free
+// parameters and, where the reference fixed the shape (alpha = 1), fixes it too.
+FitReport fitRelaxationLaw(bool ml, const LawInput& in) {
+    if (!in.reference) return fitRelaxationChecked(ml, in.curve, in.levels, nullptr);
+    std::vector<double> start;
+    if (!in.levels.rhoInf) start.push_back(in.reference->parameter("rho_inf").value);
+    if (!in.levels.rho0) start.push_back(in.reference->parameter("rho_0").value);
+    start.push_back(std::log(in.reference->parameter("tau").value));
+    const auto& shape = in.reference->parameter(ml ? "alpha" : "beta");
+    if (shape.fixed) return fitRelaxation(ml, in.curve, in.levels, shape.value, &start);
+    start.push_back(thetaOf(ml, shape.value));
+    return fitRelaxationChecked(ml, in.curve, in.levels, &start);
+}
+
+double evaluateRelaxation(bool ml, const FitReport& r, double x) {
+    auto v = [&](const char* name) { return r.parameter(name).value; };
+    // (t <= 0: rho_0, as the fit reads such points)
+    const double shape = v(ml ? "alpha" : "beta"), u = x > 0.0 ? std::pow(x / v("tau"), shape) : 0.0;
+    const double k = ml ? MittagLeffler(shape, 1.0)(-u) : std::exp(-u);
+    return v("rho_inf") - (v("rho_inf") - v("rho_0")) * k;
+}
+
+double valueOf(const FitReport& r, const char* name) { return r.parameter(name).value; }
+
+// One law: its formula and method (the report's "equation" and "method"), the
+// units of x and y and of its parameters, whether its fit skips the
+// transient (fitted from kTransientFrom unless a first x is given) and reads
+// the levels rho_0 and rho_inf, its fit, and its curve at x.
+struct Law {
+    std::string name, equation, method, units;
+    bool transient, relaxation;
+    FitReport (*fit)(const LawInput&);
+    double (*evaluate)(const FitReport&, double x);
+};
+
+const std::vector<Law>& laws() {
+    static const std::vector<Law> l = {
+        {"mittag-leffler", "rho(t) = rho_inf - (rho_inf - rho_0) E_alpha[-(t/tau)^alpha] (Eq. 6)",
+         "nonlinear least squares (GSL multifit_nlinear, trust region LM, analytic Jacobian)",
+         "t, tau in taps; rho, rho_0, rho_inf, alpha dimensionless", true, true,
+         [](const LawInput& in) { return fitRelaxationLaw(true, in); },
+         [](const FitReport& r, double x) { return evaluateRelaxation(true, r, x); }},
+        {"stretched", "rho(t) = rho_inf - (rho_inf - rho_0) exp[-(t/tau)^beta]",
+         "nonlinear least squares (GSL multifit_nlinear, trust region LM, analytic Jacobian)",
+         "t, tau in taps; rho, rho_0, rho_inf, beta dimensionless", true, true,
+         [](const LawInput& in) { return fitRelaxationLaw(false, in); },
+         [](const FitReport& r, double x) { return evaluateRelaxation(false, r, x); }},
+        {"power", "tau = K xi^(-gamma/2) (Eq. 9)", "weighted linear least squares of log tau on log xi",
+         "xi in the data's unit (the figures: percent), tau and K in taps, gamma dimensionless", false, false,
+         [](const LawInput& in) { return fitPower(in.curve); },
+         [](const FitReport& r, double x) { return valueOf(r, "K") * std::pow(x, -0.5 * valueOf(r, "gamma")); }},
+        {"mobility", "mu(t) = -(1/k) (1/t) E_{alpha,0}[-(t/tau)^alpha] (Eq. 13), tau and alpha given",
+         "weighted linear least squares in 1/k", "t, tau in taps; mu in diameters per tap; k per diameter", true,
+         false, [](const LawInput& in) { return fitMobility(in.curve, *in.options.tau, *in.options.alpha); },
+         [](const FitReport& r, double x) {
+             if (x <= 0.0) return std::nan("");  // (the fit leaves t <= 0 out)
+             const double alpha = valueOf(r, "alpha");
+             return -MittagLeffler(alpha, 0.0)(-std::pow(x / valueOf(r, "tau"), alpha)) / (valueOf(r, "k") * x);
+         }},
+        {"mobility-density", "mu = c (1 - rho~)^m, Eq. 18: m = 1 + 1/alpha",
+         "weighted linear least squares of log mu on log(1 - rho~)",
+         "rho~ dimensionless; mu and c in diameters per tap; m, alpha_eff dimensionless", false, false,
+         [](const LawInput& in) { return fitMobilityDensity(in.curve); },
+         [](const FitReport& r, double x) { return valueOf(r, "c") * std::pow(1.0 - x, valueOf(r, "m")); }},
+        {"tail", "P(v) = A exp(-v/v0) for v in the tail", "weighted linear least squares of log P on v",
+         "v and v0 in disk areas; P and A in the data's unit", false, false,
+         [](const LawInput& in) { return fitTail(in.curve); },
+         [](const FitReport& r, double x) { return valueOf(r, "A") * std::exp(-x / valueOf(r, "v0")); }},
+    };
+    return l;
 }
 
 }  // namespace
@@ -441,67 +591,54 @@ const std::vector<std::string>& lawNames() {
     return names;
 }
 
-bool isTransientLaw(const std::string& model) {
-    return model == "mittag-leffler" || model == "stretched" || model == "mobility";
-}
-
 namespace {
 
+// The law `model` names, or nullptr.
+const Law* findLaw(const std::string& model) {
+    for (const auto& l : laws())
+        if (l.name == model) return &l;
+    return nullptr;
+}
+
 // The law `model` names, after checking what it needs.
-std::vector<LawInfo>::const_iterator lawOf(const std::string& model, const FitOptions& options) {
-    const auto info = std::find_if(laws().begin(), laws().end(), [&](const LawInfo& l) { return l.name == model; });
-    if (info == laws().end()) throw std::invalid_argument("unknown model " + model);
+const Law& lawOf(const std::string& model, const FitOptions& options) {
+    const Law* law = findLaw(model);
+    if (!law) throw std::invalid_argument("unknown model " + model);
     if (model == "mobility" && !(options.tau && options.alpha))
         throw std::invalid_argument("the mobility model needs tau and alpha");
-    return info;
+    return *law;
 }
 
-// The points in the fit range.
-std::vector<DataPoint> inFitRange(const std::string& model, const std::vector<DataPoint>& allPoints,
-                                  const FitOptions& options) {
-    double xMin = options.xMin;
-    if (model == "tail" && xMin == FitOptions{}.xMin && !allPoints.empty()) xMin = tailStart(meanCurve(allPoints));
-    std::vector<DataPoint> points;
-    for (const auto& p : allPoints)
-        if (p.x >= xMin && p.x <= options.xMax) points.push_back(p);
-    return points;
+// The options with the fit range resolved on all the data: the tail's default
+// start (where P has fallen to half its maximum) is found once, and every
+// replica fits the same range.
+FitOptions resolvedRange(const Law& law, const std::vector<DataPoint>& allPoints, FitOptions options) {
+    if (law.name == "tail" && options.xMin == FitOptions{}.xMin && !allPoints.empty())
+        options.xMin = tailStart(meanCurve(allPoints));
+    return options;
 }
 
-// One fit of a set of points (the data, or a bootstrap replica of it, then
-// started from `reference`, the fit to the data).
-FitReport fitOnce(const std::string& model, const FitOptions& options, const std::vector<DataPoint>& pts,
+// One fit of a set of points, all of its runs' points (the levels are
+// measured on them; the law is fitted to those in the range): the data, or a
+// bootstrap replica of it, then started from `reference`, the fit to the data.
+FitReport fitOnce(const Law& law, const FitOptions& options, const std::vector<DataPoint>& all,
                   const FitReport* reference) {
+    std::vector<DataPoint> pts;
+    for (const auto& p : all)
+        if (p.x >= options.xMin && p.x <= options.xMax) pts.push_back(p);
     const Curve c = meanCurve(pts);
     FitReport r;
-    if (c.x.empty()) {
+    const auto levels = law.relaxation ? measureLevels(all, options) : Levels{};
+    if (c.x.empty())
         r.message = "no points in the fit range";
-    } else if (model == "mittag-leffler" || model == "stretched") {
-        const bool ml = model == "mittag-leffler";
-        if (!reference) {
-            r = fitRelaxationChecked(ml, c, nullptr);
-        } else {
-            // Start a replica from the fit to all data (internal parameters);
-            // where that fit fixed the shape (alpha = 1), the replica fixes it too.
-            std::vector<double> start = {reference->parameter("rho_inf").value,
-                                         reference->parameter("rho_0").value,
-                                         std::log(reference->parameter("tau").value)};
-            const auto& shape = reference->parameter(ml ? "alpha" : "beta");
-            if (shape.fixed) {
-                r = fitRelaxation(ml, c, shape.value, &start);
-            } else {
-                start.push_back(thetaOf(ml, shape.value));
-                r = fitRelaxationChecked(ml, c, &start);
-            }
-        }
-    } else if (model == "power") {
-        r = fitPower(c);
-    } else if (model == "mobility") {
-        r = fitMobility(c, *options.tau, *options.alpha);
-    } else if (model == "mobility-density") {
-        r = fitMobilityDensity(c);
-    } else {
-        r = fitTail(c);
-    }
+    else if (const auto* why = std::get_if<std::string>(&levels))
+        r.message = *why;
+    else
+        r = law.fit({c, options, std::get<Levels>(levels), reference});
+    r.model = law.name;
+    r.equation = law.equation;
+    r.method = law.method;
+    r.units = law.units;
     r.weights = c.weights;
     r.runs = c.runs;
     r.points = static_cast<int>(c.x.size()) - r.leftOut;
@@ -512,25 +649,31 @@ FitReport fitOnce(const std::string& model, const FitOptions& options, const std
     return r;
 }
 
-void nameLaw(FitReport& r, const LawInfo& info) {
-    r.model = info.name;
-    r.equation = info.equation;
-    r.method = info.method;
-}
-
 }  // namespace
 
-FitReport fitLaw(const std::string& model, const std::vector<DataPoint>& allPoints,
-                 const FitOptions& options) {
-    const double cpuStart = cpuNow();
-    const auto info = lawOf(model, options);
-    const std::vector<DataPoint> points = inFitRange(model, allPoints, options);
-    FitReport report = fitOnce(model, options, points, nullptr);
-    nameLaw(report, *info);
+bool isTransientLaw(const std::string& model) {
+    const Law* law = findLaw(model);
+    return law && law->transient;
+}
 
-    // Bootstrap over runs: draw as many runs as there are, with replacement.
+bool isRelaxationLaw(const std::string& model) {
+    const Law* law = findLaw(model);
+    return law && law->relaxation;
+}
+
+FitReport fitLaw(const std::string& model, const std::vector<DataPoint>& allPoints, const FitOptions& given) {
+    const double cpuStart = cpuNow();
+    const Law& law = lawOf(model, given);
+    const FitOptions options = resolvedRange(law, allPoints, given);
+    FitReport report = fitOnce(law, options, allPoints, nullptr);
+
+    // Bootstrap over runs: draw as many runs as there are, with replacement,
+    // each with all its points (its levels are measured again).
     std::map<std::string, std::vector<const DataPoint*>> byRun;
-    for (const auto& p : points) byRun[p.run].push_back(&p);
+    for (const auto& p : allPoints)
+        if (p.x >= options.xMin && p.x <= options.xMax) byRun[p.run];
+    for (const auto& p : allPoints)
+        if (const auto it = byRun.find(p.run); it != byRun.end()) it->second.push_back(&p);
     if (report.converged && byRun.size() >= 2 && options.bootstrapReplicas > 0) {
         std::vector<const std::vector<const DataPoint*>*> runs;
         for (const auto& [name, pts] : byRun) runs.push_back(&pts);
@@ -547,16 +690,16 @@ FitReport fitLaw(const std::string& model, const std::vector<DataPoint>& allPoin
                     replica.push_back(q);
                 }
             }
-            const FitReport r = fitOnce(model, options, replica, &report);
+            const FitReport r = fitOnce(law, options, replica, &report);
             if (!r.converged) continue;
             ++report.bootstrapConverged;
             for (const auto& p : r.parameters)
-                if (!p.fixed) samples[p.name].push_back(p.value);
+                if (!p.fixed || p.measured) samples[p.name].push_back(p.value);
         }
         report.bootstrapReplicas = options.bootstrapReplicas;
         for (auto& p : report.parameters) {
             const auto it = samples.find(p.name);
-            if (p.fixed || it == samples.end() || it->second.size() < 2) continue;
+            if ((p.fixed && !p.measured) || it == samples.end() || it->second.size() < 2) continue;
             double mean = 0.0;
             for (double v : it->second) mean += v;
             mean /= static_cast<double>(it->second.size());
@@ -576,30 +719,30 @@ FitReport fitLaw(const std::string& model, const std::vector<DataPoint>& allPoin
 FitReport fitReplica(const std::string& model, const std::vector<DataPoint>& points, const FitOptions& options,
                      const FitReport& reference) {
     const double cpuStart = cpuNow();
-    const auto info = lawOf(model, options);
-    FitReport report = fitOnce(model, options, inFitRange(model, points, options), reference.converged ? &reference : nullptr);
-    nameLaw(report, *info);
+    const Law& law = lawOf(model, options);
+    FitReport report = fitOnce(law, resolvedRange(law, points, options), points,
+                               reference.converged ? &reference : nullptr);
     report.cpuSeconds = cpuNow() - cpuStart;
     return report;
 }
 
 double evaluateLaw(const FitReport& r, double x) {
-    auto v = [&](const char* name) { return r.parameter(name).value; };
-    const std::string& m = r.model;
-    if (m == "mittag-leffler" || m == "stretched") {
-        const bool ml = m == "mittag-leffler";
-        // (t <= 0: rho_0, as the fit reads such points)
-        const double shape = v(ml ? "alpha" : "beta"), u = x > 0.0 ? std::pow(x / v("tau"), shape) : 0.0;
-        const double k = ml ? MittagLeffler(shape, 1.0)(-u) : std::exp(-u);
-        return v("rho_inf") - (v("rho_inf") - v("rho_0")) * k;
-    }
-    if (m == "power") return v("K") * std::pow(x, -0.5 * v("gamma"));
-    if (m == "mobility" && x <= 0.0) return std::nan("");  // (the fit leaves t <= 0 out)
-    if (m == "mobility")
-        return -MittagLeffler(v("alpha"), 0.0)(-std::pow(x / v("tau"), v("alpha"))) / (v("k") * x);
-    if (m == "mobility-density") return v("c") * std::pow(x, v("m"));
-    if (m == "tail") return v("A") * std::exp(-x / v("v0"));
-    throw std::invalid_argument("evaluateLaw: unknown model \"" + m + "\"");
+    const Law* law = findLaw(r.model);
+    if (!law) throw std::invalid_argument("evaluateLaw: unknown model \"" + r.model + "\"");
+    return law->evaluate(r, x);
+}
+
+std::vector<std::pair<double, double>> fittedCurve(const FitReport& report, const std::vector<DataPoint>& points) {
+    std::vector<std::pair<double, double>> curve;
+    if (!report.converged) return curve;
+    std::vector<double> xs;
+    for (const auto& p : points)
+        if (p.x >= report.xMin && p.x <= report.xMax) xs.push_back(p.x);
+    std::sort(xs.begin(), xs.end());
+    xs.erase(std::unique(xs.begin(), xs.end()), xs.end());
+    for (double x : xs)  // (but where the law has no value: x <= 0 of a power law, which the fit left out)
+        if (const double y = evaluateLaw(report, x); std::isfinite(y)) curve.emplace_back(x, y);
+    return curve;
 }
 
 }  // namespace tapsim

@@ -15,6 +15,15 @@
 // give it (the figures: percent, so K is in taps for xi in %), mu in disk
 // diameters per tap, v dimensionless (pore area / disk area).
 //
+// The levels of the relaxation laws (mittag-leffler, stretched) are, by
+// default, those the study defines: rho_0 "the initial packing fraction", the
+// mean over runs of rho at t = 0, read off the data and held fixed (Level::
+// measured); rho_inf fitted. The other readings (rho_0 fitted, rho_inf the
+// mean over the steady state, fit/Drift.h's last fifth of taps) are choices of
+// the uncertainty budget. A measured level is recomputed in every bootstrap
+// replica from the runs it draws, so its spread over runs enters the
+// bootstrap errors of tau and alpha.
+//
 // Input points come as (run, x, y, sigma) rows. When there are several runs,
 // the fit is made to the mean over runs at each x, weighted by the standard
 // error of that mean, and the parameter errors are also estimated by a
@@ -24,9 +33,14 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace tapsim {
+
+// The version of the fits' numbers (fit/VERSION): it names cached fits and
+// stored budget results, and is bumped whenever a fit's numbers can change.
+inline constexpr const char* kFitVersion = TAPSIM_FIT_VERSION;
 
 struct DataPoint {
     std::string run;  // "" when the input has no run column
@@ -34,10 +48,18 @@ struct DataPoint {
     std::optional<double> sigma;
 };
 
+// How a level of a relaxation law enters its fit.
+enum class Level {
+    fitted,    // a free parameter of the least squares
+    measured,  // read off the data (above) and held fixed
+};
+
 struct FitOptions {
     double xMin = -1e300, xMax = 1e300;  // fit range (x within [xMin, xMax])
     // mobility: the tau and alpha of the Mittag-Leffler fit.
     std::optional<double> tau, alpha;
+    // mittag-leffler and stretched: rho_0 and rho_inf (above).
+    Level rho0 = Level::measured, rhoInf = Level::fitted;
     int bootstrapReplicas = 200;  // 0: no bootstrap
     std::uint64_t seed = 1;
 };
@@ -47,11 +69,16 @@ struct FittedParameter {
     double value = 0.0;
     double error = 0.0;                    // from the covariance, scaled by chi^2/dof
     std::optional<double> bootstrapError;  // std. deviation over bootstrap replicas
-    bool fixed = false;                    // held fixed (given, or at a bound)
+    bool fixed = false;                    // held fixed (given, measured, or at a bound)
+    // Read off the data (Level::measured), not fitted: its error is the
+    // standard error of that mean over runs (NaN for one run), its bootstrap
+    // error the spread over the replicas.
+    bool measured = false;
 };
 
 struct FitReport {
     std::string model, equation, method, weights;
+    std::string units;  // of x, y and the parameters (the law's)
     std::vector<FittedParameter> parameters;
     std::vector<std::string> covarianceOrder;     // names of the free parameters
     std::vector<std::vector<double>> covariance;  // of those, in that order
@@ -77,6 +104,9 @@ const std::vector<std::string>& lawNames();
 bool isTransientLaw(const std::string& model);
 inline constexpr double kTransientFrom = 5.0;
 
+// The relaxation laws, whose levels rho_0 and rho_inf FitOptions sets.
+bool isRelaxationLaw(const std::string& model);
+
 // Fits `model` (one of lawNames()) to the points. Never throws on bad data:
 // a failed fit has converged = false and a message naming the cause. Throws
 // std::invalid_argument for an unknown model or missing mobility options.
@@ -94,9 +124,14 @@ FitReport fitReplica(const std::string& model, const std::vector<DataPoint>& poi
                      const FitReport& reference);
 
 // The fitted law of a converged report at x (the formulas of the table above,
-// with the report's parameter values; mobility-density gives c x^m). At
-// t <= 0 the relaxation laws give rho_0 and mobility NaN, as their fits read
-// such points; NaN or inf where a law has no value (a power law at x <= 0).
+// with the report's parameter values). At t <= 0 the relaxation laws give
+// rho_0 and mobility NaN, as their fits read such points; NaN or inf where a
+// law has no value (a power law at x <= 0, mobility-density at rho~ > 1).
 double evaluateLaw(const FitReport& report, double x);
+
+// The fitted law at every distinct x of `points` in the report's range, in
+// increasing x, where it has a finite value (fit --curve); none for a report
+// that did not converge.
+std::vector<std::pair<double, double>> fittedCurve(const FitReport& report, const std::vector<DataPoint>& points);
 
 }  // namespace tapsim

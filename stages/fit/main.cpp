@@ -37,6 +37,12 @@ Models (fit/README.md gives the formulas, units and the JSON output):
                     alpha_eff = 1/(m - 1) (Eq. 18: m = 1 + 1/alpha)
   tail              P(v) = A exp(-v/v0) over the tail of P(v)
 
+The relaxation laws (mittag-leffler, stretched) hold rho_0 fixed at its
+measured value, the mean over runs of y at t = 0 (Eq. 6: "the initial packing
+fraction"), and fit rho_inf; --rho-0 free fits rho_0 too, --rho-inf steady
+holds rho_inf at the mean over the last fifth of the taps. A measured level is
+measured again in every bootstrap replica.
+
 Input (--in): FILE.tsv or any text file: tab-separated, a header line naming
 the columns; FILE.db / .sqlite / .sqlite3: an SQLite file, --table NAME names
 the table.
@@ -151,7 +157,7 @@ int runCoverage(const CoverageOptions& o) {
     tsv << "scene\tparameter\tsets_converged\tof_sets\truns_per_set\treference\tspread\tspread_error"
            "\tmean_bootstrap_error\tbootstrap_coverage\tmean_covariance_error\tcovariance_coverage\n";
     for (const auto& [name, p] : ref["parameters"].items()) {
-        if (p.value("fixed", false)) continue;
+        if (p.value("fixed", false) && !p.value("measured", false)) continue;  // (given: no error to check)
         const double reference = tapsim::fitParameter(p, "value", o.reference + ": parameter " + name);
         std::vector<tapsim::SetFit> boot, cov;
         for (std::size_t k = 0; k < fits.size(); ++k) {
@@ -186,7 +192,7 @@ void writeResult(const std::string& out, const nlohmann::json& j, const std::opt
 
 // fit --model ...: the options as given (`app` says which were).
 struct FitCommand {
-    std::string model, in, out, x, y, run, sigma, table, curve, cache, cacheFrom;
+    std::string model, in, out, x, y, run, sigma, table, curve, cache, cacheFrom, rho0 = "measured", rhoInf = "free";
     double xMin = 0, xMax = 0, tau = -1, alpha = -1;
     int bootstrap = 200;
     std::uint64_t seed = 1;
@@ -219,6 +225,12 @@ int runFit(const CLI::App& app, const FitCommand& c) {
     } else if (tau >= 0 || alpha >= 0) {
         throw tapsim::InputError("options --tau and --alpha apply to --model mobility only");
     }
+    for (const char* option : {"--rho-0", "--rho-inf"})
+        if (app.count(option) > 0 && !tapsim::isRelaxationLaw(model))
+            throw tapsim::InputError(std::string("option ") + option +
+                                     " applies to the relaxation laws (mittag-leffler, stretched) only");
+    o.rho0 = c.rho0 == "free" ? tapsim::Level::fitted : tapsim::Level::measured;
+    o.rhoInf = c.rhoInf == "steady" ? tapsim::Level::measured : tapsim::Level::fitted;
     o.bootstrapReplicas = c.bootstrap;
     o.seed = c.seed;
     if (columns.run && columns.sigma)
@@ -253,16 +265,19 @@ int runFit(const CLI::App& app, const FitCommand& c) {
     if (std::error_code ec; cache && !std::filesystem::create_directories(*cache, ec) && ec)
         throw tapsim::InputError("option --cache: cannot create the folder " + *cache + ": " + ec.message());
 
-    // The name of this fit's result: code, options and input, not file names.
+    // The name of this fit's result: the fit version, options and input, not file names.
     std::string key;
     if (cache) {
         tapsim::Sha256 h;
         std::ostringstream o17;
         o17.precision(17);
-        o17 << TAPSIM_FIT_CODE_HASH << "\n" << model << "\n" << columns.x << "\n" << columns.y << "\n"
+        o17 << tapsim::kFitVersion << "\n" << model << "\n" << columns.x << "\n" << columns.y << "\n"
             << columns.run.value_or("-") << "\n" << columns.sigma.value_or("-") << "\n" << table.value_or("-") << "\n"
             << o.xMin << " " << o.xMax << " " << tau << " " << alpha << " " << o.bootstrapReplicas << " " << o.seed
             << " " << (curve ? "curve" : "-") << "\n";
+        // (the levels only where they are not the defaults, which fit/VERSION names)
+        if (tapsim::isRelaxationLaw(model) && (c.rho0 != "measured" || c.rhoInf != "free"))
+            o17 << "rho_0 " << c.rho0 << " rho_inf " << c.rhoInf << "\n";
         h.update(o17.str());
         h.update(tapsim::readWholeFile(in));
         key = h.hexDigest();
@@ -298,14 +313,7 @@ int runFit(const CLI::App& app, const FitCommand& c) {
         std::ostringstream tsv;
         tsv.precision(12);
         tsv << columns.x << "\t" << columns.y << "\n";
-        std::vector<double> xs;
-        for (const auto& p : points)
-            if (p.x >= report.xMin && p.x <= report.xMax) xs.push_back(p.x);
-        std::sort(xs.begin(), xs.end());
-        xs.erase(std::unique(xs.begin(), xs.end()), xs.end());
-        if (report.converged)
-            for (double x : xs)  // (but where the law has no value: x <= 0 of a power law, which the fit left out)
-                if (const double y = tapsim::evaluateLaw(report, x); std::isfinite(y)) tsv << x << "\t" << y << "\n";
+        for (const auto& [x, y] : tapsim::fittedCurve(report, points)) tsv << x << "\t" << y << "\n";
         curveText = tsv.str();
         if (cache) tapsim::writeFileAtomically(*cache + "/" + key + ".curve.tsv", tsv.str());
     }
@@ -359,9 +367,19 @@ int main(int argc, char** argv) {
                            "seed of the bootstrap's random stream (default 1; needs --run;\n"
                            "GSL's mt19937 takes 32 bits and reads 0 as its default 4357)")
             ->type_name("S");
+        app.add_option("--rho-0", c.rho0,
+                       "measured (default: the mean over runs at t = 0, held fixed)\n"
+                       "or free (fitted); mittag-leffler and stretched")
+            ->check(CLI::IsMember({"measured", "free"}))
+            ->type_name("HOW");
+        app.add_option("--rho-inf", c.rhoInf,
+                       "free (default: fitted) or steady (the mean over the last\n"
+                       "fifth of the taps, held fixed); mittag-leffler and stretched")
+            ->check(CLI::IsMember({"free", "steady"}))
+            ->type_name("HOW");
         app.add_option("--cache", c.cache,
                        "reuse a result of the same fit: named by the SHA-256 of the\n"
-                       "fit code, the options and the input's bytes, looked up in\n"
+                       "fit version (fit/VERSION), the options and the input's bytes, looked up in\n"
                        "--cache-from DIR (read only, may be missing) and in DIR,\n"
                        "and stored in DIR when it is computed")
             ->type_name("DIR");
@@ -391,7 +409,7 @@ int main(int argc, char** argv) {
 
         auto* coverage = app.add_subcommand("coverage", "quoted errors against the spread of fits of disjoint sets of runs");
         coverage->description(
-            "Writes FILE.tsv: for each free parameter of the reference fit (all runs),\n"
+            "Writes FILE.tsv: for each fitted or measured parameter of the reference fit (all runs),\n"
             "the spread (sample standard deviation) of the SET.json fits, each of an\n"
             "equal number of disjoint runs, with its error; the mean bootstrap and\n"
             "covariance errors those fits quote; and the coverage of each, the fraction\n"

@@ -20,3 +20,10 @@ add_test(NAME fit_cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/fit_cli.sh ${CMAKE_BIN
 
 # The budget executable: known shifts recovered, equal readings exactly 0 +- 0, bad input.
 add_test(NAME budget_cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/budget_cli.sh ${CMAKE_BINARY_DIR}/bin)
+
+# The fit version's guard: every law's numbers on fixed data against those of
+# fit/VERSION (tests/fit/golden_fit.cpp says what to do when they move).
+add_executable(golden_fit golden_fit.cpp)
+target_link_libraries(golden_fit PRIVATE tapsim_fit)
+add_test(NAME fit_golden COMMAND golden_fit check ${PROJECT_SOURCE_DIR}/tests/data/golden-fits.json)
+set_tests_properties(fit_golden PROPERTIES LABELS fast)

@@ -20,11 +20,13 @@ awk 'BEGIN { print "t\trho\trun"; for (r = 0; r < 3; ++r) for (t = 0; t <= 200; 
 grep -q '"converged": true' "$work/ml.json" || fail "not converged: $(cat "$work/ml.json")"
 tau=$(sed -n '/"tau"/,/}/s/.*"value": \([0-9.e+-]*\).*/\1/p' "$work/ml.json" | head -1)
 awk -v t="$tau" 'BEGIN { exit !(t > 19.9 && t < 20.1) }' || fail "tau = $tau, expected 20"
-[ "$("$fit" param "$work/ml.json" tau)" = "$(printf '%.17g' "$tau")" ] || fail "fit param tau"
+# (each read as a double: 17 digits and the JSON's shortest form name the same one)
+same_double() { awk -v a="$1" -v b="$2" 'BEGIN { exit !(a + 0 == b + 0) }'; }
+same_double "$("$fit" param "$work/ml.json" tau)" "$tau" || fail "fit param tau"
 # its two errors, each as stored (the bootstrap over the three runs: --bootstrap 200 by default)
 for e in error bootstrap_error; do
   v=$(sed -n '/"tau"/,/}/s/.*"'$e'": \([0-9.e+-]*\).*/\1/p' "$work/ml.json" | head -1)
-  [ -n "$v" ] && [ "$("$fit" param "$work/ml.json" tau --${e/_/-})" = "$(printf '%.17g' "$v")" ] || fail "fit param tau --${e/_/-}"
+  [ -n "$v" ] && same_double "$("$fit" param "$work/ml.json" tau --${e/_/-})" "$v" || fail "fit param tau --${e/_/-}"
 done
 # the curve: the fitted law on the fit range t = 5 .. 200, equal to the data's law
 [ "$(head -1 "$work/curve.tsv")" = "$(printf 't\trho')" ] || fail "curve header"
@@ -43,8 +45,8 @@ done
   fail "all sets: exit status"
 "$fit" coverage --reference "$work/all.json" --scene S --out "$work/coverage.tsv" "$work"/set{0,1,2}.json || fail "coverage: exit status"
 # tau: the spread of 19, 20, 21 is 1 (to the fits' precision), far beyond the errors the sets
-# quote (their runs differ by 1e-5): coverage 0. A row for each free parameter of the
-# reference: rho_inf, rho_0, tau (alpha reaches its bound 1 and is held fixed there).
+# quote (their runs differ by 1e-5): coverage 0. A row for each parameter of the reference
+# with an error: rho_inf, tau and rho_0, measured (alpha reaches its bound 1 and is held fixed there).
 awk -F'\t' '/^#/ { next } !c["scene"] { for (i = 1; i <= NF; ++i) c[$i] = i; next }
      { rows++; if ($c["sets_converged"] != 3 || $c["of_sets"] != 3 || $c["runs_per_set"] != 3) bad = 1 }
      $c["parameter"] == "tau" { s = $c["spread"]; if (s < 0.98 || s > 1.02 || $c["bootstrap_coverage"] != 0) bad = 1 }

@@ -191,13 +191,25 @@ TEST_CASE("degenerate data fail with a message, never with NaN") {
         const FitReport r = fitLaw("mittag-leffler", pts, fromTap(5));
         CHECK_FALSE(r.converged);
         CHECK(!r.message.empty());
-        for (const auto& p : r.parameters) CHECK(std::isfinite(p.error));
+        // (the measured rho_0 of one run has no standard error: NaN, by definition)
+        for (const auto& p : r.parameters) CHECK(std::isfinite(p.error) != (p.measured && r.runs == 1));
     }
     SUBCASE("too few points") {
+        // 3 points (t = 5, 6, 7) for rho_inf, tau, alpha (rho_0 measured), or 4 parameters with rho_0 fitted
         const auto pts = relaxationRuns(1, 8, 0.0, 1, 0.84, 0.80, 4.0, 0.6);
+        FitOptions o = fromTap(5);
+        const FitReport r = fitLaw("mittag-leffler", pts, o);
+        CHECK_FALSE(r.converged);
+        CHECK(r.message.find("3 parameters need at least 4 points") != std::string::npos);
+        o.rho0 = Level::fitted;
+        CHECK(fitLaw("mittag-leffler", pts, o).message.find("4 parameters need at least 5 points") != std::string::npos);
+    }
+    SUBCASE("rho_0 measured, but no point at t = 0") {
+        auto pts = relaxationRuns(1, 100, 0.0, 1, 0.84, 0.80, 10.0, 0.6);
+        pts.erase(pts.begin());
         const FitReport r = fitLaw("mittag-leffler", pts, fromTap(5));
         CHECK_FALSE(r.converged);
-        CHECK(r.message.find("at least 5 points") != std::string::npos);
+        CHECK(r.message.find("no point at t = 0") != std::string::npos);
     }
     SUBCASE("no point in the range") {
         const auto pts = relaxationRuns(1, 4, 0.0, 1, 0.84, 0.80, 4.0, 0.6);
@@ -205,6 +217,81 @@ TEST_CASE("degenerate data fail with a message, never with NaN") {
         CHECK_FALSE(r.converged);
         CHECK(r.message == "no points in the fit range");
     }
+}
+
+TEST_CASE("Eq. 6 as the study defines it: rho_0 is the mean over runs at t = 0, held fixed") {
+    const auto pts = relaxationRuns(8, 300, 2e-3, 29, 0.85, 0.79, 20.0, 0.7);
+    double sum = 0.0, ss = 0.0;
+    std::vector<double> atZero;
+    for (const auto& p : pts)
+        if (p.x == 0.0) atZero.push_back(p.y);
+    REQUIRE(atZero.size() == 8);
+    for (double y : atZero) sum += y;
+    const double mean = sum / 8.0;
+    for (double y : atZero) ss += (y - mean) * (y - mean);
+    FitOptions o = fromTap(5);
+    o.bootstrapReplicas = 60;
+    const FitReport r = fitLaw("mittag-leffler", pts, o);
+    REQUIRE_MESSAGE(r.converged, r.message);
+    const auto& rho0 = r.parameter("rho_0");
+    CHECK(rho0.fixed);
+    CHECK(rho0.measured);
+    CHECK(rho0.value == doctest::Approx(mean).epsilon(1e-15));
+    CHECK(rho0.error == doctest::Approx(std::sqrt(ss / 7.0 / 8.0)).epsilon(1e-12));
+    // rho_0 is no parameter of the least squares ...
+    CHECK(r.covarianceOrder == std::vector<std::string>{"rho_inf", "tau", "alpha"});
+    // ... but measured again in each replica: its bootstrap error is its standard error, within the bootstrap's noise
+    REQUIRE(rho0.bootstrapError.has_value());
+    CHECK(*rho0.bootstrapError == doctest::Approx(rho0.error).epsilon(0.35));
+    checkWithin(r, "rho_inf", 0.85, 3.0);
+    checkWithin(r, "rho_0", 0.79, 3.0);
+    // The covariance errors of tau and alpha hold rho_0 fixed, so they leave
+    // its error out; the bootstrap's carry it (here tau is 3.5 covariance
+    // errors off, 0.8 bootstrap errors).
+    for (const auto& [name, truth] : {std::pair{"tau", 20.0}, std::pair{"alpha", 0.7}}) {
+        const auto& p = r.parameter(name);
+        CAPTURE(name);
+        REQUIRE(p.bootstrapError.has_value());
+        CHECK(*p.bootstrapError > p.error);
+        CHECK(std::fabs(p.value - truth) <= 3.0 * *p.bootstrapError);
+    }
+}
+
+TEST_CASE("rho_inf held at the mean over the steady state (the last fifth of the taps), rho_0 fitted") {
+    // A stretched exponential (beta 0.8, tau 10) that is at its plateau over the last fifth
+    Noise noise(31);
+    std::vector<DataPoint> pts;
+    for (int run = 0; run < 4; ++run)
+        for (int t = 0; t <= 200; ++t)
+            pts.push_back({std::to_string(run), double(t), 0.85 - 0.06 * std::exp(-std::pow(t / 10.0, 0.8)) + noise(1e-3), {}});
+    // taps 160..200 (fit/Drift.h, steadyState(200)): each run's mean, then their mean
+    double sum = 0.0;
+    int n = 0;
+    for (const auto& p : pts)
+        if (p.x >= 160.0) {
+            sum += p.y;
+            ++n;
+        }
+    REQUIRE(n == 4 * 41);
+    FitOptions o = fromTap(5);
+    o.rho0 = Level::fitted;
+    o.rhoInf = Level::measured;
+    const FitReport r = fitLaw("stretched", pts, o);
+    REQUIRE_MESSAGE(r.converged, r.message);
+    CHECK(r.parameter("rho_inf").measured);
+    CHECK_FALSE(r.parameter("rho_0").fixed);
+    CHECK(r.parameter("rho_inf").value == doctest::Approx(sum / n).epsilon(1e-14));
+    CHECK(r.covarianceOrder == std::vector<std::string>{"rho_0", "tau", "beta"});
+    checkWithin(r, "tau", 10.0, 3.0);
+    checkWithin(r, "beta", 0.8, 3.0);
+
+    // The Mittag-Leffler law's algebraic tail is not at its plateau over the
+    // last fifth: held there, rho_inf sits below the law's and tau grows.
+    const auto slow = relaxationRuns(1, 201, 0.0, 1, 0.85, 0.79, 15.0, 0.8);
+    const FitReport held = fitLaw("mittag-leffler", slow, o);
+    REQUIRE_MESSAGE(held.converged, held.message);
+    CHECK(held.parameter("rho_inf").value < 0.85 - 1e-3);
+    CHECK(held.parameter("tau").value > 1.2 * 15.0);  // (measured: 19.6)
 }
 
 TEST_CASE("stretched exponential: noisy data, parameters within 3 errors") {
@@ -261,6 +348,66 @@ TEST_CASE("mobility-density Eq. 18: exponent 1 + 1/alpha recovered") {
     REQUIRE_MESSAGE(r.converged, r.message);
     checkWithin(r, "m", m, 3.0);
     checkWithin(r, "alpha_eff", alpha, 3.0);
+}
+
+// Noiseless data of every law at known parameters (x, y, and what the fit needs).
+struct Synthetic {
+    std::vector<DataPoint> points;
+    FitOptions options;
+    std::vector<std::pair<std::string, double>> truth;
+};
+Synthetic syntheticData(const std::string& law) {
+    Synthetic s;
+    auto add = [&](double x, double y) { s.points.push_back({"", x, y, {}}); };
+    if (law == "mittag-leffler" || law == "stretched") {
+        const MittagLeffler e(0.7);
+        for (int t = 0; t <= 200; ++t)
+            add(t, 0.85 - 0.06 * (law == "stretched" ? std::exp(-std::pow(t / 20.0, 0.7)) : e(-std::pow(t / 20.0, 0.7))));
+        s.truth = {{"rho_inf", 0.85}, {"rho_0", 0.79}, {"tau", 20.0}, {law == "stretched" ? "beta" : "alpha", 0.7}};
+    } else if (law == "power") {
+        for (double xi : {0.1, 0.5, 1.0, 2.0, 3.0, 5.0}) add(xi, 40.0 * std::pow(xi, -1.7 / 2.0));
+        s.truth = {{"K", 40.0}, {"gamma", 1.7}};
+    } else if (law == "mobility") {
+        const MittagLeffler e0(0.8, 0.0);
+        for (int t = 0; t <= 200; ++t) add(t, -(1.0 / 1.5) / t * e0(-std::pow(t / 15.0, 0.8)));
+        s.points.erase(s.points.begin());  // (t = 0: no value)
+        s.options.tau = 15.0;
+        s.options.alpha = 0.8;
+        s.truth = {{"k", 1.5}};
+    } else if (law == "mobility-density") {
+        for (double rt = 0.3; rt < 0.99; rt += 0.01) add(rt, 0.02 * std::pow(1.0 - rt, 2.5));
+        s.truth = {{"c", 0.02}, {"m", 2.5}};
+    } else if (law == "tail") {
+        for (double v = 0.0; v < 2.0; v += 0.02) add(v, v < 0.1 ? v / 0.1 : 3.0 * std::exp(-v / 0.15));
+        s.truth = {{"v0", 0.15}, {"A", 3.0}};
+    }
+    if (isTransientLaw(law)) s.options.xMin = kTransientFrom;
+    return s;
+}
+
+TEST_CASE("every law: noiseless data come back, and the curve fit --curve writes is the law at the fitted points") {
+    for (const auto& law : lawNames()) {
+        CAPTURE(law);
+        const Synthetic s = syntheticData(law);
+        REQUIRE_MESSAGE(!s.truth.empty(), "no synthetic data for law " << law << ": add it here");
+        const FitReport r = fitLaw(law, s.points, s.options);
+        REQUIRE_MESSAGE(r.converged, r.message);
+        CHECK(r.model == law);
+        CHECK(!r.units.empty());
+        for (const auto& [name, value] : s.truth) {
+            CAPTURE(name);
+            CHECK(r.parameter(name).value == doctest::Approx(value).epsilon(1e-6));
+        }
+        const auto curve = fittedCurve(r, s.points);
+        CHECK(curve.size() == static_cast<std::size_t>(r.points));
+        for (const auto& [x, y] : curve) {
+            CAPTURE(x);
+            CHECK(y == evaluateLaw(r, x));
+            // the input, where the law has fitted it exactly
+            for (const auto& p : s.points)
+                if (p.x == x) CHECK(y == doctest::Approx(p.y).epsilon(1e-6));
+        }
+    }
 }
 
 TEST_CASE("tail of P(v): v0 recovered; the default range starts right of the peak") {
