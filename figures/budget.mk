@@ -25,18 +25,24 @@ BUDGET_PAGE := paper/budget-$(SCALE).md
 # hex digits) of the command that made it (its files named without the
 # build's folders) and of what each input was collected from (collect's
 # options and the entries' names, which name the runs' scene, seed, model
-# version and analysis: stages/plan); C is that of the sources that computed
-# its numbers (BUDGET_CODE) when it was made. A stored result whose key is
+# version and analysis: stages/plan); C names the versions of the code that
+# computed its numbers when it was made: the fit version (fit/VERSION) and
+# the budget's own (stages/budget/VERSION: bumped when the pairing or the
+# bootstrap of stages/budget changes a number) for a result made of fits,
+# the budget's alone for a mean or the creep. A stored result whose key is
 # the one this plan gives is up to date whether or not its inputs are here;
 # any other is made again (budget-force), its runs simulated if they are
-# missing. A change to those sources alone (a message, a check of bad input)
-# recomputes nothing: `make budget-status` lists the results made by other
-# code ("older code"), the page counts them, BUDGET_RECOMPUTE=code makes them
-# again, and the test pipeline_budget_store recomputes one with the current
-# code and compares it, byte for byte, with the stored one.
+# missing. A change that moves no number (a message, a check of bad input, a
+# comment) recomputes nothing; `make budget-status` lists the results made
+# by other versions ("older code"), the page counts them,
+# BUDGET_RECOMPUTE=code makes them again, and the test pipeline_budget_store
+# recomputes one with the current code and compares it, byte for byte, with
+# the stored one.
 BUDGET_STORE := $(FIG_OUT)/shifts
-BUDGET_CODE := $(shell cat stages/budget/main.cpp stages/collect/main.cpp $(sort $(wildcard fit/*.cpp fit/*.h)) | \
-  sha256sum | cut -c1-16)
+BUDGET_VERSION := $(strip $(file <stages/budget/VERSION))
+BUDGET_CODE_FITS := $(strip $(file <fit/VERSION))/$(BUDGET_VERSION)
+# code_of(stored file): the versions that compute it
+code_of = $(if $(filter %.mean.tsv %/creep.tsv,$(1)),$(BUDGET_VERSION),$(BUDGET_CODE_FITS))
 hash := \#
 budget_key = $(shell printf '%s' '$(subst ','\'',$(call unfoldered,$(1)))' | sha256sum | cut -c1-16)
 # (the build's folders left out: another BUILD or FIG_WORK gives the same keys)
@@ -44,7 +50,7 @@ unfoldered = $(subst $(BUDGET)/,,$(subst $(BIN)/,,$(subst $(ARCHIVE_WORK)/,,$(su
 stored_key = $(word 3,$(file <$(1)))
 stored_code = $(word 6,$(file <$(1)))
 is_stored = $(filter $(KEY_$(1)),$(call stored_key,$(1)))
-is_current = $(and $(call is_stored,$(1)),$(filter $(BUDGET_CODE),$(call stored_code,$(1))))
+is_current = $(and $(call is_stored,$(1)),$(filter $(call code_of,$(1)),$(call stored_code,$(1))))
 up_to_date = $(if $(filter code,$(BUDGET_RECOMPUTE)),$(call is_current,$(1)),$(call is_stored,$(1)))
 # store_rule(file, inputs, identity): the first line of a stored result's
 # rule (inputs and order-only prerequisites follow); identity is the command
@@ -53,7 +59,7 @@ readings_id = $(foreach f,$(1),$(READING_$(f)))
 store_rule = $(eval KEY_$(1) := $(call budget_key,$(3) $(call readings_id,$(2))))$(eval \
   STORED += $(1))$(1): $(if $(call up_to_date,$(1)),,$(2) budget-force)
 # store_write(result): the recipe's last step, the result under its key and code
-store_write = { echo '$(hash) key $(KEY_$@)'; echo '$(hash) code $(BUDGET_CODE)'; cat $(1); } > $@.tmp && mv $@.tmp $@
+store_write = { echo '$(hash) key $(KEY_$@)'; echo '$(hash) code $(call code_of,$@)'; cat $(1); } > $@.tmp && mv $@.tmp $@
 # the stored file and the work file of a named result
 store = $(BUDGET_STORE)/$(1).tsv
 work = $(BUDGET)/shift/$(1).tsv
@@ -73,15 +79,15 @@ budget-stored:
 	  is_current,$(f)),stored    ,older code),to compute) $(f)') $(foreach \
 	  f,$(filter-out $(STORED),$(wildcard $(BUDGET_STORE)/*.tsv)),'no rule    $(f) (a choice no longer measured: git rm it)')
 	@echo "budget-status: $(words $(foreach f,$(STORED),$(call is_stored,$(f)))) of $(words $(STORED)) results stored \
-	  (under the key this plan gives), $(words $(BUDGET_OLDER)) of them made by older code of budget, collect or \
-	  fit (make budget BUDGET_RECOMPUTE=code makes them again); make budget computes the others" | tr -s ' '
+	  (under the key this plan gives), $(words $(BUDGET_OLDER)) of them made by older versions of the fits or of \
+	  budget (make budget BUDGET_RECOMPUTE=code makes them again); make budget computes the others" | tr -s ' '
 
 # The choices, by kind: data/budget/<choice>.json for the window and the
 # simulation (no '.' in their names: a scene is <scene>.<choice>); the fit
 # choices are options of the fit.
 BUDGET_WINDOW := surface2 surface6 surface8 walls1 walls6 floor1 floor6
 BUDGET_SIMULATION := tau-fixed net-tighter Etr-x10 Etr-tenth kick-gaussian fill-dilute N500 N2000
-BUDGET_FIT := from10 from15 plateau uniform
+BUDGET_FIT := from10 from15 plateau uniform rho0-free rhoinf-steady
 # Where the fit ends, in percent of the scene's taps (the slow creep: how
 # rho_inf, tau and alpha depend on it), a table of its own.
 BUDGET_ENDS := 20 40 60 80
@@ -113,6 +119,8 @@ BUDGET_LABEL_from10 := fit from tap 10 (5)
 BUDGET_LABEL_from15 := fit from tap 15 (5)
 BUDGET_LABEL_plateau := fit ends at the plateau (last tap)
 BUDGET_LABEL_uniform := fit weights equal (standard errors)
+BUDGET_LABEL_rho0-free := rho_0 fitted (the mean at t = 0)
+BUDGET_LABEL_rhoinf-steady := rho_inf the last-fifth mean (fitted)
 BUDGET_LABEL_covariance := covariance weights (bootstrap)
 BUDGET_KIND_window := analysis
 BUDGET_KIND_simulation := simulation
@@ -192,7 +200,10 @@ budget_readings = \
   $(if $(filter $(2),$(BUDGET_WINDOW) $(BUDGET_SIMULATION)),,--base $(BUDGET)/$(1).base.rho.tsv --variant $(BUDGET)/$(1).base.rho.tsv) \
   $(if $(filter from%,$(2)),--variant-from $(2:from%=%)) \
   $(if $(filter plateau,$(2)),--variant-to $$$$(cat $(BUDGET)/$(1).base.plateau)) \
-  $(if $(filter end%,$(2)),--variant-to $$$$(( $(TAPS_$(call var,$(1).base)) * $(2:end%=%) / 100 )))
+  $(if $(filter end%,$(2)),--variant-to $$$$(( $(TAPS_$(call var,$(1).base)) * $(2:end%=%) / 100 ))) \
+  $(call level_options,$(2))
+# the levels of Eq. 6 a fit choice reads otherwise (fit --help: --rho-0, --rho-inf)
+level_options = $(if $(filter rho0-free,$(1)),--variant-rho-0 free) $(if $(filter rhoinf-steady,$(1)),--variant-rho-inf steady)
 # shift(scene, choice): the shift of scene's numbers by the choice
 shift_command = $(BUDGET_TOOL) shift --model mittag-leffler $(budget_options) --out $(call work,$(1).$(2)) \
   $(call budget_readings,$(1),$(2)) $(if $(filter uniform,$(2)),--variant-weights uniform)
@@ -292,7 +303,7 @@ mean_shift = $(call store,$(call mean_field,$(1),1).$(call mean_field,$(1),2).$(
 # every scene of the power law analysed again, the fit choices refit, and a
 # simulation choice is measured where its file names every scene of the
 # power law (BUDGET_POWER_RUNS runs of each, as above).
-BUDGET_POWER_CHOICES := $(BUDGET_WINDOW) $(BUDGET_SIMULATION) from10 from15 covariance
+BUDGET_POWER_CHOICES := $(BUDGET_WINDOW) $(BUDGET_SIMULATION) from10 from15 covariance rho0-free rhoinf-steady
 # (per grains, BUDGET_POWER_CHOICES_A or _B on the command line: a part of the
 # power law's choices, for a budget still being measured)
 power_choices = $(or $(BUDGET_POWER_CHOICES_$(1)),$(BUDGET_POWER_CHOICES))
@@ -304,6 +315,7 @@ power_readings = $(if $(filter $(2),$(BUDGET_SIMULATION)),$(BUDGET)/$(1).base.fi
   $(filter $(2),$(BUDGET_WINDOW)),$(2),base).rho.tsv)
 power_command = $(BUDGET_TOOL) power $(budget_options) --out $(call work,power-$(1).$(2)) \
   $(if $(filter from%,$(2)),--variant-from $(2:from%=%)) $(if $(filter covariance,$(2)),--variant-weights covariance) \
+  $(call level_options,$(2)) \
   $(foreach s,$(BUDGET_POWER_$(1)),--scene $(XI_PERCENT_$(call var,$(s).base)):$(call power_readings,$(s),$(2)))
 budget_power = $(call stored_shift,power-$(1).$(2),$(sort $(foreach s,$(BUDGET_POWER_$(1)),$(subst :, ,$(call \
   power_readings,$(s),$(2))))),$(call power_command,$(1),$(2)),grains $(1)$(comma) the power law: $(BUDGET_LABEL_$(2)))
@@ -447,7 +459,7 @@ $(BUDGET_PAGE): $(FIG_OUT)/budget.tsv $(FIG_OUT)/budget-holds.tsv $(FIG_OUT)/bud
 	   --image "The budget as tornado charts: each shift with its error bar, per number; the grey band is the number's own bootstrap error=$(FIG_OUT)/budget.png" \
 	   --tsv "Where the fit ends (the slow creep): the Mittag-Leffler fit from the default first tap (fit --help) to a fraction of the taps, against the fit to the last tap=$(FIG_OUT)/budget-ends.tsv" \
 	   --provenance "measured=the scenes $(BUDGET_SCENES); the power laws of grains $(or $(foreach g,$(BUDGET_GRAINS),$(g) (choices $(call power_choices,$(g)))),(none)); k of $(BUDGET_K_SCENES); the contact cut-offs of $(BUDGET_CONTACTS) and the arch cut-offs of $(BUDGET_ARCHES); the simulation choices $(or $(BUDGET_SIMULATION),(none)); the creep of $(or $(CREEP_SCENES),(none))" \
-	   --provenance "stored results made by older code=$(words $(BUDGET_OLDER)) of $(words $(STORED)), by other sources of budget$(comma) collect and fit than the current ones (make budget-status lists them; the variable BUDGET_RECOMPUTE set to code makes them again)" \
+	   --provenance "stored results made by older code=$(words $(BUDGET_OLDER)) of $(words $(STORED)), by other versions of the fits (fit/VERSION: now $(strip $(file <fit/VERSION))) or of budget (stages/budget/VERSION) than the current ones (make budget-status lists them; the variable BUDGET_RECOMPUTE set to code makes them again)" \
 	   --image "The slow creep: rho, the share of six-fold ordered disks by region, the bulk's |mean psi6| and the bulk disks with six contacts within 1.04 d, against t=$(FIG_OUT)/creep.png"
 .PHONY: budget-page
 budget-page: $(BUDGET_PAGE)

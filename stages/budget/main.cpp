@@ -30,9 +30,9 @@ each drawing runs with replacement and fitting both readings of the SAME
 drawn runs, so that what the runs share cancels and what the choice does
 remains.
 
-  shift     one law (--model) fitted to one scene: every free parameter;
-            --variant-weights uniform fits the variant's mean curve with
-            equal weights instead of its standard errors
+  shift     one law (--model) fitted to one scene: every fitted or measured
+            parameter; --variant-weights uniform fits the variant's mean
+            curve with equal weights instead of its standard errors
   mobility  k of the mobility law (Eq. 13) through the tau and alpha of
             the Mittag-Leffler fit of each reading's rho (--base-mu and
             --variant-mu: the per-run mu(t), a column named mobility, of
@@ -45,6 +45,11 @@ remains.
             errors of the base readings' tau (as Fig. 2 is; --variant-weights
             covariance weights the variant by the covariance errors of its
             fits to all runs instead); each scene's runs are drawn on their own
+
+--variant-rho-0 free fits the variant's rho_0 instead of holding it at the
+mean over runs at t = 0, --variant-rho-inf steady holds its rho_inf at the
+mean over the last fifth of the taps instead of fitting it (shift, mobility,
+power: the relaxation law's levels, fit --help).
 
 Writes OUT.tsv (whole, then renamed): quantity, base, variant, shift,
 shift_error, replicas (the paired replicas in which both fits converged; a
@@ -59,11 +64,13 @@ const char* kExit = R"(Exit status: 0 done (also when a fit did not converge: it
 using tapsim::DataPoint;
 using tapsim::FitReport;
 
-// One reading: its points and the range of X its fit uses.
+// One reading: its points, the range of X its fit uses and how the
+// relaxation laws take its levels rho_0 and rho_inf (fit/Laws.h).
 struct Reading {
     std::string file;
     double from = 0, to = 1e300;
     std::map<std::string, std::vector<DataPoint>> runs;  // points by run name
+    tapsim::Level rho0 = tapsim::FitOptions{}.rho0, rhoInf = tapsim::FitOptions{}.rhoInf;
 };
 
 struct Scene {
@@ -100,7 +107,7 @@ Reading readReading(const std::string& file, const std::string& x, const std::st
 // Whether two readings are one: the same file over the same range (a
 // number's own error, the base against itself, then fits each draw once).
 bool sameReading(const Reading& a, const Reading& b) {
-    return a.file == b.file && a.from == b.from && a.to == b.to;
+    return a.file == b.file && a.from == b.from && a.to == b.to && a.rho0 == b.rho0 && a.rhoInf == b.rhoInf;
 }
 
 // InputError unless `other` holds exactly the runs of `reading`.
@@ -161,6 +168,8 @@ FitReport fitReading(const std::string& model, const Reading& r, const std::vect
     const auto& weighted = weights == Weights::uniform ? uniformlyWeighted(points) : points;
     o.xMin = r.from;
     o.xMax = r.to;
+    o.rho0 = r.rho0;
+    o.rhoInf = r.rhoInf;
     o.bootstrapReplicas = 0;
     return reference ? tapsim::fitReplica(model, weighted, o, *reference) : tapsim::fitLaw(model, weighted, o);
 }
@@ -439,6 +448,22 @@ int main(int argc, char** argv) {
         double baseFrom = tapsim::kTransientFrom, baseTo = 1e300, variantFrom = tapsim::kTransientFrom, variantTo = 1e300;
         int replicas = 200;
         std::uint64_t seed = 1;
+        std::string variantRho0 = "measured", variantRhoInf = "free";
+        const auto levels = [&](CLI::App* c) {
+            c->add_option("--variant-rho-0", variantRho0, "measured (default) or free: the variant's rho_0")
+                ->check(CLI::IsMember({"measured", "free"}))
+                ->type_name("HOW");
+            c->add_option("--variant-rho-inf", variantRhoInf, "free (default) or steady: the variant's rho_inf")
+                ->check(CLI::IsMember({"free", "steady"}))
+                ->type_name("HOW");
+        };
+        // the variant reading, with its levels
+        const auto variantReading = [&](const std::string& file) {
+            Reading r = readReading(file, x, y, variantFrom, variantTo);
+            r.rho0 = variantRho0 == "free" ? tapsim::Level::fitted : tapsim::Level::measured;
+            r.rhoInf = variantRhoInf == "steady" ? tapsim::Level::measured : tapsim::Level::fitted;
+            return r;
+        };
         const auto common = [&](CLI::App* c) {
             c->add_option("--out", out, "the table to write")->type_name("OUT.tsv")->required();
             c->add_option("--x", x, "the X column (default tap)")->type_name("NAME");
@@ -465,6 +490,7 @@ int main(int argc, char** argv) {
         shifting->add_option("--variant-weights", shiftWeights, "sem (default: the standard errors) or uniform")
             ->type_name("KIND");
         common(shifting);
+        levels(shifting);
         std::string baseMu, variantMu;
         auto* mobile = app.add_subcommand("mobility", "k of Eq. 13, through each reading's Mittag-Leffler tau and alpha");
         mobile->add_option("--base", base, "the base reading of rho")->type_name("BASE.tsv")->required();
@@ -474,6 +500,7 @@ int main(int argc, char** argv) {
             ->type_name("VARIANT.tsv")
             ->required();
         common(mobile);
+        levels(mobile);
         std::string name;
         auto* averaging = app.add_subcommand("mean", "the mean of Y over runs and the X range, two readings");
         averaging->add_option("--name", name, "what Y is (the table's quantity)")->type_name("NAME")->required();
@@ -487,6 +514,7 @@ int main(int argc, char** argv) {
         std::string weights = "bootstrap";
         powering->add_option("--variant-weights", weights, "bootstrap (default) or covariance")->type_name("KIND");
         common(powering);
+        levels(powering);
         tapsim::parseOptions(app, argc, argv);
         if (baseTo < baseFrom) throw tapsim::InputError("options --base-from and --base-to: an empty range of X");
         if (variantTo < variantFrom)
@@ -506,14 +534,11 @@ int main(int argc, char** argv) {
                                          "tau and alpha given), got \"" + model + "\"");
             if (shiftWeights != "sem" && shiftWeights != "uniform")
                 throw tapsim::InputError("option --variant-weights: expected sem or uniform, got \"" + shiftWeights + "\"");
-            return shift(model,
-                         pairedScene(readReading(base, x, y, baseFrom, baseTo),
-                                     readReading(variant, x, y, variantFrom, variantTo)),
+            return shift(model, pairedScene(readReading(base, x, y, baseFrom, baseTo), variantReading(variant)),
                          shiftWeights == "uniform" ? Weights::uniform : Weights::standardError, replicas, seed, out);
         }
         if (mobile->parsed())
-            return mobility(pairedScene(readReading(base, x, y, baseFrom, baseTo),
-                                        readReading(variant, x, y, variantFrom, variantTo)),
+            return mobility(pairedScene(readReading(base, x, y, baseFrom, baseTo), variantReading(variant)),
                             readReading(baseMu, x, "mobility", tapsim::kTransientFrom, 1e300),
                             readReading(variantMu, x, "mobility", tapsim::kTransientFrom, 1e300), replicas, seed, out);
         if (averaging->parsed()) {
@@ -531,7 +556,7 @@ int main(int argc, char** argv) {
         for (std::size_t k = 0; k < sceneArgs.size(); ++k) {
             const auto& a = sceneArgs[k];
             const auto& p = sceneParts[k];
-            Scene s = pairedScene(readReading(p[1], x, y, baseFrom, baseTo), readReading(p[2], x, y, variantFrom, variantTo));
+            Scene s = pairedScene(readReading(p[1], x, y, baseFrom, baseTo), variantReading(p[2]));
             s.xi = tapsim::parseNumber(p[0], "option --scene " + a + ": XI (percent)", 1e-12, 100);
             for (const auto& other : scenes)
                 if (other.xi == s.xi)

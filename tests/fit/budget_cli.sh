@@ -54,6 +54,23 @@ near "$(row "$work/range.tsv" tau shift)" 0 0.01 || fail "range: tau shifted by 
 near "$(row "$work/uniform.tsv" tau shift)" 2 0.01 || fail "uniform weights: tau shifted by $(row "$work/uniform.tsv" tau shift), expected 2"
 near "$(row "$work/uniform.tsv" alpha variant)" 0.8 0.001 || fail "uniform weights: alpha $(row "$work/uniform.tsv" alpha variant), expected 0.8"
 
+# the levels of Eq. 6: the data follow the law with rho_0 = 0.80 (the mean at t = 0) and rho_inf = 0.84,
+# so fitting rho_0 freely moves nothing, and holding rho_inf at the mean over taps 160..200 holds it
+# below 0.84 (the law's algebraic tail), by exactly that mean's distance from it
+"$budget" shift "${common[@]}" --variant "$work/base.tsv" --variant-rho-0 free --out "$work/rho0.tsv" ||
+  fail "rho_0 free: exit status"
+near "$(row "$work/rho0.tsv" rho_0 base)" 0.80 1e-9 || fail "rho_0 measured: $(row "$work/rho0.tsv" rho_0 base), expected 0.80"
+near "$(row "$work/rho0.tsv" rho_0 shift)" 0 1e-6 || fail "rho_0 free: shifted by $(row "$work/rho0.tsv" rho_0 shift), expected 0"
+near "$(row "$work/rho0.tsv" tau shift)" 0 1e-3 || fail "rho_0 free: tau shifted by $(row "$work/rho0.tsv" tau shift), expected 0"
+"$budget" shift "${common[@]}" --variant "$work/base.tsv" --variant-rho-inf steady --out "$work/rhoinf.tsv" ||
+  fail "rho_inf steady: exit status"
+steady=$(awk -F'\t' 'NR > 1 && $2 >= 160 { s += $3; n++ } END { printf "%.12f", s / n }' "$work/base.tsv")
+near "$(row "$work/rhoinf.tsv" rho_inf variant)" "$steady" 1e-9 ||
+  fail "rho_inf steady: $(row "$work/rhoinf.tsv" rho_inf variant), expected the mean over taps 160..200, $steady"
+near "$(row "$work/rhoinf.tsv" rho_inf shift)" "$(awk -v s="$steady" 'BEGIN { print s - 0.84 }')" 1e-6 ||
+  fail "rho_inf steady: shifted by $(row "$work/rhoinf.tsv" rho_inf shift), expected $steady - 0.84"
+echo "levels: rho_0 free shifts tau by $(row "$work/rho0.tsv" tau shift); rho_inf held at $steady shifts tau by $(row "$work/rhoinf.tsv" tau shift)"
+
 # the mean over taps 50..150: 0.5 + run / 100 (mean 0.515) in the base, 0.25 more in
 # the variant; taps outside the range hold 9, which would show
 awk 'BEGIN { print "run\ttap\tN_c"; for (r = 0; r < 4; ++r) for (t = 0; t <= 200; ++t)
