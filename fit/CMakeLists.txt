@@ -10,6 +10,7 @@ add_library(tapsim_fit STATIC
   Laws.cpp
   LeastSquares.cpp
   MittagLeffler.cpp
+  Statistics.cpp
 )
 target_include_directories(tapsim_fit PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(tapsim_fit PUBLIC GSL::gsl tapsim_io PRIVATE SQLite::SQLite3)

@@ -14,6 +14,7 @@
 #include "Drift.h"
 #include "LeastSquares.h"
 #include "MittagLeffler.h"
+#include "Statistics.h"
 
 namespace tapsim {
 
@@ -165,7 +166,7 @@ struct Levels {
 };
 
 // The mean over runs of each run's mean y over x in [first, last], with its
-// standard error over runs (NaN for one run); nullopt when no run has a point there.
+// standard error over runs (fit/Statistics.h); nullopt when no run has a point there.
 std::optional<MeasuredLevel> meanOverRuns(const std::vector<DataPoint>& points, double first, double last) {
     std::map<std::string, std::pair<double, int>> runs;
     for (const auto& p : points)
@@ -176,12 +177,8 @@ std::optional<MeasuredLevel> meanOverRuns(const std::vector<DataPoint>& points, 
     if (runs.empty()) return std::nullopt;
     std::vector<double> means;
     for (const auto& [run, s] : runs) means.push_back(s.first / s.second);
-    const double n = static_cast<double>(means.size());
-    double mean = 0.0;
-    for (double m : means) mean += m / n;
-    double ss = 0.0;
-    for (double m : means) ss += (m - mean) * (m - mean);
-    return MeasuredLevel{mean, means.size() >= 2 ? std::sqrt(ss / (n - 1.0) / n) : std::nan("")};
+    const Estimate e = meanWithError(means);
+    return MeasuredLevel{e.value, e.error};
 }
 
 // The measured levels of `points` (all of the runs' points, not only the fit

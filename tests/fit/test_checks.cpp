@@ -94,3 +94,43 @@ TEST_CASE("coverage: sets without a quoted error count in the spread, not in the
     CHECK(std::isnan(fixed.coverage));
     CHECK(fixed.spread == 0.0);
 }
+
+namespace {
+// `runs` series of a fast exponential rise on a slow creep:
+// rho(t) = 0.80 + 0.06 (1 - exp(-t/10)) + creep t + noise(sigma), t = 0..taps.
+std::vector<std::vector<Sample>> riseAndCreep(int runs, int taps, double creep, double sigma, unsigned long seed) {
+    Noise noise(seed);
+    std::vector<std::vector<Sample>> out(runs);
+    for (auto& r : out)
+        for (int t = 0; t <= taps; ++t) r.push_back({t, 0.80 + 0.06 * (1 - std::exp(-t / 10.0)) + creep * t + noise(sigma)});
+    return out;
+}
+}  // namespace
+
+TEST_CASE("plateau: the fast rise ends where its deficit from the creep line is 5 % of its start") {
+    // Noiseless: the creep line over taps 250..500 is 0.86 + 2e-5 t, the
+    // deficit 0.06 exp(-t/10); smoothed over t-2..t+2 it is 1.0100 times that
+    // inside, and its start (taps 0..2) 0.06 x 0.9056: the smoothed deficit is
+    // 5 % of its start once exp(-t/10) <= 0.04483, first at t = 32.
+    const Plateau p = plateauOf(riseAndCreep(1, 500, 2e-5, 0.0, 1), 500);
+    CHECK(p.creep.first == 250);
+    CHECK(p.tap == 32);
+    CHECK(p.level == doctest::Approx(0.86 + 2e-5 * 32).epsilon(1e-6));
+    CHECK(p.slope == doctest::Approx(2e-5).epsilon(1e-6));
+    CHECK(std::isnan(p.levelError));  // one run
+    // The last fifth's mean lies above the plateau by the creep over taps 32..450.
+    double last = 0;
+    for (int t = 400; t <= 500; ++t) last += (0.86 + 2e-5 * t) / 101;
+    CHECK(last - p.level == doctest::Approx(2e-5 * 418).epsilon(1e-3));
+}
+
+TEST_CASE("plateau: eight noisy runs, the level within its error; a flat curve is refused") {
+    const Plateau p = plateauOf(riseAndCreep(8, 500, 1e-5, 3e-3, 7), 500);
+    CHECK(p.tap >= 28);
+    CHECK(p.tap <= 36);
+    REQUIRE(p.levelError > 0);
+    CHECK(std::fabs(p.level - (0.86 + 1e-5 * p.tap)) <= 3 * p.levelError);
+    CHECK(std::fabs(p.slope - 1e-5) <= 3 * p.slopeError);
+    CHECK_THROWS_AS(plateauOf(lines(4, 200, 0.0, 0.0, 1), 200), std::invalid_argument);
+    CHECK_THROWS_AS(plateauOf({}, 200), std::invalid_argument);
+}

@@ -1,0 +1,16 @@
+// The mean of a sample and its standard error, one convention everywhere:
+// the error is the sample standard deviation over sqrt(n), NaN for a sample
+// of one (which says nothing of its spread), and the mean NaN for none.
+#pragma once
+
+#include <vector>
+
+namespace tapsim {
+
+struct Estimate {
+    double value, error;
+};
+
+Estimate meanWithError(const std::vector<double>& sample);
+
+}  // namespace tapsim
