@@ -238,8 +238,8 @@ convergence core-check:
 # touches is computed again, and only its runs simulated (a window choice
 # analyses the runs again, so it simulates its scenes' runs: about 40 CPU
 # min for the 48 runs of grains B). `make budget-status` lists what is stored
-# and what was made by older code of budget, collect or fit, which
-# BUDGET_RECOMPUTE=code makes again.
+# and what was made by older versions of the fits or the budget (fit/VERSION,
+# stages/budget/VERSION), which BUDGET_RECOMPUTE=code makes again.
 BUDGET_SCALE ?= paper
 .PHONY: budget budget-status
 budget budget-status:
@@ -342,10 +342,11 @@ collect_fits = rm -rf $(ARCHIVE_WORK)/fits && mkdir -p $(ARCHIVE_WORK)/fits && \
       [ ! -f $$f ] || cp $$f $(ARCHIVE_WORK)/fits/; done; done
 
 # archive-fits: the archive's fits made again by the current fit code, its
-# runs, scenes and metadata left as they are. The hash of the fit code
-# (fit/, stages/fit/main.cpp) names every cached fit, so after a change there
-# a fresh clone's `make figures` finds none in the archive and refits them all
-# (about 20 min; pipeline_paper_figures fails on it). The figures are drawn,
+# runs, scenes and metadata left as they are. The fit version (fit/VERSION,
+# bumped when a fit's numbers can change) names every cached fit, so after a
+# bump, or a new fit of the figures, a fresh clone's `make figures` finds
+# those fits missing from the archive and makes them (about 20 min for all;
+# pipeline_paper_figures fails on it). The figures are drawn,
 # the fits they read replace the archive's, SHA256SUMS is rewritten and the
 # report, which cites it, remade: commit data/archive, figures/paper and
 # paper/paper.md.

@@ -45,11 +45,14 @@ BOOTSTRAP_paper := 200
 BOOTSTRAP ?= $(BOOTSTRAP_$(SCALE))
 
 # rho_series(scene, prefix): per-run and mean rho(t), the Mittag-Leffler fit
-# (t >= 5) and its curve.
+# (t >= 5, rho_0 the measured mean at t = 0: fit --help) and its curve, and
+# the stretched exponential beside it (the claims table's C2).
 rho_series = $(COLLECT) --table analysis_rho --x tap --y rho --out $(2).runs.tsv $(call runs_of,$(1)) && \
   $(COLLECT) --table analysis_rho --x tap --y rho --mean --out $(2).mean.tsv $(call runs_of,$(1)) && \
   $(call run_fit,$(1): the Mittag-Leffler law of rho(t),$(2).ml.log,--model mittag-leffler --in $(2).runs.tsv --x tap --y rho \
-    --run run --out $(2).ml.json --curve $(2).ml.tsv --bootstrap $(BOOTSTRAP))
+    --run run --out $(2).ml.json --curve $(2).ml.tsv --bootstrap $(BOOTSTRAP)) && \
+  $(call run_fit,$(1): the stretched exponential of rho(t),$(2).se.log,--model stretched --in $(2).runs.tsv --x tap --y rho \
+    --run run --out $(2).se.json --bootstrap $(BOOTSTRAP))
 
 # The rho(t) series and Mittag-Leffler fit of each scene, shared by the
 # figures that use it: $(SERIES)/<scene>.{runs,mean,ml}.tsv and .ml.json.
@@ -57,7 +60,7 @@ SERIES := $(FIG_WORK)/series
 series = $(foreach s,$(1),$(SERIES)/$(s).ml.json)
 define series_rule
 $(SERIES)/$(1).ml.json: $(call analysed,$(1)) $(FIGURE_TOOLS)
-	@echo "fit      $(1): the Mittag-Leffler law of rho(t)"
+	@echo "fit      $(1): the Mittag-Leffler law and the stretched exponential of rho(t)"
 	@mkdir -p $(SERIES)
 	@$(call rho_series,$(1),$(SERIES)/$(1))
 endef
@@ -326,6 +329,21 @@ $(ERRORS)/thresholds.tsv: $(call analysed,$(ETR_SCENES)) $(FIGURE_TOOLS)
 
 # ---- the report -------------------------------------------------------------
 REPORT_SCENES := $(sort $(FIG1_SCENES) $(FIG2_SCENES) $(FIG3_SCENES))
+
+# The study's claims judged on these results (stages/claims, paper/claims.md)
+# and the steady state of each scene read both ways; the connectivity at
+# d_c = 1.02 d of the constant runs of Fig. 9(b), where A2 is, for C14.
+CLAIMS := $(FIG_WORK)/claims
+CLAIMS_BUDGET = $(if $(REPORT_BUDGET),$(wildcard figures/budget-$(SCALE)/budget.tsv))
+$(CLAIMS)/claims.tsv: $(FIGURES) $(FIG_OUT)/stopping.tsv $(call series,$(REPORT_SCENES)) $(CLAIMS_BUDGET) $(FIGURE_TOOLS) $(BIN)/claims
+	@echo "claims   the study's claims C1-C18 against these results"
+	@mkdir -p $(CLAIMS)
+	@$(COLLECT) --table analysis_contacts --x tap --y n1,n2,n3,n4,n5,n6 --where cutoff=1.02 --mean \
+	   --out $(CLAIMS)/A2-connectivity.tsv $(call runs_of,A-xi3)
+	@$(BIN)/claims --out $@ --steady $(CLAIMS)/steady.tsv --fits $(SERIES) --power $(FIG_WORK)/fig2 --figures $(FIG_OUT) \
+	   --a2 $(CLAIMS)/A2-connectivity.tsv $(if $(CLAIMS_BUDGET),--budget $(CLAIMS_BUDGET)) \
+	   $(foreach s,$(REPORT_SCENES),--scene $(s):$(XI_PERCENT_$(call var,$(s))):$(DISKS_$(call var,$(s)))) \
+	   $(foreach s,$(FIG3_SCENES),$(if $(wildcard $(SERIES)/$(s).mu.json),--mobility $(s)))
 # extra_from(fit.json, scenes): report's --extra argument, the fit and the scenes it is fitted from
 extra_from = $(1)=$(call comma_list,$(2))
 # The uncertainty budget of this scale (`make budget`, committed in
@@ -337,10 +355,13 @@ REPORT_BUDGET := $(if $(filter $(CURRENT_MODEL),$(or $(MODEL),$(CURRENT_MODEL)))
 report: $(REPORT)
 # (it cites the SHA-256 of the archive's SHA256SUMS: redrawn when that changes)
 $(REPORT): $(FIGURES) $(ERRORS)/runs.tsv $(FIG_OUT)/errors.png $(COVERAGE)/coverage.tsv $(ERRORS)/thresholds.tsv $(FIG_OUT)/stopping.tsv \
-           paper/choices.md $(BIN)/report $(wildcard $(ARCHIVE_DIR)/SHA256SUMS) $(REPORT_BUDGET)
+           $(CLAIMS)/claims.tsv paper/claims.md paper/choices.md $(BIN)/report $(wildcard $(ARCHIVE_DIR)/SHA256SUMS) $(REPORT_BUDGET)
 	@echo "report: $@"
 	@mkdir -p $(dir $@)
 	@$(BIN)/report --scale $(SCALE) --out $@ --figures $(FIG_OUT) --fits $(SERIES) \
+	   --include paper/claims.md \
+	   --tsv "The study's claims, verdict by verdict (claims --help; the rules: paper/claims.md)=$(CLAIMS)/claims.tsv" \
+	   --tsv "The steady state read both ways: the plateau that ends the fast rise (fit/Drift.h), the mean over the last fifth of the taps and the fitted rho_inf, with the creep after the rise (mean and standard error over runs)=$(CLAIMS)/steady.tsv" \
 	   --tsv "Error of tau and rho_inf against the runs fitted and their CPU time ($(ERR_SCENE))=$(ERRORS)/runs.tsv" \
 	   --tsv "Do the quoted errors mean what they claim? Fits of disjoint sets of $(COVERAGE_SET_RUNS) runs=$(COVERAGE)/coverage.tsv" \
 	   --image "Relative errors against CPU time ($(ERR_SCENE))=$(FIG_OUT)/errors.png" \

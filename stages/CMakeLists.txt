@@ -20,6 +20,13 @@ target_link_libraries(collect PRIVATE tapsim_cli tapsim_store tapsim_analysis SQ
 target_link_libraries(archtrack PRIVATE tapsim_cli tapsim_store)
 target_link_libraries(report PRIVATE tapsim_runs tapsim_fit)  # reads run files and fit results
 target_link_libraries(budget PRIVATE tapsim_cli tapsim_fit)  # fits both readings of the paired bootstrap
+# claims: the study's claims judged on the results (tapsim_claims: the rules and their inputs)
+add_library(tapsim_claims STATIC claims/Claims.cpp claims/ClaimFiles.cpp)
+target_include_directories(tapsim_claims PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/claims)
+target_link_libraries(tapsim_claims PUBLIC tapsim_fit)
+add_executable(claims claims/main.cpp)
+set_target_properties(claims PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+target_link_libraries(claims PRIVATE tapsim_cli tapsim_claims)
 add_subdirectory(analyse)
 add_subdirectory(fit)
 add_subdirectory(archive)

@@ -25,6 +25,7 @@ add_subdirectory(engine)
 add_subdirectory(fit)
 add_subdirectory(analysis)
 add_subdirectory(validation)
+add_subdirectory(claims)
 
 # Benchmarks print figures; they are not tests (`make bench` runs them).
 add_executable(engine_bench bench/engine_bench.cpp)

@@ -64,7 +64,7 @@ other character would be read by Make or the shell, and is refused; so are
 two scene names with the same VAR.
 
 Variables per scene (VAR: the scene name with . and - as _): SCENE_VAR,
-TAPS_VAR, STEADY_VAR (the scene's steady state, FIRST:LAST: its last fifth
+TAPS_VAR, DISKS_VAR (its number of disks), STEADY_VAR (the scene's steady state, FIRST:LAST: its last fifth
 of taps, the window of Fig. 7's P(v)), SWITCH_VAR (for a scene whose
 intensity changes: its last tap at the first intensity, t_w), XI_PERCENT_VAR
 (for a scene whose intensity does not change: that intensity in percent,
@@ -349,7 +349,8 @@ int main(int argc, char** argv) {
         for (const auto& [name, sceneFile, scene, smokeTaps] : planned) {
             const std::string var = makeName(name);
             mk << "# " << name << "\n" << "SCENE_" << var << " := " << sceneFile.string()
-               << "\nTAPS_" << var << " := " << scene.taps << "\nSTEADY_" << var << " := " << steadyTaps(scene.taps)
+               << "\nTAPS_" << var << " := " << scene.taps << "\nDISKS_" << var << " := " << scene.N
+               << "\nSTEADY_" << var << " := " << steadyTaps(scene.taps)
                << "\nXI_PERCENT_" << var << " :="
                << (scene.intensity.size() == 1 ? " " + shortest(100 * scene.intensity[0].xi) : "")
                << "\nSWITCH_" << var << " :="

@@ -123,12 +123,13 @@ SceneDrift sceneDrift(const std::vector<std::string>& runs, int taps) {
 std::string valueWithError(const nlohmann::json& p, const std::string& what) {
     char buf[128];
     const double v = tapsim::fitParameter(p, "value", what);
-    if (p.value("fixed", false)) {
+    if (p.value("fixed", false) && !p.value("measured", false)) {
         std::snprintf(buf, sizeof buf, "%.4g (fixed)", v);
         return buf;
     }
     std::snprintf(buf, sizeof buf, "%.5g ± %.2g", v, tapsim::fitParameter(p, "error", what));
     std::string s = buf;
+    if (p.value("measured", false)) s += " (measured)";
     if (p.contains("bootstrap_error")) {
         std::snprintf(buf, sizeof buf, " (bootstrap ± %.2g)", tapsim::fitParameter(p, "bootstrap_error", what));
         s += buf;
@@ -259,8 +260,10 @@ int main(int argc, char** argv) {
         md << "## Fitted quantities and what they cost\n\n"
            << "Mittag-Leffler law (Eq. 6) fitted to the mean rho(t) over runs for t >= "
            << tapsim::kTransientFrom
-           << ", weighted by the standard error of the mean; errors from the covariance scaled by chi^2/dof, "
-              "and from a bootstrap over runs where there are several.\n\n"
+           << ", weighted by the standard error of the mean, with rho_0 held at its measured value, the mean over "
+              "runs at t = 0 (as the study defines it: its error is the standard error over runs, and it is "
+              "measured again in each bootstrap replica); errors from the covariance scaled by chi^2/dof (which "
+              "hold rho_0 fixed), and from a bootstrap over runs where there are several.\n\n"
            << "Drift: the slope of rho(t) over the scene's last fifth of taps, per 100 taps, fitted to each run "
               "and averaged over runs (error: the standard error over runs; fit/Drift.h); where it differs from "
               "zero by more than two errors the note says so.\n\n"
