@@ -117,7 +117,7 @@ BUDGET_LABEL_N500 := N = 500 (1000)
 BUDGET_LABEL_N2000 := N = 2000 (1000)
 BUDGET_LABEL_from10 := fit from tap 10 (5)
 BUDGET_LABEL_from15 := fit from tap 15 (5)
-BUDGET_LABEL_plateau := fit ends at the plateau (last tap)
+BUDGET_LABEL_plateau := fit ends at the plateau, the end of the fast rise (last tap)
 BUDGET_LABEL_uniform := fit weights equal (standard errors)
 BUDGET_LABEL_rho0-free := rho_0 fitted (the mean at t = 0)
 BUDGET_LABEL_rhoinf-steady := rho_inf the last-fifth mean (fitted)
@@ -174,14 +174,6 @@ BUDGET_FIRSTS := $(sort $(foreach p,$(filter $(foreach c,$(BUDGET_SIMULATION),%.
 first_of = $(wordlist 1,$(subst .first,,$(suffix $(1))),$(call runs_of,$(basename $(1)).$(2)))
 $(foreach f,$(BUDGET_FIRSTS),$(eval $(call budget_reading,$(basename $(f)).base$(suffix $(f)),$(call first_of,$(f),base))))
 
-# The plateau of X.base: the first tap at which the mean rho(t) over its runs
-# reaches its steady-state mean (the mean over its last fifth of taps, plan:
-# STEADY), in $(BUDGET)/X.base.plateau.
-$(BUDGET)/%.plateau: $(BUDGET)/%.rho.tsv
-	@steady='$(STEADY_$(call var,$*))'; awk -F'\t' -v first=$${steady%:*} -v last=$${steady#*:} \
-	  'NR > 1 { s[$$2] += $$3; n[$$2]++ } END { for (t = first; t <= last; t++) { m += s[t] / n[t]; k++ } m /= k; \
-	   for (t = 0; t <= last; t++) if (n[t] && s[t] / n[t] >= m) { print t; exit } }' $< > $@.tmp && mv $@.tmp $@
-
 # (every fit starts at fit's default first tap, fit/Laws.h kTransientFrom, but
 # for the from* choices)
 budget_options = --bootstrap $(BUDGET_BOOTSTRAP)
@@ -191,15 +183,14 @@ budget_options = --bootstrap $(BUDGET_BOOTSTRAP)
 # fit choice (from*, plateau, end*, uniform) refits the base's reading.
 budget_inputs = $(BUDGET)/$(1).base.rho.tsv \
   $(if $(filter $(2),$(BUDGET_WINDOW)),$(BUDGET)/$(1).$(2).rho.tsv) \
-  $(if $(filter $(2),$(BUDGET_SIMULATION)),$(BUDGET)/$(1).$(2).rho.tsv $(BUDGET)/$(1).base.first$(call first_runs,$(1),$(2)).rho.tsv) \
-  $(if $(filter plateau,$(2)),$(BUDGET)/$(1).base.plateau)
+  $(if $(filter $(2),$(BUDGET_SIMULATION)),$(BUDGET)/$(1).$(2).rho.tsv $(BUDGET)/$(1).base.first$(call first_runs,$(1),$(2)).rho.tsv)
 budget_readings = \
   $(if $(filter $(2),$(BUDGET_WINDOW)),--base $(BUDGET)/$(1).base.rho.tsv --variant $(BUDGET)/$(1).$(2).rho.tsv) \
   $(if $(filter $(2),$(BUDGET_SIMULATION)),--base $(BUDGET)/$(1).base.first$(call first_runs,$(1),$(2)).rho.tsv \
     --variant $(BUDGET)/$(1).$(2).rho.tsv) \
   $(if $(filter $(2),$(BUDGET_WINDOW) $(BUDGET_SIMULATION)),,--base $(BUDGET)/$(1).base.rho.tsv --variant $(BUDGET)/$(1).base.rho.tsv) \
   $(if $(filter from%,$(2)),--variant-from $(2:from%=%)) \
-  $(if $(filter plateau,$(2)),--variant-to $$$$(cat $(BUDGET)/$(1).base.plateau)) \
+  $(if $(filter plateau,$(2)),--variant-to-plateau) \
   $(if $(filter end%,$(2)),--variant-to $$$$(( $(TAPS_$(call var,$(1).base)) * $(2:end%=%) / 100 ))) \
   $(call level_options,$(2))
 # the levels of Eq. 6 a fit choice reads otherwise (fit --help: --rho-0, --rho-inf)

@@ -9,6 +9,7 @@
 #include <map>
 #include <memory>
 #include <sstream>
+#include <stdexcept>
 #include <vector>
 
 #include <gsl/gsl_rng.h>
@@ -17,6 +18,7 @@
 #include "Cli.h"
 #include "DataInput.h"
 #include "Errors.h"
+#include "Drift.h"
 #include "Laws.h"
 
 namespace {
@@ -45,6 +47,10 @@ remains.
             errors of the base readings' tau (as Fig. 2 is; --variant-weights
             covariance weights the variant by the covariance errors of its
             fits to all runs instead); each scene's runs are drawn on their own
+
+--variant-to-plateau ends the variant's fit at its plateau, the end of its
+fast rise (fit/Drift.h: plateauOf of its runs) instead of --variant-to
+(shift, mobility).
 
 --variant-rho-0 free fits the variant's rho_0 instead of holding it at the
 mean over runs at t = 0, --variant-rho-inf steady holds its rho_inf at the
@@ -119,6 +125,24 @@ void checkSameRuns(const Reading& reading, const Reading& other) {
     if (other.runs.size() != reading.runs.size())
         throw tapsim::InputError(other.file + ": holds runs that " + reading.file +
                                  " does not: the readings must hold the same runs");
+}
+
+// The plateau of a reading's runs (fit/Drift.h), its tap: where its fast rise ends.
+double plateauTap(const Reading& r) {
+    std::vector<std::vector<tapsim::Sample>> runs;
+    int taps = 0;
+    for (const auto& [name, pts] : r.runs) {
+        runs.emplace_back();
+        for (const auto& p : pts) {
+            runs.back().push_back({static_cast<int>(p.x), p.y});
+            taps = std::max(taps, static_cast<int>(p.x));
+        }
+    }
+    try {
+        return tapsim::plateauOf(runs, taps).tap;
+    } catch (const std::invalid_argument& e) {
+        throw tapsim::InputError(r.file + ": no plateau: " + e.what());
+    }
 }
 
 Scene pairedScene(Reading base, Reading variant) {
@@ -449,6 +473,7 @@ int main(int argc, char** argv) {
         int replicas = 200;
         std::uint64_t seed = 1;
         std::string variantRho0 = "measured", variantRhoInf = "free";
+        bool toPlateau = false;
         const auto levels = [&](CLI::App* c) {
             c->add_option("--variant-rho-0", variantRho0, "measured (default) or free: the variant's rho_0")
                 ->check(CLI::IsMember({"measured", "free"}))
@@ -460,6 +485,7 @@ int main(int argc, char** argv) {
         // the variant reading, with its levels
         const auto variantReading = [&](const std::string& file) {
             Reading r = readReading(file, x, y, variantFrom, variantTo);
+            if (toPlateau) r.to = plateauTap(r);
             r.rho0 = variantRho0 == "free" ? tapsim::Level::fitted : tapsim::Level::measured;
             r.rhoInf = variantRhoInf == "steady" ? tapsim::Level::measured : tapsim::Level::fitted;
             return r;
@@ -491,6 +517,10 @@ int main(int argc, char** argv) {
             ->type_name("KIND");
         common(shifting);
         levels(shifting);
+        const auto plateauFlag = [&](CLI::App* c) {
+            c->add_flag("--variant-to-plateau", toPlateau, "end the variant's fit at its plateau (not with --variant-to)");
+        };
+        plateauFlag(shifting);
         std::string baseMu, variantMu;
         auto* mobile = app.add_subcommand("mobility", "k of Eq. 13, through each reading's Mittag-Leffler tau and alpha");
         mobile->add_option("--base", base, "the base reading of rho")->type_name("BASE.tsv")->required();
@@ -501,6 +531,7 @@ int main(int argc, char** argv) {
             ->required();
         common(mobile);
         levels(mobile);
+        plateauFlag(mobile);
         std::string name;
         auto* averaging = app.add_subcommand("mean", "the mean of Y over runs and the X range, two readings");
         averaging->add_option("--name", name, "what Y is (the table's quantity)")->type_name("NAME")->required();
@@ -519,6 +550,9 @@ int main(int argc, char** argv) {
         if (baseTo < baseFrom) throw tapsim::InputError("options --base-from and --base-to: an empty range of X");
         if (variantTo < variantFrom)
             throw tapsim::InputError("options --variant-from and --variant-to: an empty range of X");
+        for (auto* c : {shifting, mobile})
+            if (c->parsed() && toPlateau && c->count("--variant-to") > 0)
+                throw tapsim::InputError("options --variant-to and --variant-to-plateau: give one end of the variant's fit");
         std::vector<std::vector<std::string>> sceneParts;  // power: XI, BASE, VARIANT
         std::vector<std::string> inputs = {base, variant, baseMu, variantMu};
         for (const auto& a : sceneArgs) {

@@ -54,6 +54,14 @@ near "$(row "$work/range.tsv" tau shift)" 0 0.01 || fail "range: tau shifted by 
 near "$(row "$work/uniform.tsv" tau shift)" 2 0.01 || fail "uniform weights: tau shifted by $(row "$work/uniform.tsv" tau shift), expected 2"
 near "$(row "$work/uniform.tsv" alpha variant)" 0.8 0.001 || fail "uniform weights: alpha $(row "$work/uniform.tsv" alpha variant), expected 0.8"
 
+# the fit ended at the plateau (the end of the fast rise, fit/Drift.h): the data follow the law at every t,
+# so ending there moves nothing; the plateau and --variant-to together are refused
+"$budget" shift "${common[@]}" --variant "$work/base.tsv" --variant-to-plateau --out "$work/plateau.tsv" ||
+  fail "plateau: exit status"
+near "$(row "$work/plateau.tsv" tau shift)" 0 0.01 || fail "plateau: tau shifted by $(row "$work/plateau.tsv" tau shift), expected 0"
+"$budget" shift "${common[@]}" --variant "$work/base.tsv" --variant-to-plateau --variant-to 100 --out "$work/both.tsv" 2>/dev/null
+[ $? = 2 ] && [ ! -e "$work/both.tsv" ] || fail "--variant-to with --variant-to-plateau: expected exit 2 and no table"
+
 # the levels of Eq. 6: the data follow the law with rho_0 = 0.80 (the mean at t = 0) and rho_inf = 0.84,
 # so fitting rho_0 freely moves nothing, and holding rho_inf at the mean over taps 160..200 holds it
 # below 0.84 (the law's algebraic tail), by exactly that mean's distance from it
