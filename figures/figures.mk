@@ -174,14 +174,18 @@ pore_histogram = $(COLLECT) --table analysis_pore_histogram --x v_lo --y count -
 # histograms of those runs and taps pooled (collect tail --help).
 pooled_v0 = $(COLLECT) tail --taps $(2) --out $(3) $(1)
 FIG7_A := 1 2 3 5
-$(FIG_OUT)/fig7.png: $(call analysed,$(foreach x,$(FIG7_A),A-xi$(x))) figures/fig7.gp $(FIGURE_SOURCES) $(FIGURE_TOOLS)
+# The steady-state v0_pore of each intensity (the inset, and a table of the report).
+FIG7_V0 := $(FIG_WORK)/fig7/v0.tsv
+$(FIG7_V0): $(call analysed,$(foreach x,$(FIG7_A),A-xi$(x))) $(FIGURE_SOURCES) $(FIGURE_TOOLS)
+	@mkdir -p $(FIG_WORK)/fig7
+	@$(foreach x,$(FIG7_A),$(call pooled_v0,$(call runs_of,A-xi$(x)),$(call steady,A-xi$(x)),$(FIG_WORK)/fig7/$(x).v0.tsv) && ) \
+	 { head -n 1 $(FIG_WORK)/fig7/$(firstword $(FIG7_A)).v0.tsv; for x in $(FIG7_A); do tail -n +2 $(FIG_WORK)/fig7/$$x.v0.tsv; done; } \
+	   > $@.tmp && mv $@.tmp $@
+$(FIG_OUT)/fig7.png: $(call analysed,$(foreach x,$(FIG7_A),A-xi$(x))) $(FIG7_V0) figures/fig7.gp $(FIGURE_SOURCES) $(FIGURE_TOOLS)
 	@$(call announce,7,steady-state P(v) of grains A at $(FIG7_A) %; inset v0_pore)
 	@mkdir -p $(FIG_WORK)/fig7 $(FIG_OUT)
 	@$(foreach x,$(FIG7_A),$(call pore_histogram,$(call runs_of,A-xi$(x)),$(call steady,A-xi$(x)),$(FIG_WORK)/fig7/$(x).tsv) && ) true
-	@$(foreach x,$(FIG7_A),$(call pooled_v0,$(call runs_of,A-xi$(x)),$(call steady,A-xi$(x)),$(FIG_WORK)/fig7/$(x).v0.tsv) && ) \
-	 { head -n 1 $(FIG_WORK)/fig7/$(firstword $(FIG7_A)).v0.tsv; for x in $(FIG7_A); do tail -n +2 $(FIG_WORK)/fig7/$$x.v0.tsv; done; } \
-	   > $(FIG_WORK)/fig7/v0.tsv.tmp && mv $(FIG_WORK)/fig7/v0.tsv.tmp $(FIG_WORK)/fig7/v0.tsv
-	@$(call blocks,$(FIG_OUT)/fig7.tsv,$(foreach x,$(FIG7_A),$(FIG_WORK)/fig7/$(x).tsv) $(FIG_WORK)/fig7/v0.tsv)
+	@$(call blocks,$(FIG_OUT)/fig7.tsv,$(foreach x,$(FIG7_A),$(FIG_WORK)/fig7/$(x).tsv) $(FIG7_V0))
 	@gnuplot -e "data='$(FIG_OUT)/fig7.tsv'; out='$(FIG_OUT)/fig7'; labels='$(FIG7_A)'; bin=$(FREE_VOLUME_BIN_WIDTH)" figures/fig7.gp
 $(foreach x,$(FIG7_A),$(eval ARCHIVE_HISTOGRAMS_A_xi$(x) += $(call steady,A-xi$(x))))
 
@@ -355,7 +359,7 @@ REPORT_BUDGET := $(if $(filter $(CURRENT_MODEL),$(or $(MODEL),$(CURRENT_MODEL)))
 report: $(REPORT)
 # (it cites the SHA-256 of the archive's SHA256SUMS: redrawn when that changes)
 $(REPORT): $(FIGURES) $(ERRORS)/runs.tsv $(FIG_OUT)/errors.png $(COVERAGE)/coverage.tsv $(ERRORS)/thresholds.tsv $(FIG_OUT)/stopping.tsv \
-           $(CLAIMS)/claims.tsv paper/claims.md paper/choices.md $(BIN)/report $(wildcard $(ARCHIVE_DIR)/SHA256SUMS) $(REPORT_BUDGET)
+           $(CLAIMS)/claims.tsv $(FIG7_V0) paper/claims.md paper/choices.md $(BIN)/report $(wildcard $(ARCHIVE_DIR)/SHA256SUMS) $(REPORT_BUDGET)
 	@echo "report: $@"
 	@mkdir -p $(dir $@)
 	@$(BIN)/report --scale $(SCALE) --out $@ --figures $(FIG_OUT) --fits $(SERIES) \
@@ -367,7 +371,7 @@ $(REPORT): $(FIGURES) $(ERRORS)/runs.tsv $(FIG_OUT)/errors.png $(COVERAGE)/cover
 	   --image "Relative errors against CPU time ($(ERR_SCENE))=$(FIG_OUT)/errors.png" \
 	   --tsv "The engine's trade: stopping thresholds E_tr against rho and cost (grains A, 3 %)=$(ERRORS)/thresholds.tsv" \
 	   --tsv "$(STOPPING_TITLE)=$(FIG_OUT)/stopping.tsv" \
-	   --tsv "Steady-state tail constant v0_pore of P(v) (grains A, Fig. 7; maximum likelihood over the bulk triangles with v >= the scenes' analysis.pores.tail_from, pooled over the runs and the last fifth of taps: collect tail)=$(FIG_WORK)/fig7/v0.tsv" \
+	   --tsv "Steady-state tail constant v0_pore of P(v) (grains A, Fig. 7; maximum likelihood over the bulk triangles with v >= the scenes' analysis.pores.tail_from, pooled over the runs and the last fifth of taps: collect tail)=$(FIG7_V0)" \
 	   $(foreach g,A B,$(if $(wildcard $(FIG_WORK)/fig2/$(g).power.json),--extra $(call extra_from,$(FIG_WORK)/fig2/$(g).power.json,$(foreach x,$(FIG2_$(g)),$(g)-xi$(x))))) \
 	   $(foreach s,$(FIG3_SCENES),$(if $(wildcard $(SERIES)/$(s).mu.json),--extra $(call extra_from,$(SERIES)/$(s).mu.json,$(s)))) \
 	   $(if $(wildcard $(ARCHIVE_DIR)/SHA256SUMS),--provenance "archive=$(ARCHIVE_DIR): $(ARCHIVED_RUNS) of $(words $(PLANNED_RUNS)) runs read from it; SHA-256 of its SHA256SUMS $$(sha256sum $(ARCHIVE_DIR)/SHA256SUMS | cut -c1-64)") \

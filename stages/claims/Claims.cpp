@@ -203,6 +203,11 @@ ClaimRow rowOf(const ClaimInputs& in, const Values& ours, const Claim& c) {
     return row;
 }
 
+// a - b of two of our numbers by their budget names (unknown where either is missing)
+Measured differenceOf(const Values& v, const std::string& a, const std::string& b) {
+    return v.count(a) && v.count(b) ? difference(v.at(a), v.at(b)) : Measured{};
+}
+
 // A part over budget numbers: judged on ours now, kept for the choices.
 Part budgetPart(const Values& ours, std::string says, std::vector<std::string> uses,
                 std::function<bool(const Values&)> rule) {
@@ -254,19 +259,34 @@ Claim c2(const ClaimInputs& in) {
     return c;
 }
 
-// The slope over intensity of a per-scene number, per grains, as a part: it falls (sign -1) or rises (+1).
-Part trend(const ClaimInputs& in, const std::string& grains, const std::string& what, int sign, bool sqrtXi,
-           const std::function<Measured(const SceneResult&)>& of) {
+// The weighted slope over intensity (xi in %, or xi^(1/2)) of a per-scene number of one grains.
+Measured slopeOver(const ClaimInputs& in, const std::string& grains, bool sqrtXi, Measured SceneResult::*of) {
     std::vector<double> x;
     std::vector<Measured> y;
     for (const auto* s : scenesOf(in, grains)) {
         x.push_back(sqrtXi ? std::sqrt(s->xi) : s->xi);
-        y.push_back(of(*s));
+        y.push_back(s->*of);
     }
-    const Measured slope = slopeOf(x, y);
+    return slopeOf(x, y);
+}
+
+// The slope as a part: the number falls (sign -1) or rises (+1) with the intensity beyond its error.
+Part trend(const ClaimInputs& in, const std::string& grains, const std::string& what, int sign, bool sqrtXi,
+           Measured SceneResult::*of) {
+    const Measured slope = slopeOver(in, grains, sqrtXi, of);
     const bool holds = known(slope) && sign * slope.value > 2.0 * errorOf(slope);
     return plainPart(what + " of " + grains + " against " + (sqrtXi ? "xi^(1/2)" : "xi (%)") + ": slope " + text(slope),
                      holds);
+}
+
+// The scenes of grains A and B at the same intensity where `of` is known for both.
+std::vector<std::pair<const SceneResult*, const SceneResult*>> sharedIntensities(const ClaimInputs& in,
+                                                                                 Measured SceneResult::*of) {
+    std::vector<std::pair<const SceneResult*, const SceneResult*>> pairs;
+    for (const auto* a : scenesOf(in, "A"))
+        for (const auto* b : scenesOf(in, "B"))
+            if (a->xi == b->xi && known(a->*of) && known(b->*of)) pairs.emplace_back(a, b);
+    return pairs;
 }
 
 Claim c3(const ClaimInputs& in, const Values& ours) {
@@ -280,7 +300,7 @@ Claim c3(const ClaimInputs& in, const Values& ours) {
                                      [gamma](const Values& v) { return v.at(gamma).value > 2.0 * errorOf(v.at(gamma)); }));
     }
     for (const auto& g : grainsOf(in))
-        c.parts.push_back(trend(in, g, "last-fifth rho", -1, false, [](const SceneResult& s) { return s.lastFifth; }));
+        c.parts.push_back(trend(in, g, "last-fifth rho", -1, false, &SceneResult::lastFifth));
     return c;
 }
 
@@ -297,9 +317,9 @@ Claim c4(const ClaimInputs& in, const Values& ours) {
     }
     c.parts.push_back(plainPart(join(fits, "; "), fit));
     const std::string gA = "gamma (grains A)", gB = "gamma (grains B)", kA = "K (grains A)", kB = "K (grains B)";
-    c.parts.push_back(budgetPart(ours, "gamma A - B = " + text(ours.count(gA) && ours.count(gB) ? difference(ours.at(gA), ours.at(gB)) : Measured{}),
+    c.parts.push_back(budgetPart(ours, "gamma A - B = " + text(differenceOf(ours, gA, gB)),
                                  {gA, gB}, [=](const Values& v) { return !apart(v.at(gA), v.at(gB)); }));
-    c.parts.push_back(budgetPart(ours, "K A - B = " + text(ours.count(kA) && ours.count(kB) ? difference(ours.at(kA), ours.at(kB)) : Measured{}),
+    c.parts.push_back(budgetPart(ours, "K A - B = " + text(differenceOf(ours, kA, kB)),
                                  {kA, kB}, [=](const Values& v) { return above(v.at(kA), v.at(kB)); }));
     return c;
 }
@@ -311,19 +331,14 @@ Claim c5(const ClaimInputs& in, const Values& ours) {
             "and rising towards 1: the slope above 0 beyond its error, and alpha of A at 3 % above that at 0.5 %",
             {}, ""};
     for (const auto& g : grainsOf(in))
-        c.parts.push_back(trend(in, g, "alpha", +1, true, [](const SceneResult& s) { return s.alpha; }));
-    int shared = 0, differ = 0;
-    for (const auto* a : scenesOf(in, "A"))
-        for (const auto* b : scenesOf(in, "B"))
-            if (a->xi == b->xi && known(a->alpha) && known(b->alpha)) {
-                ++shared;
-                if (apart(a->alpha, b->alpha)) ++differ;
-            }
-    c.parts.push_back(plainPart("A and B apart at " + std::to_string(differ) + " of " + std::to_string(shared) +
+        c.parts.push_back(trend(in, g, "alpha", +1, true, &SceneResult::alpha));
+    const auto shared = sharedIntensities(in, &SceneResult::alpha);
+    const auto differ = std::count_if(shared.begin(), shared.end(), [](auto ab) { return apart(ab.first->alpha, ab.second->alpha); });
+    c.parts.push_back(plainPart("A and B apart at " + std::to_string(differ) + " of " + std::to_string(shared.size()) +
                                     " shared intensities",
-                                shared > 0 && 2 * differ >= shared));
+                                !shared.empty() && 2 * static_cast<std::size_t>(differ) >= shared.size()));
     const std::string lo = "alpha (A 0.5 %)", hi = "alpha (A 3 %)";
-    c.parts.push_back(budgetPart(ours, "alpha A 3 % - 0.5 % = " + text(ours.count(lo) && ours.count(hi) ? difference(ours.at(hi), ours.at(lo)) : Measured{}),
+    c.parts.push_back(budgetPart(ours, "alpha A 3 % - 0.5 % = " + text(differenceOf(ours, hi, lo)),
                                  {lo, hi}, [=](const Values& v) { return above(v.at(hi), v.at(lo)); }));
     return c;
 }
@@ -334,32 +349,21 @@ Claim c6(const ClaimInputs& in, const Values& ours) {
             "beyond their errors, B's above A's beyond their errors at every shared intensity; and of A, 0.5 % above "
             "3 % above 5 %",
             {}, ""};
-    Measured slopes[2];
-    int k = 0;
+    std::vector<Measured> slopes;
     for (const auto& g : grainsOf(in)) {
-        std::vector<double> x;
-        std::vector<Measured> y;
-        for (const auto* s : scenesOf(in, g)) {
-            x.push_back(s->xi);
-            y.push_back(s->rhoInf);
-        }
-        const Measured slope = slopeOf(x, y);
-        if (k < 2) slopes[k++] = slope;
-        c.parts.push_back(plainPart("slope of " + g + " " + text(slope), known(slope) && -slope.value > 2.0 * errorOf(slope)));
+        slopes.push_back(slopeOver(in, g, false, &SceneResult::rhoInf));
+        c.parts.push_back(plainPart("slope of " + g + " " + text(slopes.back()),
+                                    known(slopes.back()) && -slopes.back().value > 2.0 * errorOf(slopes.back())));
     }
-    c.parts.push_back(plainPart("A's slope below B's", k == 2 && above(slopes[1], slopes[0])));
+    c.parts.push_back(plainPart("A's slope below B's", slopes.size() == 2 && above(slopes[1], slopes[0])));
+    const auto shared = sharedIntensities(in, &SceneResult::rhoInf);
     std::vector<std::string> notAbove;
-    int shared = 0;
-    for (const auto* a : scenesOf(in, "A"))
-        for (const auto* b : scenesOf(in, "B"))
-            if (a->xi == b->xi && known(a->rhoInf) && known(b->rhoInf)) {
-                ++shared;
-                if (!above(b->rhoInf, a->rhoInf)) notAbove.push_back(text(a->xi) + " %");
-            }
-    c.parts.push_back(plainPart("B above A at " + std::to_string(shared - static_cast<int>(notAbove.size())) + " of " +
-                                    std::to_string(shared) + " shared intensities" +
+    for (const auto& [a, b] : shared)
+        if (!above(b->rhoInf, a->rhoInf)) notAbove.push_back(text(a->xi) + " %");
+    c.parts.push_back(plainPart("B above A at " + std::to_string(shared.size() - notAbove.size()) + " of " +
+                                    std::to_string(shared.size()) + " shared intensities" +
                                     (notAbove.empty() ? "" : " (not at " + join(notAbove, ", ") + ")"),
-                                shared > 0 && notAbove.empty()));
+                                !shared.empty() && notAbove.empty()));
     const std::string r1 = "rho_inf (A 0.5 %)", r3 = "rho_inf (A 3 %)", r5 = "rho_inf (A 5 %)";
     c.parts.push_back(budgetPart(ours, "rho_inf of A at 0.5, 3, 5 %: " +
                                            (ours.count(r1) && ours.count(r3) && ours.count(r5)
@@ -458,8 +462,9 @@ Claim c9(const ClaimInputs& in) {
 Claim c10() {
     Claim c{"C10", "arches form by themselves; at low intensity an arch lasts many taps, at high intensity they come and go",
             "arch lifetimes against the intensity", {}, ""};
-    c.whyUntested = "the archive holds arches of grains A at 0.1 % only (Fig. 6); lifetimes at other intensities need "
-                    "runs analysed for arches, whose positions the archive does not keep (they must be simulated again)";
+    c.whyUntested = "the pipeline has no measure of an arch's lifetime yet (Fig. 6 follows one arch through four "
+                    "snapshots), and the archive holds arches of grains A at 0.1 % only: other intensities need runs "
+                    "analysed for arches, whose positions the archive does not keep (they must be simulated again)";
     return c;
 }
 
@@ -702,15 +707,12 @@ Claim c17(const ClaimInputs& in) {
             {}, ""};
     std::vector<std::string> pairs;
     bool all = true;
-    int shared = 0;
-    for (const auto* a : scenesOf(in, "A"))
-        for (const auto* b : scenesOf(in, "B"))
-            if (a->xi == b->xi && known(a->rho0) && known(b->rho0)) {
-                ++shared;
-                pairs.push_back(text(a->xi) + " %: " + text(a->rho0) + " / " + text(b->rho0));
-                all = all && above(b->rho0, a->rho0);
-            }
-    if (!shared) {
+    const auto shared = sharedIntensities(in, &SceneResult::rho0);
+    for (const auto& [a, b] : shared) {
+        pairs.push_back(text(a->xi) + " %: " + text(a->rho0) + " / " + text(b->rho0));
+        all = all && above(b->rho0, a->rho0);
+    }
+    if (shared.empty()) {
         c.whyUntested = "no intensity with scenes of both grains";
         return c;
     }

@@ -4,9 +4,13 @@
 #include <doctest/doctest.h>
 
 #include <cmath>
+#include <cstdio>
+#include <fstream>
 #include <string>
 
+#include "ClaimFiles.h"
 #include "Claims.h"
+#include "Errors.h"
 
 using namespace tapsim;
 
@@ -127,4 +131,27 @@ TEST_CASE("claims: P(v)'s peaks are found where the bins say, and a missing meas
     CHECK(c11.numbers.find("no peak: square at 1 %, square at 3 %") != std::string::npos);
     CHECK(c11.numbers.find("hexagonal at") == std::string::npos);
     CHECK(row(evaluateClaims(in), "C10").verdict.rfind("not tested: ", 0) == 0);
+}
+
+TEST_CASE("claims: a figure's data file reads as its named blocks; a ragged row names the file and line") {
+    const std::string path = "claims_blocks_test.tsv";
+    {
+        std::ofstream f(path);
+        f << "# memory/b.states.tsv\nstate\ttap\trho\nA1\t30\t0.8268\nA2\t20\t0.8270\n\n\n"
+             "# fig4/1.02.tsv\ntap\tmean_coordination\tmean_coordination_sem\trows\n0\t3.32\t0.005\t80\n1\t3.37\t0.005\t80\n";
+    }
+    const auto blocks = readBlocks(path, "");
+    REQUIRE(blocks.size() == 2);
+    const Block& states = blocks.at("memory/b.states.tsv");
+    CHECK(states.labels == std::vector<std::string>{"A1", "A2"});
+    CHECK(states.column("tap") == std::vector<double>{30, 20});
+    CHECK(std::isnan(states.column("state")[0]));
+    CHECK(blocks.at("fig4/1.02.tsv").column("mean_coordination_sem")[1] == 0.005);
+    CHECK_THROWS_WITH_AS(states.column("rows"), doctest::Contains("has no column rows"), InputError);
+    {
+        std::ofstream f(path);
+        f << "tap\tn1\n0\t0.1\n1\n";
+    }
+    CHECK_THROWS_WITH_AS(readBlocks(path, "fig5"), doctest::Contains("claims_blocks_test.tsv, line 3"), InputError);
+    std::remove(path.c_str());
 }
