@@ -2,8 +2,8 @@
 #   make figures [SCALE=paper]  runs (or the archive), analyses, fits, Figures 1-11, the report (README: scales)
 #   make archive | verify       rebuild data/archive from the runs | check it, re-simulate archived runs (VERIFY=all)
 #   make archive-scenes ARCHIVE_SCENES=...  add finished scenes to an archive (a long rerun, scene by scene)
-#   make test                   install missing Debian packages, build, run the test suite
-#   make test-fast              the fast tier of the tests (kernels, rules, fits, analysis on small inputs)
+#   make test                   install what is missing (.ci/deps.sh), build, run the test suite
+#   make test-fast              the unit tier of the tests (kernels, rules, fits, analysis on small inputs)
 #   make runs | analyses | report | figN | clean-figures   parts of the figure pipeline
 #   make convergence            the artificial stopping thresholds tightened by 10 (data/convergence)
 #   make budget | budget-status  what each open choice does to the headline numbers (data/budget) | what of it is stored
@@ -13,11 +13,14 @@
 
 BUILD ?= build
 JOBS  ?= 2
-DEBIAN_PACKAGES := cmake g++ make libcgal-dev libgsl-dev \
-                   nlohmann-json3-dev libsqlite3-dev doctest-dev gnuplot-nox \
-                   libmpfr-dev nettle-dev libcli11-dev sqlite3 xz-utils slurm-wlm munge
+# What the build and the figures need, and what the tests need besides, as
+# .ci/deps.sh reads them: a Debian package CMake's configure looks for, or
+# PACKAGE:PROGRAM, a program on PATH. Only what is not found is installed.
+BUILD_NEEDS := cmake g++ make libcgal-dev libgsl-dev nlohmann-json3-dev libsqlite3-dev doctest-dev \
+               libmpfr-dev nettle-dev libcli11-dev gnuplot-nox:gnuplot xz-utils:xz
+TEST_NEEDS  := sqlite3:sqlite3 munge:munged slurm-wlm:slurmctld slurm-wlm:slurmd slurm-wlm:srun
 
-.PHONY: all deps build test test-fast bench figures runs analyses clean
+.PHONY: all build test test-fast bench figures runs analyses clean
 # A recipe that fails leaves no target behind that looks complete.
 .DELETE_ON_ERROR:
 
@@ -59,22 +62,27 @@ VERIFY_WORK       ?= $(BUILD)/verify/$(SCALE)
 
 all: build
 
-# Check first, install only what is missing (apt-get as root, else sudo),
-# Slurm and munge included: tests/pipeline/slurm_test.sh runs the pipeline on
-# a Slurm of its own, so .ci/deps.sh also leaves their system services stopped.
-deps:
-	@.ci/deps.sh $(DEBIAN_PACKAGES)
-
-build: deps
-	@cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release >/dev/null
+# The build: CMake's, once its sources change or a binary is missing, after
+# .ci/deps.sh has checked (by this configure) what it needs. $(BUILD)/built
+# marks a finished build, so the binaries are up to date by it: `make -n`
+# lists only real work.
+CONFIGURE    := cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release
+BUILD_INPUTS := CMakeLists.txt $(shell find engine fit stages tests -type f \( -name '*.cpp' -o -name '*.h' -o -name CMakeLists.txt \))
+STAGE_BINS   := $(patsubst stages/%/main.cpp,$(BIN)/%,$(wildcard stages/*/main.cpp))
+.PHONY: FORCE
+$(BUILD)/built: $(BUILD_INPUTS) $(if $(filter-out $(wildcard $(STAGE_BINS)),$(STAGE_BINS)),FORCE)
+	@.ci/deps.sh --configure '$(CONFIGURE)' $(BUILD_NEEDS)
 	@cmake --build $(BUILD) -j $(JOBS)
+	@touch $@
+build: $(BUILD)/built
 
 test: build
+	@.ci/deps.sh $(TEST_NEEDS)
 	@ctest --test-dir $(BUILD) --output-on-failure -j $(JOBS)
 
-# The fast tier (CTest label `fast`, tests/CMakeLists.txt): under 30 s.
+# The unit tier (CTest label `unit`, tests/CMakeLists.txt): under 30 s.
 test-fast: build
-	@ctest --test-dir $(BUILD) -L fast --output-on-failure -j $(JOBS)
+	@ctest --test-dir $(BUILD) -L unit --output-on-failure -j $(JOBS)
 
 # bench: this engine beside the previous model version's (built once from its
 # commit), interleaved, about a minute (BENCH_LONG=1: 10 rounds); then the
@@ -147,9 +155,9 @@ endif
 ANALYSIS_TOOLS   := $(BIN)/analyse
 ARCHIVE_TOOLS    := $(BIN)/archive
 
-# Tools are built (by the phony `build`) before any rule uses them; rules
-# name them as order-only prerequisites.
-$(BIN)/%: build ;
+# Tools are built (by $(BUILD)/built) before any rule uses them; a rule
+# that names one is remade when it is newer (a change that relinked it).
+$(BIN)/%: | $(BUILD)/built ;
 
 # quote(text): one shell word holding exactly `text`.
 quote = '$(subst ','\'',$(1))'

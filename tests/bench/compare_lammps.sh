@@ -34,13 +34,8 @@ XI=0.03
 
 [ "$TAPS" -ge 5 ] || { echo "compare_lammps: TAPS must be >= 5" >&2; exit 2; }
 
-# --- LAMMPS, installed only here (not by make deps / make test) -------------
-if ! command -v lmp >/dev/null 2>&1; then
-  echo "compare_lammps: installing the Debian package lammps"
-  if [ "$(id -u)" -eq 0 ]; then SUDO=; else SUDO=sudo; fi
-  $SUDO apt-get update -qq && DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq lammps >/dev/null ||
-    { echo "compare_lammps: blocked: could not install lammps" >&2; exit 1; }
-fi
+# --- LAMMPS, installed only here (not by make test), if no lmp is found ---
+"$ROOT/.ci/deps.sh" lammps:lmp || { echo "compare_lammps: blocked: no LAMMPS" >&2; exit 1; }
 if ! lmp -h | sed -n '/Installed packages/,/List of individual/p' | grep -qw GRANULAR; then
   echo "compare_lammps: blocked: this lmp has no GRANULAR package" >&2; exit 1
 fi

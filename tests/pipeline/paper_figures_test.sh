@@ -5,7 +5,8 @@
 # figures/paper/, and the report equals paper/paper.md (but for where its
 # figures are: it holds nothing of the checkout, so a fresh clone's make
 # figures leaves git status clean), and every fit is read from the archive's
-# fits/ (none computed, which would cost a fresh clone about 20 min).
+# fits/ (none computed, which would cost a fresh clone about 20 min); then
+# `make -n figures` lists no work.
 # Skipped (status 77) while the repository holds no archive.
 set -euo pipefail
 repo=$1 build=$2
@@ -18,11 +19,12 @@ fi
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 start=$(date +%s)
-make -s -C "$repo" -j2 figures SCALE=paper BUILD="$build" RUNS_DIR="$work/no-runs" PLAN_DIR="$work/plan" \
-  FIG_OUT="$work/figures" FIG_WORK="$work/work" REPORT="$work/paper.md" ARCHIVE_UNPACKED="$work/unpacked" \
-  FIT_CACHE="$work/fit-cache" \
+vars=(SCALE=paper BUILD="$build" RUNS_DIR="$work/no-runs" PLAN_DIR="$work/plan" FIG_OUT="$work/figures"
+      FIG_WORK="$work/work" REPORT="$work/paper.md" ARCHIVE_UNPACKED="$work/unpacked" FIT_CACHE="$work/fit-cache")
+make -s -C "$repo" -j2 figures "${vars[@]}" \
   > "$work/log" 2>&1 || { tail -30 "$work/log"; echo "FAIL: make figures SCALE=paper from the archive"; exit 1; }
 echo "paper-scale figures and report from the archive in $(( $(date +%s) - start )) s"
+"$(dirname "$0")/nothing_to_do.sh" "$repo" figures "${vars[@]}"
 if grep -q '^run ' "$work/log"; then echo "FAIL: drawing from the archive simulated:"; grep '^run ' "$work/log" | head; exit 1; fi
 # (a fit read from the archive is not written to FIT_CACHE: what is there was
 # fitted, which a change of the fit code, whose hash names every cached fit,

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # `make figures SCALE=smoke` from nothing: every run, analysis, fit, the 11
 # figures (PNG, PDF and the TSV beside them) and the report, in a scratch
-# folder; then a second make has nothing left to do.
+# folder; then `make -n` lists no work, and a second make does none.
 set -euo pipefail
 repo=$1 build=$2
 work=$(mktemp -d)
@@ -18,6 +18,7 @@ for n in $(seq 1 11); do
 done
 grep -q '^| A-xi3 |' "$work/report.md" || { echo "FAIL: the report has no row for A-xi3"; exit 1; }
 [ "$(grep -c '!\[Figure' "$work/report.md")" = 11 ] || { echo "FAIL: the report does not embed 11 figures"; exit 1; }
+"$(dirname "$0")/nothing_to_do.sh" "$repo" figures "${vars[@]}"
 make -s -C "$repo" -j2 figures "${vars[@]}" > "$work/log2" 2>&1
 if grep -qE '^(run|analyse|fit|figure) ' "$work/log2"; then echo "FAIL: a second make redid work:"; cat "$work/log2"; exit 1; fi
 echo "all 11 figures and the report; a second make did nothing"
