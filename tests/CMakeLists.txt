@@ -4,10 +4,14 @@ find_package(doctest REQUIRED)
 add_library(tapsim_doctest_main STATIC doctest_main.cpp)
 target_link_libraries(tapsim_doctest_main PUBLIC doctest::doctest)
 
-# Tiers (CTest labels): `fast` (kernels, rules, fits, analysis on small
-# inputs: `make test-fast`, under 30 s), `validation` (physics statements with
-# their literature source), `regression` (one test per fixed defect); every
-# test, labelled or not, is in the full suite (`make test`).
+# Tiers (CTest labels), exactly one on every test (the test tiers_test.sh):
+#   unit         kernels, rules, fits and analysis on hand-made or small inputs
+#                (`make test-fast`: under 30 s)
+#   integration  whole settlings and taps; the stages' executables on run files
+#   validation   the engine against physics statements with their sources
+#   pipeline     make goals end to end, and the committed results
+#   regression   one test per fixed defect
+# `make test` runs them all, `ctest --test-dir build -L TIER` one tier.
 #
 # tapsim_add_test(NAME source... LIBS lib... [LABELS label...] [ARGS arg...]):
 # one doctest executable, one CTest test (run with ARGS).
@@ -33,12 +37,14 @@ target_link_libraries(engine_bench PRIVATE tapsim_cli tapsim_physics)
 # collect's derived numbers of the figures (v0_pore pooled, A1 and A2) on known inputs.
 add_test(NAME collect_cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/pipeline/collect_test.sh ${CMAKE_BINARY_DIR}/bin
                                   ${CMAKE_CURRENT_SOURCE_DIR}/data/golden_scene.json)
-set_tests_properties(collect_cli PROPERTIES LABELS fast)
+set_tests_properties(collect_cli PROPERTIES LABELS integration)
 
-# The pipeline's DAG: reruns decided by content (tests/pipeline/dag_test.sh).
+# The pipeline's DAG: reruns decided by content (tests/pipeline/dag_test.sh);
+# the smoke scale from nothing, after which `make -n figures` lists no work.
 add_test(NAME pipeline_dag COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/pipeline/dag_test.sh ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR})
 add_test(NAME pipeline_smoke_figures
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/pipeline/smoke_figures.sh ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR})
+set_tests_properties(pipeline_dag pipeline_smoke_figures PROPERTIES LABELS pipeline)
 # The archive round trip: make archive, figures from the archive alone, make
 # verify, a changed value found, a changed scene re-simulated.
 add_test(NAME pipeline_archive
@@ -46,17 +52,24 @@ add_test(NAME pipeline_archive
 # The committed paper-scale figures against the archive (skipped without one).
 add_test(NAME pipeline_paper_figures
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/pipeline/paper_figures_test.sh ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR})
-set_tests_properties(pipeline_paper_figures PROPERTIES SKIP_RETURN_CODE 77)
+set_tests_properties(pipeline_archive PROPERTIES LABELS pipeline)
+set_tests_properties(pipeline_paper_figures PROPERTIES SKIP_RETURN_CODE 77 LABELS pipeline)
 # The committed uncertainty budget against its store and the archive, and the
 # store's keys (tests/pipeline/budget_store_test.sh; skipped without an archive).
 add_test(NAME pipeline_budget_store
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/pipeline/budget_store_test.sh ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR})
-set_tests_properties(pipeline_budget_store PROPERTIES SKIP_RETURN_CODE 77)
+set_tests_properties(pipeline_budget_store PROPERTIES SKIP_RETURN_CODE 77 LABELS pipeline)
 # The pipeline through a one-node Slurm cluster of its own (tests/pipeline/slurm_test.sh);
-# skipped, with the reason, where slurm-wlm and munge are not installed
-# (`make deps` installs them) or the test does not run as root.
+# skipped, with the reason, where Slurm and munge are not installed (`make
+# test` installs Debian's) or the test does not run as root.
 add_test(NAME pipeline_slurm COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/pipeline/slurm_test.sh ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR})
-set_tests_properties(pipeline_slurm PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 900)
+set_tests_properties(pipeline_slurm PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 900 LABELS pipeline)
+# Every test in exactly one tier (tests/tiers_test.sh).
+add_test(NAME test_tiers COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tiers_test.sh ${CMAKE_BINARY_DIR})
+set_tests_properties(test_tiers PROPERTIES LABELS unit)
+# .ci/deps.sh on made-up machines: only what is missing is installed.
+add_test(NAME ci_deps COMMAND ${PROJECT_SOURCE_DIR}/.ci/deps_test.sh)
+set_tests_properties(ci_deps PROPERTIES LABELS unit)
 
 # Regressions of the pipeline, archive and stage options (issue 16), one test
 # per defect: tests/pipeline/regression_test.sh CASE (its header lists them).
