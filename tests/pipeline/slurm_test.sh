@@ -1,23 +1,28 @@
 #!/usr/bin/env bash
 # The pipeline on a real Slurm: a one-node cluster of Debian's slurm-wlm and
 # munge on loopback (key, munged, slurmctld, slurmd), everything of theirs in
-# one scratch folder, every daemon stopped by its pid at the end, pass or
+# one scratch folder (config, ports found free, spool, state, munge key,
+# socket, pid and log files), beside whatever the machine runs: its own
+# munged, slurmctld and slurmd, if any, are left as they were (checked at the
+# end). Every daemon of the test is stopped by its pid at the end, pass or
 # fail. Then:
 #  1. `make -j2 figures SCALE=smoke LAUNCH='srun -N1 -n1 --exclusive'` in a
 #     batch job of two tasks (as in the README's recipe) gives every run file the
 #     results digest of a plain local `make figures SCALE=smoke`, and the
 #     figures' data files byte for byte; two runs ran at once.
-#  2. A run cancelled mid-way by scancel leaves no run file that looks
-#     complete; the next make resumes it to the same digest.
+#  2. A run whose tap job is cancelled mid-way by scancel leaves no run file
+#     that looks complete; the next `make runs` resumes it from its last tap
+#     (the taps before it kept as they were) to the same digest, every tap
+#     counted once.
 #  3. A failing run fails make with one line naming the run and its log.
 # Without the Slurm binaries it exits 77, which CTest reports as skipped;
-# `make deps` installs them (.ci/deps.sh).
+# `make test` installs Debian's where none are found (.ci/deps.sh).
 set -euo pipefail
 repo=$1 build=$2
 skip() { echo "SKIPPED: $*"; exit 77; }
 for tool in munged mungekey munge slurmctld slurmd srun sbatch squeue scancel scontrol sinfo; do
   command -v "$tool" > /dev/null ||
-    skip "no $tool on PATH: Slurm and munge are not installed (make deps installs Debian's slurm-wlm and munge)"
+    skip "no $tool on PATH: Slurm and munge are not installed (make test installs Debian's slurm-wlm and munge)"
 done
 [ "$(id -u)" -eq 0 ] || skip "this test runs its Slurm daemons as root, and it runs as $(id -un)"
 
@@ -36,6 +41,16 @@ marked() {
   done
   return 0
 }
+# The machine's own munge and Slurm daemons ("pid name", not this test's):
+# the same before and after it.
+system_daemons() {
+  local ours
+  ours=" $(marked | tr '\n' ' ') "
+  ps -eo pid=,comm= | while read -r pid name; do
+    case $name in munged | slurmctld | slurmd | slurmdbd) [[ $ours == *" $pid "* ]] || echo "$pid $name" ;; esac
+  done
+}
+machine_daemons=$(system_daemons)
 daemons=()  # "name pid", in the order started
 watcher=    # the background loop that counts job steps
 stop_pid() {  # stop_pid PID: TERM, up to 10 s, then KILL
@@ -67,6 +82,10 @@ cleanup() {
     kill -9 $left 2> /dev/null || true
     status=1
   fi
+  if [ "$(system_daemons)" != "$machine_daemons" ]; then
+    echo "FAIL: the machine's own daemons changed: before: ${machine_daemons:-none}; after: $(system_daemons | tr '\n' ' ')"
+    status=1
+  fi
   if [ $status -ne 0 ] && [ -d "$work/log" ]; then
     for f in "$work"/log/*; do echo "--- last lines of $f"; tail -15 "$f"; done
   fi
@@ -96,7 +115,8 @@ free_port() {  # a loopback TCP port that nothing listens on
 start=$(date +%s)
 mungekey --create --keyfile="$work/munge/munge.key"
 "${mark[@]}" munged --foreground --socket="$work/munge/munge.socket" --key-file="$work/munge/munge.key" \
-  --pid-file="$work/run/munged.pid" --seed-file="$work/munge/munged.seed" > "$work/log/munged.log" 2>&1 &
+  --pid-file="$work/run/munged.pid" --seed-file="$work/munge/munged.seed" --log-file="$work/log/munged.log" \
+  > "$work/log/munged.out" 2>&1 &
 daemons+=("munged $!")
 wait_for 10 "munged did not answer" munge --socket="$work/munge/munge.socket" --no-input
 
@@ -236,12 +256,23 @@ for f in $(run_files "$runs_dir"); do  # every file that looks complete is: its 
   grep -qxF "$(basename "$f") $("$build/bin/runinfo" --digest "$f")" "$work/local.digests" ||
     fail "$f looks complete but is not the local run"
 done
+timings() { sqlite3 -cmd '.timeout 2000' "$1" 'SELECT tap, cpu_seconds, host FROM timings ORDER BY tap'; }
+kept=$(timings "$run.part")  # when and where each tap done before the cancel was made
 "${mark[@]}" make -s -C "$repo" runs "${slurm_vars[@]}" LAUNCH='srun -N1 -n1' > "$work/resume.log" 2>&1 ||
   { cat "$work/resume.log"; fail "the make after the cancel"; }
 [ -f "$run" ] && [ ! -e "$run.part" ] || fail "the next make did not finish $label"
+[ "$(grep -c '^run ' "$work/resume.log")" -eq 1 ] || { cat "$work/resume.log"; fail "the make after the cancel ran other runs"; }
 grep -qxF "$(basename "$run") $("$build/bin/runinfo" --digest "$run")" "$work/local.digests" ||
   fail "$label resumed after the cancel differs from the local run"
-echo "the next make resumed it from tap $done_taps to the local digest"
+[ "$(timings "$run" | head -n "$(wc -l <<< "$kept")")" = "$kept" ] ||
+  fail "the taps done before the cancel were made again (their timings changed), not resumed"
+# one row of taps and of timings for each of the settling (tap -1) and taps 0..taps
+counted=$(sqlite3 "$run" "SELECT (SELECT count(*) || ' ' || min(tap) || ' ' || max(tap) FROM taps) || ' ' ||
+                                 (SELECT count(*) FROM timings)")
+[ "$counted" = "$((taps + 2)) -1 $taps $((taps + 2))" ] ||
+  fail "$label after the resume: rows, first and last tap, timings $counted; expected $((taps + 2)) -1 $taps $((taps + 2))"
+echo "the next make resumed it from tap $done_taps (taps 0..$done_taps kept as they were) to the local digest;" \
+  "taps 0..$taps each counted once"
 
 # ---- 3. a failing run ---------------------------------------------------------------
 run=$(sed -n 's/^\(.*\.db\): .*/\1/p' "$work/slurm/plan/plan.mk" | head -1)
