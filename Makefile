@@ -1,5 +1,5 @@
 # tapsim: the user's entry point.
-#   make figures [SCALE=paper]  runs (or the archive), analyses, fits, Figures 1-11, the report (README: scales)
+#   make figures [SCALE=paper]  runs (or the archive), analyses, fits, Figures 1-11, the report (paper/pipeline.md: scales)
 #   make archive | verify       rebuild data/archive from the runs | check it, re-simulate archived runs (VERIFY=all)
 #   make archive-scenes ARCHIVE_SCENES=...  add finished scenes to an archive (a long rerun, scene by scene)
 #   make test                   install what is missing (.ci/deps.sh), build, run the test suite
@@ -34,7 +34,7 @@ BIN        := $(BUILD)/bin
 # paper scale plans that version and `make figures` draws the archived runs;
 # when the current model moves past it, MODEL=$(CURRENT_MODEL) SCALE=paper
 # plans the current model at the study's scale, which simulates every run
-# (hours: README, "Scales"). The other scales run the current model.
+# (hours: paper/pipeline.md, "Scales"). The other scales run the current model.
 CURRENT_MODEL := $(shell sed -n 's/.*kModelVersion = "\(.*\)";/\1/p' engine/ModelVersion.h)
 MODEL_paper := tapsim-model-4
 # The engine that simulates a model version: this build's for the current
@@ -52,7 +52,7 @@ PLAN       := $(PLAN_DIR)/plan.mk
 ARCHIVE_DIR_paper := data/archive
 # The current model's paper scale while it is simulated, if it is not
 # MODEL_paper, archived scene by scene (make archive-scenes) until it
-# replaces data/archive (README, "The archive").
+# replaces data/archive (data/archive/README.md).
 ARCHIVE_DIR_next  := data/archive-$(subst tapsim-,,$(CURRENT_MODEL))
 ARCHIVE_DIR       ?= $(ARCHIVE_DIR_$(SCALE))
 ARCHIVE_UNPACKED  ?= $(BUILD)/archive/$(SCALE)
@@ -143,7 +143,7 @@ include figures/budget.mk
 endif
 current_paper = $(if $(filter $(CURRENT_MODEL),$(MODEL_paper)),archived in $(ARCHIVE_DIR_paper),$(if \
   $(wildcard $(ARCHIVE_DIR_next)/SHA256SUMS),archived scene by scene in $(ARCHIVE_DIR_next) while it is simulated \
-  (README: The archive),not archived))
+  (data/archive/README.md),not archived))
 $(info tapsim: SCALE=$(SCALE) under model $(or $(MODEL),$(CURRENT_MODEL))$(if $(ARCHIVE_DIR),$(if \
   $(wildcard $(ARCHIVE_DIR)),$(if \
   $(filter-out $(CURRENT_MODEL),$(MODEL)), (the runs archived in $(ARCHIVE_DIR); the engine's current model \
@@ -170,8 +170,8 @@ quote = '$(subst ','\'',$(1))'
 SCENE_FILES := $(foreach f,$(wildcard $(SCENES_DIR)/*.json data/scenes/*.json),$(if $(findstring :,$(f))$(findstring ;,$(f)),,$(wildcard $(f))))
 # The plan's options are a prerequisite too (PLAN_DIR/plan.args, rewritten
 # only when they change): another RUNS_DIR or ARCHIVE_DIR on the command line
-# replans. An ARCHIVE_DIR that does not exist yet (a new model's, README: The
-# archive) is left out, and replans when it is made.
+# replans. An ARCHIVE_DIR that does not exist yet (a new model's archive,
+# data/archive/README.md) is left out, and replans when it is made.
 PLAN_ARGS = --scale $(call quote,$(SCALE)) --scenes $(call quote,$(SCENES_DIR)) --out-dir $(call quote,$(PLAN_DIR)) \
   --runs-dir $(call quote,$(RUNS_DIR)) $(if $(wildcard $(ARCHIVE_DIR)),--archive-dir $(call quote,$(ARCHIVE_DIR))) \
   $(if $(MODEL),--model $(call quote,$(MODEL)))
@@ -222,7 +222,7 @@ analyses: $(PLANNED_ANALYSES)
 	@echo "analyses: all $(words $(PLANNED_ANALYSES)) runs of SCALE=$(SCALE) are analysed"
 
 # ---- convergence of the artificial rules; the engine against the previous one ----
-# `make convergence`: the scenes of data/convergence (README, "Convergence"):
+# `make convergence`: the scenes of data/convergence (paper/pipeline.md, "Convergence"):
 # each artificial threshold tightened by 10. `make core-check`: the scenes of
 # data/core-check, 16 runs of grains A at 3 % and B at 0.5 % under this
 # engine and under the previous model version's (the same physics, the same
@@ -237,7 +237,7 @@ convergence core-check:
 	   STOPPING_SCENES='$$(PLANNED_SCENES)'
 
 # ---- the uncertainty budget ---------------------------------------------------
-# `make budget`: the scenes of data/budget (README, "The uncertainty budget"):
+# `make budget`: the scenes of data/budget (paper/pipeline.md, "The uncertainty budget"):
 # every headline number's shift by each choice the study leaves open, with
 # its paired error (figures/budget.mk), as paper/budget-$(BUDGET_SCALE).md
 # and figures/budget-$(BUDGET_SCALE)/budget.png. At the paper scale it reads

@@ -8,7 +8,7 @@
 // This engine simulates the current version only. The runs of earlier
 // versions (the archive holds model 2's) are read by every stage but
 // simulated by the engine of the commit named below: `make engine
-// MODEL=<version>` builds it into build/engines/<version>, and the Makefile
+// MODEL=<version>` builds it into build/engines/<commit>, and the Makefile
 // uses it for the scenes of that version (paper/model.md, "Model versions").
 #pragma once
 

@@ -75,5 +75,5 @@ make -s -C "$repo" -j2 "$work/figures/shifts/$sample.tsv" budget-stored "${vars[
 cmp -s <(sed 2d "$work/figures/shifts/$sample.tsv") <(sed 2d "$repo/figures/budget-paper/shifts/$sample.tsv") ||
   { diff "$work/figures/shifts/$sample.tsv" "$repo/figures/budget-paper/shifts/$sample.tsv"
     echo "FAIL: the current code makes $sample otherwise than the stored one: the code changed its numbers;"
-    echo "      make budget BUDGET_RECOMPUTE=code makes every result again (README, The uncertainty budget)"; exit 1; }
+    echo "      make budget BUDGET_RECOMPUTE=code makes every result again (paper/pipeline.md, The uncertainty budget)"; exit 1; }
 echo "the current code makes $sample again in $(( $(date +%s) - start )) s, equal to the stored one but for its code line"
