@@ -8,6 +8,9 @@
 #     found, are installed, in one apt-get install; a program found is not
 #  3. the configure fails with every package installed: exit 1, its log shown
 #  4. no apt-get: exit 1, naming the missing packages
+#  5. the Makefile's wiring (make -n on an empty build folder): the build
+#     asks only for the build's needs, never Slurm or munge; make test
+#     asks for those besides
 set -euo pipefail
 deps=$(cd "$(dirname "$0")" && pwd)/deps.sh
 work=$(mktemp -d)
@@ -63,4 +66,12 @@ grep -qxF 'the configure says why' "$work/out" || { cat "$work/out"; fail "3: th
 printf 'libabsent-dev\n' > "$work/absent"
 if run "$work/base" --configure false libabsent-dev libpresent-dev; then fail "4: passed without apt-get"; fi
 grep -qF 'missing (as Debian names them): libabsent-dev;' "$work/out" || { cat "$work/out"; fail "4: the message"; }
-echo "passed: nothing installed when every need is met; only the missing packages otherwise"
+repo=$(cd "$(dirname "$0")/.." && pwd)
+make -n -s -C "$repo" build BUILD="$work/build" > "$work/build.n" 2>&1 || { cat "$work/build.n"; fail "5: make -n build"; }
+grep -q '^\.ci/deps\.sh --configure .* libcgal-dev .*gnuplot-nox:gnuplot' "$work/build.n" ||
+  { cat "$work/build.n"; fail "5: make build does not check the build's needs"; }
+! grep -qE 'slurm|munge|sqlite3:' "$work/build.n" || { cat "$work/build.n"; fail "5: make build asks for a test's needs"; }
+make -n -s -C "$repo" test BUILD="$work/build" > "$work/test.n" 2>&1 || { cat "$work/test.n"; fail "5: make -n test"; }
+grep -qE '^\.ci/deps\.sh .*munge:munged .*slurm-wlm:slurmctld' "$work/test.n" ||
+  { cat "$work/test.n"; fail "5: make test does not check the tests' needs"; }
+echo "passed: nothing installed when every need is met; only the missing packages otherwise; Slurm and munge for make test only"
