@@ -1,9 +1,9 @@
 # tapsim: the user's entry point.
-#   make figures [SCALE=paper]  runs (or the archive), analyses, fits, Figures 1-11, the report (README: scales)
+#   make figures [SCALE=paper]  runs (or the archive), analyses, fits, Figures 1-11, the report (paper/pipeline.md: scales)
 #   make archive | verify       rebuild data/archive from the runs | check it, re-simulate archived runs (VERIFY=all)
 #   make archive-scenes ARCHIVE_SCENES=...  add finished scenes to an archive (a long rerun, scene by scene)
-#   make test                   install missing Debian packages, build, run the test suite
-#   make test-fast              the fast tier of the tests (kernels, rules, fits, analysis on small inputs)
+#   make test                   install what is missing (.ci/deps.sh), build, run the test suite
+#   make test-fast              the unit tier of the tests (kernels, rules, fits, analysis on small inputs)
 #   make runs | analyses | report | figN | clean-figures   parts of the figure pipeline
 #   make convergence            the artificial stopping thresholds tightened by 10 (data/convergence)
 #   make budget | budget-status  what each open choice does to the headline numbers (data/budget) | what of it is stored
@@ -13,11 +13,14 @@
 
 BUILD ?= build
 JOBS  ?= 2
-DEBIAN_PACKAGES := cmake g++ make libcgal-dev libgsl-dev \
-                   nlohmann-json3-dev libsqlite3-dev doctest-dev gnuplot-nox \
-                   libmpfr-dev nettle-dev libcli11-dev sqlite3 xz-utils slurm-wlm munge
+# What the build and the figures need, and what the tests need besides, as
+# .ci/deps.sh reads them: a Debian package CMake's configure looks for, or
+# PACKAGE:PROGRAM, a program on PATH. Only what is not found is installed.
+BUILD_NEEDS := cmake g++ make libcgal-dev libgsl-dev nlohmann-json3-dev libsqlite3-dev doctest-dev \
+               libmpfr-dev nettle-dev libcli11-dev gnuplot-nox:gnuplot xz-utils:xz
+TEST_NEEDS  := sqlite3:sqlite3 munge:munged slurm-wlm:slurmctld slurm-wlm:slurmd slurm-wlm:srun
 
-.PHONY: all deps build test test-fast bench figures runs analyses clean
+.PHONY: all build test test-fast bench figures runs analyses clean
 # A recipe that fails leaves no target behind that looks complete.
 .DELETE_ON_ERROR:
 
@@ -31,7 +34,7 @@ BIN        := $(BUILD)/bin
 # paper scale plans that version and `make figures` draws the archived runs;
 # when the current model moves past it, MODEL=$(CURRENT_MODEL) SCALE=paper
 # plans the current model at the study's scale, which simulates every run
-# (hours: README, "Scales"). The other scales run the current model.
+# (hours: paper/pipeline.md, "Scales"). The other scales run the current model.
 CURRENT_MODEL := $(shell sed -n 's/.*kModelVersion = "\(.*\)";/\1/p' engine/ModelVersion.h)
 MODEL_paper := tapsim-model-4
 # The engine that simulates a model version: this build's for the current
@@ -49,7 +52,7 @@ PLAN       := $(PLAN_DIR)/plan.mk
 ARCHIVE_DIR_paper := data/archive
 # The current model's paper scale while it is simulated, if it is not
 # MODEL_paper, archived scene by scene (make archive-scenes) until it
-# replaces data/archive (README, "The archive").
+# replaces data/archive (data/archive/README.md).
 ARCHIVE_DIR_next  := data/archive-$(subst tapsim-,,$(CURRENT_MODEL))
 ARCHIVE_DIR       ?= $(ARCHIVE_DIR_$(SCALE))
 ARCHIVE_UNPACKED  ?= $(BUILD)/archive/$(SCALE)
@@ -59,22 +62,27 @@ VERIFY_WORK       ?= $(BUILD)/verify/$(SCALE)
 
 all: build
 
-# Check first, install only what is missing (apt-get as root, else sudo),
-# Slurm and munge included: tests/pipeline/slurm_test.sh runs the pipeline on
-# a Slurm of its own, so .ci/deps.sh also leaves their system services stopped.
-deps:
-	@.ci/deps.sh $(DEBIAN_PACKAGES)
-
-build: deps
-	@cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release >/dev/null
+# The build: CMake's, once its sources change or a binary is missing, after
+# .ci/deps.sh has checked (by this configure) what it needs. $(BUILD)/built
+# marks a finished build, so the binaries are up to date by it: `make -n`
+# lists only real work.
+CONFIGURE    := cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release
+BUILD_INPUTS := CMakeLists.txt $(shell find engine fit stages tests -type f \( -name '*.cpp' -o -name '*.h' -o -name CMakeLists.txt \))
+STAGE_BINS   := $(patsubst stages/%/main.cpp,$(BIN)/%,$(wildcard stages/*/main.cpp))
+.PHONY: FORCE
+$(BUILD)/built: $(BUILD_INPUTS) $(if $(filter-out $(wildcard $(STAGE_BINS)),$(STAGE_BINS)),FORCE)
+	@.ci/deps.sh --configure '$(CONFIGURE)' $(BUILD_NEEDS)
 	@cmake --build $(BUILD) -j $(JOBS)
+	@touch $@
+build: $(BUILD)/built
 
 test: build
+	@.ci/deps.sh $(TEST_NEEDS)
 	@ctest --test-dir $(BUILD) --output-on-failure -j $(JOBS)
 
-# The fast tier (CTest label `fast`, tests/CMakeLists.txt): under 30 s.
+# The unit tier (CTest label `unit`, tests/CMakeLists.txt): under 30 s.
 test-fast: build
-	@ctest --test-dir $(BUILD) -L fast --output-on-failure -j $(JOBS)
+	@ctest --test-dir $(BUILD) -L unit --output-on-failure -j $(JOBS)
 
 # bench: this engine beside the previous model version's (built once from its
 # commit), interleaved, about a minute (BENCH_LONG=1: 10 rounds); then the
@@ -135,7 +143,7 @@ include figures/budget.mk
 endif
 current_paper = $(if $(filter $(CURRENT_MODEL),$(MODEL_paper)),archived in $(ARCHIVE_DIR_paper),$(if \
   $(wildcard $(ARCHIVE_DIR_next)/SHA256SUMS),archived scene by scene in $(ARCHIVE_DIR_next) while it is simulated \
-  (README: The archive),not archived))
+  (data/archive/README.md),not archived))
 $(info tapsim: SCALE=$(SCALE) under model $(or $(MODEL),$(CURRENT_MODEL))$(if $(ARCHIVE_DIR),$(if \
   $(wildcard $(ARCHIVE_DIR)),$(if \
   $(filter-out $(CURRENT_MODEL),$(MODEL)), (the runs archived in $(ARCHIVE_DIR); the engine's current model \
@@ -147,9 +155,9 @@ endif
 ANALYSIS_TOOLS   := $(BIN)/analyse
 ARCHIVE_TOOLS    := $(BIN)/archive
 
-# Tools are built (by the phony `build`) before any rule uses them; rules
-# name them as order-only prerequisites.
-$(BIN)/%: build ;
+# Tools are built (by $(BUILD)/built) before any rule uses them; a rule
+# that names one is remade when it is newer (a change that relinked it).
+$(BIN)/%: | $(BUILD)/built ;
 
 # quote(text): one shell word holding exactly `text`.
 quote = '$(subst ','\'',$(1))'
@@ -162,8 +170,8 @@ quote = '$(subst ','\'',$(1))'
 SCENE_FILES := $(foreach f,$(wildcard $(SCENES_DIR)/*.json data/scenes/*.json),$(if $(findstring :,$(f))$(findstring ;,$(f)),,$(wildcard $(f))))
 # The plan's options are a prerequisite too (PLAN_DIR/plan.args, rewritten
 # only when they change): another RUNS_DIR or ARCHIVE_DIR on the command line
-# replans. An ARCHIVE_DIR that does not exist yet (a new model's, README: The
-# archive) is left out, and replans when it is made.
+# replans. An ARCHIVE_DIR that does not exist yet (a new model's archive,
+# data/archive/README.md) is left out, and replans when it is made.
 PLAN_ARGS = --scale $(call quote,$(SCALE)) --scenes $(call quote,$(SCENES_DIR)) --out-dir $(call quote,$(PLAN_DIR)) \
   --runs-dir $(call quote,$(RUNS_DIR)) $(if $(wildcard $(ARCHIVE_DIR)),--archive-dir $(call quote,$(ARCHIVE_DIR))) \
   $(if $(MODEL),--model $(call quote,$(MODEL)))
@@ -214,7 +222,7 @@ analyses: $(PLANNED_ANALYSES)
 	@echo "analyses: all $(words $(PLANNED_ANALYSES)) runs of SCALE=$(SCALE) are analysed"
 
 # ---- convergence of the artificial rules; the engine against the previous one ----
-# `make convergence`: the scenes of data/convergence (README, "Convergence"):
+# `make convergence`: the scenes of data/convergence (paper/pipeline.md, "Convergence"):
 # each artificial threshold tightened by 10. `make core-check`: the scenes of
 # data/core-check, 16 runs of grains A at 3 % and B at 0.5 % under this
 # engine and under the previous model version's (the same physics, the same
@@ -229,7 +237,7 @@ convergence core-check:
 	   STOPPING_SCENES='$$(PLANNED_SCENES)'
 
 # ---- the uncertainty budget ---------------------------------------------------
-# `make budget`: the scenes of data/budget (README, "The uncertainty budget"):
+# `make budget`: the scenes of data/budget (paper/pipeline.md, "The uncertainty budget"):
 # every headline number's shift by each choice the study leaves open, with
 # its paired error (figures/budget.mk), as paper/budget-$(BUDGET_SCALE).md
 # and figures/budget-$(BUDGET_SCALE)/budget.png. At the paper scale it reads
