@@ -27,12 +27,12 @@ echo "paper-scale figures and report from the archive in $(( $(date +%s) - start
 "$(dirname "$0")/nothing_to_do.sh" "$repo" figures "${vars[@]}"
 if grep -q '^run ' "$work/log"; then echo "FAIL: drawing from the archive simulated:"; grep '^run ' "$work/log" | head; exit 1; fi
 # (a fit read from the archive is not written to FIT_CACHE: what is there was
-# fitted, which a change of the fit code, whose hash names every cached fit,
+# fitted, which a bump of the fit version, which names every cached fit,
 # causes for all of them)
 fitted=0
 [ ! -d "$work/fit-cache" ] || fitted=$(find "$work/fit-cache" -name '*.json' | wc -l)
 if [ "$fitted" -gt 0 ]; then
-  echo "FAIL: $fitted fits were computed instead of read from $archive/fits: the fit code (fit/, stages/fit/main.cpp)"
+  echo "FAIL: $fitted fits were computed instead of read from $archive/fits: the fit version (fit/VERSION)"
   echo "      or a fit's input changed since they were made; refresh them (make archive-fits), then commit"
   echo "      data/archive and paper/paper.md"
   exit 1
