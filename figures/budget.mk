@@ -191,10 +191,10 @@ budget_readings = \
   $(if $(filter $(2),$(BUDGET_WINDOW) $(BUDGET_SIMULATION)),,--base $(BUDGET)/$(1).base.rho.tsv --variant $(BUDGET)/$(1).base.rho.tsv) \
   $(if $(filter from%,$(2)),--variant-from $(2:from%=%)) \
   $(if $(filter plateau,$(2)),--variant-to-plateau) \
-  $(if $(filter end%,$(2)),--variant-to $$$$(( $(TAPS_$(call var,$(1).base)) * $(2:end%=%) / 100 ))) \
-  $(call level_options,$(2))
-# the levels of Eq. 6 a fit choice reads otherwise (fit --help: --rho-0, --rho-inf)
-level_options = $(if $(filter rho0-free,$(1)),--variant-rho-0 free) $(if $(filter rhoinf-steady,$(1)),--variant-rho-inf steady)
+  $(if $(filter end%,$(2)),--variant-to $$$$(( $(TAPS_$(call var,$(1).base)) * $(2:end%=%) / 100 )))$(call level_options,$(2))
+# the levels of Eq. 6 a fit choice reads otherwise (fit --help: --rho-0, --rho-inf); nothing, not even a
+# space, for the other choices, whose commands (and so the keys of their stored results) it leaves as they were
+level_options = $(if $(filter rho0-free,$(1)), --variant-rho-0 free)$(if $(filter rhoinf-steady,$(1)), --variant-rho-inf steady)
 # shift(scene, choice): the shift of scene's numbers by the choice
 shift_command = $(BUDGET_TOOL) shift --model mittag-leffler $(budget_options) --out $(call work,$(1).$(2)) \
   $(call budget_readings,$(1),$(2)) $(if $(filter uniform,$(2)),--variant-weights uniform)
@@ -305,8 +305,7 @@ power_readings = $(if $(filter $(2),$(BUDGET_SIMULATION)),$(BUDGET)/$(1).base.fi
   power_runs,$(1),$(2)).rho.tsv:$(BUDGET)/$(1).$(2).first$(call power_runs,$(1),$(2)).rho.tsv,$(BUDGET)/$(1).base.rho.tsv:$(BUDGET)/$(1).$(if \
   $(filter $(2),$(BUDGET_WINDOW)),$(2),base).rho.tsv)
 power_command = $(BUDGET_TOOL) power $(budget_options) --out $(call work,power-$(1).$(2)) \
-  $(if $(filter from%,$(2)),--variant-from $(2:from%=%)) $(if $(filter covariance,$(2)),--variant-weights covariance) \
-  $(call level_options,$(2)) \
+  $(if $(filter from%,$(2)),--variant-from $(2:from%=%)) $(if $(filter covariance,$(2)),--variant-weights covariance)$(call level_options,$(2)) \
   $(foreach s,$(BUDGET_POWER_$(1)),--scene $(XI_PERCENT_$(call var,$(s).base)):$(call power_readings,$(s),$(2)))
 budget_power = $(call stored_shift,power-$(1).$(2),$(sort $(foreach s,$(BUDGET_POWER_$(1)),$(subst :, ,$(call \
   power_readings,$(s),$(2))))),$(call power_command,$(1),$(2)),grains $(1)$(comma) the power law: $(BUDGET_LABEL_$(2)))
@@ -341,17 +340,14 @@ xi_label = $(if $(filter A-% B-%,$(1)),$(firstword $(subst -, ,$(1))) $(XI_PERCE
 BUDGET_SHIFTS := $(foreach p,$(BUDGET_PAIRS) $(BUDGET_POWER_PAIRS),$(call store,$(p))) \
   $(foreach p,$(BUDGET_K_PAIRS),$(call store,$(p).k)) $(foreach m,$(BUDGET_MEANS),$(call mean_shift,$(m)))
 # budget_rows(number, choice, kind, quantity, shift file, own file): the row of
-# the table for that quantity of that shift file (awk reads the own file
-# first): values to 5 significant digits, shifts to 3, errors to 2
+# the table for that quantity of that shift file (figures/budget-rows.awk)
 budget_rows = awk -F'\t' -v OFS='\t' -v n='$(1)' -v c='$(BUDGET_LABEL_$(2))' -v k='$(3)' -v q='$(4)' \
-  'FNR == NR { if ($$1 == q) own = $$7; next } \
-   $$1 == q { $$7 = own; for (i = 2; i <= 7; i++) if (i != 6 && $$i != "NaN") \
-     $$i = sprintf(i <= 3 ? "%.5g" : i == 4 ? "%.3g" : "%.2g", $$i); $$1 = n OFS c OFS k; print }' $(6) $(5) &&
+  -f figures/budget-rows.awk $(6) $(5) &&
 choice_of = $(subst .,,$(suffix $(1)))
-$(FIG_OUT)/budget.tsv: $(BUDGET_SHIFTS) $(BUDGET_OWN)
+$(FIG_OUT)/budget.tsv: $(BUDGET_SHIFTS) $(BUDGET_OWN) figures/budget-rows.awk
 	@echo "budget   the table: $(words $(BUDGET_SHIFTS)) shifts, $(FIG_OUT)/budget.tsv"
 	@mkdir -p $(FIG_OUT)
-	@{ printf 'number\tchoice (default)\tkind\tbase\tvariant\tshift\tshift_error\treplicas\town_error\n'; \
+	@{ printf 'number\tchoice (default)\tkind\tbase\tvariant\tshift\tshift_error\treplicas\town_error\tvalue\tcode\n'; \
 	   $(foreach s,$(BUDGET_SCENES),$(foreach q,$(call BUDGET_NUMBERS,$(s)),$(foreach p,$(filter $(s).%,$(BUDGET_PAIRS)),\
 	     $(call budget_rows,$(q) ($(call xi_label,$(s))),$(call choice_of,$(p)),$(call kind_of,$(call choice_of,$(p))),$(q),\
 	       $(call store,$(p)),$(call store,$(s).own))))) \
@@ -372,21 +368,24 @@ $(FIG_OUT)/budget.tsv: $(BUDGET_SHIFTS) $(BUDGET_OWN)
 # by more than its own error and by more than twice the shift's error, those
 # whose shift exceeds its own error but not twice the shift's error (not
 # resolved: more runs would tell), and whether it holds under every choice.
-# The range adds each shift to the value of all the base's runs (a number
-# measured on simulation choices alone takes the value of their base, the
-# first runs); alpha's ends at 1, the law's bound (Eq. 6).
+# The range adds each shift to the value of all the base's runs by the
+# current code (the own reading's base); a shift made by older versions of
+# the fits or the budget (its code, not the current one) is marked so:
+# measured as the difference of two readings fitted alike, it carries over
+# approximately. alpha's range ends at 1, the law's bound (Eq. 6).
 $(FIG_OUT)/budget-holds.tsv: $(FIG_OUT)/budget.tsv
-	@awk -F'\t' -v OFS='\t' 'NR == 1 { print "number", "value", "its own error", "value under the choices (from, to)", \
+	@awk -F'\t' -v OFS='\t' -v fits='$(BUDGET_CODE_FITS)' -v mine='$(BUDGET_VERSION)' \
+	  'NR == 1 { print "number", "value", "its own error", "value under the choices (from, to)", \
 	     "moved beyond its own error by", "not resolved (shift above its own error, below twice the shift error)", \
 	     "holds under every choice"; next } \
-	  !($$1 in seen) { seen[$$1] = ++n; name[n] = $$1; own[n] = $$9; lo[n] = hi[n] = 0 } \
-	  { k = seen[$$1] } $$3 != "simulation" && !(k in value) { value[k] = $$4 } !(k in first) { first[k] = $$4 } \
+	  !($$1 in seen) { seen[$$1] = ++n; name[n] = $$1; own[n] = $$9; lo[n] = hi[n] = 0; value[n] = $$10 } \
+	  { k = seen[$$1]; if ($$11 != fits && $$11 != mine) $$2 = $$2 " [older code]" } \
 	  $$6 != "NaN" { if ($$6 + 0 < lo[k]) lo[k] = $$6 + 0; if ($$6 + 0 > hi[k]) hi[k] = $$6 + 0 } \
 	  { s = $$6 < 0 ? -$$6 : $$6; \
 	    if ($$6 == "NaN") un[k] = un[k] (un[k] == "" ? "" : "; ") $$2 " (no fit)"; \
 	    else if (s > own[k] && s > 2 * $$7) mv[k] = mv[k] (mv[k] == "" ? "" : "; ") $$2 ": " $$6; \
 	    else if (s > own[k]) un[k] = un[k] (un[k] == "" ? "" : "; ") $$2 ": " $$6 " +- " $$7 } \
-	  END { for (k = 1; k <= n; k++) { if (!(k in value)) value[k] = first[k]; \
+	  END { for (k = 1; k <= n; k++) { \
 	    if (name[k] ~ /^alpha/ && value[k] + hi[k] > 1) hi[k] = 1 - value[k]; print name[k], value[k], own[k], \
 	    sprintf("%.4g .. %.4g", value[k] + lo[k], value[k] + hi[k]), mv[k] == "" ? "-" : mv[k], \
 	    un[k] == "" ? "-" : un[k], mv[k] != "" ? "no" : un[k] != "" ? "not resolved" : "yes" } }' $< > $@.tmp && mv $@.tmp $@
