@@ -20,7 +20,7 @@ expect() {
 
 # Every stage and subcommand explains itself with --help (exit status 0); an
 # unknown option, a missing value and a stray argument are bad input, named.
-stages="settle tap runinfo analyse plan collect archtrack fit report archive budget"
+stages="settle tap runinfo analyse plan collect archtrack fit report archive budget claims"
 for f in "$bin"/*; do  # no stage is left out of the list
   case " $stages " in *" $(basename "$f") "*) ;; *) fail "$(basename "$f") is not checked here: add it to the list" ;; esac
 done
@@ -42,6 +42,14 @@ expect 2 "fit: option --alpha: expected a number in [1e-300, 1], got \"2\"" "$bi
 expect 2 "archive: A subcommand is required" "$bin/archive"
 expect 2 "report: --fits is required" "$bin/report" --scale smoke --out "$work/r.md"
 [ "$("$bin/fit" mlf --alpha 1 -1 -2 | wc -l)" = 2 ] || fail "fit mlf --alpha 1 -1 -2: negative numbers are values, not options"
+# claims: a missing fit names its file, a --scene not NAME:XI:N is refused, a fit of another law is named; nothing written
+claims=("$bin/claims" --out "$work/claims.tsv" --steady "$work/steady.tsv" --power "$work" --figures "$work" --a2 "$work/a2.tsv")
+expect 2 "claims: $work/none/A-xi3.ml.json: cannot open for reading" "${claims[@]}" --fits "$work/none" --scene A-xi3:3:1000
+expect 2 "option --scene: expected NAME:XI:N, got \"A-xi3:3\"" "${claims[@]}" --fits "$work" --scene A-xi3:3
+printf 't\trho\n0\t0.80\n1\t0.81\n2\t0.815\n3\t0.818\n4\t0.819\n5\t0.8195\n6\t0.8198\n' > "$work/law.tsv"
+"$bin/fit" --model power --in "$work/law.tsv" --x t --y rho --x-min 1 --out "$work/A-xi3.ml.json" 2> /dev/null
+expect 2 "A-xi3.ml.json: not a Mittag-Leffler fit" "${claims[@]}" --fits "$work" --scene A-xi3:3:1000
+[ -e "$work/claims.tsv" ] || [ -e "$work/steady.tsv" ] && fail "claims wrote a table from bad input"
 
 "$bin/settle" --scene "$scene" --run 0 --out "$work/good.db" && "$bin/tap" "$work/good.db" --until 2 ||
   { echo "FAIL: the golden scene does not run"; exit 1; }
