@@ -230,6 +230,10 @@ namespace {
 
 nlohmann::json parseJson(const std::string& text, const std::string& where) {
     if (text.size() > kMaxJsonBytes) tooLong(where, std::to_string(text.size()));
+    // (nlohmann's lexer takes a NUL byte for the end of the text: what follows would be ignored)
+    if (const auto nul = text.find('\0'); nul != std::string::npos)
+        throw InputError(where + ": a NUL byte at byte " + std::to_string(nul) +
+                         "; JSON text holds none (a binary or damaged file?)");
     DocumentBuilder builder(where);
     nlohmann::json::sax_parse(text, &builder);
     return builder.take();

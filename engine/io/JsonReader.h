@@ -55,7 +55,8 @@ private:
     std::set<std::string> read_;
 };
 
-// Parses JSON text; InputError naming `where` and the position on a syntax error.
+// Parses JSON text; InputError naming `where` and the position on a syntax error
+// or a NUL byte (anywhere in the text).
 nlohmann::json parseJson(const std::string& text, const std::string& where);
 
 // The text of a JSON input file, read no further than the limit of a JSON

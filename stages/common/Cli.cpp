@@ -49,6 +49,14 @@ bool isRunFile(const std::string& path) {
 
 void parseOptions(CLI::App& app, int argc, char** argv) {
     refuseFlagValues(app);
+    // CLI11 reads "--opt=" as "--opt" and takes the next word for its value.
+    for (int i = 1; i < argc; ++i) {
+        const std::string arg = argv[i];
+        if (arg == "--") break;
+        if (arg.size() > 3 && arg.rfind("--", 0) == 0 && arg.find('=') == arg.size() - 1)
+            throw InputError("option " + arg.substr(0, arg.size() - 1) + ": expected a value after \"" + arg +
+                             "\", got none (see --help)");
+    }
     try {
         app.parse(argc, argv);
     } catch (const CLI::CallForHelp&) {
@@ -140,11 +148,13 @@ std::string shortest(double x) {
     return buf;
 }
 
-// strtod and strtoll skip leading white space and accept a sign; a number
-// on a command line starts with a digit, a sign or a point.
+// strtod and strtoll skip leading white space and accept a sign, and strtod
+// hexadecimal ("0x10", "0x1p4"), "nan" and "inf": a number on a command line
+// is decimal, starting with a digit, a sign or a point.
 bool startsLikeNumber(const std::string& text) {
     return !text.empty() && (std::isdigit(static_cast<unsigned char>(text[0])) || text[0] == '-' ||
-                             text[0] == '+' || text[0] == '.');
+                             text[0] == '+' || text[0] == '.') &&
+           text.find_first_not_of("0123456789+-.eE") == std::string::npos;
 }
 }  // namespace
 

@@ -19,12 +19,12 @@ namespace tapsim {
 // subcommands). --help (-h) prints the help of the command or subcommand
 // given and exits with status 0. A command line that does not fit (an
 // unknown option, a missing value, an option given twice, a stray argument,
-// a value given to a flag: --digest=0)
+// a value given to a flag: --digest=0, an empty value: --scene=)
 // is an InputError naming the option or argument and what was expected.
 void parseOptions(CLI::App& app, int argc, char** argv);
 
-// The whole of `text` as a number (an integer) in [lo, hi]: "10abc", " 5",
-// "", "nan" and "inf" are refused. InputError "<what>: expected ..., got
+// The whole of `text` as a decimal number (an integer) in [lo, hi]: "10abc",
+// " 5", "", "nan", "inf" and hexadecimal ("0x10", "0x1p4") are refused. InputError "<what>: expected ..., got
 // "<text>"" otherwise. Every number of a command line is read by these.
 double parseNumber(const std::string& text, const std::string& what, double lo, double hi);
 std::int64_t parseInteger(const std::string& text, const std::string& what, std::int64_t lo, std::int64_t hi);

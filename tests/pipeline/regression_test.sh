@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Regression tests of the pipeline, archive and stage options (issue 16: a
-# bad-input and fault audit). One case per defect, each a CTest test of its
+# bad-input and fault audit; issue 33: cases N1-N9). One case per defect, each a CTest test of its
 # own (label `regression`, tests/CMakeLists.txt):
 #   regression_test.sh CASE REPO BUILD
 # Each case works in a scratch folder on tiny scenes (tests/data/dag-scenes:
@@ -325,6 +325,58 @@ F22)  # report reads only fit results
     > "$work/fits/s.ml.json"
   expect 2 "$work/fits/s.ml.json: expected a mittag-leffler fit" report_
   [ ! -e "$work/r.md" ] || fail "report wrote its output"
+  ;;
+
+N5)  # issue 33: a NUL byte anywhere in a JSON file is refused with its offset, nothing written
+  analysed_run
+  size=$(stat -c %s "$work/scene.json")
+  cp "$work/scene.json" "$work/nul.json"
+  printf '\0{"N": 1000000000}' >> "$work/nul.json"
+  expect 2 "$work/nul.json: a NUL byte at byte $size; JSON text holds none" \
+    "$bin/settle" --scene "$work/nul.json" --run 0 --out "$work/nul.db"
+  [ ! -e "$work/nul.db" ] && [ ! -e "$work/nul.db.tmp" ] || fail "settle wrote a run of a scene with a NUL byte"
+  # inside the text too (a string holding one), and in the other JSON inputs
+  sed 's/"description": "DAG/"description": "\x00DAG/' "$work/scene.json" > "$work/nul2.json"
+  grep -qaP '\x00' "$work/nul2.json" || fail "the NUL byte was not written"
+  expect 2 "$work/nul2.json: a NUL byte at byte [0-9]+" "$bin/analyse" "$work/run.db" --scene "$work/nul2.json" --out "$work/a.db"
+  [ ! -e "$work/a.db" ] || fail "analyse wrote an analysis with a scene holding a NUL byte"
+  printf '{"model": "power", "converged": true, "message": "", "runs": 1, "parameters": {"K": {"value": 2}}}\0x' > "$work/f.json"
+  expect 2 "$work/f.json: a NUL byte at byte 98" "$bin/fit" param "$work/f.json" K
+  ;;
+
+N6)  # issue 33: number options are decimal; hexadecimal and hex floats are refused, the option named
+  analysed_run
+  printf 't\trho\n1\t0.8\n2\t0.81\n3\t0.82\n20\t0.83\n' > "$work/p.tsv"
+  for x in 0x10 0x1p4 0X10 1e0x; do
+    expect 2 "option --x-min: expected a number in .*got \"$x\"" \
+      "$bin/fit" --model power --in "$work/p.tsv" --x t --y rho --x-min "$x" --out "$work/f.json"
+  done
+  [ ! -e "$work/f.json" ] || fail "fit wrote a result from a hexadecimal --x-min"
+  expect 2 'option --where tap=0x2: expected a number' \
+    "$bin/collect" --table analysis_rho --x tap --y rho --where tap=0x2 --out "$work/c.tsv" "$work/run.db"
+  expect 2 'option --where tap=0:0x2: expected a number' \
+    "$bin/collect" --table analysis_rho --x tap --y rho --where tap=0:0x2 --out "$work/c.tsv" "$work/run.db"
+  [ ! -e "$work/c.tsv" ] || fail "collect wrote its output from a hexadecimal --where"
+  # decimal notation still reads: 1.6e1 is 16
+  "$bin/fit" --model power --in "$work/p.tsv" --x t --y rho --x-min 1.6e1 --out "$work/f.json" 2> "$work/f.log" ||
+    grep -q 'too few points\|did not converge' "$work/f.log" || fail "fit --x-min 1.6e1: $(cat "$work/f.log")"
+  "$bin/collect" --table analysis_rho --x tap --y rho --where tap=2.0e0 --out "$work/c.tsv" "$work/run.db" ||
+    fail "collect --where tap=2.0e0"
+  [ "$(tail -n +2 "$work/c.tsv" | cut -f 2)" = 2 ] || fail "collect --where tap=2.0e0 did not select tap 2: $(cat "$work/c.tsv")"
+  ;;
+
+N7)  # issue 33: an empty --opt= is refused by its own name, not taken from the next word
+  analysed_run
+  expect 2 'settle: option --scene: expected a value after "--scene=", got none' \
+    "$bin/settle" --scene= --run 0 --out "$work/q.db"
+  expect 2 'option --out: expected a value after "--out="' \
+    "$bin/settle" --scene "$work/scene.json" --out= --run 0
+  expect 2 'option --where: expected a value after "--where="' \
+    "$bin/collect" --table analysis_rho --x tap --y rho --where= --out "$work/c.tsv" "$work/run.db"
+  ls "$work" | grep -q '^q\.db\|^0$\|^c\.tsv' && fail "a refused command line wrote a file: $(ls "$work")"
+  # --opt=value still works
+  "$bin/runinfo" "$work/run.db" --export=2 --out="$work/p.json" || fail "runinfo --export=2 --out=FILE"
+  [ -s "$work/p.json" ] || fail "runinfo --out=FILE wrote nothing"
   ;;
 
 *) fail "unknown case (see the list in tests/CMakeLists.txt)" ;;
