@@ -153,7 +153,10 @@ double JsonReader::number(const std::string& key, double lo, double hi) {
 }
 
 double JsonReader::number(const std::string& key, double lo, double hi, double fallback) {
-    return has(key) ? number(key, lo, hi) : fallback;
+    if (!has(key)) return fallback;
+    const double x = number(key, lo, hi);
+    if (x == fallback) atDefault_.insert(key);
+    return x;
 }
 
 std::int64_t JsonReader::integer(const std::string& key, std::int64_t lo, std::int64_t hi) {
@@ -170,7 +173,10 @@ std::int64_t JsonReader::integer(const std::string& key, std::int64_t lo, std::i
 
 std::int64_t JsonReader::integer(const std::string& key, std::int64_t lo, std::int64_t hi,
                                  std::int64_t fallback) {
-    return has(key) ? integer(key, lo, hi) : fallback;
+    if (!has(key)) return fallback;
+    const std::int64_t x = integer(key, lo, hi);
+    if (x == fallback) atDefault_.insert(key);
+    return x;
 }
 
 std::string JsonReader::string(const std::string& key) {
@@ -180,7 +186,10 @@ std::string JsonReader::string(const std::string& key) {
 }
 
 std::string JsonReader::string(const std::string& key, const std::string& fallback) {
-    return has(key) ? string(key) : fallback;
+    if (!has(key)) return fallback;
+    std::string s = string(key);
+    if (s == fallback) atDefault_.insert(key);
+    return s;
 }
 
 std::string JsonReader::choice(const std::string& key, const std::vector<std::string>& allowed,
@@ -188,7 +197,10 @@ std::string JsonReader::choice(const std::string& key, const std::vector<std::st
     if (!has(key)) return fallback;
     const std::string s = string(key);
     for (const auto& a : allowed)
-        if (a == s) return s;
+        if (a == s) {
+            if (s == fallback) atDefault_.insert(key);
+            return s;
+        }
     std::string list;
     for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
     fail(key, "expected one of {" + list + "}, got \"" + s + "\"");

@@ -42,6 +42,10 @@ public:
     // Rejects keys no accessor read.
     void finish() const;
 
+    // The keys read with a fallback (the accessors above that take one)
+    // whose value is that fallback: written at their default.
+    const std::set<std::string>& atDefault() const { return atDefault_; }
+
     // "file: path.key: message" as an InputError.
     [[noreturn]] void fail(const std::string& key, const std::string& message) const;
 
@@ -53,6 +57,7 @@ private:
     std::string where_;
     std::string path_;
     std::set<std::string> read_;
+    std::set<std::string> atDefault_;
 };
 
 // Parses JSON text; InputError naming `where` and the position on a syntax error

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <set>
 
 #include "AtomicFile.h"
 #include "JsonReader.h"
@@ -27,7 +28,8 @@ void readGrains(JsonReader r, Grains& g) {
 // The stopping keys of the scene's model version. Model 2's two keys of its
 // own rule are checked and kept in the scene (its runs are read, not
 // simulated, by this engine); the other versions share the study's rule.
-void readStopping(JsonReader r, StoppingRules& s, const std::string& model) {
+// Returns the keys written at their default value.
+std::set<std::string> readStopping(JsonReader r, StoppingRules& s, const std::string& model) {
     s.energyTranslational = r.number("energy_translational", 1e-15, 1.0, s.energyTranslational);
     s.energyRotational = r.number("energy_rotational", 1e-15, 1.0, s.energyRotational);
     s.quietCollisions = static_cast<int>(r.integer("quiet_collisions", 1, 1000, s.quietCollisions));
@@ -43,7 +45,7 @@ void readStopping(JsonReader r, StoppingRules& s, const std::string& model) {
         r.number("zeno_span", 1e-12, 1.0, 1e-3);
         r.integer("zeno_collisions", 2, 1000, 10);
         r.finish();
-        return;
+        return r.atDefault();
     }
     for (const char* k : model2Keys)
         if (r.has(k))
@@ -62,11 +64,13 @@ void readStopping(JsonReader r, StoppingRules& s, const std::string& model) {
     s.netSpan = r.number("net_span", 1e-15, 1.0, s.netSpan);
     s.netCollisions = static_cast<int>(r.integer("net_collisions", 2, 1000, s.netCollisions));
     r.finish();
+    return r.atDefault();
 }
 
-void readKeep(JsonReader& r, Scene& sc) {
+void readKeep(JsonReader& r, SceneFile& sc) {
     if (!r.has("keep_positions")) return;
     const auto& a = r.array("keep_positions");
+    if (a.empty()) sc.defaulted.push_back("/keep_positions");
     for (std::size_t i = 0; i < a.size(); ++i) {
         if (a[i].is_number_integer()) {
             const auto t = a[i].get<std::int64_t>();
@@ -84,6 +88,7 @@ void readKeep(JsonReader& r, Scene& sc) {
         const auto to = e.integer("to", from, sc.taps, sc.taps);  // default: the last tap
         const auto step = e.integer("step", 1, kMaxTaps);
         e.finish();
+        if (e.atDefault().count("to")) sc.defaulted.push_back("/keep_positions/" + std::to_string(i) + "/to");
         for (auto t = from; t <= to; t += step) sc.keepPositions.push_back(static_cast<int>(t));
     }
     // (a tap given twice, or the taps in another order, would give the same
@@ -158,7 +163,12 @@ SceneFile parseScene(const std::string& text, const std::string& where, const st
         sc.kick = r.choice("kick", {"uniform", "gaussian"}, "uniform") == "gaussian" ? KickDistribution::Gaussian
                                                                                     : KickDistribution::Uniform;
     }
-    if (r.has("stopping")) readStopping(r.object("stopping"), sc.stopping, sc.model);
+    if (r.has("stopping")) {
+        const auto& written = sc.simulation["stopping"];
+        const auto atDefault = readStopping(r.object("stopping"), sc.stopping, sc.model);
+        for (const auto& k : atDefault) sc.defaulted.push_back("/stopping/" + k);
+        if (atDefault.size() == written.size()) sc.defaulted.push_back("/stopping");
+    }
     if (static_cast<double>(sc.N) * sc.stopping.netCollisions > kMaxCollisionTimes)
         r.fail("stopping.net_collisions", "N x net_collisions = " + std::to_string(sc.N) + " x " +
                                               std::to_string(sc.stopping.netCollisions) +
@@ -170,7 +180,17 @@ SceneFile parseScene(const std::string& text, const std::string& where, const st
     }
     r.finish();
     for (const char* key : {"analysis", "runs", "description", "model"}) sc.simulation.erase(key);
+    if (r.atDefault().count("kick")) sc.defaulted.push_back("/kick");
     return sc;
+}
+
+std::string canonicalSimulation(const SceneFile& scene) {
+    nlohmann::json j = scene.simulation;
+    for (const auto& key : scene.defaulted) {
+        const nlohmann::json::json_pointer p(key);
+        j[p.parent_pointer()].erase(p.back());
+    }
+    return canonicalJson(j);
 }
 
 SceneFile readScene(const std::string& path, const std::string& model) {

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -20,7 +21,17 @@ struct SceneFile : Scene {
     // determines the results of each of its runs (stored in the run file in
     // canonical form, canonicalJson; the pipeline names run files by its hash).
     nlohmann::json simulation;
+    // The keys of `simulation` written at their default value (JSON
+    // pointers, "/kick", "/stopping/tau_tr_reading"; children before their
+    // parent): they change no run, so canonicalSimulation leaves them out.
+    std::vector<std::string> defaulted;
 };
+
+// What determines the results of a scene's runs, as canonical JSON text:
+// `simulation` without the keys written at their default value, so that a
+// key written at its default and the key left out give one text (and one
+// run name, stages/common/RunName.h).
+std::string canonicalSimulation(const SceneFile& scene);
 
 // Parses and validates a scene; `where` names its file in messages. A scene
 // without the key "model" runs under `model`. Throws InputError naming the

@@ -80,7 +80,7 @@ int main(int argc, char** argv) {
         tapsim::AnalysisSettings settings = tapsim::readAnalysisSettings(nlohmann::json::object(), "defaults");
         if (sceneOption->count() > 0) {
             const tapsim::SceneFile scene = tapsim::readScene(scenePath);
-            if (tapsim::canonicalJson(scene.simulation) != tapsim::canonicalJson(run.scene().simulation))
+            if (tapsim::canonicalSimulation(scene) != tapsim::canonicalSimulation(run.scene()))
                 throw tapsim::InputError("option --scene: " + scenePath + " is not the scene of " + runPath +
                                          " (its simulation keys differ from the stored scene; see runinfo)");
             settings = tapsim::readAnalysisSettings(scene.analysis, scenePath);

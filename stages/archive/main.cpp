@@ -279,7 +279,7 @@ int pack(const std::string& runPath, const std::string& analysisOption, const st
     const std::string histogramTaps = tapCondition(histogramList, "option --histogram-taps", run.lastTap());
     const std::string positionTaps = tapCondition(positionList, "option --position-taps", run.lastTap());
     const tapsim::SceneFile scene = tapsim::readScene(scenePath);
-    if (tapsim::canonicalJson(scene.simulation) != tapsim::canonicalJson(run.scene().simulation) ||
+    if (tapsim::canonicalSimulation(scene) != tapsim::canonicalSimulation(run.scene()) ||
         scene.model != run.scene().model)
         throw tapsim::InputError("option --scene: " + scenePath + " is not the scene of " + runPath);
     if (run.lastTap() != scene.taps)

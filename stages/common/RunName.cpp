@@ -14,7 +14,7 @@ void checkModelOption(const std::string& model) {
     throw InputError("option --model: expected one of " + known + " (engine/ModelVersion.h), got \"" + model + "\"");
 }
 
-std::string simulationKey(const SceneFile& scene) { return scene.model + '\n' + canonicalJson(scene.simulation); }
+std::string simulationKey(const SceneFile& scene) { return scene.model + '\n' + canonicalSimulation(scene); }
 
 std::string runName(const SceneFile& scene, int index) {
     Sha256 h;

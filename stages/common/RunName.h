@@ -15,8 +15,8 @@ namespace tapsim {
 void checkModelOption(const std::string& model);
 
 // What determines the runs of a scene: its model version and its
-// simulation part (canonical JSON). Two scenes with the same key have the
-// same runs.
+// simulation part without the keys written at their default value
+// (canonicalSimulation). Two scenes with the same key have the same runs.
 std::string simulationKey(const SceneFile& scene);
 
 // Run `index` of a scene: the first 20 hex digits of the SHA-256 of its

@@ -24,3 +24,7 @@ add_test(NAME engine_bad_input_stages
                  ${CMAKE_CURRENT_SOURCE_DIR}/../data/golden_scene.json)
 set_tests_properties(engine_bad_input_stages PROPERTIES LABELS regression)
 set_tests_properties(engine_bad_input PROPERTIES LABELS "regression;fast")
+
+# Regression test of issue 33, N4: run names from the effective parameters.
+tapsim_add_test(regression_run_names test_run_names.cpp LIBS tapsim_runs LABELS regression)
+target_compile_definitions(regression_run_names PRIVATE TAPSIM_REPO="${PROJECT_SOURCE_DIR}")
