@@ -136,12 +136,13 @@ endif
 current_paper = $(if $(filter $(CURRENT_MODEL),$(MODEL_paper)),archived in $(ARCHIVE_DIR_paper),$(if \
   $(wildcard $(ARCHIVE_DIR_next)/SHA256SUMS),archived scene by scene in $(ARCHIVE_DIR_next) while it is simulated \
   (README: The archive),not archived))
-$(info tapsim: SCALE=$(SCALE) under model $(or $(MODEL),$(CURRENT_MODEL))$(if $(ARCHIVE_DIR),$(if \
+# (said once a plan is there: of a SCALE or scenes plan refuses, plan's message is the first word)
+$(if $(wildcard $(PLAN)),$(info tapsim: SCALE=$(SCALE) under model $(or $(MODEL),$(CURRENT_MODEL))$(if $(ARCHIVE_DIR),$(if \
   $(wildcard $(ARCHIVE_DIR)),$(if \
   $(filter-out $(CURRENT_MODEL),$(MODEL)), (the runs archived in $(ARCHIVE_DIR); the engine's current model \
   is $(CURRENT_MODEL), whose paper scale is $(current_paper): SCALE=quick simulates it in about 15 min with \
   -j2),$(comma) reading the runs archived in $(ARCHIVE_DIR) and simulating the rest),$(comma) $(ARCHIVE_DIR) \
-  does not exist (no archive yet): every run is simulated)))
+  does not exist (no archive yet): every run is simulated))))
 endif
 
 ANALYSIS_TOOLS   := $(BIN)/analyse

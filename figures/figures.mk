@@ -284,7 +284,8 @@ $(FIG_OUT)/errors.png: $(ERRORS)/runs.tsv $(COVERAGE)/coverage.tsv figures/error
 # included). The spread of those fits is the measured error of a fit of that
 # many runs; `fit coverage` sets it beside the errors the fits quote.
 # (COVERAGE and the scenes and set size: above, with ERRORS.)
-coverage_sets = $(shell seq 1 $$(( $(words $(call runs_of,$(1))) / $(COVERAGE_SET_RUNS) )))
+# (none at a scale without a set size: a SCALE plan refuses, which it says first)
+coverage_sets = $(if $(COVERAGE_SET_RUNS),$(shell seq 1 $$(( $(words $(call runs_of,$(1))) / $(COVERAGE_SET_RUNS) ))))
 define coverage_rule
 $(COVERAGE)/$(1)-set%.json: $(call analysed,$(1)) $(FIGURE_TOOLS)
 	@mkdir -p $(COVERAGE)

@@ -379,6 +379,18 @@ N7)  # issue 33: an empty --opt= is refused by its own name, not taken from the 
   [ -s "$work/p.json" ] || fail "runinfo --out=FILE wrote nothing"
   ;;
 
+N8)  # issue 33: a bad SCALE gives plan's message first, no shell error of the figure layer before it
+  cp -r "$repo/tests/data/dag-scenes" "$work/scenes"
+  for goal in runs figures; do
+    make_ "$goal" SCALE=bogus 2> "$work/err.log" > /dev/null; status=$?
+    [ "$status" = 2 ] || fail "make $goal SCALE=bogus exited $status: $(cat "$work/err.log")"
+    head -1 "$work/err.log" | grep -qx 'plan: option --scale: expected smoke, quick or paper, got "bogus"' ||
+      fail "make $goal SCALE=bogus: the first message is not plan's: $(cat "$work/err.log")"
+    ! grep -q '/bin/sh' "$work/err.log" || fail "make $goal SCALE=bogus: a shell error: $(cat "$work/err.log")"
+  done
+  [ ! -e "$work/runs" ] || fail "a refused SCALE made runs"
+  ;;
+
 *) fail "unknown case (see the list in tests/CMakeLists.txt)" ;;
 esac
 echo "$case_: as expected"
