@@ -15,7 +15,8 @@ BUILD ?= build
 JOBS  ?= 2
 DEBIAN_PACKAGES := cmake g++ make libcgal-dev libgsl-dev \
                    nlohmann-json3-dev libsqlite3-dev doctest-dev gnuplot-nox \
-                   libmpfr-dev nettle-dev libcli11-dev sqlite3 xz-utils slurm-wlm munge
+                   libmpfr-dev nettle-dev libcli11-dev sqlite3 xz-utils slurm-wlm munge \
+                   python3-yaml python3-ruamel.yaml
 
 .PHONY: all deps build test test-fast bench figures runs analyses clean
 # A recipe that fails leaves no target behind that looks complete.

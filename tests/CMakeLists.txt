@@ -72,3 +72,8 @@ foreach(defect N5 N6 N7 N8)
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/pipeline/regression_test.sh ${defect} ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR})
   set_tests_properties(regression_pipeline_${defect} PROPERTIES LABELS regression)
 endforeach()
+# N9: the citation metadata read by a YAML 1.1 and a YAML 1.2 reader and as an
+# RO-Crate (Debian's python3-yaml and python3-ruamel.yaml, hence /usr/bin/python3).
+add_test(NAME regression_citation_N9
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/pipeline/citation_test.py ${PROJECT_SOURCE_DIR})
+set_tests_properties(regression_citation_N9 PROPERTIES LABELS regression)

@@ -21,7 +21,18 @@ using nlohmann::json;
 
 const char* kTitle = "tapsim reproduction of a simulation study of granular compaction under vertical tapping: "
                      "archived runs at the study's scale";
-const char* kStudyDoi = "10.1103/PhysRevE.74.061302";
+// The study the archive reproduces, as CITATION.cff cites it (identifiers as
+// text: the article number 061302 is no number, its leading 0 belongs to it).
+struct StudyReference {
+    const char* doi = "10.1103/PhysRevE.74.061302";
+    const char* title = "Simulation study of granular compaction dynamics under vertical tapping";
+    const char* journal = "Physical Review E";
+    const char* volume = "74";
+    const char* article = "061302";
+    const char* year = "2006";
+};
+constexpr StudyReference kStudy;
+const std::string kStudyUrl = std::string("https://doi.org/") + kStudy.doi;
 
 struct Totals {
     std::size_t runs = 0;
@@ -90,9 +101,20 @@ json dataCite(const Totals& t, const std::string& commit, const std::string& dat
                       {{"descriptionType", "TechnicalInfo"},
                        {"description", "Schema: data/archive/README.md of the tapsim repository. Checksums: "
                                        "SHA256SUMS (sha256sum -c)."}}})},
-        {"relatedIdentifiers", json::array({{{"relatedIdentifier", kStudyDoi},
+        {"relatedIdentifiers", json::array({{{"relatedIdentifier", kStudy.doi},
                                              {"relatedIdentifierType", "DOI"},
                                              {"relationType", "IsSupplementTo"}}})},
+        // (DataCite 4.4: the same study with its volume and article number)
+        {"relatedItems", json::array({{{"relatedItemType", "JournalArticle"},
+                                       {"relationType", "IsSupplementTo"},
+                                       {"relatedItemIdentifier", {{"relatedItemIdentifier", kStudy.doi},
+                                                                  {"relatedItemIdentifierType", "DOI"}}},
+                                       {"titles", json::array({{{"title", kStudy.title}}})},
+                                       {"publicationYear", kStudy.year},
+                                       {"volume", kStudy.volume},
+                                       {"number", kStudy.article},
+                                       {"numberType", "Article"},
+                                       {"publisher", {{"name", kStudy.journal}}}}})},
     };
 }
 
@@ -141,13 +163,22 @@ json roCrate(const std::vector<EntrySummary>& entries, const Totals& t, const st
                      {"description", summary(t, commit)},
                      {"datePublished", date},
                      {"license", {{"@id", "https://spdx.org/licenses/MIT"}}},
-                     {"citation", {{"@id", std::string("https://doi.org/") + kStudyDoi}}},
+                     {"citation", {{"@id", kStudyUrl}}},
                      {"hasPart", parts},
                      {"mentions", {{"@id", "#reproduction"}}}});
     graph.push_back({{"@id", "https://spdx.org/licenses/MIT"}, {"@type", "CreativeWork"}, {"name", "MIT License"}});
-    graph.push_back({{"@id", std::string("https://doi.org/") + kStudyDoi},
+    graph.push_back({{"@id", kStudyUrl},
                      {"@type", "ScholarlyArticle"},
-                     {"name", "Simulation study of granular compaction dynamics under vertical tapping"}});
+                     {"name", kStudy.title},
+                     {"identifier", kStudyUrl},
+                     {"datePublished", kStudy.year},
+                     {"pagination", kStudy.article},
+                     {"isPartOf", {{"@id", "#study-volume"}}}});
+    graph.push_back({{"@id", "#study-volume"},
+                     {"@type", "PublicationVolume"},
+                     {"volumeNumber", kStudy.volume},
+                     {"isPartOf", {{"@id", "#study-journal"}}}});
+    graph.push_back({{"@id", "#study-journal"}, {"@type", "Periodical"}, {"name", kStudy.journal}});
     graph.push_back({{"@id", "#tapsim"},
                      {"@type", "SoftwareApplication"},
                      {"name", "tapsim"},
