@@ -67,7 +67,9 @@ lists every file but itself, each with its SHA-256; the RO-Crate's SHA-256
 and size of each entry; every run of every scene in DIR/scenes is an entry,
 every entry is one of them, and each entry's content (model version, scene,
 run index, analysis settings) hashes to its name and holds every tap of its
-scene. Prints one line per check and one per problem found.
+scene, in its taps table and in each analysis table (those of the taps the
+figures draw: every one of them). Prints one line per check and one per
+problem found.
 )";
 
 const char* kExit = R"(Exit status: 0 done (compare: identical; check: no problem); 1 compare found
@@ -359,6 +361,49 @@ int pack(const std::string& runPath, const std::string& analysisOption, const st
     return 0;
 }
 
+// What is wrong with the analysis tables of an entry (empty if nothing):
+// every table of the observables its record asks for is there, the per-tap
+// tables hold every analysed tap 0..lastTap (analysis_mobility, whose mu(t)
+// pairs t with t + 1, up to lastTap - 1) and the pore histograms every tap of
+// histogram_taps, each tap with as many rows as the others (a row per
+// cut-off, bin or region), no table a row at a tap it does not keep, and the
+// arch members of each tap the disks_in_arches of analysis_arches.
+std::string analysisGap(tapsim::Database& db, const nlohmann::json& record, long lastTap) {
+    const auto observables = tapsim::readAnalysisSettings(record.at("analysis"), "its record").observables;
+    const std::string histogramTaps = tapCondition(record.at("histogram_taps"), "histogram_taps", lastTap);
+    const std::string positionTaps = tapCondition(record.at("position_taps"), "position_taps", lastTap);
+    for (const auto& a : kArchived) {
+        const std::string table = a.table;
+        if (!isAnalysisTable(table) || table == "analysis_settings" || !asked(table, observables)) continue;
+        if (!hasTable(db, "main", table)) return "lacks table " + table + " of the observables it was analysed for";
+        const long last = table == "analysis_mobility" ? lastTap - 1 : lastTap;
+        const std::string kept = "tap >= 0 AND tap <= " + std::to_string(last) + " AND (" +
+                                 (a.rows == Rows::All ? "1" : a.rows == Rows::HistogramTaps ? histogramTaps : positionTaps) + ")";
+        tapsim::Statement outside(db, "SELECT tap FROM " + table + " WHERE NOT (" + kept + ") LIMIT 1");
+        if (outside.step())
+            return "its table " + table + " holds a row at tap " + std::to_string(outside.integer(0)) +
+                   ", which the entry does not keep";
+        if (a.rows == Rows::PositionTaps) {
+            tapsim::Statement members(db, "SELECT a.tap FROM analysis_arches a WHERE (" + positionTaps +
+                                              ") AND a.disks_in_arches <> (SELECT count(*) FROM analysis_arch_members m "
+                                              "WHERE m.tap = a.tap) LIMIT 1");
+            if (members.step())
+                return "its table analysis_arch_members does not hold the disks_in_arches of analysis_arches at tap " +
+                       std::to_string(members.integer(0));
+            continue;
+        }
+        if (const auto t = firstTapWithout(db, table, kept, last))
+            return "its table " + table + " holds no row at tap " + std::to_string(*t) + " (it keeps " +
+                   (a.rows == Rows::All ? "every analysed tap 0.." + std::to_string(last) : "the taps of histogram_taps") +
+                   ")";
+        tapsim::Statement perTap(db, "SELECT min(n), max(n) FROM (SELECT count(*) AS n FROM " + table + " GROUP BY tap)");
+        if (perTap.step() && perTap.integer(0) != perTap.integer(1))
+            return "its table " + table + " holds " + std::to_string(perTap.integer(0)) + " rows at one tap and " +
+                   std::to_string(perTap.integer(1)) + " at another";
+    }
+    return "";
+}
+
 // The record of an archive entry (as `pack` writes it), every key checked.
 nlohmann::json recordOf(const std::string& entryPath) {
     const tapsim::RunFile entry(entryPath);
@@ -552,7 +597,8 @@ public:
     // The entries against the scenes: every run of every scene in scenes/ is
     // an entry named by the hash of what determines it, every entry is one of
     // them, and each entry's content (model version, scene, run index,
-    // analysis settings) hashes to its name and holds every tap of its scene.
+    // analysis settings) hashes to its name and holds every tap of its scene
+    // (taps and analysis tables, analysisGap).
     void entriesAgainstScenes() {
         std::map<std::string, std::pair<std::string, int>> expected;  // entry -> scene, run index
         std::map<std::string, tapsim::SceneFile> scenes;
@@ -589,7 +635,7 @@ public:
         report(std::to_string(present.size()) + " entries for the " + std::to_string(expected.size()) + " runs of the " +
                std::to_string(scenes.size()) + " scenes in scenes/; " + std::to_string(sound) +
                " of them named by the hash of the model version, scene, run index and analysis settings they hold, "
-               "with every tap of their scene");
+               "with every tap of their scene in every table");
     }
 
     int finish() const {
@@ -643,6 +689,8 @@ private:
             else if (taps.integer(1) != -1 || taps.integer(2) != scene.taps || taps.integer(0) != scene.taps + 2 ||
                      record.at("last_tap") != scene.taps)
                 why = "does not hold every tap -1.." + std::to_string(scene.taps) + " of its scene";
+            else
+                why = analysisGap(db, record, scene.taps);
         } catch (const std::exception& e) {
             why = std::string("cannot be read as an entry: ") + e.what();
         }

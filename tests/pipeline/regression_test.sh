@@ -327,6 +327,47 @@ F22)  # report reads only fit results
   [ ! -e "$work/r.md" ] || fail "report wrote its output"
   ;;
 
+N3)  # issue 33: archive check reads every analysis table of an entry, not only taps
+  small_archive
+  "$bin/archive" check "$work/archive" > "$work/check.log" || { cat "$work/check.log"; fail "archive check of the untouched archive"; }
+  grep -q 'with every tap of their scene in every table' "$work/check.log" || fail "archive check does not say so: $(cat "$work/check.log")"
+  cp -r "$work/archive" "$work/pristine"
+  entry=$(ls "$work/archive/runs" | head -1)
+  # damage(SQL): the entry changed by SQL, its RO-Crate record and SHA256SUMS rewritten to match
+  damage() {
+    rm -rf "$work/archive" && cp -r "$work/pristine" "$work/archive"
+    xz -dc "$work/archive/runs/$entry" > "$work/e.db" && sqlite3 "$work/e.db" "$1" && xz -9e -c "$work/e.db" > "$work/archive/runs/$entry"
+    python3 - "$work/archive" "runs/$entry" <<'PY'
+import hashlib, json, os, sys
+d, id_ = sys.argv[1], sys.argv[2]
+p = os.path.join(d, "ro-crate-metadata.json")
+crate = json.load(open(p))
+data = open(os.path.join(d, id_), "rb").read()
+for e in crate["@graph"]:
+    if e.get("@id") == id_:
+        e["sha256"], e["contentSize"] = hashlib.sha256(data).hexdigest(), str(len(data))
+json.dump(crate, open(p, "w"), indent=2)
+PY
+    (cd "$work/archive" && find . -type f ! -name SHA256SUMS | sed 's|^\./||' | LC_ALL=C sort | xargs sha256sum > SHA256SUMS)
+  }
+  damage "DELETE FROM analysis_rho WHERE tap = 2"
+  expect 1 "PROBLEM runs/$entry: its table analysis_rho holds no row at tap 2 \(it keeps every analysed tap 0..3\)" \
+    "$bin/archive" check "$work/archive"
+  damage "DELETE FROM analysis_contacts WHERE tap = 1 AND cutoff = (SELECT max(cutoff) FROM analysis_contacts)"
+  expect 1 "PROBLEM runs/$entry: its table analysis_contacts holds [0-9]+ rows at one tap and [0-9]+ at another" \
+    "$bin/archive" check "$work/archive"
+  damage "DELETE FROM analysis_contacts WHERE tap = 3"
+  expect 1 "PROBLEM runs/$entry: its table analysis_contacts holds no row at tap 3" "$bin/archive" check "$work/archive"
+  damage "DROP TABLE analysis_contacts"
+  expect 1 "PROBLEM runs/$entry: lacks table analysis_contacts" "$bin/archive" check "$work/archive"
+  damage "INSERT INTO analysis_rho SELECT 7, rho, disks_in_window, packing_height FROM analysis_rho WHERE tap = 3"
+  expect 1 "PROBLEM runs/$entry: its table analysis_rho holds a row at tap 7, which the entry does not keep" \
+    "$bin/archive" check "$work/archive"
+  # the damage is in the analysis alone: the checksums and the taps table agree with it
+  grep -q "SHA256SUMS lists 7 files, 7 of them present" <<< "$("$bin/archive" check "$work/archive")" ||
+    fail "the damaged archive's checksums do not match (the test would prove nothing)"
+  ;;
+
 N5)  # issue 33: a NUL byte anywhere in a JSON file is refused with its offset, nothing written
   analysed_run
   size=$(stat -c %s "$work/scene.json")
