@@ -124,6 +124,10 @@ bench-analyse: build
 # (part of every name) changes.
 comma := ,
 space := $(subst ,, )
+# The suffix of a temporary file of this make: its process id, so that two
+# makes at once in one tree write their own temporaries and rename them into
+# place (the same on every line of a recipe).
+tmp := $(shell echo $$PPID).tmp
 
 # (the budget's own goals, which `make budget` and `make budget-status` call)
 BUDGET_GOALS := budget-page budget-shifts budget-stored
@@ -171,7 +175,7 @@ PLAN_ARGS = --scale $(call quote,$(SCALE)) --scenes $(call quote,$(SCENES_DIR)) 
   $(if $(MODEL),--model $(call quote,$(MODEL)))
 .PHONY: plan-args
 $(PLAN_DIR)/plan.args: plan-args
-	@mkdir -p $(dir $@) && printf '%s\n' $(PLAN_ARGS) > $@.tmp && { cmp -s $@.tmp $@ && rm $@.tmp || mv $@.tmp $@; }
+	@mkdir -p $(dir $@) && printf '%s\n' $(PLAN_ARGS) > $@.$(tmp) && { cmp -s $@.$(tmp) $@ && rm $@.$(tmp) || mv $@.$(tmp) $@; }
 $(PLAN): $(wildcard $(SCENES_DIR)) $(SCENE_FILES) stages/plan/main.cpp stages/common/RunName.cpp engine/ModelVersion.h \
          $(if $(ARCHIVE_DIR),$(wildcard $(ARCHIVE_DIR)/SHA256SUMS)) $(PLAN_DIR)/plan.args
 	@$(MAKE) --no-print-directory build
@@ -259,7 +263,7 @@ comma_list = $(subst $(space),$(comma),$(strip $(1)))
 # through them.
 unpack_sh = (cd $(ARCHIVE_DIR) && grep -qxF "$$(sha256sum runs/$(notdir $(1)))" SHA256SUMS) || \
   { echo "$(1): not the file $(ARCHIVE_DIR)/SHA256SUMS lists (damaged, changed or unlisted): restore it (git checkout -- $(1)) or check the archive (make verify)" >&2; exit 2; }; \
-  xz -dc $(1) > $(2).tmp && mv $(2).tmp $(2)
+  xz -dc $(1) > $(2).$(tmp) && mv $(2).$(tmp) $(2)
 
 # unpack(entry.db.xz, file): an archive entry, ready for the figure tools.
 define unpack
@@ -291,7 +295,7 @@ UNARCHIVED_ENTRIES = $(foreach e,$(PLANNED_ENTRIES),$(if $(wildcard $(ARCHIVE_DI
 PLANNED_INPUTS = $(foreach s,$(PLANNED_SCENES),$(RUNS_$(call var,$(s))))
 $(ARCHIVE_WORK)/runs/%.db.xz: | $(ARCHIVE_WORK)/%.db
 	@mkdir -p $(dir $@)
-	@xz -9e -T1 -c $(ARCHIVE_WORK)/$*.db > $@.tmp && mv $@.tmp $@
+	@xz -9e -T1 -c $(ARCHIVE_WORK)/$*.db > $@.$(tmp) && mv $@.$(tmp) $@
 
 # verify_run(entry.db.xz, run index, taps, label, model version): re-simulate
 # a run from its archived scene and seed up to `taps` with the engine of its
@@ -363,7 +367,7 @@ archive-fits:
 
 # write_sums: SHA256SUMS of every other file of the archive, written whole.
 write_sums = cd $(ARCHIVE_DIR) && find . -type f ! -name SHA256SUMS ! -name '*.tmp' | sed 's|^\./||' | LC_ALL=C sort | \
-  xargs sha256sum > SHA256SUMS.tmp && mv SHA256SUMS.tmp SHA256SUMS
+  xargs sha256sum > SHA256SUMS.$(tmp) && mv SHA256SUMS.$(tmp) SHA256SUMS
 
 # archive-scenes: the entries of the finished scenes ARCHIVE_SCENES into the
 # archive, the other entries left as they are, with SHA256SUMS: a long rerun
@@ -380,18 +384,45 @@ archive-scenes: $(foreach s,$(ARCHIVE_SCENES),$(call compressed,$(ENTRIES_$(call
 
 # verify: first every check of the archive that is cheap (`archive check`:
 # SHA256SUMS complete and matching, the RO-Crate's checksums, every entry's
-# name against its content), before anything is planned from it; then
-# (verify-runs) the re-simulated runs: a sample (the first run of each scene up
-# to its smoke-scale taps) or, with VERIFY=all, every run in full.
+# name against its content and every table holding its taps, every cached
+# fit a fit result named by its key), before anything is planned from it;
+# then (verify-fits) every fit the report draws, made again from the archived
+# runs by the figure rules without the archive's fits and compared with them
+# (`archive fits`: minutes at the paper scale); then (verify-runs) the
+# re-simulated runs: a sample (the first run of each scene up to its
+# smoke-scale taps) or, with VERIFY=all, every run in full. Its last lines say
+# what was made again and what rests on checksums only.
 VERIFIED_all = all $(words $(VERIFY_ALL)) archived runs of the planned scenes re-simulated in full from their seeds: \
   every archived value, results digest and analysis digest identical
 VERIFIED_sample = $(words $(VERIFY_SAMPLE)) of $(ARCHIVED_RUNS) archived runs re-simulated from their seeds (the first \
   run of each scene, up to its smoke-scale taps): every archived value at those taps identical; the other runs and \
   taps are checked by their checksums only (make verify VERIFY=all re-simulates every run in full)
+VERIFY_FITS = $(VERIFY_WORK)/fits
 verify: | $(ARCHIVE_TOOLS)
 	@test -n "$(ARCHIVE_DIR)" || { echo "make verify: SCALE=$(SCALE) has no archive; the archive ($(ARCHIVE_DIR_paper)) holds SCALE=paper" >&2; exit 2; }
 	@$(BIN)/archive check $(ARCHIVE_DIR) $(if $(MODEL),--model $(MODEL))
+	@$(MAKE) --no-print-directory verify-fits
 	@$(MAKE) --no-print-directory verify-runs
+	@echo "verify: resting on their SHA-256 only: $(if $(filter all,$(VERIFY)),,the archived runs and taps not \
+	   re-simulated (VERIFY=all re-simulates them), )the text of datacite.json and ro-crate-metadata.json; the \
+	   budget's stored results (figures/budget-$(SCALE), outside the archive) are not checked here"
+# verify-fits: the report's fits made again into a fit cache of their own
+# (the figures and report drawn beside it, in VERIFY_WORK), compared with the
+# archive's. Only where the archive holds fits and every planned run (else
+# the report would simulate).
+.PHONY: verify-fits
+cached_fits = $(wildcard $(ARCHIVE_DIR)/fits)
+verify-fits:
+	@$(if $(cached_fits),$(if $(filter $(ARCHIVED_RUNS),$(words $(PLANNED_RUNS))),true,{ echo "verify: fits not made \
+	   again: $(ARCHIVED_RUNS) of the $(words $(PLANNED_RUNS)) planned runs are archived$(comma) and the report would simulate \
+	   the others" >&2; exit 1; }),echo "verify: $(ARCHIVE_DIR) holds no fits/: no cached fit to make again")
+	$(if $(cached_fits),@rm -rf $(VERIFY_FITS) && mkdir -p $(VERIFY_FITS) && $(MAKE) --no-print-directory report FIG_OUT=$(VERIFY_FITS)/figures FIG_WORK=$(VERIFY_FITS)/work \
+	   REPORT=$(VERIFY_FITS)/report.md FIT_CACHE=$(VERIFY_FITS)/cache FIT_CACHE_FROM= > $(VERIFY_FITS)/make.log 2>&1 || \
+	   { tail -20 $(VERIFY_FITS)/make.log >&2; echo "verify: the figure rules failed making the fits again$(comma) their \
+	     log: $(VERIFY_FITS)/make.log" >&2; exit 1; })
+	$(if $(cached_fits),@echo "verify: $$(ls $(VERIFY_FITS)/cache | grep -c '\.json$$') fits made again from the archived \
+	   runs by the figure rules$(comma) with the figures and report$(comma) into $(VERIFY_FITS)" && \
+	 $(BIN)/archive fits $(ARCHIVE_DIR) --refitted $(VERIFY_FITS)/cache)
 verify-runs: $(if $(filter all,$(VERIFY)),$(VERIFY_ALL),$(VERIFY_SAMPLE))
 	@test "$(ARCHIVED_RUNS)" -gt 0 || { echo "make verify: no archived runs for SCALE=$(SCALE) in '$(ARCHIVE_DIR)'" >&2; exit 2; }
 	@echo "verify: $(if $(filter all,$(VERIFY)),$(VERIFIED_all),$(VERIFIED_sample))"

@@ -9,9 +9,11 @@ FIG_WORK ?= $(BUILD)/figures/$(SCALE)
 COLLECT  := $(BIN)/collect
 FIT      := $(BIN)/fit
 # Fit results are reused by content (fit --cache: the fit code, options and
-# input bytes name them): from the archive's fits/, else from FIT_CACHE.
+# input bytes name them): from the archive's fits/ (FIT_CACHE_FROM; make
+# verify empties it to fit every one again), else from FIT_CACHE.
 FIT_CACHE ?= $(BUILD)/fit-cache
-FIT_CACHE_OPTIONS = --cache $(FIT_CACHE) $(if $(ARCHIVE_DIR),$(if $(wildcard $(ARCHIVE_DIR)/fits),--cache-from $(ARCHIVE_DIR)/fits))
+FIT_CACHE_FROM ?= $(if $(ARCHIVE_DIR),$(wildcard $(ARCHIVE_DIR)/fits))
+FIT_CACHE_OPTIONS = --cache $(FIT_CACHE) $(if $(FIT_CACHE_FROM),--cache-from $(FIT_CACHE_FROM))
 FIGURE_TOOLS := $(COLLECT) $(FIT) $(BIN)/archtrack
 FIGURE_SOURCES := figures/style.gp figures/render.gp figures/figures.mk
 
@@ -33,7 +35,7 @@ param = $$(if [ -f $(1) ]; then l=$$(mktemp) && { $(FIT) param $(1) $(2) 2> $$l 
 run_fit = { $(FIT) $(FIT_CACHE_OPTIONS) $(3) 2> $(2) || { echo "fit      $(1)  FAILED, its log: $(2)" >&2; exit 1; }; }
 # blocks(out, files): the files as gnuplot index blocks, each headed by its name
 # (relative to FIG_WORK, so that the data file does not depend on where it was made).
-blocks = for f in $(2); do echo "\# $${f\#$(FIG_WORK)/}"; cat $$f; printf '\n\n'; done > $(1).tmp && mv $(1).tmp $(1)
+blocks = for f in $(2); do echo "\# $${f\#$(FIG_WORK)/}"; cat $$f; printf '\n\n'; done > $(1).$(tmp) && mv $(1).$(tmp) $(1)
 # figure(N, title): the progress line of a figure
 announce = echo "figure $(1): $(2)"
 
@@ -107,9 +109,10 @@ $(FIG_OUT)/fig2.png: $(call series,$(FIG2_SCENES)) figures/fig2.gp $(FIGURE_SOUR
 	@$(call announce,2,tau and alpha against xi^(1/2) for grains A and B)
 	@mkdir -p $(FIG_WORK)/fig2 $(FIG_OUT)
 	@$(call fit_table,A,$(FIG2_A),$(SERIES),$(FIG_WORK)/fig2) && $(call fit_table,B,$(FIG2_B),$(SERIES),$(FIG_WORK)/fig2)
-	@for g in A B; do w=$(FIG_WORK)/fig2/$$g; rm -f $$w.power.json; if [ $$(wc -l < $$w.tsv) -gt 1 ]; then \
+	@for g in A B; do w=$(FIG_WORK)/fig2/$$g; if [ $$(wc -l < $$w.tsv) -gt 1 ]; then \
 	   $(call run_fit,grains $$g: the power law of tau(xi),$$w.power.log,--model power --in $$w.tsv --x xi_percent --y tau \
-	     --sigma tau_$(subst -,_,$(FIG2_ERROR)) --out $$w.power.json --curve $$w.power.tsv); else printf 'xi_percent\ttau\n' > $$w.power.tsv; fi; done
+	     --sigma tau_$(subst -,_,$(FIG2_ERROR)) --out $$w.power.json --curve $$w.power.tsv); else rm -f $$w.power.json; \
+	   printf 'xi_percent\ttau\n' > $$w.power.tsv; fi; done
 	@$(call blocks,$(FIG_OUT)/fig2.tsv,$(foreach f,A B A.power B.power,$(FIG_WORK)/fig2/$(f).tsv))
 	@gnuplot -e "data='$(FIG_OUT)/fig2.tsv'; out='$(FIG_OUT)/fig2'; \
 	   gA=$(call param,$(FIG_WORK)/fig2/A.power.json,gamma); gB=$(call param,$(FIG_WORK)/fig2/B.power.json,gamma)" \
@@ -122,8 +125,8 @@ FIG3_SCENES := A-xi0.5 A-xi3
 # tau and alpha of the Mittag-Leffler fit (an empty curve where that failed)
 mobility_series = $(COLLECT) --table analysis_mobility --x tap --y mobility --out $(2).mu.runs.tsv $(call runs_of,$(1)) && \
   $(COLLECT) --table analysis_mobility --x tap --y mobility --mean --out $(2).mu.mean.tsv $(call runs_of,$(1)) && \
-  { tau=$(call param,$(2).ml.json,tau); alpha=$(call param,$(2).ml.json,alpha); rm -f $(2).mu.json; \
-    if [ "$$tau" = NaN ] || [ "$$alpha" = NaN ]; then printf 'tap\tmobility\n' > $(2).mu.fit.tsv; else \
+  { tau=$(call param,$(2).ml.json,tau); alpha=$(call param,$(2).ml.json,alpha); \
+    if [ "$$tau" = NaN ] || [ "$$alpha" = NaN ]; then rm -f $(2).mu.json; printf 'tap\tmobility\n' > $(2).mu.fit.tsv; else \
     $(call run_fit,$(1): the mobility law (Eq. 13),$(2).mu.log,--model mobility --tau $$tau --alpha $$alpha --in $(2).mu.runs.tsv \
       --x tap --y mobility --run run --out $(2).mu.json --curve $(2).mu.fit.tsv --bootstrap $(BOOTSTRAP)); fi; }
 $(FIG_OUT)/fig3.png: $(call series,$(FIG3_SCENES)) figures/fig3.gp $(FIGURE_SOURCES) $(FIGURE_TOOLS)
@@ -177,7 +180,7 @@ $(FIG_OUT)/fig7.png: $(call analysed,$(foreach x,$(FIG7_A),A-xi$(x))) figures/fi
 	@$(foreach x,$(FIG7_A),$(call pore_histogram,$(call runs_of,A-xi$(x)),$(call steady,A-xi$(x)),$(FIG_WORK)/fig7/$(x).tsv) && ) true
 	@$(foreach x,$(FIG7_A),$(call pooled_v0,$(call runs_of,A-xi$(x)),$(call steady,A-xi$(x)),$(FIG_WORK)/fig7/$(x).v0.tsv) && ) \
 	 { head -n 1 $(FIG_WORK)/fig7/$(firstword $(FIG7_A)).v0.tsv; for x in $(FIG7_A); do tail -n +2 $(FIG_WORK)/fig7/$$x.v0.tsv; done; } \
-	   > $(FIG_WORK)/fig7/v0.tsv.tmp && mv $(FIG_WORK)/fig7/v0.tsv.tmp $(FIG_WORK)/fig7/v0.tsv
+	   > $(FIG_WORK)/fig7/v0.tsv.$(tmp) && mv $(FIG_WORK)/fig7/v0.tsv.$(tmp) $(FIG_WORK)/fig7/v0.tsv
 	@$(call blocks,$(FIG_OUT)/fig7.tsv,$(foreach x,$(FIG7_A),$(FIG_WORK)/fig7/$(x).tsv) $(FIG_WORK)/fig7/v0.tsv)
 	@gnuplot -e "data='$(FIG_OUT)/fig7.tsv'; out='$(FIG_OUT)/fig7'; labels='$(FIG7_A)'; bin=$(FREE_VOLUME_BIN_WIDTH)" figures/fig7.gp
 $(foreach x,$(FIG7_A),$(eval ARCHIVE_HISTOGRAMS_A_xi$(x) += $(call steady,A-xi$(x))))
@@ -268,11 +271,11 @@ $(ERRORS)/first-%.tsv: $(call analysed,$(ERR_SCENE)) $(FIGURE_TOOLS)
 	 printf '%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\n' $* $$(awk 'NR > 1 { s += $$3 } END { print s }' $(ERRORS)/first-$*.cpu.tsv) \
 	   $(call param,$$j,tau) $(call param,$$j,tau --error) $(call param,$$j,tau --bootstrap-error) \
 	   $(call param,$$j,rho_inf) $(call param,$$j,rho_inf --error) $(call param,$$j,rho_inf --bootstrap-error) \
-	   > $@.tmp && mv $@.tmp $@
+	   > $@.$(tmp) && mv $@.$(tmp) $@
 $(ERRORS)/runs.tsv: $(foreach n,$(ERR_SUBSETS),$(ERRORS)/first-$(n).tsv)
 	@echo "errors   tau and rho_inf of $(ERR_SCENE) against the number of runs and their CPU time"
 	@{ printf 'runs\tcpu_seconds\ttau\ttau_error\ttau_bootstrap_error\trho_inf\trho_inf_error\trho_inf_bootstrap_error\n'; \
-	   cat $^; } > $@.tmp && mv $@.tmp $@
+	   cat $^; } > $@.$(tmp) && mv $@.$(tmp) $@
 $(FIG_OUT)/errors.png: $(ERRORS)/runs.tsv $(COVERAGE)/coverage.tsv figures/errors.gp $(FIGURE_SOURCES)
 	@mkdir -p $(FIG_OUT)
 	@gnuplot -e "data='$<'; coverage='$(COVERAGE)/coverage.tsv'; out='$(FIG_OUT)/errors'; scene='$(ERR_SCENE)'; \
@@ -302,7 +305,7 @@ $(COVERAGE)/coverage.tsv: $(call series,$(COVERAGE_SCENES)) \
 	@$(foreach s,$(COVERAGE_SCENES),$(if $(word 2,$(call coverage_sets,$(s))),$(FIT) coverage --reference $(SERIES)/$(s).ml.json \
 	   --scene $(s) --out $(COVERAGE)/$(s).tsv $(foreach k,$(call coverage_sets,$(s)),$(COVERAGE)/$(s)-set$(k).json),\
 	   printf '# %s: fewer than 2 sets of %s runs at this scale\n' $(s) $(COVERAGE_SET_RUNS) > $(COVERAGE)/$(s).tsv) && ) true
-	@awk '!/^(#|scene\t)/ || !seen[$$0]++' $(foreach s,$(COVERAGE_SCENES),$(COVERAGE)/$(s).tsv) > $@.tmp && mv $@.tmp $@
+	@awk '!/^(#|scene\t)/ || !seen[$$0]++' $(foreach s,$(COVERAGE_SCENES),$(COVERAGE)/$(s).tsv) > $@.$(tmp) && mv $@.$(tmp) $@
 
 # The engine's own trade: rho after a fixed number of taps and the cost per
 # tap when the stopping thresholds E_tr are divided or multiplied by 10 (the
@@ -314,7 +317,7 @@ etr_runs = $(wordlist 1,$(ETR_RUNS),$(call runs_of,$(1)))
 $(ERRORS)/thresholds.tsv: $(call analysed,$(ETR_SCENES)) $(FIGURE_TOOLS)
 	@echo "errors   rho and cost per tap against the stopping thresholds"
 	@mkdir -p $(ERRORS)
-	@printf 'E_tr factor\truns\trho at tap %s\tsem\tCPU ms per tap\tevents per tap\n' $(ETR_TAPS) > $@.tmp
+	@printf 'E_tr factor\truns\trho at tap %s\tsem\tCPU ms per tap\tevents per tap\n' $(ETR_TAPS) > $@.$(tmp)
 	@$(foreach s,$(ETR_SCENES),$(COLLECT) --table analysis_rho --x tap --y rho --where tap=$(ETR_TAPS) --mean \
 	   --out $(ERRORS)/$(s).rho.tsv $(call etr_runs,$(s)) && \
 	 $(COLLECT) --table timings --x tap --y cpu_seconds --where tap=1:$(ETR_TAPS) --out $(ERRORS)/$(s).cpu.tsv $(call etr_runs,$(s)) && \
@@ -322,8 +325,8 @@ $(ERRORS)/thresholds.tsv: $(call analysed,$(ETR_SCENES)) $(FIGURE_TOOLS)
 	 printf '%s\t%s\t%s\t%s\t%s\t%s\n' $(if $(findstring low,$(s)),0.1,$(if $(findstring high,$(s)),10,1)) $(ETR_RUNS) \
 	   $$(awk 'NR == 2 { print $$2, $$3 }' $(ERRORS)/$(s).rho.tsv) \
 	   $$(awk 'NR > 1 { s += $$3; n++ } END { printf "%.1f", 1000 * s / n }' $(ERRORS)/$(s).cpu.tsv) \
-	   $$(awk 'NR > 1 { s += $$3; n++ } END { printf "%.0f", s / n }' $(ERRORS)/$(s).events.tsv) >> $@.tmp && ) true
-	@mv $@.tmp $@
+	   $$(awk 'NR > 1 { s += $$3; n++ } END { printf "%.0f", s / n }' $(ERRORS)/$(s).events.tsv) >> $@.$(tmp) && ) true
+	@mv $@.$(tmp) $@
 
 # ---- the report -------------------------------------------------------------
 REPORT_SCENES := $(sort $(FIG1_SCENES) $(FIG2_SCENES) $(FIG3_SCENES))

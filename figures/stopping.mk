@@ -49,7 +49,7 @@ $(STOPPING)/$(1).tsv: $(call analysed,$(1)) $(FIGURE_TOOLS)
 	   printf '$(PAD_$(MODEL_$(call var,$(1))))'; \
 	   printf '\t'; tail -n 1 $(STOPPING)/$(1)/v0.tsv | cut -f 2,3 | tr -d '\n'; \
 	   echo; } | awk -F'\t' -v OFS='\t' '{ for (i = 4; i <= NF; i++) if ($$$$i != "NaN") \
-	     $$$$i = $$$$i < 10 ? sprintf("%.4f", $$$$i) : sprintf("%.0f", $$$$i); print }' > $$@.tmp && mv $$@.tmp $$@
+	     $$$$i = $$$$i < 10 ? sprintf("%.4f", $$$$i) : sprintf("%.0f", $$$$i); print }' > $$@.$(tmp) && mv $$@.$(tmp) $$@
 endef
 $(foreach s,$(STOPPING_SCENES),$(eval $(call stopping_row,$(s))))
 
@@ -58,7 +58,7 @@ $(FIG_OUT)/stopping.tsv: $(foreach s,$(STOPPING_SCENES),$(STOPPING)/$(s).tsv)
 	@mkdir -p $(FIG_OUT)
 	@{ printf 'scene\tmodel\truns\trho(10)\tsem\trho(50)\tsem\trho(last tap)\tsem\tevents per tap'; \
 	   printf '\tstopped outright per tap\tnet stops per tap\tdisks detached per tap\tdisks slowed (study) per tap'; \
-	   printf '\tdisks slowed (net) per tap\tv0_pore (last fifth of taps)\terror\n'; cat $^; } > $@.tmp && mv $@.tmp $@
+	   printf '\tdisks slowed (net) per tap\tv0_pore (last fifth of taps)\terror\n'; cat $^; } > $@.$(tmp) && mv $@.$(tmp) $@
 
 STOPPING_TITLE = What the stopping rules did: rho at taps 10, 50 and the last (mean and standard error over runs); per tap (mean over taps 1 to the last and over runs) the events and the disks each path stopped or touched (model 2 counts only its outright stops); v0_pore of P(v) over the last fifth of taps (Fig. 7's estimator)
 

@@ -67,7 +67,7 @@ foreach(defect F1 F2 F3 F4 F9 F10 F13 F14 F15 F16 F21 F22)
 endforeach()
 # Regressions of issue 33 (the archive's verification, concurrent makes,
 # input edges, citation metadata): one test per defect, the same script.
-foreach(defect N3 N5 N6 N7 N8)
+foreach(defect N1 N2 N3 N5 N6 N7 N8)
   add_test(NAME regression_pipeline_${defect}
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/pipeline/regression_test.sh ${defect} ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR})
   set_tests_properties(regression_pipeline_${defect} PROPERTIES LABELS regression)

@@ -15,6 +15,10 @@
 namespace tapsim {
 
 namespace {
+// "<path>.<pid>.tmp": two processes writing one path at once (two makes in
+// one tree) each write their own and rename it; the last rename wins, whole.
+std::string temporaryOf(const std::string& path) { return path + "." + std::to_string(getpid()) + ".tmp"; }
+
 void writeTemporary(const std::string& tmp, const std::string& content) {
     std::FILE* f = std::fopen(tmp.c_str(), "wb");
     if (!f) throw std::runtime_error("cannot write " + tmp + ": " + std::strerror(errno));
@@ -30,11 +34,11 @@ void writeTemporary(const std::string& tmp, const std::string& content) {
 void writeFilesAtomically(const std::vector<std::pair<std::string, std::string>>& files) {
     std::size_t written = 0;
     auto removeTemporaries = [&](std::size_t from) {
-        for (std::size_t k = from; k < written; ++k) std::remove((files[k].first + ".tmp").c_str());
+        for (std::size_t k = from; k < written; ++k) std::remove(temporaryOf(files[k].first).c_str());
     };
     try {
         for (const auto& [path, content] : files) {
-            writeTemporary(path + ".tmp", content);
+            writeTemporary(temporaryOf(path), content);
             ++written;
         }
     } catch (...) {
@@ -42,7 +46,7 @@ void writeFilesAtomically(const std::vector<std::pair<std::string, std::string>>
         throw;
     }
     for (std::size_t k = 0; k < files.size(); ++k) {
-        const std::string tmp = files[k].first + ".tmp";
+        const std::string tmp = temporaryOf(files[k].first);
         if (std::rename(tmp.c_str(), files[k].first.c_str()) != 0) {
             const std::string why = std::strerror(errno);
             removeTemporaries(k);

@@ -1,5 +1,6 @@
 // archive: the compact, citable form of analysed runs (data/archive).
 #include <algorithm>
+#include <cmath>
 #include <charconv>
 #include <cstdio>
 #include <filesystem>
@@ -20,6 +21,7 @@
 #include "AtomicFile.h"
 #include "Cli.h"
 #include "Errors.h"
+#include "FitJson.h"
 #include "JsonReader.h"
 #include "RunFile.h"
 #include "SceneFile.h"
@@ -70,6 +72,14 @@ run index, analysis settings) hashes to its name and holds every tap of its
 scene, in its taps table and in each analysis table (those of the taps the
 figures draw: every one of them). Prints one line per check and one per
 problem found.
+)";
+
+const char* kFits = R"(Compares the cached fits of an archive (DIR/fits/<key>.json, .curve.tsv) with
+the fits the figure rules made again from its entries into the fit cache
+CACHE, without --cache-from (make verify): each cached fit must have been made
+again (its key: the fit's code, options and input bytes) with its convergence,
+chi2, every parameter's value, error and bootstrap error and its curve the
+same to a relative 1e-9. Prints one line per problem and one summary line.
 )";
 
 const char* kExit = R"(Exit status: 0 done (compare: identical; check: no problem); 1 compare found
@@ -638,6 +648,53 @@ public:
                "with every tap of their scene in every table");
     }
 
+    // fits/: every file the fit result <key>.json of a figure, named by its
+    // cache key (which hashes the fit's code, options and input bytes: make
+    // verify fits it again from the entries, `archive fits`), or its curve
+    // <key>.curve.tsv; each result readable as one (fit/README.md, "Output"),
+    // with the input columns its curve is headed by.
+    void fits() {
+        const auto folder = dir_ / "fits";
+        if (!std::filesystem::is_directory(folder)) {
+            report("no fits/ (no cached fit; make figures fits every one it draws)");
+            return;
+        }
+        int results = 0, curves = 0;
+        for (const auto& e : std::filesystem::directory_iterator(folder)) {
+            const std::string file = e.path().filename().string(), id = "fits/" + file;
+            const std::string key = file.substr(0, 64);
+            const std::string suffix = file.size() > 64 ? file.substr(64) : "";
+            if (key.size() != 64 || key.find_first_not_of("0123456789abcdef") != std::string::npos || (suffix != ".json" && suffix != ".curve.tsv")) {
+                problem(id + ": not a fit result <key>.json or curve <key>.curve.tsv (key: 64 hex digits)");
+                continue;
+            }
+            const auto result = folder / (key + ".json");
+            try {
+                const auto j = tapsim::readFitResult(result.string());
+                const auto& input = j.at("input");
+                const std::string columns = input.at("x").get<std::string>() + "\t" + input.at("y").get<std::string>();
+                input.at("file").get<std::string>();
+                if (suffix == ".json") {
+                    if (j.value("cache_key", "") != key)
+                        problem(id + ": its cache_key " + j.value("cache_key", "(none)") + " is not its name");
+                    else
+                        ++results;
+                } else {
+                    const std::string text = tapsim::readWholeFile(e.path().string());
+                    if (text.substr(0, text.find('\n')) != columns)
+                        problem(id + ": its header is not the columns of " + key + ".json (" + columns + ")");
+                    else
+                        ++curves;
+                }
+            } catch (const std::exception& err) {
+                problem(id + (suffix == ".json" ? ": " : ": the curve of " + result.filename().string() + ", which ") +
+                        "is no fit result with its input (file, x, y): " + err.what());
+            }
+        }
+        report("fits/ holds " + std::to_string(results) + " fit results named by their cache keys, " +
+               std::to_string(curves) + " of them with their curves (make verify fits them again from the entries)");
+    }
+
     int finish() const {
         for (const auto& line : problems_) std::cout << "archive check: " << dir_.string() << ": PROBLEM " << line << "\n";
         for (const auto& line : reports_) std::cout << "archive check: " << dir_.string() << ": " << line << "\n";
@@ -720,7 +777,116 @@ int check(const std::string& dir, const std::string& model) {
     c.checksums();
     c.roCrate();
     c.entriesAgainstScenes();
+    c.fits();
     return c.finish();
+}
+
+// Fits made again agree with the cached ones to this relative difference
+// (the same code and input give the same bits; another compiler or libm may
+// move the last ones).
+constexpr double kFitTolerance = 1e-9;
+
+bool agree(const nlohmann::json& a, const nlohmann::json& b) {
+    if (a.is_null() || b.is_null() || !a.is_number() || !b.is_number()) return a == b;
+    const double x = a.get<double>(), y = b.get<double>();
+    return std::abs(x - y) <= kFitTolerance * std::max(std::abs(x), std::abs(y));
+}
+
+// What differs between a cached fit and the same fit made again (empty if
+// nothing): convergence, chi2, each parameter's value and errors, the curve.
+std::string fitDifference(const std::filesystem::path& cached, const std::filesystem::path& refitted) {
+    const auto a = tapsim::readFitResult(cached.string()), b = tapsim::readFitResult(refitted.string());
+    const auto shown = [](const nlohmann::json& v) { return v.is_number() ? tapsim::formatNumber(v.get<double>()) : v.dump(); };
+    if (a.at("converged") != b.at("converged"))
+        return "converged " + a.at("converged").dump() + " cached, " + b.at("converged").dump() + " re-derived";
+    for (const char* k : {"chi2", "runs"})
+        if (!agree(a.value(k, nlohmann::json()), b.value(k, nlohmann::json())))
+            return std::string(k) + " " + shown(a.value(k, nlohmann::json())) + " cached, " +
+                   shown(b.value(k, nlohmann::json())) + " re-derived";
+    const auto &pa = a.at("parameters"), &pb = b.at("parameters");
+    for (const auto& [name, p] : pa.items()) {
+        if (!pb.contains(name)) return "parameter " + name + ": not in the fit made again";
+        for (const char* k : {"value", "error", "bootstrap_error"})
+            if (!agree(p.value(k, nlohmann::json()), pb.at(name).value(k, nlohmann::json())))
+                return "parameter " + name + ": " + k + " " + shown(p.value(k, nlohmann::json())) + " cached, " +
+                       shown(pb.at(name).value(k, nlohmann::json())) + " re-derived from the archived runs";
+    }
+    if (pa.size() != pb.size()) return "the fit made again has other parameters";
+    auto curveOf = [](const std::filesystem::path& json) {
+        auto curve = json;
+        curve.replace_extension(".curve.tsv");
+        return std::filesystem::exists(curve) ? std::optional(tapsim::readWholeFile(curve.string())) : std::nullopt;
+    };
+    const auto ca = curveOf(cached), cb = curveOf(refitted);
+    if (ca.has_value() != cb.has_value()) return ca ? "the fit made again has no curve" : "the cached fit has no curve";
+    if (ca) {
+        const auto lines = [](const std::string& text) {
+            std::vector<std::vector<std::string>> rows;
+            std::istringstream in(text);
+            for (std::string line; std::getline(in, line);) {
+                std::istringstream words(line);
+                rows.emplace_back();
+                for (std::string w; words >> w;) rows.back().push_back(w);
+            }
+            return rows;
+        };
+        const auto ra = lines(*ca), rb = lines(*cb);
+        if (ra.size() != rb.size()) return "its curve has " + std::to_string(rb.size()) + " lines made again, not " +
+                                           std::to_string(ra.size());
+        for (std::size_t k = 0; k < ra.size(); ++k) {
+            bool same = ra[k].size() == rb[k].size() && (k > 0 || ra[k] == rb[k]);
+            for (std::size_t c = 0; same && k > 0 && c < ra[k].size(); ++c)
+                same = agree(std::stod(ra[k][c]), std::stod(rb[k][c]));
+            if (!same) return "its curve differs at line " + std::to_string(k + 1);
+        }
+    }
+    return "";
+}
+
+// `archive fits DIR --refitted CACHE`: the archive's cached fits against the
+// same fits made again from its entries by the figure rules into the fit
+// cache CACHE (make verify): every cached fit is made again (the same cache
+// key: the same fit code, options and input bytes, collected from the
+// entries) and agrees, parameter by parameter, with it.
+int compareFits(const std::string& dir, const std::string& refitted) {
+    namespace fs = std::filesystem;
+    const auto keysIn = [](const fs::path& folder) {
+        std::set<std::string> keys;
+        if (fs::is_directory(folder))
+            for (const auto& e : fs::directory_iterator(folder))
+                if (e.path().extension() == ".json") keys.insert(e.path().stem().string());
+        return keys;
+    };
+    if (!fs::is_directory(refitted))
+        throw tapsim::InputError("option --refitted: " + refitted + " is not a folder (the fit cache of the fits made again)");
+    const auto cached = keysIn(fs::path(dir) / "fits"), made = keysIn(refitted);
+    std::vector<std::string> problems;
+    std::size_t agreeing = 0;
+    for (const auto& key : cached) {
+        const fs::path file = fs::path(dir) / "fits" / (key + ".json");
+        const auto j = tapsim::readFitResult(file.string());
+        const std::string what = "fits/" + key + ".json (" + j.at("model").get<std::string>() + " fit of " +
+                                 j.at("input").at("file").get<std::string>() + ")";
+        if (!made.count(key)) {
+            problems.push_back(what + ": not made again from the archived runs by the figure rules (another fit "
+                               "code, options or input: refresh the fits, make archive-fits)");
+            continue;
+        }
+        if (const std::string d = fitDifference(file, fs::path(refitted) / (key + ".json")); !d.empty())
+            problems.push_back(what + ": " + d);
+        else
+            ++agreeing;
+    }
+    std::size_t uncached = 0;
+    for (const auto& key : made) uncached += cached.count(key) ? 0 : 1;
+    for (const auto& line : problems) std::cout << "archive fits: " << dir << ": PROBLEM " << line << "\n";
+    std::cout << "archive fits: " << dir << ": " << agreeing << " of the " << cached.size()
+              << " cached fits made again from the archived runs by the figure rules, every parameter, error and curve "
+                 "as cached (to a relative "
+              << tapsim::formatNumber(kFitTolerance) << ")";
+    if (uncached > 0) std::cout << "; " << uncached << " fits the figures draw are not cached (make figures computes them)";
+    std::cout << "\n";
+    return problems.empty() ? 0 : 1;
 }
 
 int metadata(const std::string& outDir, const std::string& commit, const std::string& date,
@@ -796,6 +962,14 @@ int main(int argc, char** argv) {
                              "key \"model\" (default: the engine's current version)")
             ->type_name("VERSION");
 
+        std::string refitted;
+        auto* fitting = app.add_subcommand("fits", "an archive's cached fits against the same fits made again")
+                            ->description(kFits);
+        fitting->add_option("DIR", dir, "the archive folder")->type_name("")->required();
+        fitting->add_option("--refitted", refitted, "the fit cache the figure rules fitted into (make verify)")
+            ->type_name("CACHE")
+            ->required();
+
         tapsim::parseOptions(app, argc, argv);
         for (const auto* sub : {packing, comparing})  // (an empty one would read as none: RUN.db's own tables)
             if (sub->parsed() && sub->count("--analysis") > 0)
@@ -810,6 +984,7 @@ int main(int argc, char** argv) {
         }
         if (comparing->parsed()) return compare(entry, run, analysis);
         if (describing->parsed()) return metadata(outDir, commit, date, entriesDir, entries);
+        if (fitting->parsed()) return compareFits(dir, refitted);
         tapsim::checkModelOption(model);
         return check(dir, model);
     });

@@ -264,9 +264,11 @@ expect 2 "option --model: expected one of" "$bin/archive" check "$work/sc" --mod
 mkdir -p "$work/entries" "$work/md/scenes" && xz -k -c "$work/entry4.db" > "$work/entries/entry4.db.xz" && cp "$work/mu.json" "$work/md/scenes/"
 expect 2 "the entries: $work/entry4.db and $work/./entry4.db are one file" "$bin/archive" metadata --out-dir "$work/md" \
   --commit abc --date 2024-01-02 --entries "$work/entries" "$work/entry4.db" "$work/./entry4.db"
-mkdir "$work/md/datacite.json.tmp"
-expect 1 "cannot write $work/md/datacite.json.tmp" "$bin/archive" metadata --out-dir "$work/md" --commit abc --date 2024-01-02 \
-  --entries "$work/entries" "$work/entry4.db"
+# (a write that fails: beyond a file size limit of 1 KiB, SIGXFSZ ignored)
+expect 1 "cannot write $work/md/ro-crate-metadata.json." bash -c 'trap "" XFSZ; ulimit -f 1; exec "$@"' - \
+  "$bin/archive" metadata --out-dir "$work/md" --commit abc --date 2024-01-02 --entries "$work/entries" "$work/entry4.db"
+grep -qE "cannot write $work/md/ro-crate-metadata\.json\.[0-9]+\.tmp: File too large" "$work/err" || fail "$(cat "$work/err")"
+ls "$work"/md/*.tmp > /dev/null 2>&1 && fail "archive metadata left a temporary: $(ls "$work"/md/*.tmp)"
 [ -e "$work/md/ro-crate-metadata.json" ] && fail "archive metadata left one of its two records"
 head -c 3000000 /dev/zero | tr '\0' ' ' > "$work/huge.json"
 ( ulimit -v 400000; exec "$bin/settle" --scene "$work/huge.json" --run 0 --out "$work/z.db" ) 2> "$work/err"

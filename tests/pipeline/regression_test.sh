@@ -52,6 +52,16 @@ verify_() {
   make_ -j2 verify ARCHIVE_DIR="$work/archive" ARCHIVE_UNPACKED="$work/unpacked" "$@"
 }
 
+# A smoke-scale archive of the study's scenes (data/scenes) with its fits, as
+# make archive makes it, at $work/archive; `paper` holds the make variables
+# that read it.
+paper=(SCALE=smoke BUILD="$build" ARCHIVE_DIR="$work/archive" RUNS_DIR="$work/runs" PLAN_DIR="$work/plan"
+       FIG_OUT="$work/figures" FIG_WORK="$work/figwork" REPORT="$work/report.md" ARCHIVE_UNPACKED="$work/unpacked"
+       ARCHIVE_WORK="$work/entries" FIT_CACHE="$work/fit-cache" VERIFY_WORK="$work/verify")
+smoke_archive() {
+  make -s -C "$repo" -j2 archive "${paper[@]}" > "$work/archive.log" 2>&1 || { tail -30 "$work/archive.log"; fail "make archive"; }
+}
+
 case $case_ in
 F1)  # make verify VERIFY=all re-simulates runs of index >= 1 (their scene gives enough runs)
   small_archive
@@ -212,7 +222,7 @@ F10)  # fit writes --curve and --out together: both or neither
     fail "fit with an --out it cannot write exited 0"
   grep -q "option --out: the folder $work/missing of $work/missing/ml.json does not exist" "$work/fit.log" ||
     fail "the message does not name --out: $(cat "$work/fit.log")"
-  [ ! -e "$work/curve.tsv" ] && [ ! -e "$work/curve.tsv.tmp" ] || fail "the curve was written without its result"
+  [ ! -e "$work/curve.tsv" ] && ! ls "$work"/curve.tsv*.tmp > /dev/null 2>&1 || fail "the curve was written without its result"
   # a cached result: the same
   "$bin/fit" --model mittag-leffler --in "$work/rho.tsv" --x t --y rho --run run --bootstrap 0 --cache "$work/cache" \
     --out "$work/ml.json" --curve "$work/c1.tsv" 2> /dev/null || fail "fit into the cache"
@@ -325,6 +335,94 @@ F22)  # report reads only fit results
     > "$work/fits/s.ml.json"
   expect 2 "$work/fits/s.ml.json: expected a mittag-leffler fit" report_
   [ ! -e "$work/r.md" ] || fail "report wrote its output"
+  ;;
+
+N1)  # issue 33: make verify fits every cached fit again from the archived runs; archive check reads the fits
+  smoke_archive
+  fits=$(ls "$work/archive/fits" | grep -c '\.json$')
+  [ "$fits" -gt 10 ] || fail "the smoke archive holds only $fits fits"
+  pverify() { make -s -C "$repo" -j2 verify "${paper[@]}" RUNS_DIR="$work/no-runs"; }
+  pverify > "$work/verify.log" 2>&1 || { cat "$work/verify.log"; fail "make verify of the untouched archive"; }
+  for said in "fits/ holds $fits fit results named by their cache keys" \
+              "verify: $fits fits made again from the archived runs by the figure rules" \
+              "$fits of the $fits cached fits made again from the archived runs by the figure rules, every parameter, error and curve as cached" \
+              're-simulated from their seeds' 'resting on their SHA-256 only: the archived runs and taps not re-simulated'; do
+    grep -qF "$said" "$work/verify.log" || { cat "$work/verify.log"; fail "make verify does not say: $said"; }
+  done
+  tail -1 "$work/verify.log" | grep -q 'resting on their SHA-256 only' || fail "make verify does not end saying what rests on checksums"
+  [ ! -e "$work/no-runs" ] || fail "make verify simulated into RUNS_DIR"
+  cp -r "$work/archive" "$work/pristine"
+  restore() { rm -rf "$work/archive"; cp -r "$work/pristine" "$work/archive"; }
+  sums() { (cd "$work/archive" && find . -type f ! -name SHA256SUMS | sed 's|^\./||' | LC_ALL=C sort | xargs sha256sum > SHA256SUMS); }
+  # the issue's reproduction: tau of A-xi3's Mittag-Leffler fit set to 99.99, SHA256SUMS regenerated
+  # (make verify fails with make's status 2, its sub-make for the fits having failed)
+  key=$(grep -l '"file": ".*/series/A-xi3.runs.tsv"' "$work/archive/fits/"*.json | head -1 | xargs basename | cut -c1-64)
+  [ -n "$key" ] || fail "no cached fit of A-xi3's rho(t)"
+  python3 - "$work/archive/fits/$key.json" <<'PY' || fail "could not set tau"
+import json, sys
+j = json.load(open(sys.argv[1]))
+assert isinstance(j["parameters"]["tau"]["value"], float)
+j["parameters"]["tau"]["value"] = 99.99
+json.dump(j, open(sys.argv[1], "w"), indent=2)
+PY
+  sums
+  "$bin/archive" check "$work/archive" > /dev/null || fail "archive check refused a changed value of a sound fit result"
+  expect 2 "PROBLEM fits/$key.json \(mittag-leffler fit of .*series/A-xi3.runs.tsv\): parameter tau: value 99.99 cached, [0-9.]+ re-derived from the archived runs" pverify
+  restore
+  # a cached fit no figure rule makes again (another key: other code, options or inputs)
+  other=$(ls "$work/archive/fits" | grep '\.json$' | head -1 | cut -c1-64)
+  sed "s/$other/$(printf '%064d' 0)/" "$work/archive/fits/$other.json" > "$work/archive/fits/$(printf '%064d' 0).json"
+  sums
+  expect 2 "PROBLEM fits/$(printf '%064d' 0).json .*: not made again from the archived runs by the figure rules" pverify
+  restore
+  # archive check: a fit result named by another key, one without parameters, a curve without its result, a stray file
+  python3 - "$work/archive/fits/$other.json" <<'PY'
+import json, sys
+j = json.load(open(sys.argv[1])); j["cache_key"] = "f" * 64; json.dump(j, open(sys.argv[1], "w"))
+PY
+  sums
+  expect 1 "PROBLEM fits/$other.json: its cache_key f{64} is not its name" "$bin/archive" check "$work/archive"
+  restore
+  python3 - "$work/archive/fits/$other.json" <<'PY'
+import json, sys
+j = json.load(open(sys.argv[1])); del j["parameters"]; json.dump(j, open(sys.argv[1], "w"))
+PY
+  sums
+  expect 1 "PROBLEM fits/$other.json: is no fit result with its input .*parameters" "$bin/archive" check "$work/archive"
+  restore
+  printf 'tap\trho\n' > "$work/archive/fits/$(printf '%064d' 1).curve.tsv"; echo x > "$work/archive/fits/notes.txt"
+  sums
+  expect 1 "PROBLEM fits/$(printf '%064d' 1).curve.tsv: the curve of $(printf '%064d' 1).json, which is no fit result" \
+    "$bin/archive" check "$work/archive"
+  expect 1 "PROBLEM fits/notes.txt: not a fit result <key>.json or curve <key>.curve.tsv" "$bin/archive" check "$work/archive"
+  ;;
+
+N2)  # issue 33: two make figures at once in one tree both end with exit 0 and the same outputs
+  smoke_archive
+  # the figures drawn alone from the archive, then twice at once in one fresh tree (its plan, unpacked
+  # entries, figure work, fit cache and outputs shared), reading no run file
+  from=("${paper[@]}" RUNS_DIR="$work/no-runs")
+  make -s -C "$repo" figures "${from[@]}" FIG_OUT="$work/n2-alone" FIG_WORK="$work/n2-alone-work" REPORT="$work/n2-alone.md" \
+    PLAN_DIR="$work/n2-alone-plan" ARCHIVE_UNPACKED="$work/n2-alone-unpacked" FIT_CACHE="$work/n2-alone-cache" > "$work/n2-alone.log" 2>&1 ||
+    { tail -20 "$work/n2-alone.log"; fail "make figures from the archive"; }
+  twice=("${from[@]}" FIG_OUT="$work/n2-twice" FIG_WORK="$work/n2-twice-work" REPORT="$work/n2-twice.md" PLAN_DIR="$work/n2-twice-plan"
+         ARCHIVE_UNPACKED="$work/n2-twice-unpacked" FIT_CACHE="$work/n2-twice-cache")
+  make -s -C "$repo" figures "${twice[@]}" > "$work/one.log" 2>&1 & one=$!
+  make -s -C "$repo" figures "${twice[@]}" > "$work/two.log" 2>&1 & two=$!
+  wait $one; s1=$?; wait $two; s2=$?
+  [ "$s1" = 0 ] && [ "$s2" = 0 ] ||
+    { tail -n 20 "$work/one.log" "$work/two.log"; fail "two make figures at once exited $s1 and $s2"; }
+  ! grep -q '^run ' "$work/one.log" "$work/two.log" || fail "make figures simulated"
+  n=0
+  for f in "$work"/n2-alone/*.tsv "$work"/n2-alone/*.png; do
+    cmp -s "$f" "$work/n2-twice/$(basename "$f")" || fail "$(basename "$f") of the two makes at once differs from the one drawn alone"
+    n=$((n + 1))
+  done
+  [ "$n" -ge 22 ] || fail "only $n figure files drawn"
+  diff <(sed "s|n2-alone|X|g" "$work/n2-alone.md") <(sed "s|n2-twice|X|g" "$work/n2-twice.md") > "$work/report.diff" ||
+    fail "the report of the two makes at once differs from the one made alone: $(head -20 "$work/report.diff")"
+  leftover=$(find "$work"/n2-twice* -name '*.tmp')
+  [ -z "$leftover" ] || fail "temporaries left: $leftover"
   ;;
 
 N3)  # issue 33: archive check reads every analysis table of an entry, not only taps
