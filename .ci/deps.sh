@@ -5,6 +5,7 @@
 #   PACKAGE          a Debian package of a library or tool CMake looks for:
 #                    needed only if COMMAND (the configure) fails
 #   PACKAGE:PROGRAM  needed only if PROGRAM is not on PATH
+#   PACKAGE%MODULE   needed only if Debian's python3 cannot import MODULE
 # A need is met when the configure succeeds or the program is found, whatever
 # installed it (apt, modules, a cluster's own Slurm); then nothing is
 # installed and nothing asked. Otherwise the packages dpkg does not list as
@@ -27,6 +28,7 @@ configured=1
 for need in "$@"; do
   case $need in
     *:*) command -v "${need#*:}" > /dev/null || want "${need%%:*}" ;;
+    *%*) /usr/bin/python3 -c "import ${need#*%}" 2> /dev/null || want "${need%%\%*}" ;;
     *) [ -n "$configured" ] || want "$need" ;;
   esac
 done

@@ -5,7 +5,8 @@
 # stand-in apt-get has "installed" something.
 #  1. every need met: nothing printed, nothing run through sudo
 #  2. the configure fails: only the libraries dpkg lacks, and the programs not
-#     found, are installed, in one apt-get install; a program found is not
+#     found, are installed, in one apt-get install; a program found is not;
+#     a Python module's package only where python3 cannot import the module
 #  3. the configure fails with every package installed: exit 1, its log shown
 #  4. no apt-get: exit 1, naming the missing packages
 #  5. the Makefile's wiring (make -n on an empty build folder): the build
@@ -55,6 +56,11 @@ installs=$(grep -c 'apt-get install' "$work/sudo.log" || true)
 [ "$installs" -eq 1 ] || fail "2: $installs apt-get installs"
 grep -q 'apt-get install -y -qq --no-install-recommends libabsent-dev prog-pkg$' "$work/sudo.log" ||
   { cat "$work/sudo.log"; fail "2: the apt-get install"; }
+
+# a Python module: wanted only where Debian's python3 cannot import it
+printf 'py-absent\n' > "$work/absent"
+run "$work/apt:$work/base" py-absent%no_such_module_here py-present%json || { cat "$work/out"; fail "2b: exit status"; }
+grep -qxF 'deps: installing py-absent' "$work/out" || { cat "$work/out"; fail "2b: what deps says it installs for a module"; }
 
 printf '' > "$work/absent"
 if run "$work/apt:$work/base" --configure 'echo the configure says why; false' libpresent-dev; then

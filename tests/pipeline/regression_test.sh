@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Regression tests of the pipeline, archive and stage options (issue 16: a
-# bad-input and fault audit). One case per defect, each a CTest test of its
+# bad-input and fault audit; issue 33: cases N1-N9). One case per defect, each a CTest test of its
 # own (label `regression`, tests/CMakeLists.txt):
 #   regression_test.sh CASE REPO BUILD
 # Each case works in a scratch folder on tiny scenes (tests/data/dag-scenes:
@@ -50,6 +50,16 @@ small_archive() {
 }
 verify_() {
   make_ -j2 verify ARCHIVE_DIR="$work/archive" ARCHIVE_UNPACKED="$work/unpacked" "$@"
+}
+
+# A smoke-scale archive of the study's scenes (data/scenes) with its fits, as
+# make archive makes it, at $work/archive; `paper` holds the make variables
+# that read it.
+paper=(SCALE=smoke BUILD="$build" ARCHIVE_DIR="$work/archive" RUNS_DIR="$work/runs" PLAN_DIR="$work/plan"
+       FIG_OUT="$work/figures" FIG_WORK="$work/figwork" REPORT="$work/report.md" ARCHIVE_UNPACKED="$work/unpacked"
+       ARCHIVE_WORK="$work/entries" FIT_CACHE="$work/fit-cache" VERIFY_WORK="$work/verify")
+smoke_archive() {
+  make -s -C "$repo" -j2 archive "${paper[@]}" > "$work/archive.log" 2>&1 || { tail -30 "$work/archive.log"; fail "make archive"; }
 }
 
 case $case_ in
@@ -212,7 +222,7 @@ F10)  # fit writes --curve and --out together: both or neither
     fail "fit with an --out it cannot write exited 0"
   grep -q "option --out: the folder $work/missing of $work/missing/ml.json does not exist" "$work/fit.log" ||
     fail "the message does not name --out: $(cat "$work/fit.log")"
-  [ ! -e "$work/curve.tsv" ] && [ ! -e "$work/curve.tsv.tmp" ] || fail "the curve was written without its result"
+  [ ! -e "$work/curve.tsv" ] && ! ls "$work"/curve.tsv*.tmp > /dev/null 2>&1 || fail "the curve was written without its result"
   # a cached result: the same
   "$bin/fit" --model mittag-leffler --in "$work/rho.tsv" --x t --y rho --run run --bootstrap 0 --cache "$work/cache" \
     --out "$work/ml.json" --curve "$work/c1.tsv" 2> /dev/null || fail "fit into the cache"
@@ -325,6 +335,199 @@ F22)  # report reads only fit results
     > "$work/fits/s.ml.json"
   expect 2 "$work/fits/s.ml.json: expected a mittag-leffler fit" report_
   [ ! -e "$work/r.md" ] || fail "report wrote its output"
+  ;;
+
+N1)  # issue 33: make verify fits every cached fit again from the archived runs; archive check reads the fits
+  smoke_archive
+  fits=$(ls "$work/archive/fits" | grep -c '\.json$')
+  [ "$fits" -gt 10 ] || fail "the smoke archive holds only $fits fits"
+  pverify() { make -s -C "$repo" -j2 verify "${paper[@]}" RUNS_DIR="$work/no-runs"; }
+  pverify > "$work/verify.log" 2>&1 || { cat "$work/verify.log"; fail "make verify of the untouched archive"; }
+  for said in "fits/ holds $fits fit results named by their cache keys" \
+              "verify: $fits fits made again from the archived runs by the figure rules" \
+              "$fits of the $fits cached fits made again from the archived runs by the figure rules, every parameter, error and curve as cached" \
+              're-simulated from their seeds' 'resting on their SHA-256 only: the archived runs and taps not re-simulated'; do
+    grep -qF "$said" "$work/verify.log" || { cat "$work/verify.log"; fail "make verify does not say: $said"; }
+  done
+  tail -1 "$work/verify.log" | grep -q 'resting on their SHA-256 only' || fail "make verify does not end saying what rests on checksums"
+  [ ! -e "$work/no-runs" ] || fail "make verify simulated into RUNS_DIR"
+  cp -r "$work/archive" "$work/pristine"
+  restore() { rm -rf "$work/archive"; cp -r "$work/pristine" "$work/archive"; }
+  sums() { (cd "$work/archive" && find . -type f ! -name SHA256SUMS | sed 's|^\./||' | LC_ALL=C sort | xargs sha256sum > SHA256SUMS); }
+  # the issue's reproduction: tau of A-xi3's Mittag-Leffler fit set to 99.99, SHA256SUMS regenerated
+  # (make verify fails with make's status 2, its sub-make for the fits having failed)
+  key=$(grep -l '"file": ".*/series/A-xi3.runs.tsv"' "$work/archive/fits/"*.json | head -1 | xargs basename | cut -c1-64)
+  [ -n "$key" ] || fail "no cached fit of A-xi3's rho(t)"
+  python3 - "$work/archive/fits/$key.json" <<'PY' || fail "could not set tau"
+import json, sys
+j = json.load(open(sys.argv[1]))
+assert isinstance(j["parameters"]["tau"]["value"], float)
+j["parameters"]["tau"]["value"] = 99.99
+json.dump(j, open(sys.argv[1], "w"), indent=2)
+PY
+  sums
+  "$bin/archive" check "$work/archive" > /dev/null || fail "archive check refused a changed value of a sound fit result"
+  expect 2 "PROBLEM fits/$key.json \(mittag-leffler fit of .*series/A-xi3.runs.tsv\): parameter tau: value 99.99 cached, [0-9.]+ re-derived from the archived runs" pverify
+  restore
+  # a cached fit no figure rule makes again (another key: other code, options or inputs)
+  other=$(ls "$work/archive/fits" | grep '\.json$' | head -1 | cut -c1-64)
+  sed "s/$other/$(printf '%064d' 0)/" "$work/archive/fits/$other.json" > "$work/archive/fits/$(printf '%064d' 0).json"
+  sums
+  expect 2 "PROBLEM fits/$(printf '%064d' 0).json .*: not made again from the archived runs by the figure rules" pverify
+  restore
+  # archive check: a fit result named by another key, one without parameters, a curve without its result, a stray file
+  python3 - "$work/archive/fits/$other.json" <<'PY'
+import json, sys
+j = json.load(open(sys.argv[1])); j["cache_key"] = "f" * 64; json.dump(j, open(sys.argv[1], "w"))
+PY
+  sums
+  expect 1 "PROBLEM fits/$other.json: its cache_key f{64} is not its name" "$bin/archive" check "$work/archive"
+  restore
+  python3 - "$work/archive/fits/$other.json" <<'PY'
+import json, sys
+j = json.load(open(sys.argv[1])); del j["parameters"]; json.dump(j, open(sys.argv[1], "w"))
+PY
+  sums
+  expect 1 "PROBLEM fits/$other.json: is no fit result with its input .*parameters" "$bin/archive" check "$work/archive"
+  restore
+  printf 'tap\trho\n' > "$work/archive/fits/$(printf '%064d' 1).curve.tsv"; echo x > "$work/archive/fits/notes.txt"
+  sums
+  expect 1 "PROBLEM fits/$(printf '%064d' 1).curve.tsv: the curve of $(printf '%064d' 1).json, which is no fit result" \
+    "$bin/archive" check "$work/archive"
+  expect 1 "PROBLEM fits/notes.txt: not a fit result <key>.json or curve <key>.curve.tsv" "$bin/archive" check "$work/archive"
+  ;;
+
+N2)  # issue 33: two make figures at once in one tree both end with exit 0 and the same outputs
+  smoke_archive
+  # the figures drawn alone from the archive, then twice at once in one fresh tree (its plan, unpacked
+  # entries, figure work, fit cache and outputs shared), reading no run file
+  from=("${paper[@]}" RUNS_DIR="$work/no-runs")
+  make -s -C "$repo" figures "${from[@]}" FIG_OUT="$work/n2-alone" FIG_WORK="$work/n2-alone-work" REPORT="$work/n2-alone.md" \
+    PLAN_DIR="$work/n2-alone-plan" ARCHIVE_UNPACKED="$work/n2-alone-unpacked" FIT_CACHE="$work/n2-alone-cache" > "$work/n2-alone.log" 2>&1 ||
+    { tail -20 "$work/n2-alone.log"; fail "make figures from the archive"; }
+  twice=("${from[@]}" FIG_OUT="$work/n2-twice" FIG_WORK="$work/n2-twice-work" REPORT="$work/n2-twice.md" PLAN_DIR="$work/n2-twice-plan"
+         ARCHIVE_UNPACKED="$work/n2-twice-unpacked" FIT_CACHE="$work/n2-twice-cache")
+  make -s -C "$repo" figures "${twice[@]}" > "$work/one.log" 2>&1 & one=$!
+  make -s -C "$repo" figures "${twice[@]}" > "$work/two.log" 2>&1 & two=$!
+  wait $one; s1=$?; wait $two; s2=$?
+  [ "$s1" = 0 ] && [ "$s2" = 0 ] ||
+    { tail -n 20 "$work/one.log" "$work/two.log"; fail "two make figures at once exited $s1 and $s2"; }
+  ! grep -q '^run ' "$work/one.log" "$work/two.log" || fail "make figures simulated"
+  n=0
+  for f in "$work"/n2-alone/*.tsv "$work"/n2-alone/*.png; do
+    cmp -s "$f" "$work/n2-twice/$(basename "$f")" || fail "$(basename "$f") of the two makes at once differs from the one drawn alone"
+    n=$((n + 1))
+  done
+  [ "$n" -ge 22 ] || fail "only $n figure files drawn"
+  diff <(sed "s|n2-alone|X|g" "$work/n2-alone.md") <(sed "s|n2-twice|X|g" "$work/n2-twice.md") > "$work/report.diff" ||
+    fail "the report of the two makes at once differs from the one made alone: $(head -20 "$work/report.diff")"
+  leftover=$(find "$work"/n2-twice* -name '*.tmp')
+  [ -z "$leftover" ] || fail "temporaries left: $leftover"
+  ;;
+
+N3)  # issue 33: archive check reads every analysis table of an entry, not only taps
+  small_archive
+  "$bin/archive" check "$work/archive" > "$work/check.log" || { cat "$work/check.log"; fail "archive check of the untouched archive"; }
+  grep -q 'with every tap of their scene in every table' "$work/check.log" || fail "archive check does not say so: $(cat "$work/check.log")"
+  cp -r "$work/archive" "$work/pristine"
+  entry=$(ls "$work/archive/runs" | head -1)
+  # damage(SQL): the entry changed by SQL, its RO-Crate record and SHA256SUMS rewritten to match
+  damage() {
+    rm -rf "$work/archive" && cp -r "$work/pristine" "$work/archive"
+    xz -dc "$work/archive/runs/$entry" > "$work/e.db" && sqlite3 "$work/e.db" "$1" && xz -9e -c "$work/e.db" > "$work/archive/runs/$entry"
+    python3 - "$work/archive" "runs/$entry" <<'PY'
+import hashlib, json, os, sys
+d, id_ = sys.argv[1], sys.argv[2]
+p = os.path.join(d, "ro-crate-metadata.json")
+crate = json.load(open(p))
+data = open(os.path.join(d, id_), "rb").read()
+for e in crate["@graph"]:
+    if e.get("@id") == id_:
+        e["sha256"], e["contentSize"] = hashlib.sha256(data).hexdigest(), str(len(data))
+json.dump(crate, open(p, "w"), indent=2)
+PY
+    (cd "$work/archive" && find . -type f ! -name SHA256SUMS | sed 's|^\./||' | LC_ALL=C sort | xargs sha256sum > SHA256SUMS)
+  }
+  damage "DELETE FROM analysis_rho WHERE tap = 2"
+  expect 1 "PROBLEM runs/$entry: its table analysis_rho holds no row at tap 2 \(it keeps every analysed tap 0..3\)" \
+    "$bin/archive" check "$work/archive"
+  damage "DELETE FROM analysis_contacts WHERE tap = 1 AND cutoff = (SELECT max(cutoff) FROM analysis_contacts)"
+  expect 1 "PROBLEM runs/$entry: its table analysis_contacts holds [0-9]+ rows at one tap and [0-9]+ at another" \
+    "$bin/archive" check "$work/archive"
+  damage "DELETE FROM analysis_contacts WHERE tap = 3"
+  expect 1 "PROBLEM runs/$entry: its table analysis_contacts holds no row at tap 3" "$bin/archive" check "$work/archive"
+  damage "DROP TABLE analysis_contacts"
+  expect 1 "PROBLEM runs/$entry: lacks table analysis_contacts" "$bin/archive" check "$work/archive"
+  damage "INSERT INTO analysis_rho SELECT 7, rho, disks_in_window, packing_height FROM analysis_rho WHERE tap = 3"
+  expect 1 "PROBLEM runs/$entry: its table analysis_rho holds a row at tap 7, which the entry does not keep" \
+    "$bin/archive" check "$work/archive"
+  # the damage is in the analysis alone: the checksums and the taps table agree with it
+  grep -q "SHA256SUMS lists 7 files, 7 of them present" <<< "$("$bin/archive" check "$work/archive")" ||
+    fail "the damaged archive's checksums do not match (the test would prove nothing)"
+  ;;
+
+N5)  # issue 33: a NUL byte anywhere in a JSON file is refused with its offset, nothing written
+  analysed_run
+  size=$(stat -c %s "$work/scene.json")
+  cp "$work/scene.json" "$work/nul.json"
+  printf '\0{"N": 1000000000}' >> "$work/nul.json"
+  expect 2 "$work/nul.json: a NUL byte at byte $size; JSON text holds none" \
+    "$bin/settle" --scene "$work/nul.json" --run 0 --out "$work/nul.db"
+  [ ! -e "$work/nul.db" ] && [ ! -e "$work/nul.db.tmp" ] || fail "settle wrote a run of a scene with a NUL byte"
+  # inside the text too (a string holding one), and in the other JSON inputs
+  sed 's/"description": "DAG/"description": "\x00DAG/' "$work/scene.json" > "$work/nul2.json"
+  grep -qaP '\x00' "$work/nul2.json" || fail "the NUL byte was not written"
+  expect 2 "$work/nul2.json: a NUL byte at byte [0-9]+" "$bin/analyse" "$work/run.db" --scene "$work/nul2.json" --out "$work/a.db"
+  [ ! -e "$work/a.db" ] || fail "analyse wrote an analysis with a scene holding a NUL byte"
+  printf '{"model": "power", "converged": true, "message": "", "runs": 1, "parameters": {"K": {"value": 2}}}\0x' > "$work/f.json"
+  expect 2 "$work/f.json: a NUL byte at byte 98" "$bin/fit" param "$work/f.json" K
+  ;;
+
+N6)  # issue 33: number options are decimal; hexadecimal and hex floats are refused, the option named
+  analysed_run
+  printf 't\trho\n1\t0.8\n2\t0.81\n3\t0.82\n20\t0.83\n' > "$work/p.tsv"
+  for x in 0x10 0x1p4 0X10 1e0x; do
+    expect 2 "option --x-min: expected a number in .*got \"$x\"" \
+      "$bin/fit" --model power --in "$work/p.tsv" --x t --y rho --x-min "$x" --out "$work/f.json"
+  done
+  [ ! -e "$work/f.json" ] || fail "fit wrote a result from a hexadecimal --x-min"
+  expect 2 'option --where tap=0x2: expected a number' \
+    "$bin/collect" --table analysis_rho --x tap --y rho --where tap=0x2 --out "$work/c.tsv" "$work/run.db"
+  expect 2 'option --where tap=0:0x2: expected a number' \
+    "$bin/collect" --table analysis_rho --x tap --y rho --where tap=0:0x2 --out "$work/c.tsv" "$work/run.db"
+  [ ! -e "$work/c.tsv" ] || fail "collect wrote its output from a hexadecimal --where"
+  # decimal notation still reads: 1.6e1 is 16
+  "$bin/fit" --model power --in "$work/p.tsv" --x t --y rho --x-min 1.6e1 --out "$work/f.json" 2> "$work/f.log" ||
+    grep -q 'too few points\|did not converge' "$work/f.log" || fail "fit --x-min 1.6e1: $(cat "$work/f.log")"
+  "$bin/collect" --table analysis_rho --x tap --y rho --where tap=2.0e0 --out "$work/c.tsv" "$work/run.db" ||
+    fail "collect --where tap=2.0e0"
+  [ "$(tail -n +2 "$work/c.tsv" | cut -f 2)" = 2 ] || fail "collect --where tap=2.0e0 did not select tap 2: $(cat "$work/c.tsv")"
+  ;;
+
+N7)  # issue 33: an empty --opt= is refused by its own name, not taken from the next word
+  analysed_run
+  expect 2 'settle: option --scene: expected a value after "--scene=", got none' \
+    "$bin/settle" --scene= --run 0 --out "$work/q.db"
+  expect 2 'option --out: expected a value after "--out="' \
+    "$bin/settle" --scene "$work/scene.json" --out= --run 0
+  expect 2 'option --where: expected a value after "--where="' \
+    "$bin/collect" --table analysis_rho --x tap --y rho --where= --out "$work/c.tsv" "$work/run.db"
+  ls "$work" | grep -q '^q\.db\|^0$\|^c\.tsv' && fail "a refused command line wrote a file: $(ls "$work")"
+  # --opt=value still works
+  "$bin/runinfo" "$work/run.db" --export=2 --out="$work/p.json" || fail "runinfo --export=2 --out=FILE"
+  [ -s "$work/p.json" ] || fail "runinfo --out=FILE wrote nothing"
+  ;;
+
+N8)  # issue 33: a bad SCALE gives plan's message first, no shell error of the figure layer before it
+  cp -r "$repo/tests/data/dag-scenes" "$work/scenes"
+  for goal in runs figures; do
+    make_ "$goal" SCALE=bogus 2> "$work/err.log" > /dev/null; status=$?
+    [ "$status" = 2 ] || fail "make $goal SCALE=bogus exited $status: $(cat "$work/err.log")"
+    head -1 "$work/err.log" | grep -qx 'plan: option --scale: expected smoke, quick or paper, got "bogus"' ||
+      fail "make $goal SCALE=bogus: the first message is not plan's: $(cat "$work/err.log")"
+    ! grep -q '/bin/sh' "$work/err.log" || fail "make $goal SCALE=bogus: a shell error: $(cat "$work/err.log")"
+  done
+  [ ! -e "$work/runs" ] || fail "a refused SCALE made runs"
   ;;
 
 *) fail "unknown case (see the list in tests/CMakeLists.txt)" ;;
