@@ -1,6 +1,6 @@
 # tapsim: the user's entry point.
 #   make figures [SCALE=paper]  runs (or the archive), analyses, fits, Figures 1-11, the report (README: scales)
-#   make archive | verify       rebuild data/archive from the runs | check it, re-simulate archived runs (VERIFY=all)
+#   make archive | verify       rebuild data/archive from the runs | check it, fit its fits again, re-simulate archived runs (VERIFY=all)
 #   make archive-scenes ARCHIVE_SCENES=...  add finished scenes to an archive (a long rerun, scene by scene)
 #   make test                   install missing Debian packages, build, run the test suite
 #   make test-fast              the fast tier of the tests (kernels, rules, fits, analysis on small inputs)
