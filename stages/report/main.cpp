@@ -331,9 +331,11 @@ int main(int argc, char** argv) {
                 md << "| " << std::filesystem::path(e).stem().string() << " | " << j["model"].get<std::string>()
                    << " | ";
                 if (j["converged"].get<bool>()) {
+                    std::string parameters;
                     for (const auto& [name, p] : j["parameters"].items())
-                        md << name << " = " << valueWithError(p, e + ": parameter " + name) << "; ";
-                    md << " | " << chi2PerDof(j) << " | " << note << " |\n";
+                        parameters += (parameters.empty() ? "" : "; ") + name + " = " +
+                                      valueWithError(p, e + ": parameter " + name);
+                    md << parameters << " | " << chi2PerDof(j) << " | " << note << " |\n";
                 } else {
                     md << "not fitted: " << j["message"].get<std::string>() << " | | " << note << " |\n";
                 }
