@@ -153,12 +153,16 @@ MobilityResult mobilityResult(const ClaimFiles& files, const SceneResult& scene)
     std::map<double, double> rhoTilde;
     for (const auto& p : readTsvPoints(base + ".mean.tsv", {"tap", "rho", std::nullopt, std::nullopt}))
         rhoTilde[p.x] = (p.y - scene.rho0.value) / (scene.rhoInf.value - scene.rho0.value);
+    // (the standard error is 0 where there is one run: such taps have no weight and are left out)
+    const auto series = readBlocks(base + ".mu.mean.tsv", "mu");
+    const Block& mean = series.at("mu");
+    const auto &tap = mean.column("tap"), &value = mean.column("mobility"), &sem = mean.column("mobility_sem");
     std::vector<DataPoint> points;
-    for (const auto& p : readTsvPoints(base + ".mu.mean.tsv", {"tap", "mobility", std::nullopt, std::string("mobility_sem")})) {
-        const auto it = rhoTilde.find(p.x);
-        if (p.x >= kTransientFrom && it != rhoTilde.end() && it->second >= m.rhoTildeFrom && it->second <= m.rhoTildeTo &&
-            p.y > 0 && p.sigma && *p.sigma > 0)
-            points.push_back({"", it->second, p.y, p.sigma});
+    for (std::size_t i = 0; i < tap.size(); ++i) {
+        const auto it = rhoTilde.find(tap[i]);
+        if (tap[i] >= kTransientFrom && it != rhoTilde.end() && it->second >= m.rhoTildeFrom && it->second <= m.rhoTildeTo &&
+            value[i] > 0 && sem[i] > 0)
+            points.push_back({"", it->second, value[i], sem[i]});
     }
     m.eq18Points = static_cast<int>(points.size());
     if (points.size() < 4) return m;

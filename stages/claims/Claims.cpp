@@ -91,8 +91,8 @@ long rowOf(const Block& b, const std::string& xColumn, double x) {
     return -1;
 }
 Measured cell(const Block& b, const std::string& column, long row) {
-    if (row < 0) return {};
     const auto& v = b.column(column);
+    if (row < 0 || static_cast<std::size_t>(row) >= v.size()) return {};
     const auto it = b.columns.find(column + "_sem");
     return {v[static_cast<std::size_t>(row)], it == b.columns.end() ? NAN : it->second[static_cast<std::size_t>(row)]};
 }
@@ -540,6 +540,10 @@ Claim c12(const ClaimInputs& in) {
     const auto& v = t->column("v0_pore (v_d)");
     const auto& e = t->column("v0_pore_error (v_d)");
     const auto& tap = t->column("tap");
+    if (v.size() < 2) {
+        c.whyUntested = "Fig. 8's inset has fewer than two taps";
+        return c;
+    }
     c.parts.push_back(plainPart("v0 " + text(Measured{v.front(), e.front()}) + " at tap " + text(tap.front()) + ", " +
                                     text(Measured{v.back(), e.back()}) + " at tap " + text(tap.back()),
                                 above(Measured{v.front(), e.front()}, Measured{v.back(), e.back()})));
