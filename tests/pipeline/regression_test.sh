@@ -356,7 +356,9 @@ N1)  # issue 33: make verify fits every cached fit again from the archived runs;
   sums() { (cd "$work/archive" && find . -type f ! -name SHA256SUMS | sed 's|^\./||' | LC_ALL=C sort | xargs sha256sum > SHA256SUMS); }
   # the issue's reproduction: tau of A-xi3's Mittag-Leffler fit set to 99.99, SHA256SUMS regenerated
   # (make verify fails with make's status 2, its sub-make for the fits having failed)
-  key=$(grep -l '"file": ".*/series/A-xi3.runs.tsv"' "$work/archive/fits/"*.json | head -1 | xargs basename | cut -c1-64)
+  # (the same series is fitted by the stretched exponential too)
+  key=$(grep -l '"file": ".*/series/A-xi3.runs.tsv"' "$work/archive/fits/"*.json | xargs grep -l '"model": "mittag-leffler"' |
+    head -1 | xargs basename | cut -c1-64)
   [ -n "$key" ] || fail "no cached fit of A-xi3's rho(t)"
   python3 - "$work/archive/fits/$key.json" <<'PY' || fail "could not set tau"
 import json, sys
