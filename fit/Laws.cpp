@@ -181,6 +181,22 @@ std::optional<MeasuredLevel> meanOverRuns(const std::vector<DataPoint>& points, 
     return MeasuredLevel{e.value, e.error};
 }
 
+int lastTap(const std::vector<DataPoint>& points) {
+    double last = -1e300;
+    for (const auto& p : points) last = std::max(last, p.x);
+    return static_cast<int>(std::floor(last));
+}
+
+}  // namespace
+
+Estimate steadyLevel(const std::vector<DataPoint>& points) {
+    const TapWindow w = steadyState(lastTap(points));
+    const auto level = meanOverRuns(points, w.first, w.last);
+    return level ? Estimate{level->value, level->error} : Estimate{std::nan(""), std::nan("")};
+}
+
+namespace {
+
 // The measured levels of `points` (all of the runs' points, not only the fit
 // range), or why one cannot be measured.
 std::variant<Levels, std::string> measureLevels(const std::vector<DataPoint>& points, const FitOptions& o) {
@@ -192,13 +208,11 @@ std::variant<Levels, std::string> measureLevels(const std::vector<DataPoint>& po
                                "no point at t = 0; give them, or fit rho_0 freely");
     }
     if (o.rhoInf == Level::measured) {
-        double last = -1e300;
-        for (const auto& p : points) last = std::max(last, p.x);
-        const TapWindow w = steadyState(static_cast<int>(std::floor(last)));
-        l.rhoInf = meanOverRuns(points, w.first, w.last);
-        if (!l.rhoInf || w.last < 5)
+        const Estimate e = steadyLevel(points);
+        if (!std::isfinite(e.value) || lastTap(points) < 5)
             return std::string("rho_inf is measured over the steady state (the last fifth of the taps), but the "
                                "data have too few taps for one");
+        l.rhoInf = MeasuredLevel{e.value, e.error};
     }
     return l;
 }

@@ -36,6 +36,8 @@
 #include <utility>
 #include <vector>
 
+#include "Statistics.h"
+
 namespace tapsim {
 
 // The version of the fits' numbers (fit/VERSION): it names cached fits and
@@ -106,6 +108,12 @@ inline constexpr double kTransientFrom = 5.0;
 
 // The relaxation laws, whose levels rho_0 and rho_inf FitOptions sets.
 bool isRelaxationLaw(const std::string& model);
+
+// The steady-state level of runs of rho(t) (x in taps): the mean over runs of
+// each run's mean over the last fifth of the taps (fit/Drift.h, steadyState
+// of the last tap), with its standard error over runs (fit/Statistics.h);
+// rho_inf where it is measured. NaN for no points.
+Estimate steadyLevel(const std::vector<DataPoint>& points);
 
 // Fits `model` (one of lawNames()) to the points. Never throws on bad data:
 // a failed fit has converged = false and a message naming the cause. Throws

@@ -39,36 +39,6 @@ std::ifstream openInput(const std::string& path) {
     return in;
 }
 
-// A table as text rows under its header.
-struct TextTable {
-    std::vector<std::string> header;
-    std::vector<std::vector<std::string>> rows;
-    std::size_t column(const std::string& name, const std::string& path) const {
-        for (std::size_t k = 0; k < header.size(); ++k)
-            if (header[k] == name) return k;
-        throw InputError(path + ": has no column \"" + name + "\"");
-    }
-};
-TextTable readTable(const std::string& path) {
-    auto in = openInput(path);
-    TextTable t;
-    int lineNo = 0;
-    for (std::string line; std::getline(in, line);) {
-        ++lineNo;
-        if (line.empty() || line[0] == '#') continue;
-        auto cells = splitTabs(line);
-        if (t.header.empty()) {
-            t.header = cells;
-        } else {
-            if (cells.size() != t.header.size())
-                throw InputError(path + ", line " + std::to_string(lineNo) + ": " + std::to_string(cells.size()) +
-                                 " cells, the header has " + std::to_string(t.header.size()));
-            t.rows.push_back(std::move(cells));
-        }
-    }
-    return t;
-}
-
 // The value of a fitted or measured parameter with its error: the
 // bootstrap's where the fit has one, else the covariance's.
 Measured parameter(const nlohmann::json& fit, const std::string& name, const std::string& path) {
@@ -106,26 +76,15 @@ SceneResult sceneResult(const ClaimFiles& files, const ClaimFiles::Scene& s) {
         r.beta = parameter(se, "beta", base + ".se.json");
         r.stretchedChi2PerDof = chi2PerDof(se);
     }
+    const auto points = readTsvPoints(base + ".runs.tsv", {"tap", "rho", std::string("run"), std::nullopt});
     std::map<std::string, std::vector<Sample>> runs;
-    for (const auto& p : readTsvPoints(base + ".runs.tsv", {"tap", "rho", std::string("run"), std::nullopt})) {
+    for (const auto& p : points) {
         runs[p.run].push_back({static_cast<int>(p.x), p.y});
         r.taps = std::max(r.taps, static_cast<int>(p.x));
     }
-    const TapWindow w = steadyState(r.taps);
-    std::vector<double> means;
     std::vector<std::vector<Sample>> series;
-    for (auto& [run, samples] : runs) {
-        double sum = 0;
-        int n = 0;
-        for (const auto& x : samples)
-            if (x.tap >= w.first && x.tap <= w.last) {
-                sum += x.value;
-                ++n;
-            }
-        if (n) means.push_back(sum / n);
-        series.push_back(std::move(samples));
-    }
-    const Estimate last = meanWithError(means);
+    for (auto& [run, samples] : runs) series.push_back(std::move(samples));
+    const Estimate last = steadyLevel(points);  // (the rho_inf that --rho-inf steady holds)
     r.lastFifth = {last.value, last.error};
     try {
         r.plateau = plateauOf(series, r.taps);
@@ -154,8 +113,7 @@ MobilityResult mobilityResult(const ClaimFiles& files, const SceneResult& scene)
     for (const auto& p : readTsvPoints(base + ".mean.tsv", {"tap", "rho", std::nullopt, std::nullopt}))
         rhoTilde[p.x] = (p.y - scene.rho0.value) / (scene.rhoInf.value - scene.rho0.value);
     // (the standard error is 0 where there is one run: such taps have no weight and are left out)
-    const auto series = readBlocks(base + ".mu.mean.tsv", "mu");
-    const Block& mean = series.at("mu");
+    const Block mean = readTable(base + ".mu.mean.tsv");
     const auto &tap = mean.column("tap"), &value = mean.column("mobility"), &sem = mean.column("mobility_sem");
     std::vector<DataPoint> points;
     for (std::size_t i = 0; i < tap.size(); ++i) {
@@ -200,16 +158,29 @@ std::map<std::string, Block> readBlocks(const std::string& path, const std::stri
         auto cells = splitTabs(line);
         if (header.empty()) {
             header = cells;
-            for (const auto& h : header) b->columns[h];
+            for (const auto& h : header) {
+                b->columns[h];
+                b->texts[h];
+            }
             continue;
         }
         if (cells.size() != header.size())
             throw InputError(path + ", line " + std::to_string(lineNo) + ": " + std::to_string(cells.size()) +
                              " cells, its header has " + std::to_string(header.size()));
-        b->labels.push_back(cells[0]);
-        for (std::size_t k = 0; k < cells.size(); ++k) b->columns[header[k]].push_back(numberOrNaN(cells[k]));
+        for (std::size_t k = 0; k < cells.size(); ++k) {
+            b->columns[header[k]].push_back(numberOrNaN(cells[k]));
+            b->texts[header[k]].push_back(cells[k]);
+        }
     }
     return blocks;
+}
+
+Block readTable(const std::string& path) {
+    auto blocks = readBlocks(path, path);
+    const auto it = blocks.find(path);
+    if (blocks.size() != 1 || it == blocks.end())
+        throw InputError(path + ": expected one table under a header line, without \"# \" headings");
+    return std::move(it->second);
 }
 
 ClaimInputs readClaimInputs(const ClaimFiles& files) {
@@ -236,18 +207,16 @@ ClaimInputs readClaimInputs(const ClaimFiles& files) {
              {"fig10.tsv", "fig10"}, {"fig11.tsv", ""}})
         for (auto& [name, block] : readBlocks(files.figures + "/" + file, single)) in.blocks[name] = std::move(block);
     for (auto& [name, block] : readBlocks(files.a2, "A2/connectivity.tsv")) in.blocks[name] = std::move(block);
-    const std::string stopping = files.figures + "/stopping.tsv";
-    const TextTable st = readTable(stopping);
-    const auto scene = st.column("scene", stopping), outright = st.column("stopped outright per tap", stopping);
-    for (const auto& row : st.rows) in.stopping.push_back({row[scene], numberOrNaN(row[outright])});
+    const Block stopping = readTable(files.figures + "/stopping.tsv");
+    const auto& scene = stopping.text("scene");
+    for (std::size_t i = 0; i < scene.size(); ++i)
+        in.stopping.push_back({scene[i], stopping.column("stopped outright per tap")[i]});
     if (!files.budget.empty()) {
-        const TextTable b = readTable(files.budget);
-        const auto number = b.column("number", files.budget), choice = b.column("choice (default)", files.budget),
-                   kind = b.column("kind", files.budget), shift = b.column("shift", files.budget),
-                   error = b.column("shift_error", files.budget), own = b.column("own_error", files.budget);
-        for (const auto& row : b.rows)
-            in.budget.push_back({row[number], row[choice], row[kind], numberOrNaN(row[shift]), numberOrNaN(row[error]),
-                                 numberOrNaN(row[own])});
+        const Block b = readTable(files.budget);
+        const auto &number = b.text("number"), &choice = b.text("choice (default)"), &kind = b.text("kind");
+        for (std::size_t i = 0; i < number.size(); ++i)
+            in.budget.push_back({number[i], choice[i], kind[i], b.column("shift")[i], b.column("shift_error")[i],
+                                 b.column("own_error")[i]});
     }
     return in;
 }

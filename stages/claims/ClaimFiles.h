@@ -32,4 +32,7 @@ ClaimInputs readClaimInputs(const ClaimFiles& files);
 // a heading is one block named `single`.
 std::map<std::string, Block> readBlocks(const std::string& path, const std::string& single);
 
+// A file of one table (a header line, then rows): InputError otherwise.
+Block readTable(const std::string& path);
+
 }  // namespace tapsim

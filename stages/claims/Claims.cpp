@@ -19,6 +19,12 @@ const std::vector<double>& Block::column(const std::string& column) const {
     return it->second;
 }
 
+const std::vector<std::string>& Block::text(const std::string& column) const {
+    const auto it = texts.find(column);
+    if (it == texts.end()) throw InputError(name + ": has no column " + column);
+    return it->second;
+}
+
 namespace {
 
 // ---- numbers and their text -------------------------------------------------
@@ -561,8 +567,9 @@ Claim c12(const ClaimInputs& in) {
 
 // The state `name` (A1, A2) of a states block: its tap.
 double stateTap(const Block& b, const std::string& name) {
-    for (std::size_t i = 0; i < b.labels.size(); ++i)
-        if (b.labels[i] == name) return b.column("tap")[i];
+    const auto& states = b.text("state");
+    for (std::size_t i = 0; i < states.size(); ++i)
+        if (states[i] == name) return b.column("tap")[i];
     return NAN;
 }
 // rho(t + k) - rho(t) of a mean rho(t) block, the mean over k = 1..span

@@ -65,12 +65,15 @@ struct MobilityResult {
     double rhoTildeFrom = 0, rhoTildeTo = 0;  // the range of rho~ it is fitted over
 };
 
-// A block of a figure's data file: its columns by name (a cell that is no
-// number is NaN) and the first column's cells as text (the states' names).
+// A block of a figure's data file (or any table with a header): its columns
+// by name, as numbers (a cell that is no number is NaN) and as text (the
+// states' names, a budget row's choice).
 struct Block {
     std::map<std::string, std::vector<double>> columns;
-    std::vector<std::string> labels;
-    const std::vector<double>& column(const std::string& name) const;  // throws InputError naming the block
+    std::map<std::string, std::vector<std::string>> texts;
+    // (both throw InputError naming the block when it has no such column)
+    const std::vector<double>& column(const std::string& name) const;
+    const std::vector<std::string>& text(const std::string& name) const;
     std::string name;
 };
 

@@ -143,7 +143,7 @@ TEST_CASE("claims: a figure's data file reads as its named blocks; a ragged row 
     const auto blocks = readBlocks(path, "");
     REQUIRE(blocks.size() == 2);
     const Block& states = blocks.at("memory/b.states.tsv");
-    CHECK(states.labels == std::vector<std::string>{"A1", "A2"});
+    CHECK(states.text("state") == std::vector<std::string>{"A1", "A2"});
     CHECK(states.column("tap") == std::vector<double>{30, 20});
     CHECK(std::isnan(states.column("state")[0]));
     CHECK(blocks.at("fig4/1.02.tsv").column("mean_coordination_sem")[1] == 0.005);
