@@ -157,17 +157,14 @@ Kernel kernel(const MittagLeffler* ml, double shape, double t, double logTau) {
     return {e, e * shape * u, -e * u * logRatio};
 }
 
-// A level of a relaxation law read off the data (Level::measured).
-struct MeasuredLevel {
-    double value, error;
-};
+// The levels of a relaxation law read off the data (Level::measured).
 struct Levels {
-    std::optional<MeasuredLevel> rhoInf, rho0;  // nullopt: fitted
+    std::optional<Estimate> rhoInf, rho0;  // nullopt: fitted
 };
 
 // The mean over runs of each run's mean y over x in [first, last], with its
 // standard error over runs (fit/Statistics.h); nullopt when no run has a point there.
-std::optional<MeasuredLevel> meanOverRuns(const std::vector<DataPoint>& points, double first, double last) {
+std::optional<Estimate> meanOverRuns(const std::vector<DataPoint>& points, double first, double last) {
     std::map<std::string, std::pair<double, int>> runs;
     for (const auto& p : points)
         if (p.x >= first && p.x <= last) {
@@ -178,7 +175,7 @@ std::optional<MeasuredLevel> meanOverRuns(const std::vector<DataPoint>& points, 
     std::vector<double> means;
     for (const auto& [run, s] : runs) means.push_back(s.first / s.second);
     const Estimate e = meanWithError(means);
-    return MeasuredLevel{e.value, e.error};
+    return e;
 }
 
 int lastTap(const std::vector<DataPoint>& points) {
@@ -192,7 +189,7 @@ int lastTap(const std::vector<DataPoint>& points) {
 Estimate steadyLevel(const std::vector<DataPoint>& points) {
     const TapWindow w = steadyState(lastTap(points));
     const auto level = meanOverRuns(points, w.first, w.last);
-    return level ? Estimate{level->value, level->error} : Estimate{std::nan(""), std::nan("")};
+    return level.value_or(Estimate{});
 }
 
 namespace {
@@ -212,7 +209,7 @@ std::variant<Levels, std::string> measureLevels(const std::vector<DataPoint>& po
         if (!std::isfinite(e.value) || lastTap(points) < 5)
             return std::string("rho_inf is measured over the steady state (the last fifth of the taps), but the "
                                "data have too few taps for one");
-        l.rhoInf = MeasuredLevel{e.value, e.error};
+        l.rhoInf = e;
     }
     return l;
 }

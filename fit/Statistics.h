@@ -3,12 +3,14 @@
 // of one (which says nothing of its spread), and the mean NaN for none.
 #pragma once
 
+#include <limits>
 #include <vector>
 
 namespace tapsim {
 
+// (NaN, NaN: not measured)
 struct Estimate {
-    double value, error;
+    double value = std::numeric_limits<double>::quiet_NaN(), error = std::numeric_limits<double>::quiet_NaN();
 };
 
 Estimate meanWithError(const std::vector<double>& sample);

@@ -41,7 +41,7 @@ std::ifstream openInput(const std::string& path) {
 
 // The value of a fitted or measured parameter with its error: the
 // bootstrap's where the fit has one, else the covariance's.
-Measured parameter(const nlohmann::json& fit, const std::string& name, const std::string& path) {
+Estimate parameter(const nlohmann::json& fit, const std::string& name, const std::string& path) {
     const auto& p = parameterOf(fit, name, path);
     const double boot = fitParameter(p, "bootstrap_error", path + ": " + name);
     return {fitParameter(p, "value", path + ": " + name),

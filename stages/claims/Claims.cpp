@@ -29,15 +29,15 @@ namespace {
 
 // ---- numbers and their text -------------------------------------------------
 
-bool known(const Measured& m) { return std::isfinite(m.value); }
-double errorOf(const Measured& m) { return std::isfinite(m.error) ? m.error : 0.0; }
+bool known(const Estimate& m) { return std::isfinite(m.value); }
+double errorOf(const Estimate& m) { return std::isfinite(m.error) ? m.error : 0.0; }
 
 // a above b by more than twice their errors added in quadrature
-bool above(const Measured& a, const Measured& b) {
+bool above(const Estimate& a, const Estimate& b) {
     return known(a) && known(b) && a.value - b.value > 2.0 * std::hypot(errorOf(a), errorOf(b));
 }
-bool apart(const Measured& a, const Measured& b) { return above(a, b) || above(b, a); }
-Measured difference(const Measured& a, const Measured& b) { return {a.value - b.value, std::hypot(errorOf(a), errorOf(b))}; }
+bool apart(const Estimate& a, const Estimate& b) { return above(a, b) || above(b, a); }
+Estimate difference(const Estimate& a, const Estimate& b) { return {a.value - b.value, std::hypot(errorOf(a), errorOf(b))}; }
 
 std::string text(double x, int digits = 4) {
     if (!std::isfinite(x)) return "NaN";
@@ -45,7 +45,7 @@ std::string text(double x, int digits = 4) {
     std::snprintf(buf, sizeof buf, "%.*g", digits, x);
     return buf;
 }
-std::string text(const Measured& m) {
+std::string text(const Estimate& m) {
     if (!known(m)) return "—";
     return std::isfinite(m.error) ? text(m.value) + " ± " + text(m.error, 2) : text(m.value);
 }
@@ -57,7 +57,7 @@ std::string join(const std::vector<std::string>& parts, const std::string& by = 
 std::string label(const SceneResult& s) { return s.grains + " " + text(s.xi) + " %"; }
 
 // The weighted least-squares slope of y on x (errors scaled by chi^2/dof, as every fit's).
-Measured slopeOf(const std::vector<double>& x, const std::vector<Measured>& y) {
+Estimate slopeOf(const std::vector<double>& x, const std::vector<Estimate>& y) {
     std::vector<double> design, values, sigma;
     for (std::size_t i = 0; i < x.size(); ++i)
         if (known(y[i])) {
@@ -96,7 +96,7 @@ long rowOf(const Block& b, const std::string& xColumn, double x) {
         if (c[i] == x) return static_cast<long>(i);
     return -1;
 }
-Measured cell(const Block& b, const std::string& column, long row) {
+Estimate cell(const Block& b, const std::string& column, long row) {
     const auto& v = b.column(column);
     if (row < 0 || static_cast<std::size_t>(row) >= v.size()) return {};
     const auto it = b.columns.find(column + "_sem");
@@ -104,7 +104,7 @@ Measured cell(const Block& b, const std::string& column, long row) {
 }
 // the mean of a column over rows [from, to], its error the mean of the rows' errors
 // (successive taps of the same runs are not independent: no 1/sqrt(n))
-Measured meanOverRows(const Block& b, const std::string& column, std::size_t from, std::size_t to) {
+Estimate meanOverRows(const Block& b, const std::string& column, std::size_t from, std::size_t to) {
     const auto& v = b.column(column);
     const auto it = b.columns.find(column + "_sem");
     double sum = 0, err = 0;
@@ -113,13 +113,13 @@ Measured meanOverRows(const Block& b, const std::string& column, std::size_t fro
         sum += v[i];
         if (it != b.columns.end()) err += it->second[i];
     }
-    return n ? Measured{sum / n, err / n} : Measured{};
+    return n ? Estimate{sum / n, err / n} : Estimate{};
 }
 
 // ---- budget numbers ---------------------------------------------------------
 
 // Our value of a number as the budget names it ("tau (A 0.5 %)", "K (grains A)").
-using Values = std::map<std::string, Measured>;
+using Values = std::map<std::string, Estimate>;
 Values budgetNames(const ClaimInputs& in) {
     Values v;
     for (const auto& s : in.scenes) {
@@ -210,8 +210,8 @@ ClaimRow rowOf(const ClaimInputs& in, const Values& ours, const Claim& c) {
 }
 
 // a - b of two of our numbers by their budget names (unknown where either is missing)
-Measured differenceOf(const Values& v, const std::string& a, const std::string& b) {
-    return v.count(a) && v.count(b) ? difference(v.at(a), v.at(b)) : Measured{};
+Estimate differenceOf(const Values& v, const std::string& a, const std::string& b) {
+    return v.count(a) && v.count(b) ? difference(v.at(a), v.at(b)) : Estimate{};
 }
 
 // A part over budget numbers: judged on ours now, kept for the choices.
@@ -266,9 +266,9 @@ Claim c2(const ClaimInputs& in) {
 }
 
 // The weighted slope over intensity (xi in %, or xi^(1/2)) of a per-scene number of one grains.
-Measured slopeOver(const ClaimInputs& in, const std::string& grains, bool sqrtXi, Measured SceneResult::*of) {
+Estimate slopeOver(const ClaimInputs& in, const std::string& grains, bool sqrtXi, Estimate SceneResult::*of) {
     std::vector<double> x;
-    std::vector<Measured> y;
+    std::vector<Estimate> y;
     for (const auto* s : scenesOf(in, grains)) {
         x.push_back(sqrtXi ? std::sqrt(s->xi) : s->xi);
         y.push_back(s->*of);
@@ -278,8 +278,8 @@ Measured slopeOver(const ClaimInputs& in, const std::string& grains, bool sqrtXi
 
 // The slope as a part: the number falls (sign -1) or rises (+1) with the intensity beyond its error.
 Part trend(const ClaimInputs& in, const std::string& grains, const std::string& what, int sign, bool sqrtXi,
-           Measured SceneResult::*of) {
-    const Measured slope = slopeOver(in, grains, sqrtXi, of);
+           Estimate SceneResult::*of) {
+    const Estimate slope = slopeOver(in, grains, sqrtXi, of);
     const bool holds = known(slope) && sign * slope.value > 2.0 * errorOf(slope);
     return plainPart(what + " of " + grains + " against " + (sqrtXi ? "xi^(1/2)" : "xi (%)") + ": slope " + text(slope),
                      holds);
@@ -287,7 +287,7 @@ Part trend(const ClaimInputs& in, const std::string& grains, const std::string& 
 
 // The scenes of grains A and B at the same intensity where `of` is known for both.
 std::vector<std::pair<const SceneResult*, const SceneResult*>> sharedIntensities(const ClaimInputs& in,
-                                                                                 Measured SceneResult::*of) {
+                                                                                 Estimate SceneResult::*of) {
     std::vector<std::pair<const SceneResult*, const SceneResult*>> pairs;
     for (const auto* a : scenesOf(in, "A"))
         for (const auto* b : scenesOf(in, "B"))
@@ -302,7 +302,7 @@ Claim c3(const ClaimInputs& in, const Values& ours) {
             {}, ""};
     for (const auto& g : grainsOf(in)) {
         const std::string gamma = "gamma (grains " + g + ")";
-        c.parts.push_back(budgetPart(ours, gamma + " = " + text(ours.count(gamma) ? ours.at(gamma) : Measured{}), {gamma},
+        c.parts.push_back(budgetPart(ours, gamma + " = " + text(ours.count(gamma) ? ours.at(gamma) : Estimate{}), {gamma},
                                      [gamma](const Values& v) { return v.at(gamma).value > 2.0 * errorOf(v.at(gamma)); }));
     }
     for (const auto& g : grainsOf(in))
@@ -355,7 +355,7 @@ Claim c6(const ClaimInputs& in, const Values& ours) {
             "beyond their errors, B's above A's beyond their errors at every shared intensity; and of A, 0.5 % above "
             "3 % above 5 %",
             {}, ""};
-    std::vector<Measured> slopes;
+    std::vector<Estimate> slopes;
     for (const auto& g : grainsOf(in)) {
         slopes.push_back(slopeOver(in, g, false, &SceneResult::rhoInf));
         c.parts.push_back(plainPart("slope of " + g + " " + text(slopes.back()),
@@ -398,7 +398,7 @@ Claim c7(const ClaimInputs& in) {
             c.parts.push_back(plainPart(m.scene + ": Eq. 18 not fitted (" + std::to_string(m.eq18Points) + " points)", false));
             continue;
         }
-        const Measured predicted{1.0 + 1.0 / s->alpha.value, errorOf(s->alpha) / (s->alpha.value * s->alpha.value)};
+        const Estimate predicted{1.0 + 1.0 / s->alpha.value, errorOf(s->alpha) / (s->alpha.value * s->alpha.value)};
         c.parts.push_back(plainPart(m.scene + ": Eq. 18's m " + text(m.m) + " (" + std::to_string(m.eq18Points) +
                                         " taps) against 1 + 1/alpha = " + text(predicted),
                                     !apart(m.m, predicted)));
@@ -408,7 +408,7 @@ Claim c7(const ClaimInputs& in) {
 
 // early (tap 0) against late (the last fifth) of a per-tap column
 struct Change {
-    Measured early, late;
+    Estimate early, late;
 };
 Change changeOf(const Block& b, const std::string& column) {
     const auto& taps = b.column("tap");
@@ -423,7 +423,7 @@ Claim c8(const ClaimInputs& in) {
             "are apart beyond them",
             {}, ""};
     std::vector<std::string> cuts = {"1.02", "1.04", "1.06"};
-    std::vector<Measured> lates;
+    std::vector<Estimate> lates;
     for (const auto& d : cuts) {
         const Block* b = blockOf(in, "fig4/" + d + ".tsv");
         if (!b) {
@@ -481,7 +481,7 @@ bool peakAt(const Block& b, double v) {
     const double width = lo[1] - lo[0];
     const long k = static_cast<long>(std::floor((v - lo[0]) / width + 1e-9));
     if (k < 2 || k + 2 >= static_cast<long>(lo.size())) return false;
-    const Measured at = cell(b, "count", k), left = cell(b, "count", k - 2), right = cell(b, "count", k + 2);
+    const Estimate at = cell(b, "count", k), left = cell(b, "count", k - 2), right = cell(b, "count", k + 2);
     return above(at, left) && above(at, right);
 }
 const double kHexagonal = std::sqrt(3.0) / M_PI - 0.5, kSquare = 2.0 / M_PI - 0.5;
@@ -506,18 +506,18 @@ Claim c11(const ClaimInputs& in) {
         c.whyUntested = "Fig. 7 has fewer than two intensities";
         return c;
     }
-    c.parts.push_back(plainPart("v0 " + text(Measured{value.front(), error.front()}) + " at " + text(100 * xi.front()) +
-                                    " %, " + text(Measured{value.back(), error.back()}) + " at " + text(100 * xi.back()) + " %",
-                                apart(Measured{value.front(), error.front()}, Measured{value.back(), error.back()})));
+    c.parts.push_back(plainPart("v0 " + text(Estimate{value.front(), error.front()}) + " at " + text(100 * xi.front()) +
+                                    " %, " + text(Estimate{value.back(), error.back()}) + " at " + text(100 * xi.back()) + " %",
+                                apart(Estimate{value.front(), error.front()}, Estimate{value.back(), error.back()})));
     std::vector<double> rho;
-    std::vector<Measured> v;
+    std::vector<Estimate> v;
     for (std::size_t i = 0; i < xi.size(); ++i)
         for (const auto* s : scenesOf(in, "A"))
             if (std::fabs(s->xi - 100 * xi[i]) < 1e-9 && known(s->lastFifth)) {
                 rho.push_back(s->lastFifth.value);
                 v.push_back({value[i], error[i]});
             }
-    const Measured slope = slopeOf(rho, v);
+    const Estimate slope = slopeOf(rho, v);
     c.parts.push_back(plainPart("slope of v0 against rho " + text(slope), known(slope) && -slope.value > 2 * errorOf(slope)));
     std::vector<std::string> missing;
     for (std::size_t i = 0; i < xi.size(); ++i) {
@@ -550,16 +550,16 @@ Claim c12(const ClaimInputs& in) {
         c.whyUntested = "Fig. 8's inset has fewer than two taps";
         return c;
     }
-    c.parts.push_back(plainPart("v0 " + text(Measured{v.front(), e.front()}) + " at tap " + text(tap.front()) + ", " +
-                                    text(Measured{v.back(), e.back()}) + " at tap " + text(tap.back()),
-                                above(Measured{v.front(), e.front()}, Measured{v.back(), e.back()})));
+    c.parts.push_back(plainPart("v0 " + text(Estimate{v.front(), e.front()}) + " at tap " + text(tap.front()) + ", " +
+                                    text(Estimate{v.back(), e.back()}) + " at tap " + text(tap.back()),
+                                above(Estimate{v.front(), e.front()}, Estimate{v.back(), e.back()})));
     std::vector<double> x;
-    std::vector<Measured> y;
+    std::vector<Estimate> y;
     for (std::size_t i = 0; i < s->column("xi").size(); ++i) {
         x.push_back(std::sqrt(100 * s->column("xi")[i]));
         y.push_back({s->column("v0_pore (v_d)")[i], s->column("v0_pore_error (v_d)")[i]});
     }
-    const Measured slope = slopeOf(x, y);
+    const Estimate slope = slopeOf(x, y);
     c.parts.push_back(plainPart("slope of the stationary v0 against xi^(1/2) " + text(slope),
                                 known(slope) && std::fabs(slope.value) > 2 * errorOf(slope)));
     return c;
@@ -573,11 +573,11 @@ double stateTap(const Block& b, const std::string& name) {
     return NAN;
 }
 // rho(t + k) - rho(t) of a mean rho(t) block, the mean over k = 1..span
-Measured stepAfter(const Block& b, double t, int span) {
+Estimate stepAfter(const Block& b, double t, int span) {
     const long i = rowOf(b, "tap", t);
     if (i < 0) return {};
-    const Measured at = cell(b, "rho", i);
-    Measured after = meanOverRows(b, "rho", static_cast<std::size_t>(i) + 1, static_cast<std::size_t>(i) + span);
+    const Estimate at = cell(b, "rho", i);
+    Estimate after = meanOverRows(b, "rho", static_cast<std::size_t>(i) + 1, static_cast<std::size_t>(i) + span);
     return difference(after, at);
 }
 
@@ -596,10 +596,10 @@ Claim c13(const ClaimInputs& in) {
         c.whyUntested = "no data of Fig. 9";
         return c;
     }
-    const Measured drop = stepAfter(*sa, stateTap(*ta, "A1"), 5), dropConstant = stepAfter(*ca, stateTap(*ta, "A2"), 5);
+    const Estimate drop = stepAfter(*sa, stateTap(*ta, "A1"), 5), dropConstant = stepAfter(*ca, stateTap(*ta, "A2"), 5);
     c.parts.push_back(plainPart("after 3 -> 0.5 %: " + text(drop) + " against " + text(dropConstant), above(drop, dropConstant)));
-    const Measured rise = stepAfter(*sb, stateTap(*tb, "A1"), 5);
-    c.parts.push_back(plainPart("after 0.5 -> 3 %: " + text(rise), above(Measured{0, 0}, rise)));
+    const Estimate rise = stepAfter(*sb, stateTap(*tb, "A1"), 5);
+    c.parts.push_back(plainPart("after 0.5 -> 3 %: " + text(rise), above(Estimate{0, 0}, rise)));
     const auto last = [](const Block& b) { return cell(b, "rho", static_cast<long>(b.column("rho").size()) - 1); };
     c.parts.push_back(plainPart("last taps: " + text(last(*sa)) + " against " + text(last(*ca)) + "; " + text(last(*sb)) +
                                     " against " + text(last(*cb)),
@@ -627,13 +627,13 @@ Claim c14(const ClaimInputs& in) {
         c.whyUntested = "the constant curve never reaches A1's density (no A2)";
         return c;
     }
-    const Measured d1 = stepAfter(*sb, a1, 3), d2 = stepAfter(*cb, a2, 3);
-    c.parts.push_back(plainPart("A1 (tap " + text(a1) + "): " + text(d1), above(Measured{0, 0}, d1)));
-    c.parts.push_back(plainPart("A2 (tap " + text(a2) + "): " + text(d2), above(d2, Measured{0, 0})));
+    const Estimate d1 = stepAfter(*sb, a1, 3), d2 = stepAfter(*cb, a2, 3);
+    c.parts.push_back(plainPart("A1 (tap " + text(a1) + "): " + text(d1), above(Estimate{0, 0}, d1)));
+    c.parts.push_back(plainPart("A2 (tap " + text(a2) + "): " + text(d2), above(d2, Estimate{0, 0})));
     std::vector<std::string> differ;
     for (int p = 1; p <= 6; ++p) {
         const std::string n = "n" + std::to_string(p);
-        const Measured x1 = cell(*n1, n, rowOf(*n1, "tap", a1)), x2 = cell(*n2, n, rowOf(*n2, "tap", a2));
+        const Estimate x1 = cell(*n1, n, rowOf(*n1, "tap", a1)), x2 = cell(*n2, n, rowOf(*n2, "tap", a2));
         if (apart(x1, x2)) differ.push_back("N" + std::to_string(p) + " " + text(x1) + " / " + text(x2));
     }
     c.parts.push_back(plainPart(differ.empty() ? "no N_c^(p) apart" : "apart: " + join(differ, ", "), !differ.empty()));
@@ -641,7 +641,7 @@ Claim c14(const ClaimInputs& in) {
     int bins = 0;
     const auto& c1 = h1->column("count");
     for (std::size_t i = 0; i < c1.size() && i < h2->column("count").size(); ++i) {
-        const Measured x1 = cell(*h1, "count", static_cast<long>(i)), x2 = cell(*h2, "count", static_cast<long>(i));
+        const Estimate x1 = cell(*h1, "count", static_cast<long>(i)), x2 = cell(*h2, "count", static_cast<long>(i));
         const double var = errorOf(x1) * errorOf(x1) + errorOf(x2) * errorOf(x2);
         if (!(var > 0)) continue;
         chi2 += (x1.value - x2.value) * (x1.value - x2.value) / var;
@@ -673,7 +673,7 @@ Claim c15(const ClaimInputs& in) {
     bool quick = true, reversed = true;
     for (int p : {5, 6, 2, 3}) {
         const std::string col = "n" + std::to_string(p);
-        const Measured at = cell(*b, col, i), soon = cell(*b, col, i + 3),
+        const Estimate at = cell(*b, col, i), soon = cell(*b, col, i + 3),
                        late = meanOverRows(*b, col, n - (n - 1) / 5 - 1, n - 1);
         const bool drops = p >= 5;
         quick = quick && (drops ? above(at, soon) : above(soon, at));
@@ -771,8 +771,8 @@ std::vector<SteadyRow> steadyTable(const ClaimInputs& in) {
         SteadyRow r{s.name, "—", "—", text(s.lastFifth), text(s.rhoInf), "—"};
         if (s.hasPlateau) {
             r.plateauTap = std::to_string(s.plateau.tap);
-            r.plateau = text(Measured{s.plateau.level, s.plateau.levelError});
-            r.creep = text(Measured{100 * s.plateau.slope, 100 * s.plateau.slopeError});
+            r.plateau = text(Estimate{s.plateau.level, s.plateau.levelError});
+            r.creep = text(Estimate{100 * s.plateau.slope, 100 * s.plateau.slopeError});
         }
         rows.push_back(r);
     }

@@ -15,20 +15,18 @@
 // verdict.
 #pragma once
 
-#include <limits>
 #include <map>
 #include <string>
 #include <vector>
 
 #include "Drift.h"
+#include "Statistics.h"
 
 namespace tapsim {
 
-// A number and its error (the bootstrap's where there is one, else the
-// covariance's or the standard error over runs); NaN where it was not measured.
-struct Measured {
-    double value = std::numeric_limits<double>::quiet_NaN(), error = std::numeric_limits<double>::quiet_NaN();
-};
+// A number and its error (fit/Statistics.h's Estimate: the bootstrap's error
+// where there is one, else the covariance's or the standard error over runs;
+// NaN where it was not measured).
 
 // The fits and readings of one scene of Figs. 1-3.
 struct SceneResult {
@@ -37,19 +35,19 @@ struct SceneResult {
     double xi = 0;           // percent
     int disks = 0, runs = 0, taps = 0;
     bool converged = false;  // the Mittag-Leffler fit (Eq. 6, rho_0 measured)
-    Measured rhoInf, rho0, tau, alpha;
+    Estimate rhoInf, rho0, tau, alpha;
     double chi2PerDof = 0;
     bool stretchedConverged = false;  // the stretched exponential, rho_0 measured
-    Measured stretchedTau, beta;
+    Estimate stretchedTau, beta;
     double stretchedChi2PerDof = 0;
-    Measured lastFifth;  // mean rho over the last fifth of the taps (per-run means)
+    Estimate lastFifth;  // mean rho over the last fifth of the taps (per-run means)
     bool hasPlateau = false;
     Plateau plateau;
 };
 
 struct PowerResult {
     bool converged = false;
-    Measured K, gamma;
+    Estimate K, gamma;
     double chi2PerDof = 0;
 };
 
@@ -57,10 +55,10 @@ struct PowerResult {
 struct MobilityResult {
     std::string scene;
     bool converged = false;
-    Measured k;
+    Estimate k;
     double chi2PerDof = 0;
     bool eq18Converged = false;
-    Measured m;          // the exponent of mu = c (1 - rho~)^m at high rho~
+    Estimate m;          // the exponent of mu = c (1 - rho~)^m at high rho~
     int eq18Points = 0;
     double rhoTildeFrom = 0, rhoTildeTo = 0;  // the range of rho~ it is fitted over
 };
