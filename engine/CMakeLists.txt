@@ -6,6 +6,7 @@ add_library(tapsim_physics STATIC
   Grains.cpp
   Settler.cpp
   StoppingRules.cpp
+  System.cpp
   TapCycle.cpp
 )
 target_include_directories(tapsim_physics PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -25,6 +25,7 @@ enum class StreamPurpose : std::uint64_t {
     RunSeed = 1,    // index = run index: the seed of one run from the scene's base seed
     Insertion = 2,  // random sequential insertion of the initial packing
     Kick = 3,       // index = tap: the random kick of that tap
+    Sizes = 4,      // the diameters (and species) of a mixture's disks, in insertion order
 };
 
 class RandomStream {

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "Geometry.h"
 #include "Grains.h"
 #include "Settler.h"
 
@@ -25,6 +26,33 @@ struct IntensityStep {
 // (the study says the distribution does not matter; this measures it).
 enum class KickDistribution { Uniform, Gaussian };
 
+// The sizes of the disks (paper/model.md, "The system"): all of diameter d
+// (the study's), a list of species drawn in their number fractions, or a
+// continuous distribution of mean d and relative standard deviation
+// `dispersity` (uniform, or normal truncated at two of its standard
+// deviations). Disks are of one material: mass proportional to area.
+enum class SizeKind { Equal, Species, Uniform, Gaussian };
+struct SpeciesSpec {
+    double d = 0;         // diameter, L
+    double fraction = 0;  // share of the N disks
+};
+struct Sizes {
+    SizeKind kind = SizeKind::Equal;
+    std::vector<SpeciesSpec> species;  // SizeKind::Species
+    double dispersity = 0;             // SizeKind::Uniform and Gaussian: std(d) / mean(d)
+};
+
+// The box: its width, its sides and its floor (engine/Geometry.h). A rough
+// floor is a row of fixed disks of diameter floorD on the plane floor, as
+// many as fit the width at about floorSpacing centre to centre (the spacing
+// is rounded so that a whole number of them spans the width).
+struct BoxSpec {
+    double width = 1.0;  // L
+    Sides sides = Sides::Walls;
+    bool roughFloor = false;
+    double floorD = 0, floorSpacing = 0;  // L
+};
+
 // The most runs a scene may have ("runs" is in [1, kMaxRuns]).
 inline constexpr int kMaxRuns = 100'000;
 
@@ -37,8 +65,9 @@ struct Scene {
     std::string model;
     Grains grains;
     int N = 1000;
-    double d = 0.01784;       // diameter, L
-    Container box;            // width, L
+    double d = 0.01784;       // nominal diameter (equal disks: their diameter; else the number-mean), L
+    Sizes sizes;
+    BoxSpec box;
     double fillHeight = 0.5;  // random insertion into [0, width] x [0, fillHeight], L
     std::vector<IntensityStep> intensity;
     int taps = 0;  // taps after the zero tap: t = 1 .. taps

@@ -46,13 +46,17 @@ constexpr std::uint8_t kDetached = 1, kSlowed = 2, kNetSlowed = 4;
 // touch while both are in their squares only if the squares, grown by the
 // radii, overlap: then each is on the other's list. A list holds the moving
 // neighbours first, then the stopped ones. A grid of cells over the squares'
-// centres finds the new neighbours when a list is rebuilt.
+// centres finds the new neighbours when a list is rebuilt. Between periodic
+// sides the squares' centres stay in [0, width), distances across the seam
+// are taken to the nearest image, and the cells wrap round in x.
 class Neighbourhoods {
 public:
-    Neighbourhoods(const std::vector<Flight>& flights, const std::vector<Body>& bodies,
-                   const std::vector<PlaneWall>& walls, double width, double shell)
-        : n_(static_cast<int>(flights.size())), walls_(walls), ref_(n_), half_(n_), cell_(n_), next_(n_), prev_(n_),
-          moving_(n_, 0), stopped_(n_, 0), nearWalls_(n_, 0) {
+    // The disks from `firstFixed` on are stopped from the start (a rough floor's).
+    Neighbourhoods(const std::vector<Flight>& flights, const std::vector<Body>& bodies, const Geometry& box,
+                   const std::vector<PlaneWall>& walls, int firstFixed, double shell)
+        : n_(static_cast<int>(flights.size())), box_(box), walls_(walls), ref_(n_), half_(n_), cell_(n_), next_(n_),
+          prev_(n_), moving_(n_, 0), stopped_(n_, 0), nearWalls_(n_, 0) {
+        const double width = box.width;
         double rMax = 0, rMin = kNever, top = 0;
         for (const Body& b : bodies) rMax = std::max(rMax, b.radius), rMin = std::min(rMin, b.radius);
         for (const Flight& f : flights) top = std::max(top, f.r.y);
@@ -74,13 +78,15 @@ public:
         list_.assign(static_cast<std::size_t>(n_) * capacity_, -1);
         for (int i = 0; i < n_; ++i) {
             ref_[i] = flights[i].r;
-            half_[i] = moveHalf_;
+            half_[i] = i < firstFixed ? moveHalf_ : 0.0;
             insert(i, cellOf(ref_[i]));
             noteWalls(i, bodies[i].radius);
         }
         for (int i = 0; i < n_; ++i)
             forEachInCells(cell_[i], 1, [&](int j) {
-                if (j > i && mayTouch(i, j, bodies)) addMoving(i, j), addMoving(j, i);
+                if (j <= i || !mayTouch(i, j, bodies) || i >= firstFixed) return true;
+                if (j >= firstFixed) addStopped(i, j); else addMoving(i, j);
+                addMoving(j, i);
                 return true;
             });
     }
@@ -97,7 +103,7 @@ public:
     // Can disks i and j touch while both stay in their squares?
     bool mayTouch(int i, int j, const std::vector<Body>& bodies) const {
         const double h = half_[i] + half_[j], sigma = bodies[i].radius + bodies[j].radius + tol_;
-        const double dx = std::max(std::fabs(ref_[i].x - ref_[j].x) - h, 0.0);
+        const double dx = std::max(std::fabs(box_.separation(ref_[i], ref_[j]).x) - h, 0.0);
         const double dy = std::max(std::fabs(ref_[i].y - ref_[j].y) - h, 0.0);
         return dx * dx + dy * dy < sigma * sigma;
     }
@@ -206,15 +212,22 @@ private:
     template <class Visit>
     void forEachInCells(int c, int reach, Visit&& visit) const {
         const int cx = c % nx_, cy = c / nx_;
-        const int x0 = std::max(cx - reach, 0), x1 = std::min(cx + reach, nx_ - 1);
+        int x0 = std::max(cx - reach, 0), x1 = std::min(cx + reach, nx_ - 1);
+        if (box_.periodic()) {  // every column at most once, however narrow the box
+            x0 = cx - reach, x1 = cx + reach;
+            if (x1 - x0 + 1 >= nx_) x0 = 0, x1 = nx_ - 1;
+        }
         const int y0 = std::max(cy - reach, 0), y1 = std::min(cy + reach, ny_ - 1);
         for (int y = y0; y <= y1; ++y)
-            for (int x = x0; x <= x1; ++x)
-                for (int j = head_[static_cast<std::size_t>(y) * nx_ + x]; j >= 0; j = next_[j])
+            for (int x = x0; x <= x1; ++x) {
+                const int column = x < 0 ? x + nx_ : x >= nx_ ? x - nx_ : x;
+                for (int j = head_[static_cast<std::size_t>(y) * nx_ + column]; j >= 0; j = next_[j])
                     if (!visit(j)) return;
+            }
     }
 
     int n_;
+    const Geometry& box_;
     std::vector<PlaneWall> walls_;
     std::vector<Vec2> ref_;
     std::vector<double> half_;
@@ -268,12 +281,14 @@ struct ObstacleContact {
 
 class Settler {
 public:
-    Settler(DiskSet& set, const Container& box, const Grains& grains, const StoppingRules& rules,
+    Settler(DiskSet& set, const Geometry& box, const Grains& grains, const StoppingRules& rules,
             const Numerics& numerics)
-        : set_(set), walls_(box.walls()), grains_(grains), rules_(rules), numerics_(numerics),
-          n_(set.size()), flight_(init(set)), body_(set.body), state_(n_), book_(n_, rules),
-          lists_(flight_, body_, walls_, box.width, numerics.shell), tree_(std::max(n_, 1)) {
+        : set_(set), box_(box), walls_(box.walls()), grains_(grains), rules_(rules), numerics_(numerics),
+          moving_(set.size()), n_(moving_ + static_cast<int>(box.floorDisks.size())), flight_(init(set, box)),
+          body_(bodies(set, box)), state_(n_), book_(n_, rules),
+          lists_(flight_, body_, box, walls_, moving_, numerics.shell), tree_(std::max(n_, 1)) {
         if (walls_.size() > 8) throw std::logic_error("settle: more than 8 walls");
+        for (int i = moving_; i < n_; ++i) state_[i].stopped = true;
     }
 
     SettleStats run() {
@@ -303,10 +318,25 @@ private:
     friend struct PairContact;
     friend struct ObstacleContact;
 
-    static std::vector<Flight> init(const DiskSet& set) {
+    // The disks of the set, then the floor's fixed disks (at rest, immovable).
+    static std::vector<Flight> init(const DiskSet& set, const Geometry& box) {
         std::vector<Flight> f(set.size());
         for (int i = 0; i < set.size(); ++i) f[i] = {set.position[i], set.velocity[i], 0.0, set.spin[i]};
+        for (Vec2 p : box.floorDisks) f.push_back({p, {}, 0.0, 0.0});
         return f;
+    }
+    static std::vector<Body> bodies(const DiskSet& set, const Geometry& box) {
+        std::vector<Body> b = set.body;
+        b.insert(b.end(), box.floorDisks.size(), Body::homogeneous(1.0, box.floorRadius));
+        return b;
+    }
+    // Between periodic sides: disk i, moving, is re-anchored now and its x
+    // brought back into [0, width) (it may have left it by up to its
+    // square's half side). Its flight is only translated by the period.
+    void wrapPeriodic(int i) {
+        if (!box_.periodic()) return;
+        advance(i);
+        flight_[i].r.x = box_.wrap(flight_[i].r.x);
     }
 
     // ---- kinematics (stopped disks are immovable: v = 0, no gravity) ------
@@ -374,7 +404,8 @@ private:
         Flight& f = flight_[i];
         a.lastPartner = partner;
         const Body& b = body_[i];
-        const double eTrans = 0.5 * b.mass * norm2(f.v), eRot = 0.5 * b.inertia * f.w * f.w;
+        // per unit mass: the rule asks how fast a disk still moves, whatever its size
+        const double eTrans = 0.5 * b.mass * norm2(f.v) / b.mass, eRot = 0.5 * b.inertia * f.w * f.w / b.mass;
         switch (book_.afterCollision(i, now_, partner, partnerImmovable, eTrans, eRot)) {
             case StopAction::Continue: return;
             case StopAction::StopByEnergy: ++stats_.stoppedByEnergy; stop(i); return;
@@ -410,6 +441,7 @@ private:
     // predictions assumed it flies on, must look again: it is now an obstacle.
     void stop(int i) {
         Flight& f = flight_[i];
+        f.r.x = box_.wrap(f.r.x);
         f.v = {};
         f.w = 0;
         state_[i].stopped = true;
@@ -440,15 +472,16 @@ private:
                 if (wallCode(w) != partner && walls_[w].gap(r, b.radius) < s) free = false;
             if (free) {
                 lists_.forEachNear(r, 2, [&](int j) {
-                    if (j != i && j != partner && norm(r - positionNow(j)) - b.radius - body_[j].radius < s) free = false;
+                    if (j != i && j != partner && norm(box_.separation(r, positionNow(j))) - b.radius - body_[j].radius < s)
+                        free = false;
                     return free;
                 });
             }
             if (!free) continue;
             if (n.y > 0 && eTrans > 0) f.v *= std::sqrt(std::max(0.0, 1.0 - dyn_.potential(b.mass, s * n.y) / eTrans));
-            f.r = r;
+            f.r = {box_.wrap(r.x), r.y};
             ++state_[i].count;
-            lists_.rebuild(i, r, body_, state_);
+            lists_.rebuild(i, f.r, body_, state_);
             return true;
         }
         return false;
@@ -458,11 +491,12 @@ private:
     SettleStats finish() {
         stats_.atRest = true;
         stats_.stillMoving = 0;
-        for (int i = 0; i < n_; ++i) {
+        for (int i = 0; i < moving_; ++i) {
             if (!state_[i].stopped) {
                 ++stats_.stillMoving;
                 stats_.atRest = false;
                 advance(i);
+                flight_[i].r.x = box_.wrap(flight_[i].r.x);
             }
             set_.position[i] = flight_[i].r;
             set_.velocity[i] = flight_[i].v;
@@ -503,11 +537,11 @@ private:
                 fail("disk " + std::to_string(i) + " is outside its neighbourhood");
             for (int j = i + 1; j < n_; ++j) {
                 const DiskState& b = state_[j];
-                const Vec2 rb = positionNow(j);
+                const Vec2 rb = positionNow(j), dr = box_.separation(r, rb);
                 const double sigma = body_[i].radius + body_[j].radius;
-                if (sigma - norm(r - rb) > tol)
+                if (sigma - norm(dr) > tol)
                     fail("disks " + std::to_string(i) + " and " + std::to_string(j) + " overlap by " +
-                         std::to_string((sigma - norm(r - rb)) / sigma) + " d");
+                         std::to_string((sigma - norm(dr)) / sigma) + " d");
                 if (a.stopped && b.stopped) continue;
                 if (lists_.mayTouch(i, j, body_) && !(lists_.lists(i, j, b.stopped) && lists_.lists(j, i, a.stopped)))
                     fail("disks " + std::to_string(i) + " and " + std::to_string(j) +
@@ -517,16 +551,16 @@ private:
                 // (grazing contacts are ill-conditioned in time, not in space).
                 const Vec2 vb = velocityNow(j);
                 double tau;
-                if (!a.stopped && !b.stopped) tau = Dynamics::pairContact(r - rb, v - vb, sigma);
-                else if (b.stopped) tau = dyn_.obstacleContact(r - rb, v, sigma, horizon);
-                else tau = dyn_.obstacleContact(rb - r, vb, sigma, horizon);
+                if (!a.stopped && !b.stopped) tau = Dynamics::pairContact(dr, v - vb, sigma);
+                else if (b.stopped) tau = dyn_.obstacleContact(dr, v, sigma, horizon);
+                else tau = dyn_.obstacleContact(-dr, vb, sigma, horizon);
                 if (!(tau < horizon)) continue;
                 double worst = 0;
                 for (int k = 0; k <= 16; ++k) {
                     const double s = tau + (horizon - tau) * k / 16.0;
                     const Vec2 pa = a.stopped ? r : dyn_.position(r, v, s);
                     const Vec2 pb = b.stopped ? rb : dyn_.position(rb, vb, s);
-                    worst = std::max(worst, sigma - norm(pa - pb));
+                    worst = std::max(worst, sigma - norm(box_.separation(pa, pb)));
                 }
                 if (worst > tol) {
                     std::ostringstream m;
@@ -542,11 +576,13 @@ private:
     }
 
     DiskSet& set_;
+    const Geometry& box_;
     const std::vector<PlaneWall> walls_;
     const Grains grains_;
     const StoppingRules rules_;
     const Numerics numerics_;
     const Dynamics dyn_{};
+    const int moving_;  // the disks of the set; from moving_ on, the floor's fixed disks
     const int n_;
     std::vector<Flight> flight_;
     const std::vector<Body> body_;
@@ -565,6 +601,7 @@ void ShellExit::predict(const Settler& s, int i, Vec2 r, Vec2 v, Candidate& c) {
 }
 void ShellExit::execute(Settler& s, int i) {
     ++s.stats_.shellExits;
+    s.wrapPeriodic(i);
     s.lists_.rebuild(i, s.positionNow(i), s.body_, s.state_);
     s.predict(i);
 }
@@ -597,8 +634,8 @@ void PairContact::predict(const Settler& s, int i, Vec2 r, Vec2 v, Candidate& c)
         const int j = list[k];
         const Flight& f = s.flight_[j];  // moving, as every disk of this part of the list
         const double dt = s.now_ - f.t;
-        const double t = Dynamics::pairContact(r - s.dyn_.position(f.r, f.v, dt), v - s.dyn_.velocity(f.v, dt),
-                                               radius + s.body_[j].radius);
+        const double t = Dynamics::pairContact(s.box_.separation(r, s.dyn_.position(f.r, f.v, dt)),
+                                               v - s.dyn_.velocity(f.v, dt), radius + s.body_[j].radius);
         if (t < c.time) c = {t, EventKind::PairContact, j};
     }
 }
@@ -609,7 +646,7 @@ void PairContact::execute(Settler& s, int i) {
     s.advance(j);
     Flight& a = s.flight_[i];
     Flight& b = s.flight_[j];
-    const Vec2 dr = a.r - b.r;
+    const Vec2 dr = s.box_.separation(a.r, b.r);
     const double dist = norm(dr);
     s.noteOverlap(s.body_[i].radius + s.body_[j].radius - dist);
     const Vec2 n = (1.0 / dist) * dr;
@@ -635,7 +672,8 @@ void ObstacleContact::predict(const Settler& s, int i, Vec2 r, Vec2 v, Candidate
         if (list[k] != last) consider(s, i, list[k], r, v, c);
 }
 void ObstacleContact::consider(const Settler& s, int i, int j, Vec2 r, Vec2 v, Candidate& c) {
-    const double t = s.dyn_.obstacleContact(r - s.flight_[j].r, v, s.body_[i].radius + s.body_[j].radius, c.time);
+    const double t = s.dyn_.obstacleContact(s.box_.separation(r, s.flight_[j].r), v,
+                                            s.body_[i].radius + s.body_[j].radius, c.time);
     if (t < c.time) c = {t, EventKind::ObstacleContact, j};
 }
 void ObstacleContact::execute(Settler& s, int i) {
@@ -643,7 +681,7 @@ void ObstacleContact::execute(Settler& s, int i) {
     const int j = s.state_[i].partner;
     s.advance(i);
     Flight& a = s.flight_[i];
-    const Vec2 dr = a.r - s.flight_[j].r;
+    const Vec2 dr = s.box_.separation(a.r, s.flight_[j].r);
     const double dist = norm(dr);
     s.noteOverlap(s.body_[i].radius + s.body_[j].radius - dist);
     const Vec2 n = (1.0 / dist) * dr;
@@ -655,7 +693,7 @@ void ObstacleContact::execute(Settler& s, int i) {
 
 }  // namespace
 
-SettleStats settleUntilAtRest(DiskSet& disks, const Container& box, const Grains& grains,
+SettleStats settleUntilAtRest(DiskSet& disks, const Geometry& box, const Grains& grains,
                               const StoppingRules& rules, const Numerics& numerics) {
     if (disks.size() == 0) {
         SettleStats s;

@@ -1,31 +1,39 @@
 // Re-settling under gravity by event-driven molecular dynamics
 // (paper/model.md, "Event-driven dynamics" and "Stopping rules").
 //
-// Units: L = m = g = 1, time sqrt(L/g). The container has a floor at y = 0,
-// side walls at x = 0 and x = width, and an open top.
+// Units: L = m = g = 1, time sqrt(L/g). The container (engine/Geometry.h)
+// has a floor at y = 0, flat or with a row of fixed disks, plane or periodic
+// sides at x = 0 and x = width, and an open top.
 #pragma once
 
 #include <cstdint>
 #include <vector>
 
 #include "Dynamics.h"
+#include "Geometry.h"
 #include "Grains.h"
 #include "StoppingRules.h"
 #include "Vec2.h"
 
 namespace tapsim {
 
-// Positions (L), velocities (sqrt(gL)), spins (sqrt(g/L)) and bodies (mass,
-// radius, moment of inertia) of N disks.
+// Positions (L), velocities (sqrt(gL)), spins (sqrt(g/L)), bodies (mass,
+// radius, moment of inertia) and species (an index into the scene's, 0 for
+// equal disks) of N disks.
 struct DiskSet {
     std::vector<Vec2> position, velocity;
     std::vector<double> spin;
     std::vector<Body> body;
+    std::vector<int> species;
     DiskSet() = default;
+    // Disks at rest with the given bodies and species.
+    DiskSet(std::vector<Vec2> positions, std::vector<Body> bodies, std::vector<int> kinds)
+        : position(std::move(positions)), velocity(position.size()), spin(position.size(), 0.0),
+          body(std::move(bodies)), species(std::move(kinds)) {}
     // Disks at rest, all homogeneous of mass 1 and diameter d.
     DiskSet(std::vector<Vec2> positions, double d)
         : position(std::move(positions)), velocity(position.size()), spin(position.size(), 0.0),
-          body(position.size(), Body::homogeneous(1.0, 0.5 * d)) {}
+          body(position.size(), Body::homogeneous(1.0, 0.5 * d)), species(position.size(), 0) {}
     int size() const { return static_cast<int>(position.size()); }
 };
 
@@ -54,13 +62,6 @@ struct SettleStats {
     std::int64_t collisions() const { return diskCollisions + obstacleCollisions + wallCollisions; }
 };
 
-// A box with a floor at y = 0 and side walls at x = 0 and x = width, open at the top.
-struct Container {
-    double width = 1.0;
-    // Its walls, in the order of their partner codes (floor, left, right).
-    std::vector<PlaneWall> walls() const { return {{{0, 1}, 0.0}, {{1, 0}, 0.0}, {{-1, 0}, -width}}; }
-};
-
 // The engine's numerical parameters: they change no physics, only the
 // roundoff of the results and the cost.
 struct Numerics {
@@ -80,10 +81,12 @@ struct Numerics {
     bool checkEveryEvent = false;
 };
 
-// Lets every disk fly, collide and come to rest. On return with atRest, all
-// velocities and spins are zero and positions hold the static packing. With
-// atRest false the state is where the budget ran out (moving disks included).
-SettleStats settleUntilAtRest(DiskSet& disks, const Container& box, const Grains& grains,
+// Lets every disk fly, collide and come to rest; the fixed disks of a rough
+// floor take part as immovable bodies. On return with atRest, all velocities
+// and spins are zero and positions hold the static packing (x in [0, width)
+// between periodic sides). With atRest false the state is where the budget
+// ran out (moving disks included).
+SettleStats settleUntilAtRest(DiskSet& disks, const Geometry& box, const Grains& grains,
                               const StoppingRules& rules, const Numerics& numerics = {});
 
 }  // namespace tapsim

@@ -8,17 +8,29 @@
 
 namespace tapsim {
 
-std::vector<Vec2> randomInsertion(const Scene& scene, RandomStream& rng) {
-    const double d = scene.d, half = 0.5 * d;
-    const double width = scene.box.width, height = scene.fillHeight;
-    const int nx = std::max(1, static_cast<int>(width / d)), ny = std::max(1, static_cast<int>(height / d));
-    const double cx = width / nx, cy = height / ny;  // cells of side >= d
+DiskSet randomInsertion(const Scene& scene, std::uint64_t seed, RandomStream& rng) {
+    const Geometry box = geometryOf(scene);
+    const DrawnSizes sizes = drawSizes(scene, seed);
+    const double dMax = *std::max_element(sizes.diameter.begin(), sizes.diameter.end());
+    const double width = box.width, height = scene.fillHeight, floor = box.floorTop();
+    const int nx = std::max(1, static_cast<int>(width / dMax)), ny = std::max(1, static_cast<int>(height / dMax));
+    const double cx = width / nx, cy = height / ny;  // cells of side >= the largest diameter
     // Cell lists: the first disk of each cell and the next one of each disk
     // (4 bytes per cell: engine/store/SceneFile.cpp bounds the cells, data/README.md).
     std::vector<int> head(static_cast<std::size_t>(nx) * ny, -1), next;
     std::vector<Vec2> placed;
     placed.reserve(scene.N);
     next.reserve(scene.N);
+    // The columns around column ix, each once (wrapping round between periodic sides).
+    std::vector<int> columns;
+    auto columnsAround = [&](int ix) {
+        columns.clear();
+        if (!box.periodic() || nx < 3) {
+            for (int x = std::max(ix - 1, 0); x <= std::min(ix + 1, nx - 1); ++x) columns.push_back(x);
+        } else {
+            for (int x = ix - 1; x <= ix + 1; ++x) columns.push_back((x + nx) % nx);
+        }
+    };
     const std::int64_t maxAttempts = 10'000LL * scene.N;
     std::int64_t attempts = 0;
     while (static_cast<int>(placed.size()) < scene.N) {
@@ -26,28 +38,49 @@ std::vector<Vec2> randomInsertion(const Scene& scene, RandomStream& rng) {
             throw InputError("random insertion placed only " + std::to_string(placed.size()) + " of " +
                              std::to_string(scene.N) + " disks in " + std::to_string(maxAttempts) +
                              " attempts: lower N or raise box.fill_height");
-        const Vec2 p{rng.uniform(half, width - half), rng.uniform(half, height - half)};
+        const std::size_t k = placed.size();
+        const double r = 0.5 * sizes.diameter[k];
+        Vec2 p;
+        if (box.periodic()) p.x = box.wrap(rng.uniform(0.0, width));
+        else p.x = rng.uniform(r, width - r);
+        p.y = rng.uniform(floor + r, height - r);
         const int ix = std::min(nx - 1, static_cast<int>(p.x / cx));
         const int iy = std::min(ny - 1, static_cast<int>(p.y / cy));
+        columnsAround(ix);
         bool free = true;
         for (int y = std::max(iy - 1, 0); free && y <= std::min(iy + 1, ny - 1); ++y)
-            for (int x = std::max(ix - 1, 0); free && x <= std::min(ix + 1, nx - 1); ++x)
-                for (int j = head[static_cast<std::size_t>(y) * nx + x]; j >= 0; j = next[j])
-                    if (norm2(p - placed[j]) < d * d) { free = false; break; }
+            for (int x : columns) {
+                for (int j = head[static_cast<std::size_t>(y) * nx + x]; j >= 0; j = next[j]) {
+                    const double sigma = r + 0.5 * sizes.diameter[j];
+                    if (norm2(box.separation(p, placed[j])) < sigma * sigma) { free = false; break; }
+                }
+                if (!free) break;
+            }
         if (!free) continue;
         int& first = head[static_cast<std::size_t>(iy) * nx + ix];
         next.push_back(first);
-        first = static_cast<int>(placed.size());
+        first = static_cast<int>(k);
         placed.push_back(p);
     }
-    // In rows of height d, each left to right: disks near in space are near
-    // in memory (the engine's arrays are indexed by disk), which keeps large
-    // N in the caches. A pure function of the positions.
-    std::sort(placed.begin(), placed.end(), [d](Vec2 a, Vec2 b) {
-        const double ra = std::floor(a.y / d), rb = std::floor(b.y / d);
+    // In rows of the largest diameter, each left to right: disks near in
+    // space are near in memory (the engine's arrays are indexed by disk),
+    // which keeps large N in the caches. A pure function of the positions.
+    std::vector<int> order(placed.size());
+    for (std::size_t i = 0; i < order.size(); ++i) order[i] = static_cast<int>(i);
+    std::sort(order.begin(), order.end(), [&](int i, int j) {
+        const Vec2 a = placed[i], b = placed[j];
+        const double ra = std::floor(a.y / dMax), rb = std::floor(b.y / dMax);
         return ra != rb ? ra < rb : a.x != b.x ? a.x < b.x : a.y < b.y;
     });
-    return placed;
+    std::vector<Vec2> position;
+    std::vector<Body> body;
+    std::vector<int> species;
+    for (int i : order) {
+        position.push_back(placed[i]);
+        body.push_back(bodyOf(scene, sizes.diameter[i]));
+        species.push_back(sizes.species[i]);
+    }
+    return DiskSet(std::move(position), std::move(body), std::move(species));
 }
 
 void dilate(DiskSet& disks, double xi) {
@@ -79,6 +112,13 @@ void randomKick(DiskSet& disks, double xi, double meanHeight, KickDistribution k
     for (auto& v : disks.velocity) v -= mean;
 }
 
+void DilationKick::shake(DiskSet& disks, int tap, RandomStream& rng) const {
+    const double xi = scene_.xiAt(tap);
+    const double meanHeight = centreOfMassHeight(disks.position);
+    dilate(disks, xi);
+    randomKick(disks, xi, meanHeight, scene_.kick, rng);
+}
+
 double centreOfMassHeight(const std::vector<Vec2>& positions) {
     double s = 0;
     for (const auto& p : positions) s += p.y;
@@ -88,18 +128,15 @@ double centreOfMassHeight(const std::vector<Vec2>& positions) {
 SettleStats settleFromInsertion(DiskSet& disks, const Scene& scene, std::uint64_t seed,
                                 const Numerics& numerics) {
     RandomStream rng(seed, StreamPurpose::Insertion, 0);
-    disks = DiskSet(randomInsertion(scene, rng), scene.d);
-    return settleUntilAtRest(disks, scene.box, scene.grains, scene.stopping, numerics);
+    disks = randomInsertion(scene, seed, rng);
+    return settleUntilAtRest(disks, geometryOf(scene), scene.grains, scene.stopping, numerics);
 }
 
 SettleStats applyTap(DiskSet& disks, const Scene& scene, std::uint64_t seed, int tap,
                      const Numerics& numerics) {
-    const double xi = scene.xiAt(tap);
-    const double meanHeight = centreOfMassHeight(disks.position);
-    dilate(disks, xi);
     RandomStream rng(seed, StreamPurpose::Kick, static_cast<std::uint64_t>(tap));
-    randomKick(disks, xi, meanHeight, scene.kick, rng);
-    return settleUntilAtRest(disks, scene.box, scene.grains, scene.stopping, numerics);
+    tapProtocolOf(scene)->shake(disks, tap, rng);
+    return settleUntilAtRest(disks, geometryOf(scene), scene.grains, scene.stopping, numerics);
 }
 
 }  // namespace tapsim

@@ -8,13 +8,17 @@
 #include "Random.h"
 #include "Scene.h"
 #include "Settler.h"
+#include "System.h"
 
 namespace tapsim {
 
-// Random sequential insertion of scene.N disks, entirely inside
-// [0, width] x [0, fillHeight], none overlapping. Throws InputError if the
+// Random sequential insertion of the scene's N disks (their sizes from
+// drawSizes, in that order), each entirely inside [0, width] x [floor top,
+// fillHeight] (x in [0, width) between periodic sides, pairs apart across
+// the seam), none overlapping; at rest, with their bodies and species, in
+// rows of the largest diameter, each left to right. Throws InputError if the
 // disks do not fit after 10^4 N attempts.
-std::vector<Vec2> randomInsertion(const Scene& scene, RandomStream& rng);
+DiskSet randomInsertion(const Scene& scene, std::uint64_t seed, RandomStream& rng);
 
 // y -> (1 + xi) y for every centre. Never creates an overlap.
 void dilate(DiskSet& disks, double xi);
@@ -27,6 +31,17 @@ void dilate(DiskSet& disks, double xi);
 // the same variances (Gaussian); then the velocity of the centre of mass is
 // subtracted.
 void randomKick(DiskSet& disks, double xi, double meanHeight, KickDistribution kick, RandomStream& rng);
+
+// The study's tap (paper/model.md, "One tap"): dilation by the scene's xi of
+// the tap, then the random kick of its kind.
+class DilationKick : public TapProtocol {
+public:
+    explicit DilationKick(const Scene& scene) : scene_(scene) {}
+    void shake(DiskSet& disks, int tap, RandomStream& rng) const override;
+
+private:
+    const Scene& scene_;
+};
 
 // Mean height of the disk centres, L.
 double centreOfMassHeight(const std::vector<Vec2>& positions);

@@ -20,6 +20,7 @@
 #include "Random.h"
 #include "Sha256.h"
 #include "Sqlite.h"
+#include "System.h"
 
 namespace tapsim {
 
@@ -60,6 +61,12 @@ const char* kTables = R"sql(
 CREATE TABLE snapshots (tap INTEGER PRIMARY KEY, positions BLOB NOT NULL);
 CREATE TABLE state (id INTEGER PRIMARY KEY CHECK (id = 0), tap INTEGER NOT NULL, positions BLOB NOT NULL);
 CREATE TABLE timings (tap INTEGER PRIMARY KEY, cpu_seconds REAL NOT NULL, host TEXT NOT NULL);
+)sql";
+
+// Format 2: a mixture's bodies.
+const char* kBodiesTable = R"sql(
+CREATE TABLE bodies (disk INTEGER PRIMARY KEY, radius REAL NOT NULL, mass REAL NOT NULL, inertia REAL NOT NULL,
+                     species INTEGER NOT NULL);
 )sql";
 
 bool countsPaths(const std::string& model) { return model != kModel2Version; }
@@ -127,9 +134,11 @@ std::vector<Vec2> decodePositions(const std::string& blob, const std::string& wh
     return out;
 }
 
-std::vector<Vec2> checkedPacking(const std::string& blob, const Scene& scene, const std::string& where) {
+std::vector<Vec2> checkedPacking(const std::string& blob, const Scene& scene, const std::vector<Body>& bodies,
+                                 const std::string& where) {
     const std::vector<Vec2> p = decodePositions(blob, where);
-    const double d = scene.d, width = scene.box.width, tol = kPackingTolerance * d;
+    const Geometry box = geometryOf(scene);
+    const double d = scene.d, width = box.width, tol = kPackingTolerance * d;
     auto fail = [&](const std::string& what) {
         throw InputError(where + ": " + what + ": the file is damaged; re-create it with settle");
     };
@@ -142,36 +151,49 @@ std::vector<Vec2> checkedPacking(const std::string& blob, const Scene& scene, co
         return s.str();
     };
     auto disk = [&](std::size_t i) { return text("disk ", i, " at (", p[i].x, ", ", p[i].y, ")"); };
+    double rMax = box.floorRadius;
     for (std::size_t i = 0; i < p.size(); ++i) {
+        const double r = bodies[i].radius;
+        rMax = std::max(rMax, r);
         if (!std::isfinite(p[i].x) || !std::isfinite(p[i].y)) fail(disk(i) + " is not a finite position");
-        if (p[i].x < 0.5 * d - tol || p[i].x > width - 0.5 * d + tol || p[i].y < 0.5 * d - tol)
-            fail(disk(i) + text(" is outside the box (walls at 0 and ", width, ", floor at 0, d = ", d, ")"));
+        if (box.periodic() ? p[i].x < 0.0 || p[i].x >= width || p[i].y < r - tol
+                           : p[i].x < r - tol || p[i].x > width - r + tol || p[i].y < r - tol)
+            fail(disk(i) + (box.periodic() ? text(" is outside the box (a period of ", width, ", floor at 0, radius ", r, ")")
+                                           : text(" is outside the box (walls at 0 and ", width, ", floor at 0, d = ",
+                                                  2.0 * r, ")")));
     }
-    // Overlaps: disks sorted by row of height d, then x; a disk can only
-    // overlap disks of its own row and the next within d in x.
-    std::vector<std::size_t> order(p.size());
-    for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
-    auto row = [&](std::size_t i) { return std::floor(p[i].y / d); };
-    std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
-        return row(a) != row(b) ? row(a) < row(b) : p[a].x != p[b].x ? p[a].x < p[b].x : a < b;
-    });
-    const auto at = [&](double r, double x) {  // first position in `order` at (row r, x) or after
-        return std::lower_bound(order.begin(), order.end(), std::pair{r, x}, [&](std::size_t a, const auto& key) {
-                   return row(a) != key.first ? row(a) < key.first : p[a].x < key.second;
-               }) - order.begin();
-    };
-    for (std::size_t k = 0; k < order.size(); ++k) {
-        const std::size_t i = order[k];
-        for (const double r : {row(i), row(i) + 1}) {
-            for (auto m = at(r, r == row(i) ? p[i].x : p[i].x - d); m < static_cast<std::ptrdiff_t>(order.size()); ++m) {
-                const std::size_t j = order[static_cast<std::size_t>(m)];
-                if (row(j) != r || p[j].x > p[i].x + d) break;
-                const double overlap = d - norm(p[i] - p[j]);
-                if (j != i && overlap > tol)
-                    fail(disk(i) + " and " + disk(j) +
-                         text(" overlap by ", overlap / d, " d (more than the ", kPackingTolerance, " d allowed)"));
-            }
+    // Overlaps: a grid of cells of side >= the largest sum of radii (the
+    // floor's disks in it too); a disk can only overlap disks in the 3 x 3
+    // cells around its own, across the seam between periodic sides.
+    const std::size_t n = p.size(), all = n + box.floorDisks.size();
+    auto at = [&](std::size_t i) { return i < n ? p[i] : box.floorDisks[i - n]; };
+    auto radius = [&](std::size_t i) { return i < n ? bodies[i].radius : box.floorRadius; };
+    const int nx = std::max(1, static_cast<int>(width / (2.0 * rMax)));
+    const double side = width / nx;
+    double top = 0;
+    for (std::size_t i = 0; i < all; ++i) top = std::max(top, at(i).y);
+    const int ny = static_cast<int>(top / side) + 1;
+    std::vector<std::vector<std::size_t>> cell(static_cast<std::size_t>(nx) * ny);
+    auto column = [&](Vec2 q) { return std::clamp(static_cast<int>(q.x / side), 0, nx - 1); };
+    auto rowOf = [&](Vec2 q) { return std::clamp(static_cast<int>(q.y / side), 0, ny - 1); };
+    for (std::size_t i = 0; i < all; ++i) cell[static_cast<std::size_t>(rowOf(at(i))) * nx + column(at(i))].push_back(i);
+    for (std::size_t i = 0; i < n; ++i) {
+        const int cx = column(p[i]), cy = rowOf(p[i]);
+        std::vector<int> columns;
+        for (int x = cx - 1; x <= cx + 1; ++x) {
+            const int c = box.periodic() ? (x + nx) % nx : x;
+            if (c >= 0 && c < nx && std::find(columns.begin(), columns.end(), c) == columns.end()) columns.push_back(c);
         }
+        for (int y = std::max(cy - 1, 0); y <= std::min(cy + 1, ny - 1); ++y)
+            for (int x : columns)
+                for (std::size_t j : cell[static_cast<std::size_t>(y) * nx + x]) {
+                    if (j == i || (j < n && j < i)) continue;  // each pair of disks once
+                    const double sigma = bodies[i].radius + radius(j);
+                    const double overlap = sigma - norm(box.separation(p[i], at(j)));
+                    if (overlap > tol)
+                        fail(disk(i) + " and " + (j < n ? disk(j) : text("the floor's disk ", j - n)) +
+                             text(" overlap by ", overlap / d, " d (more than the ", kPackingTolerance, " d allowed)"));
+                }
     }
     return p;
 }
@@ -186,8 +208,9 @@ RunFile::RunFile(const std::string& path, const std::string& openPath, bool crea
     if (create) return;
     exec("PRAGMA synchronous = NORMAL");
     const std::string format = metaValue("format");
-    if (format != kRunFormat)
-        throw InputError(path + ": run format \"" + format + "\", this program reads \"" + kRunFormat + "\"");
+    if (format != kRunFormat && format != kMixtureRunFormat)
+        throw InputError(path + ": run format \"" + format + "\", this program reads \"" + kRunFormat + "\" and \"" +
+                         kMixtureRunFormat + "\"");
     const std::string model = metaValue("model_version");
     if (!knownModel(model))
         throw InputError(path + ": made by model version \"" + model + "\", which this program does not know "
@@ -200,6 +223,10 @@ RunFile::RunFile(const std::string& path, const std::string& openPath, bool crea
                          std::to_string(runIndex_) + " of its stored scene (" +
                          std::to_string(runSeed(scene_.seed, static_cast<std::uint64_t>(runIndex_))) +
                          "): the file is damaged; re-create it with settle");
+    if ((format == kMixtureRunFormat) != (scene_.sizes.kind != SizeKind::Equal))
+        throw InputError(path + ": run format \"" + format + "\" does not go with its stored scene (" +
+                         kMixtureRunFormat + " is that of a mixture): the file is damaged; re-create it with settle");
+    readBodies();
     Statement a(db_->get(), "SELECT value FROM run WHERE key = 'archive'", path_);
     if (a.step()) archive_ = a.text(0);
     // every tap from -1 (the poured packing) to the last, each once
@@ -255,15 +282,16 @@ RunFile RunFile::create(const std::string& path, const SceneFile& scene, int run
     f.scene_ = scene;
     f.runIndex_ = runIndex;
     f.seed_ = seed;
+    const bool mixture = scene.sizes.kind != SizeKind::Equal;
     try {
         // Held locked until publish(), so that a second settle of the same
         // run cannot take the file for a stale one.
         f.exec("PRAGMA locking_mode = EXCLUSIVE");
         f.exec("PRAGMA synchronous = NORMAL");
-        f.exec("BEGIN; " + schema());
+        f.exec("BEGIN; " + schema() + (mixture ? kBodiesTable : ""));
         Statement s(f.db_->get(), "INSERT INTO run (key, value) VALUES (?, ?)", path);
         const std::pair<const char*, std::string> rows[] = {
-            {"format", kRunFormat},
+            {"format", mixture ? kMixtureRunFormat : kRunFormat},
             {"model_version", scene.model},
             {"scene", canonicalJson(scene.simulation)},
             {"run_index", std::to_string(runIndex)},
@@ -289,8 +317,9 @@ void RunFile::publish() {
     db_ = std::make_unique<Database>(path_, Database::Mode::ReadWrite);
 }
 
-void RunFile::appendTap(const TapRecord& r, const std::vector<Vec2>& positions) {
-    const std::string blob = encodePositions(positions);
+void RunFile::appendTap(const TapRecord& r, const DiskSet& disks) {
+    const std::string blob = encodePositions(disks.position);
+    const bool mixture = scene_.sizes.kind != SizeKind::Equal;
     exec("BEGIN IMMEDIATE");
     try {
         // The state must still be the tap this one followed: otherwise another
@@ -331,6 +360,20 @@ void RunFile::appendTap(const TapRecord& r, const std::vector<Vec2>& positions) 
         st.bind(1, std::int64_t{r.tap});
         st.bindBlob(2, blob);
         st.step();
+        if (mixture && r.tap == -1) {
+            Statement b(db_->get(), "INSERT INTO bodies VALUES (?, ?, ?, ?, ?)", path_);
+            for (int i = 0; i < disks.size(); ++i) {
+                b.bind(1, std::int64_t{i});
+                b.bind(2, disks.body[i].radius);
+                b.bind(3, disks.body[i].mass);
+                b.bind(4, disks.body[i].inertia);
+                b.bind(5, std::int64_t{disks.species[i]});
+                b.step();
+                b.reset();
+            }
+            bodies_ = disks.body;
+            species_ = disks.species;
+        }
         Statement tm(db_->get(), "INSERT INTO timings VALUES (?, ?, ?)", path_);
         tm.bind(1, std::int64_t{r.tap});
         tm.bind(2, r.cpuSeconds);
@@ -361,12 +404,46 @@ int RunFile::lastTap() const {
     return static_cast<int>(tap);
 }
 
-std::vector<Vec2> RunFile::statePositions() const {
+DiskSet RunFile::stateDisks() const {
     const int tap = lastTap();
     if (tap == -2) throw InputError(path_ + ": holds no complete tap");
     Statement s(db_->get(), "SELECT positions FROM state WHERE id = 0", path_);
     s.step();
-    return checkedPacking(s.text(0), scene_, path_ + ": state (tap " + std::to_string(tap) + ")");
+    return DiskSet(checkedPacking(s.text(0), scene_, bodies_, path_ + ": state (tap " + std::to_string(tap) + ")"),
+                   bodies_, species_);
+}
+
+Packing RunFile::packing(std::vector<Vec2> positions) const {
+    return Packing{std::move(positions), bodies_, species_, geometryOf(scene_), scene_.d};
+}
+
+void RunFile::readBodies() {
+    if (scene_.sizes.kind == SizeKind::Equal) {
+        bodies_ = equalBodies(scene_.N, scene_.d);
+        species_.assign(static_cast<std::size_t>(scene_.N), 0);
+        return;
+    }
+    Statement s(db_->get(), "SELECT disk, radius, mass, inertia, species FROM bodies ORDER BY disk", path_);
+    const int kinds = scene_.sizes.kind == SizeKind::Species ? static_cast<int>(scene_.sizes.species.size()) : 1;
+    const double rMax = 0.5 * largestDiameter(scene_) * (1 + 1e-12);
+    bodies_.clear();
+    species_.clear();
+    while (s.step()) {
+        const auto i = static_cast<std::int64_t>(bodies_.size());
+        const Body b{s.number(2), s.number(1), s.number(3)};
+        const auto k = s.integer(4);
+        if (s.integer(0) != i || !(b.radius > 0 && b.radius <= rMax) || !(b.mass > 0 && std::isfinite(b.mass)) ||
+            !(b.inertia > 0 && std::isfinite(b.inertia)) || k < 0 || k >= kinds)
+            throw InputError(path_ + ": table bodies, disk " + std::to_string(i) +
+                             ": expected disks 0, 1, ... with radius in (0, " + formatNumber(rMax) +
+                             "], positive mass and moment of inertia and a species of the scene: the file is "
+                             "damaged; re-create it with settle");
+        bodies_.push_back(b);
+        species_.push_back(static_cast<int>(k));
+    }
+    if (!bodies_.empty() && bodies_.size() != static_cast<std::size_t>(scene_.N))
+        throw InputError(path_ + ": table bodies holds " + std::to_string(bodies_.size()) + " disks, the scene has N = " +
+                         std::to_string(scene_.N) + ": the file is damaged; re-create it with settle");
 }
 
 std::vector<std::string> RunFile::analysisTables() const {
@@ -397,7 +474,7 @@ std::vector<Vec2> RunFile::snapshot(int tap) const {
     if (!s.step())
         throw InputError(path_ + ": no positions kept at tap " + std::to_string(tap) +
                          " (the scene's keep_positions decides which taps are kept)");
-    return checkedPacking(s.text(0), scene_, path_ + ": snapshot of tap " + std::to_string(tap));
+    return checkedPacking(s.text(0), scene_, bodies_, path_ + ": snapshot of tap " + std::to_string(tap));
 }
 
 std::vector<std::pair<std::string, double>> RunFile::stoppingPaths() const {
@@ -417,7 +494,9 @@ std::vector<std::pair<std::string, double>> RunFile::stoppingPaths() const {
 
 std::string RunFile::resultsDigest() const {
     Sha256 h;
-    const char* tables[][2] = {{"run", "key"}, {"taps", "tap"}, {"snapshots", "tap"}, {"state", "id"}};
+    std::vector<std::pair<const char*, const char*>> tables = {
+        {"run", "key"}, {"taps", "tap"}, {"snapshots", "tap"}, {"state", "id"}};
+    if (scene_.sizes.kind != SizeKind::Equal) tables.push_back({"bodies", "disk"});
     for (const auto& [table, key] : tables) {
         h.update(std::string(table) + '\0');
         Statement s(db_->get(), std::string("SELECT * FROM ") + table + " ORDER BY " + key, path_);

@@ -1,5 +1,6 @@
-// A run: one SQLite file holding one compaction run of one scene (format
-// "tapsim-run/1", documented in data/README.md).
+// A run: one SQLite file holding one compaction run of one scene (formats
+// "tapsim-run/1" for equal disks and "tapsim-run/2" for a mixture, which
+// adds the table of its bodies; documented in data/README.md).
 //
 // Tables
 //   run        key/value: format, model_version, scene (canonical JSON),
@@ -9,6 +10,8 @@
 //   snapshots  disk positions at the taps the scene keeps
 //   state      one row: the last complete tap and its positions (what a
 //              resumed `tap` starts from)
+//   bodies     (format 2) radius, mass, moment of inertia and species of
+//              each disk, in the order of the positions
 //   timings    CPU seconds and host of every tap: NOT part of the results
 // Positions are blobs of N (x, y) pairs of little-endian IEEE-754 doubles.
 // Every tap is written in one transaction; a new run file is written under a
@@ -20,6 +23,7 @@
 #include <string>
 #include <vector>
 
+#include "Packing.h"
 #include "SceneFile.h"
 #include "Settler.h"
 #include "Vec2.h"
@@ -28,7 +32,10 @@ namespace tapsim {
 
 class Database;
 
+// The format of a run of equal disks (whose bodies the scene gives) and of a
+// mixture's (whose bodies were drawn at insertion).
 inline constexpr const char* kRunFormat = "tapsim-run/1";
+inline constexpr const char* kMixtureRunFormat = "tapsim-run/2";
 
 struct TapRecord {
     int tap = 0;  // -1: settled from rest, 0: zero tap
@@ -71,22 +78,26 @@ public:
     // nothing, if the state is no longer tap record.tap - 1 (another process
     // appended taps meanwhile). An analysis the file holds (analysisTables())
     // is deleted in the same transaction.
-    void appendTap(const TapRecord& record, const std::vector<Vec2>& positions);
+    // Tap -1 of a mixture also writes its bodies.
+    void appendTap(const TapRecord& record, const DiskSet& disks);
 
     // The last complete tap (the state's, which must be the last of the taps
     // table: InputError otherwise); -2 if the file holds no tap.
     int lastTap() const;
-    // Its positions, checked (checkedPacking); InputError naming what is
-    // wrong otherwise.
-    std::vector<Vec2> statePositions() const;
+    // Its disks at rest (positions and bodies), checked (checkedPacking);
+    // InputError naming what is wrong otherwise.
+    DiskSet stateDisks() const;
     // The taps of its snapshots, in order; InputError for one its scene
     // does not keep.
     std::vector<int> keptTaps() const;
     // The tables of an analysis made in the file (`analyse RUN.db`: the
     // analysis_* tables), of the taps it held then.
     std::vector<std::string> analysisTables() const;
-    // Checked like statePositions(); InputError if the tap was not kept.
+    // Checked like stateDisks(); InputError if the tap was not kept.
     std::vector<Vec2> snapshot(int tap) const;
+    // The pile at these positions (a snapshot's or the state's): the run's
+    // bodies and species, the scene's box.
+    Packing packing(std::vector<Vec2> positions) const;
 
     // Per tap, the mean over taps 1 .. lastTap() of the events and of each
     // stopping path's counts (the taps table's columns, by name); empty
@@ -103,6 +114,8 @@ private:
     std::string metaValue(const std::string& key) const;
     // A run key holding a decimal integer in [0, max]; InputError otherwise.
     std::uint64_t storedInteger(const std::string& key, std::uint64_t max) const;
+    // The bodies and species: the bodies table's (a mixture), else the scene's equal disks.
+    void readBodies();
 
     std::string path_;      // the name it is known by
     std::string openPath_;  // the file open now (path_ or its .tmp)
@@ -111,12 +124,17 @@ private:
     int runIndex_ = 0;
     std::uint64_t seed_ = 0;
     std::string archive_;
+    std::vector<Body> bodies_;  // read when the file is opened (format 2) or the scene's equal ones
+    std::vector<int> species_;
 };
 
-// Decodes a stored packing of `scene` and checks it: N disks, finite, inside
-// the box, no overlap beyond kPackingTolerance d. InputError naming `where`,
-// the disk and what is wrong otherwise.
-std::vector<Vec2> checkedPacking(const std::string& blob, const Scene& scene, const std::string& where);
+// Decodes a stored packing of `scene` with these bodies and checks it: N
+// disks, finite, inside the box (x in [0, width) between periodic sides), no
+// overlap with each other (across the seam too) or with a rough floor's
+// disks beyond kPackingTolerance d. InputError naming `where`, the disk and
+// what is wrong otherwise.
+std::vector<Vec2> checkedPacking(const std::string& blob, const Scene& scene, const std::vector<Body>& bodies,
+                                 const std::string& where);
 
 // Little-endian encoding of positions, as stored.
 std::string encodePositions(const std::vector<Vec2>& positions);

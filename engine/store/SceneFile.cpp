@@ -6,6 +6,7 @@
 
 #include "AtomicFile.h"
 #include "JsonReader.h"
+#include "System.h"
 
 namespace tapsim {
 
@@ -102,6 +103,71 @@ void readKeep(JsonReader& r, SceneFile& sc) {
     }
 }
 
+// "species": a list of {d, fraction} (two or more, fractions summing to 1),
+// or {distribution, d, dispersity}; sets the nominal d.
+void readSpecies(JsonReader& r, SceneFile& sc) {
+    Sizes& z = sc.sizes;
+    const auto& v = sc.simulation["species"];
+    if (v.is_array()) {
+        z.kind = SizeKind::Species;
+        if (v.size() < 2)
+            r.fail("species", "expected two or more {\"d\", \"fraction\"} species (equal disks take the key d)");
+        double sum = 0, mean = 0;
+        for (std::size_t i = 0; i < v.size(); ++i) {
+            JsonReader e = r.element("species", i);
+            SpeciesSpec k;
+            k.d = e.number("d", 1e-6, 1.0);
+            k.fraction = e.number("fraction", 1e-6, 1.0);
+            e.finish();
+            for (const SpeciesSpec& o : z.species)
+                if (o.d == k.d) r.fail("species[" + std::to_string(i) + "]", "diameter " + formatNumber(k.d) + " given twice");
+            sum += k.fraction;
+            mean += k.fraction * k.d;
+            z.species.push_back(k);
+        }
+        if (std::fabs(sum - 1.0) > 1e-9)
+            r.fail("species", "the fractions sum to " + formatNumber(sum) + "; they must sum to 1");
+        sc.d = mean;
+        return;
+    }
+    if (!v.is_object())
+        r.fail("species", "expected a list of {\"d\", \"fraction\"} or {\"distribution\", \"d\", \"dispersity\"}, got " +
+                              v.dump());
+    JsonReader e = r.object("species");
+    if (!e.has("distribution")) e.fail("distribution", "expected \"uniform\" or \"gaussian\"");
+    z.kind = e.choice("distribution", {"uniform", "gaussian"}, "uniform") == "gaussian" ? SizeKind::Gaussian
+                                                                                      : SizeKind::Uniform;
+    sc.d = e.number("d", 1e-6, 1.0);
+    z.dispersity = e.number("dispersity", 1e-4, 0.3);
+    e.finish();
+}
+
+// The box: width and fill height, and the sides and floor of issue-30 scenes.
+void readBox(JsonReader& r, SceneFile& sc) {
+    JsonReader b = r.object("box");
+    sc.box.width = b.number("width", 1e-6, 1e6);
+    sc.fillHeight = b.number("fill_height", 1e-6, 1e6);
+    const bool current = sc.model == kModelVersion;
+    for (const char* k : {"sides", "floor", "floor_d", "floor_spacing"})
+        if (b.has(k) && !current) b.fail(k, "is a key of " + std::string(kModelVersion) + ", not of " + sc.model);
+    sc.box.sides = b.choice("sides", {"walls", "periodic"}, "walls") == "periodic" ? Sides::Periodic : Sides::Walls;
+    sc.box.roughFloor = b.choice("floor", {"flat", "rough"}, "flat") == "rough";
+    if (sc.box.roughFloor) {
+        sc.box.floorD = b.number("floor_d", 1e-6, 1.0);
+        sc.box.floorSpacing = b.number("floor_spacing", sc.box.floorD, sc.box.width);
+        const double n = std::max(1.0, std::round(sc.box.width / sc.box.floorSpacing));
+        if (sc.box.width / n < sc.box.floorD)
+            b.fail("floor_spacing", "round(width / floor_spacing) = " + formatNumber(n) + " disks of floor_d " +
+                                        formatNumber(sc.box.floorD) + " do not fit the width " +
+                                        formatNumber(sc.box.width) + "; raise floor_spacing");
+    } else {
+        for (const char* k : {"floor_d", "floor_spacing"})
+            if (b.has(k)) b.fail(k, "applies to \"floor\": \"rough\" only");
+    }
+    b.finish();
+    for (const auto& k : b.atDefault()) sc.defaulted.push_back("/box/" + k);
+}
+
 }  // namespace
 
 SceneFile parseScene(const std::string& text, const std::string& where, const std::string& model) {
@@ -116,23 +182,38 @@ SceneFile parseScene(const std::string& text, const std::string& where, const st
     }
     readGrains(r.object("grains"), sc.grains);
     sc.N = static_cast<int>(r.integer("N", 1, 1'000'000));
-    sc.d = r.number("d", 1e-6, 1.0);
-    {
-        JsonReader b = r.object("box");
-        sc.box.width = b.number("width", 1e-6, 1e6);
-        sc.fillHeight = b.number("fill_height", 1e-6, 1e6);
-        b.finish();
+    if (r.has("species")) {
+        if (sc.model != kModelVersion)
+            r.fail("species", "is a key of " + std::string(kModelVersion) + ", not of " + sc.model);
+        if (r.has("d")) r.fail("d", "goes with equal disks; the species give the diameters");
+        readSpecies(r, sc);
+    } else {
+        sc.d = r.number("d", 1e-6, 1.0);
+    }
+    readBox(r, sc);
+    if (r.has("protocol")) {
+        if (sc.model != kModelVersion)
+            r.fail("protocol", "is a key of " + std::string(kModelVersion) + ", not of " + sc.model);
+        r.choice("protocol", {"dilation_kick"}, "dilation_kick");
     }
     if (sc.d >= sc.box.width) r.fail("d", "must be smaller than box.width");
     if (sc.d >= sc.fillHeight) r.fail("d", "must be smaller than box.fill_height");
+    const double dMax = largestDiameter(sc);
+    if (sc.box.sides == Sides::Periodic && sc.box.width < 4.0 * dMax)
+        r.fail("box.width", "periodic sides need a width of at least 4 of the largest diameter (" +
+                                formatNumber(4.0 * dMax) + "), so that a disk meets each neighbour only once");
+    if (sc.box.roughFloor && sc.fillHeight < sc.box.floorD + 2.0 * dMax)
+        r.fail("box.fill_height", "must leave room above the rough floor for two of the largest diameter");
     const double cells = (sc.box.width / sc.d) * (sc.fillHeight / sc.d);
     if (cells > kMaxCells)
         r.fail("box", "box.width / d x box.fill_height / d = " + formatNumber(cells) +
                           " cells of side d, more than the 10^7 the engine's cell grids may take (4 bytes "
                           "each, data/README.md); lower box.width or box.fill_height, or raise d");
-    const double fraction = sc.N * M_PI * sc.d * sc.d / 4 / (sc.box.width * sc.fillHeight);
+    const double floorTop = sc.box.roughFloor ? sc.box.floorD : 0.0;
+    const double fraction = sc.N * M_PI * meanSquareDiameter(sc) / 4 / (sc.box.width * (sc.fillHeight - floorTop));
     if (fraction > 0.52)
-        r.fail("N", "N disks of diameter d fill " + std::to_string(fraction) +
+        r.fail("N", std::string(sc.sizes.kind == SizeKind::Equal ? "N disks of diameter d" : "N disks of the species") +
+                        " fill " + std::to_string(fraction) +
                         " of the insertion box; random insertion needs at most 0.52 "
                         "(raise box.fill_height)");
     const auto& steps = r.array("intensity");
@@ -181,6 +262,7 @@ SceneFile parseScene(const std::string& text, const std::string& where, const st
     r.finish();
     for (const char* key : {"analysis", "runs", "description", "model"}) sc.simulation.erase(key);
     if (r.atDefault().count("kick")) sc.defaulted.push_back("/kick");
+    if (r.atDefault().count("protocol")) sc.defaulted.push_back("/protocol");
     return sc;
 }
 

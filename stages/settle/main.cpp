@@ -52,7 +52,7 @@ int main(int argc, char** argv) {
             tapsim::TapProgress progress(-1, 0);
             for (int tap : {-1, 0}) {
                 const auto record = tapsim::runTap(disks, scene, seed, tap);
-                file.appendTap(record, disks.position);
+                file.appendTap(record, disks);
                 progress.done(record);
             }
             file.publish();

@@ -60,11 +60,11 @@ int main(int argc, char** argv) {
         else if (!file.analysisTables().empty())
             std::cerr << "tap: " << file.path() << " holds an analysis of taps 0.." << last
                       << ", which tapping on deletes (with the first new tap): analyse the run again\n";
-        tapsim::DiskSet disks(file.statePositions(), file.scene().d);
+        tapsim::DiskSet disks = file.stateDisks();
         tapsim::TapProgress progress(last + 1, until);
         for (int t = last + 1; t <= until; ++t) {
             const auto record = tapsim::runTap(disks, scene, file.seed(), t);
-            file.appendTap(record, disks.position);
+            file.appendTap(record, disks);
             progress.done(record);
         }
         return 0;

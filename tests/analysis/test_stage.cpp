@@ -37,7 +37,7 @@ std::string makeRun(const std::string& name, const std::string& keep) {
     const auto seed = runSeed(scene.seed, 0);
     auto file = RunFile::create(path, scene, 0, seed);
     DiskSet disks;
-    for (int t = -1; t <= 3; ++t) file.appendTap(runTap(disks, scene, seed, t), disks.position);
+    for (int t = -1; t <= 3; ++t) file.appendTap(runTap(disks, scene, seed, t), disks);
     file.publish();
     return path;
 }

@@ -58,7 +58,7 @@ void makeRun(const std::string& path, int until) {
     const auto seed = runSeed(scene.seed, 0);
     auto file = RunFile::create(path, scene, 0, seed);
     DiskSet disks;
-    for (int t = -1; t <= until; ++t) file.appendTap(runTap(disks, scene, seed, t), disks.position);
+    for (int t = -1; t <= until; ++t) file.appendTap(runTap(disks, scene, seed, t), disks);
     file.publish();
 }
 
@@ -75,7 +75,7 @@ void sql(const std::string& path, const std::string& statement) {
 std::string stateError(const std::string& path) {
     try {
         RunFile f(path);
-        f.statePositions();
+        f.stateDisks();
         for (int t : f.keptTaps()) f.snapshot(t);
     } catch (const InputError& e) {
         return e.what();
@@ -240,7 +240,7 @@ TEST_CASE("F17: a write that fails for want of space says so and leaves no half-
     try {
         auto file = RunFile::create(path, scene, 0, runSeed(scene.seed, 0));
         DiskSet disks;
-        for (int t = -1; t <= 4; ++t) file.appendTap(runTap(disks, scene, runSeed(scene.seed, 0), t), disks.position);
+        for (int t = -1; t <= 4; ++t) file.appendTap(runTap(disks, scene, runSeed(scene.seed, 0), t), disks);
     } catch (const InputError& e) {
         inputError = true;
         message = e.what();
@@ -261,12 +261,12 @@ TEST_CASE("Two processes appending taps to one run: the second stops, writes not
     const std::string path = scratch("two-writers");
     makeRun(path, 0);
     RunFile first(path), second(path);
-    DiskSet a(first.statePositions(), first.scene().d), b(second.statePositions(), second.scene().d);
-    first.appendTap(runTap(a, first.scene(), first.seed(), 1), a.position);
+    DiskSet a = first.stateDisks(), b = second.stateDisks();
+    first.appendTap(runTap(a, first.scene(), first.seed(), 1), a);
     const std::string before = first.resultsDigest();
     std::string message;
     try {
-        second.appendTap(runTap(b, second.scene(), second.seed(), 1), b.position);
+        second.appendTap(runTap(b, second.scene(), second.seed(), 1), b);
     } catch (const InputError& e) {
         message = e.what();
     }
@@ -289,7 +289,7 @@ TEST_CASE("Two settles of one run: the second is refused while the first creates
     }
     CHECK(contains(message, "another settle is creating this run"));
     DiskSet disks;
-    first.appendTap(runTap(disks, scene, seed, -1), disks.position);
+    first.appendTap(runTap(disks, scene, seed, -1), disks);
     first.publish();
     CHECK(RunFile(path).lastTap() == -1);
     CHECK_FALSE(std::filesystem::exists(path + ".tmp-journal"));
@@ -297,7 +297,7 @@ TEST_CASE("Two settles of one run: the second is refused while the first creates
     const std::string other = scratch("stale-tmp");
     writeFileAtomically(other + ".tmp", "left by a settle that was killed");
     auto again = RunFile::create(other, scene, 0, seed);
-    again.appendTap(runTap(disks, scene, seed, -1), disks.position);
+    again.appendTap(runTap(disks, scene, seed, -1), disks);
     again.publish();
     CHECK(RunFile(other).lastTap() == -1);
 }

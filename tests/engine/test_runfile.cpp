@@ -38,16 +38,16 @@ std::string makeRun(const std::string& path, int until, int runIndex = 0,
     const auto seed = runSeed(scene.seed, static_cast<std::uint64_t>(runIndex));
     auto file = RunFile::create(path, scene, runIndex, seed);
     DiskSet disks;
-    for (int t = -1; t <= until; ++t) file.appendTap(runTap(disks, scene, seed, t), disks.position);
+    for (int t = -1; t <= until; ++t) file.appendTap(runTap(disks, scene, seed, t), disks);
     file.publish();
     return file.resultsDigest();
 }
 
 void extendRun(const std::string& path, int until) {
     RunFile file(path);
-    DiskSet disks(file.statePositions(), file.scene().d);
+    DiskSet disks = file.stateDisks();
     for (int t = file.lastTap() + 1; t <= until; ++t)
-        file.appendTap(runTap(disks, file.scene(), file.seed(), t), disks.position);
+        file.appendTap(runTap(disks, file.scene(), file.seed(), t), disks);
 }
 
 }  // namespace
@@ -77,7 +77,7 @@ TEST_CASE("run files of past model versions are read as they were made, and refu
         CHECK(f.lastTap() == 4);
         CHECK(f.resultsDigest() == p.digest);
         CHECK_FALSE(f.stoppingPaths().empty());
-        DiskSet disks(f.statePositions(), f.scene().d);
+        DiskSet disks = f.stateDisks();
         std::string message;
         try {
             runTap(disks, f.scene(), f.seed(), 5);

@@ -159,7 +159,7 @@ TEST_CASE("elastic smooth disks cannot come to rest: the budget ends settling, r
     s.grains = {1.0, 0.0, -1.0, 0.02};
     s.stopping.eventBudget = 10000;
     DiskSet ds({{0.5, 0.5 * s.d + 1.5e-4}}, s.d);  // impact speed 0.017: elastic, above the energy threshold
-    const SettleStats st = settleUntilAtRest(ds, s.box, s.grains, s.stopping);
+    const SettleStats st = settleUntilAtRest(ds, geometryOf(s), s.grains, s.stopping);
     CHECK_FALSE(st.atRest);
     CHECK(st.events == 10000);
     CHECK(st.stillMoving == 1);
@@ -169,7 +169,7 @@ TEST_CASE("elastic smooth disks cannot come to rest: the budget ends settling, r
 TEST_CASE("a disk at rest exactly on the floor stays there") {
     Scene s = standardScene(1);
     DiskSet ds({{0.5, 0.5 * s.d}}, s.d);
-    const SettleStats st = settleUntilAtRest(ds, s.box, s.grains, s.stopping, kChecked);
+    const SettleStats st = settleUntilAtRest(ds, geometryOf(s), s.grains, s.stopping, kChecked);
     CHECK(st.atRest);
     CHECK(st.events <= 2 * s.stopping.quietCollisions);
     CHECK(ds.position[0].x == 0.5);
@@ -181,7 +181,7 @@ TEST_CASE("a vertical column of touching disks comes to rest where it stands") {
     std::vector<Vec2> column;
     for (int k = 0; k < 20; ++k) column.push_back({0.5, 0.5 * s.d + k * s.d});
     DiskSet ds(column, s.d);
-    const SettleStats st = settleUntilAtRest(ds, s.box, s.grains, s.stopping, kChecked);
+    const SettleStats st = settleUntilAtRest(ds, geometryOf(s), s.grains, s.stopping, kChecked);
     CHECK(st.atRest);
     CHECK(st.events < 100 * 20);
     for (int k = 0; k < 20; ++k) {
@@ -221,7 +221,7 @@ TEST_CASE("a perfect hexagonal crystal on the floor, every disk in contact, tapp
 TEST_CASE("the tap cycle: dilation keeps distances, the kick has zero momentum and bounded speeds") {
     Scene s = standardScene(300);
     RandomStream rng(1, StreamPurpose::Insertion, 0);
-    DiskSet ds(randomInsertion(s, rng), s.d);
+    DiskSet ds = randomInsertion(s, 1, rng);
     CHECK(worstOverlap(ds, s) <= 0);
     for (const auto& p : ds.position) CHECK(p.y <= s.fillHeight - 0.5 * s.d);
     const double mean = centreOfMassHeight(ds.position);

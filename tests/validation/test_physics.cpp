@@ -54,7 +54,7 @@ TEST_CASE("one disk dropped on the floor: every bounce height is the closed form
     for (std::int64_t k = 1; heights.size() < 40; ++k) {
         DiskSet disk({{0.5, r + h0}}, kD);
         rules.eventBudget = k;
-        const SettleStats st = settleUntilAtRest(disk, Container{}, kGrainsA, rules);
+        const SettleStats st = settleUntilAtRest(disk, Geometry{}, kGrainsA, rules);
         if (st.atRest || st.detachments + st.zenoSlowdowns + st.netSlowdowns > 0) break;  // other rules act
         REQUIRE(st.diskCollisions + st.obstacleCollisions == 0);
         const double vy = disk.velocity[0].y, top = disk.position[0].y + vy * vy / 2 - r;
@@ -103,13 +103,13 @@ TEST_CASE("a packing's energy balance over one tap: the dilation adds m g xi sum
     // than what was put in.
     StoppingRules rules = s.stopping;
     DiskSet atRest = disks;
-    const SettleStats full = settleUntilAtRest(atRest, s.box, s.grains, rules);
+    const SettleStats full = settleUntilAtRest(atRest, geometryOf(s), s.grains, rules);
     REQUIRE(full.atRest);
     double previous = injected;
     for (int part = 1; part <= 8; ++part) {
         DiskSet partial = disks;
         rules.eventBudget = full.events * part / 9;
-        settleUntilAtRest(partial, s.box, s.grains, rules);
+        settleUntilAtRest(partial, geometryOf(s), s.grains, rules);
         const double e = mechanicalEnergy(partial);
         CAPTURE(part);
         CHECK(e <= previous * (1 + 1e-12));
