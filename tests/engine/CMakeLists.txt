@@ -5,6 +5,7 @@ endforeach()
 tapsim_add_test(engine_sha256 test_sha256.cpp LIBS tapsim_io LABELS unit)
 # Whole settlings and taps of up to 1000 disks (minutes).
 tapsim_add_test(engine_settle test_settle.cpp LIBS tapsim_physics LABELS integration)
+tapsim_add_test(engine_system test_system.cpp LIBS tapsim_physics LABELS integration)
 tapsim_add_test(engine_stopping test_stopping.cpp LIBS tapsim_physics tapsim_io LABELS integration)
 
 target_compile_definitions(engine_stopping PRIVATE TAPSIM_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/../data")

@@ -21,6 +21,7 @@ using namespace tapsim;
 
 namespace {
 const std::string kGolden = TAPSIM_TEST_DATA "/golden_scene.json";
+const std::string kMixture = TAPSIM_TEST_DATA "/golden_mixture.json";
 
 // A fresh path in the system's temporary folder (tests never write into the tree).
 std::string scratch(const std::string& name) {
@@ -33,8 +34,8 @@ std::string scratch(const std::string& name) {
 
 // settle (taps -1, 0) then taps 1..until, in one process.
 std::string makeRun(const std::string& path, int until, int runIndex = 0,
-                    const std::string& model = kModelVersion) {
-    const SceneFile scene = readScene(kGolden, model);
+                    const std::string& model = kModelVersion, const std::string& sceneFile = kGolden) {
+    const SceneFile scene = readScene(sceneFile, model);
     const auto seed = runSeed(scene.seed, static_cast<std::uint64_t>(runIndex));
     auto file = RunFile::create(path, scene, runIndex, seed);
     DiskSet disks;
@@ -57,6 +58,33 @@ TEST_CASE("the golden scene's results digest is pinned (a change of physics need
     std::printf("golden digest %s (model %s)\n", digest.c_str(), kModelVersion);
     CHECK(std::string(kModelVersion) == "tapsim-model-4");
     CHECK(digest == "b4a092d4ce965e598646d360b2da6ac13cc998cb6bf767f7440630890577cf38");
+}
+
+TEST_CASE("a mixture between periodic sides on a rough floor: its own golden digest, its bodies kept, resumed exactly") {
+    const std::string path = scratch("mixture");
+    const std::string digest = makeRun(path, 4, 0, kModelVersion, kMixture);
+    std::printf("golden mixture digest %s\n", digest.c_str());
+    CHECK(digest == makeRun(scratch("mixture-again"), 4, 0, kModelVersion, kMixture));
+    CHECK(digest == "1e8dc4d411cb54649d3bb2ff616bb979884309d213d780b0712c0c20d7821832");
+    RunFile f(path);
+    const Packing p = f.packing(f.snapshot(4));
+    CHECK(p.size() == 40);
+    CHECK(p.geometry.periodic());
+    CHECK(p.geometry.floorDisks.size() == 7);  // round(0.2 / 0.0267) = 7
+    int large = 0;
+    for (int i = 0; i < p.size(); ++i) {
+        CHECK(p.radius(i) == 0.5 * f.scene().sizes.species[p.species[i]].d);
+        large += p.species[i];
+    }
+    CHECK(large == 20);
+    const std::string resumed = scratch("mixture-resumed");
+    makeRun(resumed, 1, 0, kModelVersion, kMixture);
+    extendRun(resumed, 4);
+    CHECK(RunFile(resumed).resultsDigest() == digest);
+    // the bodies are part of the results: a changed radius changes the digest
+    Database db(resumed, Database::Mode::ReadWrite);
+    db.exec("UPDATE bodies SET mass = mass * 2 WHERE disk = 3");
+    CHECK(RunFile(resumed).resultsDigest() != digest);
 }
 
 TEST_CASE("run files of past model versions are read as they were made, and refused for simulation") {
