@@ -87,13 +87,16 @@ test: build
 test-fast: build
 	@ctest --test-dir $(BUILD) -L unit --output-on-failure -j $(JOBS)
 
-# bench: this engine beside the previous model version's (built once from its
-# commit), interleaved, about a minute (BENCH_LONG=1: 10 rounds); then the
-# scaling in N. bench-lammps: the tap cycle in LAMMPS beside ours (about 15 min).
-BENCH_BASE := tapsim-model-3
+# bench: this engine beside the engine of commit BENCH_BASE (built once from
+# it), interleaved, about a minute (BENCH_LONG=1: 10 rounds); then the scaling
+# in N. The base is model 4's engine before the one system description
+# (issue 30: mixtures, periodic sides, a rough floor), whose cost for today's
+# scenes it measures. bench-lammps: the tap cycle in LAMMPS beside ours
+# (about 15 min).
+BENCH_BASE := eeb40e60e39eadfb482895e27c79c05c0ccd57be
 .PHONY: bench-lammps
-bench: build $(call engine_build,$(BENCH_BASE))/tests/engine_bench
-	@tests/bench/side_by_side.sh $(BUILD)/tests/engine_bench $(call engine_build,$(BENCH_BASE))/tests/engine_bench \
+bench: build $(BUILD)/engines/$(BENCH_BASE)/build/tests/engine_bench
+	@tests/bench/side_by_side.sh $(BUILD)/tests/engine_bench $(BUILD)/engines/$(BENCH_BASE)/build/tests/engine_bench \
 	   $(if $(BENCH_LONG),--long)
 	@$(BUILD)/tests/engine_bench --scaling
 bench-lammps: build

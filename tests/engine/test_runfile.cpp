@@ -186,3 +186,55 @@ TEST_CASE("scene validation names the key, the expected range and the value") {
     CHECK(with("\"N\": 40", "\"N\": 4000").find("N: N disks of diameter d fill") != std::string::npos);
     CHECK(sceneError("{ not json").find("s.json: not valid JSON") != std::string::npos);
 }
+
+TEST_CASE("the system's keys: species, box.sides, box.floor, protocol; refused for past models, checked") {
+    const std::string mixture = readWholeFile(kMixture), equal = readWholeFile(kGolden);
+    CHECK(sceneError(mixture).empty());
+    auto edit = [](std::string s, const std::string& from, const std::string& to) {
+        const auto at = s.find(from);
+        REQUIRE(at != std::string::npos);
+        return sceneError(s.replace(at, from.size(), to));
+    };
+    auto says = [](const std::string& error, const std::string& what) {
+        CAPTURE(error);
+        CAPTURE(what);
+        CHECK(error.find(what) != std::string::npos);
+    };
+    const std::string species = "[{\"d\": 0.0149, \"fraction\": 0.5}, {\"d\": 0.02086, \"fraction\": 0.5}]";
+    says(edit(mixture, "\"N\": 40,", "\"N\": 40, \"model\": \"tapsim-model-3\","),
+         "species: is a key of tapsim-model-4, not of tapsim-model-3");
+    says(edit(equal, "\"N\": 40,", "\"N\": 40, \"model\": \"tapsim-model-2\", \"protocol\": \"dilation_kick\","),
+         "protocol: is a key of tapsim-model-4, not of tapsim-model-2");
+    CHECK(edit(equal, "\"N\": 40,", "\"N\": 40, \"model\": \"tapsim-model-3\",").empty());  // without them: read
+    says(edit(equal, "\"width\": 0.2,", "\"width\": 0.2, \"sides\": \"periodic\", \"x\": 0,"), "box.x: unknown key");
+    says(edit(equal, "\"d\": 0.01784,", "\"d\": 0.01784, \"species\": " + species + ","),
+         "d: goes with equal disks; the species give the diameters");
+    says(edit(mixture, "\"fraction\": 0.5}]", "\"fraction\": 0.4}]"), "species: the fractions sum to 0.9; they must sum to 1");
+    says(edit(mixture, "{\"d\": 0.02086, \"fraction\": 0.5}", "{\"d\": 0.0149, \"fraction\": 0.5}"),
+         "species[1]: diameter 0.0149 given twice");
+    says(edit(mixture, species, "[{\"d\": 0.0149, \"fraction\": 1}]"), "species: expected two or more");
+    says(edit(mixture, species, "{\"distribution\": \"lognormal\", \"d\": 0.0178, \"dispersity\": 0.05}"),
+         "species.distribution: expected one of");
+    says(edit(mixture, species, "{\"distribution\": \"uniform\", \"d\": 0.0178, \"dispersity\": 0.5}"),
+         "species.dispersity: expected a number in [0.0001, 0.3], got 0.5");
+    CHECK(edit(mixture, species, "{\"distribution\": \"gaussian\", \"d\": 0.0178, \"dispersity\": 0.05}").empty());
+    says(edit(mixture, "\"sides\": \"periodic\"", "\"sides\": \"open\""), "box.sides: expected one of");
+    says(edit(mixture, "\"width\": 0.2,", "\"width\": 0.06,"), "box.width: periodic sides need a width of at least 4");
+    says(edit(mixture, "\"floor_spacing\": 0.0267", "\"floor_spacing\": 0.01"),
+         "box.floor_spacing: expected a number in [0.0178, 0.2], got 0.01");
+    says(edit(mixture, "\"floor_d\": 0.0178,\n          \"floor_spacing\": 0.0267", "\"floor_d\": 0.019, \"floor_spacing\": 0.019"),
+         "box.floor_spacing: round(width / floor_spacing) = 11 disks of floor_d 0.019 do not fit the width 0.2");
+    says(edit(mixture, "\"floor\": \"rough\", ", ""), "box.floor_d: applies to \"floor\": \"rough\" only");
+    says(edit(mixture, ", \"floor_d\": 0.0178", ""), "box.floor_d: missing");
+    says(edit(equal, "\"N\": 40,", "\"N\": 40, \"protocol\": \"shear\","), "protocol: expected one of");
+}
+
+TEST_CASE("keys written at their default name the same runs as keys left out") {
+    const SceneFile bare = parseScene(readWholeFile(kGolden), "bare.json");
+    std::string s = readWholeFile(kGolden);
+    s.replace(s.find("\"width\": 0.2,"), 13, "\"width\": 0.2, \"sides\": \"walls\", \"floor\": \"flat\",");
+    s.replace(s.find("\"N\": 40,"), 8, "\"N\": 40, \"protocol\": \"dilation_kick\",");
+    const SceneFile written = parseScene(s, "written.json");
+    CHECK(canonicalSimulation(written) == canonicalSimulation(bare));
+    CHECK(canonicalSimulation(parseScene(readWholeFile(kMixture), "m.json")) != canonicalSimulation(bare));
+}
