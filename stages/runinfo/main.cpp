@@ -3,12 +3,15 @@
 #include <cstdio>
 #include <iostream>
 #include <sstream>
+#include <string>
+#include <vector>
 
 #include "AtomicFile.h"
 #include "Cli.h"
 #include "Errors.h"
 #include "RunFile.h"
 #include "RunName.h"
+#include "System.h"
 
 namespace {
 const char* kAbout = R"(Without options: a summary of the run (scene, run index, seed, model version,
@@ -27,19 +30,42 @@ std::string exact(double x) {
     return std::string(buf, std::to_chars(buf, buf + sizeof buf, x).ptr);
 }
 
+// Format 1 for equal disks between walls on a flat floor (the study's
+// system); format 2 adds what else the run has: periodic sides, a rough
+// floor's fixed disks, each disk's radius and species.
 std::string packingJson(const tapsim::RunFile& file, int tap) {
-    const auto positions = file.snapshot(tap);
+    const tapsim::Packing p = file.packing(file.snapshot(tap));
     const auto& sc = file.scene();
+    const tapsim::Geometry& g = p.geometry;
+    const bool mixture = sc.sizes.kind != tapsim::SizeKind::Equal, study = !mixture && !g.periodic() && !g.rough();
+    auto list = [](auto&& values) {
+        std::string s;
+        for (const auto& v : values) s += (s.empty() ? "" : ", ") + v;
+        return "[" + s + "]";
+    };
     std::ostringstream s;
-    s << "{\n  \"format\": \"tapsim-packing/1\",\n"
-      << "  \"units\": \"L = m = g = 1 (container width, disk mass, gravity)\",\n"
-      << "  \"box\": {\"floor\": 0, \"left\": 0, \"right\": " << exact(sc.box.width) << ", \"top\": \"open\"},\n"
-      << "  \"d\": " << exact(sc.d) << ",\n  \"N\": " << positions.size() << ",\n  \"tap\": " << tap << ",\n"
+    s << "{\n  \"format\": \"tapsim-packing/" << (study ? 1 : 2) << "\",\n"
+      << "  \"units\": \"L = m = g = 1 (container width, disk mass, gravity)\",\n";
+    if (g.periodic()) s << "  \"box\": {\"floor\": 0, \"sides\": \"periodic\", \"period\": " << exact(g.width);
+    else s << "  \"box\": {\"floor\": 0, \"left\": 0, \"right\": " << exact(g.width);
+    s << ", \"top\": \"open\"";
+    if (g.rough()) {
+        std::vector<std::string> x;
+        for (const auto& f : g.floorDisks) x.push_back(exact(f.x));
+        s << ",\n          \"floor_disks\": {\"d\": " << exact(2 * g.floorRadius) << ", \"y\": "
+          << exact(g.floorDisks.front().y) << ", \"x\": " << list(x) << "}";
+    }
+    s << "},\n  \"d\": " << exact(sc.d) << ",\n  \"N\": " << p.size() << ",\n  \"tap\": " << tap << ",\n"
       << "  \"run_index\": " << file.runIndex() << ",\n  \"seed\": " << file.seed() << ",\n"
-      << "  \"model_version\": \"" << file.modelVersion() << "\",\n"
-      << "  \"static\": true,\n  \"positions\": [";
-    for (std::size_t i = 0; i < positions.size(); ++i)
-        s << (i ? ",\n    " : "\n    ") << "[" << exact(positions[i].x) << ", " << exact(positions[i].y) << "]";
+      << "  \"model_version\": \"" << file.modelVersion() << "\",\n";
+    if (mixture) {
+        std::vector<std::string> r, k;
+        for (int i = 0; i < p.size(); ++i) r.push_back(exact(p.radius(i))), k.push_back(std::to_string(p.species[i]));
+        s << "  \"radius\": " << list(r) << ",\n  \"species\": " << list(k) << ",\n";
+    }
+    s << "  \"static\": true,\n  \"positions\": [";
+    for (int i = 0; i < p.size(); ++i)
+        s << (i ? ",\n    " : "\n    ") << "[" << exact(p.position[i].x) << ", " << exact(p.position[i].y) << "]";
     s << "\n  ]\n}\n";
     return s.str();
 }
