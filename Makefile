@@ -144,10 +144,13 @@ tmp := $(shell echo $$PPID).tmp
 
 # (the budget's own goals, which `make budget` and `make budget-status` call)
 BUDGET_GOALS := budget-page budget-shifts budget-stored
-ifneq ($(filter runs analyses fig% figures clean-figures report archive archive-entries archive-index archive-fits archive-scenes verify-% check-table $(BUDGET_GOALS),$(MAKECMDGOALS)),)
+ifneq ($(filter runs analyses fig% figures clean-figures report archive archive-entries archive-index archive-fits archive-scenes verify-% check-table system-figure $(BUDGET_GOALS),$(MAKECMDGOALS)),)
 include $(PLAN)
 include figures/figures.mk
 include figures/stopping.mk
+ifneq ($(filter system-figure,$(MAKECMDGOALS)),)
+include figures/system.mk
+endif
 ifneq ($(filter $(BUDGET_GOALS),$(MAKECMDGOALS)),)
 include figures/budget.mk
 endif
@@ -246,6 +249,19 @@ convergence core-check:
 	   PLAN_DIR=$(BUILD)/plan/$@-$(CONVERGENCE_SCALE) ARCHIVE_DIR= MODEL= \
 	   FIG_OUT=figures/$@-$(CONVERGENCE_SCALE) FIG_WORK=$(BUILD)/figures/$@-$(CONVERGENCE_SCALE) \
 	   STOPPING_SCENES='$$(PLANNED_SCENES)'
+
+# ---- beyond the study's system ------------------------------------------------
+# `make system`: the scenes of data/system (figures/system.mk): grains A at
+# 3 % as the study's equal disks between walls on a flat floor, beside a size
+# mixture, periodic sides and a rough floor; runs, analyses, fits and
+# figures/system-$(SYSTEM_SCALE)/system.png. Smoke scale (100 taps, one run
+# each, the scale of data/scenes: a few minutes) unless SYSTEM_SCALE says otherwise.
+SYSTEM_SCALE ?= smoke
+.PHONY: system
+system:
+	@$(MAKE) --no-print-directory system-figure SCALE=$(SYSTEM_SCALE) SCENES_DIR=data/system \
+	   PLAN_DIR=$(BUILD)/plan/system-$(SYSTEM_SCALE) ARCHIVE_DIR= MODEL= \
+	   FIG_OUT=figures/system-$(SYSTEM_SCALE) FIG_WORK=$(BUILD)/figures/system-$(SYSTEM_SCALE)
 
 # ---- the uncertainty budget ---------------------------------------------------
 # `make budget`: the scenes of data/budget (paper/pipeline.md, "The uncertainty budget"):

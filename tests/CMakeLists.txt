@@ -45,7 +45,11 @@ set_tests_properties(collect_cli PROPERTIES LABELS integration)
 add_test(NAME pipeline_dag COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/pipeline/dag_test.sh ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR})
 add_test(NAME pipeline_smoke_figures
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/pipeline/smoke_figures.sh ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR})
-set_tests_properties(pipeline_dag pipeline_smoke_figures PROPERTIES LABELS pipeline)
+# The system beyond the study's (make system): a mixture, periodic sides and a
+# rough floor through every stage to a figure, at the smoke scale.
+add_test(NAME pipeline_system_smoke
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/pipeline/system_smoke.sh ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR})
+set_tests_properties(pipeline_dag pipeline_smoke_figures pipeline_system_smoke PROPERTIES LABELS pipeline)
 # The archive round trip: make archive, figures from the archive alone, make
 # verify, a changed value found, a changed scene re-simulated.
 add_test(NAME pipeline_archive

@@ -118,6 +118,7 @@ const Archived kArchived[] = {
     {"analysis_arch_members", "*", Rows::PositionTaps},
     {"analysis_order", "*", Rows::All},
     {"snapshots", "*", Rows::PositionTaps},
+    {"bodies", "*", Rows::All},  // a mixture's (run format 2)
 };
 
 // A tap list (of taps -1 .. lastTap) as an SQL condition on column `tap`

@@ -69,6 +69,19 @@ std::string packingJson(const tapsim::RunFile& file, int tap) {
     s << "\n  ]\n}\n";
     return s.str();
 }
+// The disks kept at `tap` as gnuplot rows "x y radius species" (L), the
+// rough floor's fixed disks last with species -1.
+std::string packingTsv(const tapsim::RunFile& file, int tap) {
+    const tapsim::Packing p = file.packing(file.snapshot(tap));
+    std::ostringstream s;
+    s << "# tap " << tap << " of " << file.path() << ": x y radius species (L; species -1: the floor's fixed disks)\n";
+    for (int i = 0; i < p.size(); ++i)
+        s << exact(p.position[i].x) << '\t' << exact(p.position[i].y) << '\t' << exact(p.radius(i)) << '\t'
+          << p.species[i] << '\n';
+    for (const auto& f : p.geometry.floorDisks)
+        s << exact(f.x) << '\t' << exact(f.y) << '\t' << exact(p.geometry.floorRadius) << "\t-1\n";
+    return s.str();
+}
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -91,12 +104,16 @@ int main(int argc, char** argv) {
                                                    "(format \"tapsim-packing/1\", see data/README.md) to\n"
                                                    "standard output or to --out FILE (written then renamed)")
                                     ->type_name("TAP");
+        bool tsv = false;
+        app.add_flag("--tsv", tsv, "with --export: rows \"x y radius species\" for gnuplot instead\n"
+                                   "of JSON (the rough floor's fixed disks last, species -1)");
         const auto* outOption = app.add_option("--out", out, "with --export: the file to write")->type_name("FILE");
         tapsim::parseOptions(app, argc, argv);
         const bool exports = exporting->count() > 0;
         if (int(digest) + int(name) + int(exports) > 1)
             throw tapsim::InputError("options --digest, --name and --export: one at a time");
         if (outOption->count() > 0 && !exports) throw tapsim::InputError("option --out: only with --export TAP");
+        if (tsv && !exports) throw tapsim::InputError("option --tsv: only with --export TAP");
         if (outOption->count() > 0) tapsim::checkOutput("--out", out, {path});
         tapsim::RunFile file(path);
         if (!file.archiveRecord().empty() && !exports)
@@ -111,8 +128,8 @@ int main(int argc, char** argv) {
             return 0;
         }
         if (exports) {
-            const std::string json = packingJson(file, exportTap);
-            if (outOption->count() > 0) tapsim::writeFileAtomically(out, json); else std::cout << json;
+            const std::string text = tsv ? packingTsv(file, exportTap) : packingJson(file, exportTap);
+            if (outOption->count() > 0) tapsim::writeFileAtomically(out, text); else std::cout << text;
             return 0;
         }
         const auto kept = file.keptTaps();
