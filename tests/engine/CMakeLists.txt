@@ -16,7 +16,10 @@ target_compile_definitions(engine_runfile PRIVATE TAPSIM_TEST_DATA="${CMAKE_CURR
 add_test(NAME engine_kill_resume
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/kill_resume.sh ${CMAKE_BINARY_DIR}/bin
                  ${CMAKE_CURRENT_SOURCE_DIR}/../data/kill_scene.json)
-set_tests_properties(engine_kill_resume PROPERTIES LABELS integration)
+add_test(NAME engine_kill_resume_mixture
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/kill_resume.sh ${CMAKE_BINARY_DIR}/bin
+                 ${CMAKE_CURRENT_SOURCE_DIR}/../data/kill_mixture_scene.json)
+set_tests_properties(engine_kill_resume engine_kill_resume_mixture PROPERTIES LABELS integration)
 
 # Regression tests of issue 16 (bad input, damaged run files, faults).
 tapsim_add_test(engine_bad_input test_bad_input.cpp LIBS tapsim_runs LABELS regression)

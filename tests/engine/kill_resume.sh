@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
 # A `tap` killed (SIGKILL) at random moments and restarted until done gives
-# the results of a run that was never interrupted (equal results digests).
+# the results of a run that was never interrupted (equal results digests):
+# equal disks, and a mixture between periodic sides on a rough floor (whose
+# bodies the resumed tap reads from the run file).
 set -euo pipefail
 bin=$1 scene=$2 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
