@@ -76,6 +76,10 @@ struct Scene {
     std::vector<int> keepPositions;  // sorted, unique taps whose positions are kept
     StoppingRules stopping;
     KickDistribution kick = KickDistribution::Uniform;
+    // Frames of one tap's settling (engine/Settler.h): tap framesTap (-1:
+    // the settling from insertion; none below -1), one every framesEvery.
+    int framesTap = -2;
+    double framesEvery = 0;  // sqrt(L/g)
 
     double xiAt(int tap) const {
         double xi = intensity.front().xi;

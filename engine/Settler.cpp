@@ -282,8 +282,8 @@ struct ObstacleContact {
 class Settler {
 public:
     Settler(DiskSet& set, const Geometry& box, const Grains& grains, const StoppingRules& rules,
-            const Numerics& numerics)
-        : set_(set), box_(box), walls_(box.walls()), grains_(grains), rules_(rules), numerics_(numerics),
+            const Numerics& numerics, Frames* frames)
+        : frames_(frames), set_(set), box_(box), walls_(box.walls()), grains_(grains), rules_(rules), numerics_(numerics),
           moving_(set.size()), n_(moving_ + static_cast<int>(box.floorDisks.size())), flight_(init(set, box)),
           body_(bodies(set, box)), state_(n_), book_(n_, rules),
           lists_(flight_, body_, box, walls_, moving_, numerics.shell), tree_(std::max(n_, 1)) {
@@ -298,6 +298,7 @@ public:
             const double t = tree_.firstTime();
             if (t == kNever) break;
             if (stats_.events >= rules_.eventBudget) break;
+            takeFramesUntil(t);
             ++stats_.events;
             now_ = t;
             switch (state_[i].kind) {
@@ -309,10 +310,30 @@ public:
             }
             if (numerics_.checkEveryEvent) checkState();
         }
-        return finish();
+        SettleStats s = finish();
+        if (frames_) frames_->time.push_back(now_), frames_->positions.push_back(set_.position);
+        return s;
     }
 
 private:
+    // The frames due before the event at time t (none after kMaxFrames).
+    void takeFramesUntil(double t) {
+        if (!frames_) return;
+        for (;;) {
+            const auto k = frames_->time.size();
+            const double at = static_cast<double>(k) * frames_->every;
+            if (at >= t || k + 1 >= static_cast<std::size_t>(kMaxFrames)) return;
+            std::vector<Vec2> p(static_cast<std::size_t>(moving_));
+            for (int i = 0; i < moving_; ++i) {
+                const Flight& f = flight_[i];
+                p[i] = state_[i].stopped ? f.r : dyn_.position(f.r, f.v, at - f.t);
+                p[i].x = box_.wrap(p[i].x);
+            }
+            frames_->time.push_back(at);
+            frames_->positions.push_back(std::move(p));
+        }
+    }
+
     friend struct ShellExit;
     friend struct WallContact;
     friend struct PairContact;
@@ -575,6 +596,7 @@ private:
         }
     }
 
+    Frames* frames_;
     DiskSet& set_;
     const Geometry& box_;
     const std::vector<PlaneWall> walls_;
@@ -694,13 +716,13 @@ void ObstacleContact::execute(Settler& s, int i) {
 }  // namespace
 
 SettleStats settleUntilAtRest(DiskSet& disks, const Geometry& box, const Grains& grains,
-                              const StoppingRules& rules, const Numerics& numerics) {
+                              const StoppingRules& rules, const Numerics& numerics, Frames* frames) {
     if (disks.size() == 0) {
         SettleStats s;
         s.atRest = true;
         return s;
     }
-    return Settler(disks, box, grains, rules, numerics).run();
+    return Settler(disks, box, grains, rules, numerics, frames).run();
 }
 
 }  // namespace tapsim

@@ -81,12 +81,24 @@ struct Numerics {
     bool checkEveryEvent = false;
 };
 
+// The positions of every disk at fixed spans of simulated time during one
+// settling, for pictures of a tap (paper/model.md, "Frames"): at t = 0,
+// every, 2 every, ... while disks move, at most kMaxFrames of them, and the
+// packing at rest last. Taking them reads the flights and changes nothing of
+// the dynamics.
+inline constexpr int kMaxFrames = 2000;
+struct Frames {
+    double every = 0;  // sqrt(L/g)
+    std::vector<double> time;
+    std::vector<std::vector<Vec2>> positions;
+};
+
 // Lets every disk fly, collide and come to rest; the fixed disks of a rough
 // floor take part as immovable bodies. On return with atRest, all velocities
 // and spins are zero and positions hold the static packing (x in [0, width)
 // between periodic sides). With atRest false the state is where the budget
 // ran out (moving disks included).
 SettleStats settleUntilAtRest(DiskSet& disks, const Geometry& box, const Grains& grains,
-                              const StoppingRules& rules, const Numerics& numerics = {});
+                              const StoppingRules& rules, const Numerics& numerics = {}, Frames* frames = nullptr);
 
 }  // namespace tapsim

@@ -126,17 +126,17 @@ double centreOfMassHeight(const std::vector<Vec2>& positions) {
 }
 
 SettleStats settleFromInsertion(DiskSet& disks, const Scene& scene, std::uint64_t seed,
-                                const Numerics& numerics) {
+                                const Numerics& numerics, Frames* frames) {
     RandomStream rng(seed, StreamPurpose::Insertion, 0);
     disks = randomInsertion(scene, seed, rng);
-    return settleUntilAtRest(disks, geometryOf(scene), scene.grains, scene.stopping, numerics);
+    return settleUntilAtRest(disks, geometryOf(scene), scene.grains, scene.stopping, numerics, frames);
 }
 
 SettleStats applyTap(DiskSet& disks, const Scene& scene, std::uint64_t seed, int tap,
-                     const Numerics& numerics) {
+                     const Numerics& numerics, Frames* frames) {
     RandomStream rng(seed, StreamPurpose::Kick, static_cast<std::uint64_t>(tap));
     tapProtocolOf(scene)->shake(disks, tap, rng);
-    return settleUntilAtRest(disks, geometryOf(scene), scene.grains, scene.stopping, numerics);
+    return settleUntilAtRest(disks, geometryOf(scene), scene.grains, scene.stopping, numerics, frames);
 }
 
 }  // namespace tapsim

@@ -46,13 +46,14 @@ private:
 // Mean height of the disk centres, L.
 double centreOfMassHeight(const std::vector<Vec2>& positions);
 
-// The initial packing of run seed `seed`: insertion, then settling from rest.
+// The initial packing of run seed `seed`: insertion, then settling from rest
+// (its frames into `frames`, if given).
 SettleStats settleFromInsertion(DiskSet& disks, const Scene& scene, std::uint64_t seed,
-                                const Numerics& numerics = {});
+                                const Numerics& numerics = {}, Frames* frames = nullptr);
 
 // Tap `tap` (0 = the zero tap) of run seed `seed`, applied to the static
 // packing in `disks`: its random stream depends on (seed, tap) only.
 SettleStats applyTap(DiskSet& disks, const Scene& scene, std::uint64_t seed, int tap,
-                     const Numerics& numerics = {});
+                     const Numerics& numerics = {}, Frames* frames = nullptr);
 
 }  // namespace tapsim

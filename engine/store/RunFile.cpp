@@ -63,6 +63,13 @@ CREATE TABLE state (id INTEGER PRIMARY KEY CHECK (id = 0), tap INTEGER NOT NULL,
 CREATE TABLE timings (tap INTEGER PRIMARY KEY, cpu_seconds REAL NOT NULL, host TEXT NOT NULL);
 )sql";
 
+// A scene's frames (key "frames"): the positions of one tap's settling at
+// fixed spans of time.
+const char* kFramesTable = R"sql(
+CREATE TABLE frames (tap INTEGER NOT NULL, frame INTEGER NOT NULL, time REAL NOT NULL, positions BLOB NOT NULL,
+                     PRIMARY KEY (tap, frame));
+)sql";
+
 // Format 2: a mixture's bodies.
 const char* kBodiesTable = R"sql(
 CREATE TABLE bodies (disk INTEGER PRIMARY KEY, radius REAL NOT NULL, mass REAL NOT NULL, inertia REAL NOT NULL,
@@ -288,7 +295,7 @@ RunFile RunFile::create(const std::string& path, const SceneFile& scene, int run
         // run cannot take the file for a stale one.
         f.exec("PRAGMA locking_mode = EXCLUSIVE");
         f.exec("PRAGMA synchronous = NORMAL");
-        f.exec("BEGIN; " + schema() + (mixture ? kBodiesTable : ""));
+        f.exec("BEGIN; " + schema() + (mixture ? kBodiesTable : "") + (scene.framesTap >= -1 ? kFramesTable : ""));
         Statement s(f.db_->get(), "INSERT INTO run (key, value) VALUES (?, ?)", path);
         const std::pair<const char*, std::string> rows[] = {
             {"format", mixture ? kMixtureRunFormat : kRunFormat},
@@ -360,6 +367,17 @@ void RunFile::appendTap(const TapRecord& r, const DiskSet& disks) {
         st.bind(1, std::int64_t{r.tap});
         st.bindBlob(2, blob);
         st.step();
+        if (r.tap == scene_.framesTap) {
+            Statement f(db_->get(), "INSERT INTO frames VALUES (?, ?, ?, ?)", path_);
+            for (std::size_t k = 0; k < r.frames.time.size(); ++k) {
+                f.bind(1, std::int64_t{r.tap});
+                f.bind(2, static_cast<std::int64_t>(k));
+                f.bind(3, r.frames.time[k]);
+                f.bindBlob(4, encodePositions(r.frames.positions[k]));
+                f.step();
+                f.reset();
+            }
+        }
         if (mixture && r.tap == -1) {
             Statement b(db_->get(), "INSERT INTO bodies VALUES (?, ?, ?, ?, ?)", path_);
             for (int i = 0; i < disks.size(); ++i) {
@@ -411,6 +429,21 @@ DiskSet RunFile::stateDisks() const {
     s.step();
     return DiskSet(checkedPacking(s.text(0), scene_, bodies_, path_ + ": state (tap " + std::to_string(tap) + ")"),
                    bodies_, species_);
+}
+
+Frames RunFile::frames() const {
+    Frames f;
+    f.every = scene_.framesEvery;
+    if (scene_.framesTap < -1) return f;
+    Statement s(db_->get(), "SELECT frame, time, positions FROM frames ORDER BY frame", path_);
+    while (s.step()) {
+        if (s.integer(0) != static_cast<std::int64_t>(f.time.size()))
+            throw InputError(path_ + ": table frames: frame " + s.text(0) + " out of order: the file is damaged; "
+                             "re-create it with settle");
+        f.time.push_back(s.number(1));
+        f.positions.push_back(checkedPacking(s.text(2), scene_, bodies_, path_ + ": frame " + s.text(0)));
+    }
+    return f;
 }
 
 Packing RunFile::packing(std::vector<Vec2> positions) const {
@@ -497,6 +530,7 @@ std::string RunFile::resultsDigest() const {
     std::vector<std::pair<const char*, const char*>> tables = {
         {"run", "key"}, {"taps", "tap"}, {"snapshots", "tap"}, {"state", "id"}};
     if (scene_.sizes.kind != SizeKind::Equal) tables.push_back({"bodies", "disk"});
+    if (scene_.framesTap >= -1) tables.push_back({"frames", "tap, frame"});
     for (const auto& [table, key] : tables) {
         h.update(std::string(table) + '\0');
         Statement s(db_->get(), std::string("SELECT * FROM ") + table + " ORDER BY " + key, path_);

@@ -12,6 +12,8 @@
 //              resumed `tap` starts from)
 //   bodies     (format 2) radius, mass, moment of inertia and species of
 //              each disk, in the order of the positions
+//   frames     (scenes with "frames") the positions of one tap's settling
+//              at fixed spans of simulated time
 //   timings    CPU seconds and host of every tap: NOT part of the results
 // Positions are blobs of N (x, y) pairs of little-endian IEEE-754 doubles.
 // Every tap is written in one transaction; a new run file is written under a
@@ -43,6 +45,7 @@ struct TapRecord {
     SettleStats stats;
     double comHeight = 0;   // mean centre height after settling, L
     double cpuSeconds = 0;  // timing only: kept out of the results
+    Frames frames;          // the scene's frames, if this is their tap
 };
 
 class RunFile {
@@ -95,6 +98,9 @@ public:
     std::vector<std::string> analysisTables() const;
     // Checked like stateDisks(); InputError if the tap was not kept.
     std::vector<Vec2> snapshot(int tap) const;
+    // The frames of the scene's frames tap (engine/Settler.h), each checked
+    // like a snapshot; none if the scene takes none or that tap is not done.
+    Frames frames() const;
     // The pile at these positions (a snapshot's or the state's): the run's
     // bodies and species, the scene's box.
     Packing packing(std::vector<Vec2> positions) const;

@@ -244,6 +244,14 @@ SceneFile parseScene(const std::string& text, const std::string& where, const st
         sc.kick = r.choice("kick", {"uniform", "gaussian"}, "uniform") == "gaussian" ? KickDistribution::Gaussian
                                                                                     : KickDistribution::Uniform;
     }
+    if (r.has("frames")) {
+        if (sc.model != kModelVersion)
+            r.fail("frames", "is a key of " + std::string(kModelVersion) + ", not of " + sc.model);
+        JsonReader f = r.object("frames");
+        sc.framesTap = static_cast<int>(f.integer("tap", -1, sc.taps));
+        sc.framesEvery = f.number("every", 1e-3, 1.0);
+        f.finish();
+    }
     if (r.has("stopping")) {
         const auto& written = sc.simulation["stopping"];
         const auto atDefault = readStopping(r.object("stopping"), sc.stopping, sc.model);

@@ -18,7 +18,12 @@ TapRecord runTap(DiskSet& disks, const Scene& scene, std::uint64_t seed, int tap
     TapRecord r;
     r.tap = tap;
     r.xi = tap < 0 ? 0.0 : scene.xiAt(tap);
-    r.stats = tap < 0 ? settleFromInsertion(disks, scene, seed) : applyTap(disks, scene, seed, tap);
+    Frames* frames = nullptr;
+    if (tap == scene.framesTap) {
+        r.frames.every = scene.framesEvery;
+        frames = &r.frames;
+    }
+    r.stats = tap < 0 ? settleFromInsertion(disks, scene, seed, {}, frames) : applyTap(disks, scene, seed, tap, {}, frames);
     r.cpuSeconds = processCpuSeconds() - start;
     r.comHeight = centreOfMassHeight(disks.position);
     if (!r.stats.atRest) {
