@@ -17,7 +17,7 @@ target_link_libraries(tap PRIVATE tapsim_runs)
 target_link_libraries(runinfo PRIVATE tapsim_runs)
 target_link_libraries(plan PRIVATE tapsim_runs tapsim_analysis tapsim_fit)  # checks the scenes' analysis settings; the steady state (fit/Drift.h)
 target_link_libraries(collect PRIVATE tapsim_cli tapsim_store tapsim_analysis SQLite::SQLite3)  # tapsim_analysis: the v0_pore estimator (collect tail)
-target_link_libraries(archtrack PRIVATE tapsim_cli tapsim_store)
+target_link_libraries(archtrack PRIVATE tapsim_cli tapsim_store tapsim_analysis)  # the arch-following rule (ArchTracking.h)
 target_link_libraries(report PRIVATE tapsim_runs tapsim_fit)  # reads run files and fit results
 target_link_libraries(budget PRIVATE tapsim_cli tapsim_fit)  # fits both readings of the paired bootstrap
 # claims: the study's claims judged on the results (tapsim_claims: the rules and their inputs)

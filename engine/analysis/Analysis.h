@@ -1,7 +1,8 @@
-// The observables of one static packing, computed only where asked
-// (AnalysisSettings::wants): the bulk window and rho, the contact statistics,
-// the Delaunay free volumes, the arches, the six-fold order. A packing whose settings do not ask
-// for pores never builds a triangulation.
+// The observables of one static packing (Packing.h: positions, each disk's
+// radius, the box's sides and floor, the nominal diameter d), computed only
+// where asked (AnalysisSettings::wants): the bulk window and rho, the contact
+// statistics, the Delaunay free volumes, the arches, the six-fold order. A
+// packing whose settings do not ask for pores never builds a triangulation.
 #pragma once
 
 #include <optional>
@@ -16,17 +17,11 @@
 
 namespace tapsim {
 
-struct Box {
-    double d = 0;      // disk diameter, L
-    double width = 0;  // floor at y = 0, walls at x = 0 and x = width, L
-    double friction = 0;  // Coulomb mu of the grains (the arches' support rule)
-};
-
 struct PoreStatistics {
-    int triangles = 0;      // finite Delaunay triangles
+    int triangles = 0;      // finite triangles (Delaunay.h), each once
     int bulkTriangles = 0;  // all three corners in the bulk window
     double bulkArea = 0;    // sum of the bulk triangles' areas, L^2
-    double poreArea = 0;    // sum of their pores v v_d, L^2
+    double poreArea = 0;    // sum of their pores v v_d (v_d = pi d^2 / 4), L^2
     FreeVolumeHistogram histogram;
     ExponentialTail tail;
 };
@@ -40,8 +35,9 @@ struct PackingAnalysis {
     std::optional<OrderStatistics> order;
 };
 
-// InputError if a window-based observable is asked for and the bulk window
-// is empty or holds no disk centre.
-PackingAnalysis analysePacking(const std::vector<Vec2>& positions, const Box& box, const AnalysisSettings& settings);
+// friction: the grains' Coulomb mu (the arches' support rule). InputError if
+// a window-based observable is asked for and the bulk window is empty or
+// holds no disk centre.
+PackingAnalysis analysePacking(const Packing& packing, const AnalysisSettings& settings, double friction);
 
 }  // namespace tapsim

@@ -21,9 +21,19 @@ namespace tapsim {
 
 namespace {
 
-// Each observable's tables, with their units (data/README.md).
-const std::map<std::string, std::vector<std::pair<std::string, std::string>>>& tableSchemas() {
-    static const std::map<std::string, std::vector<std::pair<std::string, std::string>>> schemas = {
+// The columns n0 .. n<bound> of analysis_contacts, four to a line: N_c^(p)
+// up to the packing's contact bound (6 for equal disks).
+std::string contactFractionColumns(int bound) {
+    std::string columns = "  ";
+    for (int p = 0; p <= bound; ++p)
+        columns += "n" + std::to_string(p) + " REAL NOT NULL," + (p == bound ? "" : p % 4 == 3 ? "\n  " : " ");
+    return columns + " -- N_c^(p): fraction of bulk disks with p contacts\n";
+}
+
+// Each observable's tables, with their units (data/README.md), for packings
+// whose disks hold at most contactBound contacts (Contacts.h).
+std::map<std::string, std::vector<std::pair<std::string, std::string>>> tableSchemas(int contactBound = 6) {
+    return {
         {"rho", {{"analysis_rho", R"sql(CREATE TABLE analysis_rho (
   tap INTEGER PRIMARY KEY,
   rho REAL NOT NULL,                -- disk area inside the window / window area
@@ -41,9 +51,7 @@ const std::map<std::string, std::vector<std::pair<std::string, std::string>>>& t
   cutoff REAL NOT NULL,             -- d_c, in d
   bulk_disks INTEGER NOT NULL,      -- disks with centre in the bulk window
   mean_coordination REAL NOT NULL,  -- <N_c> over the bulk disks
-  n0 REAL NOT NULL, n1 REAL NOT NULL, n2 REAL NOT NULL, n3 REAL NOT NULL,
-  n4 REAL NOT NULL, n5 REAL NOT NULL, n6 REAL NOT NULL, -- N_c^(p): fraction of bulk disks with p contacts
-  PRIMARY KEY (tap, cutoff)
+)sql" + contactFractionColumns(contactBound) + R"sql(  PRIMARY KEY (tap, cutoff)
 ))sql"}}},
         {"pores",
          {{"analysis_pores", R"sql(CREATE TABLE analysis_pores (
@@ -96,7 +104,6 @@ const std::map<std::string, std::vector<std::pair<std::string, std::string>>>& t
   PRIMARY KEY (tap, region)
 ))sql"}}},
     };
-    return schemas;
 }
 
 const char* kSettingsSchema = R"sql(CREATE TABLE IF NOT EXISTS analysis_settings (
@@ -114,12 +121,20 @@ void insertRho(Database& db, const std::vector<TapAnalysis>& taps) {
     }
 }
 
-void insertContacts(Database& db, const std::vector<TapAnalysis>& taps) {
-    Statement s(db, "INSERT INTO analysis_contacts VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
+void insertContacts(Database& db, const std::vector<TapAnalysis>& taps, int contactBound) {
+    std::string values = "?, ?, ?, ?";
+    for (int p = 0; p <= contactBound; ++p) values += ", ?";
+    Statement s(db, "INSERT INTO analysis_contacts VALUES (" + values + ")");
     for (const auto& t : taps)
         for (const auto& c : t.packing.contacts) {
-            const auto& f = c.fraction;
-            s.insert(t.tap, c.cutoff, c.bulkDisks, c.meanCoordination, f[0], f[1], f[2], f[3], f[4], f[5], f[6]);
+            s.bind(1, t.tap);
+            s.bind(2, c.cutoff);
+            s.bind(3, c.bulkDisks);
+            s.bind(4, c.meanCoordination);
+            for (int p = 0; p <= contactBound; ++p)  // (a packing of a smaller bound has no disk with p contacts)
+                s.bind(5 + p, p < static_cast<int>(c.fraction.size()) ? c.fraction[static_cast<std::size_t>(p)] : 0.0);
+            s.step();
+            s.reset();
         }
 }
 
@@ -197,18 +212,22 @@ void writeAnalysisTables(const std::string& runPath, const AnalysisSettings& set
                          const std::vector<TapAnalysis>& taps, const std::vector<MobilityRow>& mobility,
                          int diskCount) {
     Database db(runPath, Database::Mode::ReadWrite);
+    std::size_t contactColumns = 7;  // N_c^(0..6) of equal disks, or more (Contacts.h, contactBound)
+    for (const auto& t : taps)
+        for (const auto& c : t.packing.contacts) contactColumns = std::max(contactColumns, c.fraction.size());
+    const auto schemas = tableSchemas(static_cast<int>(contactColumns) - 1);
     db.exec("BEGIN IMMEDIATE");
     try {
         db.exec(kSettingsSchema);
         Statement setting(db, "INSERT OR REPLACE INTO analysis_settings VALUES (?, ?)");
         for (const auto& observable : settings.observables) {
-            for (const auto& [table, schema] : tableSchemas().at(observable)) {
+            for (const auto& [table, schema] : schemas.at(observable)) {
                 db.exec("DROP TABLE IF EXISTS " + table);
                 db.exec(schema);
             }
             setting.insert(observable, settings.settingsOf(observable));
             if (observable == "rho") insertRho(db, taps);
-            if (observable == "contacts") insertContacts(db, taps);
+            if (observable == "contacts") insertContacts(db, taps, static_cast<int>(contactColumns) - 1);
             if (observable == "pores") insertPores(db, taps, settings.tailFrom);
             if (observable == "arches") insertArches(db, taps, diskCount);
             if (observable == "order") insertOrder(db, taps);
@@ -222,6 +241,42 @@ void writeAnalysisTables(const std::string& runPath, const AnalysisSettings& set
         throw;
     }
     db.exec("COMMIT");
+}
+
+ArchMembers readArchMembers(const std::string& runPath, int tap, int diskCount) {
+    Database db(runPath, Database::Mode::ReadOnly);
+    const std::int64_t n = diskCount;
+    const auto damaged = [&](const std::string& what) {
+        throw InputError(runPath + ": analysis_arch_members at tap " + std::to_string(tap) + ": " + what +
+                         ": the file is damaged; analyse the run again");
+    };
+    Statement s(db, "SELECT disk, arch, support_left, support_right FROM analysis_arch_members WHERE tap = ?");
+    s.bind(1, tap);
+    ArchMembers m;
+    std::map<int, int> sizes;  // arch -> its members
+    while (s.step()) {
+        const std::int64_t disk = s.integer(0), left = s.integer(2), right = s.integer(3);
+        const auto support = [n](std::int64_t k) { return (k >= kRightWall && k <= kFloor) || (k >= 0 && k < n); };
+        if (disk < 0 || disk >= n || !support(left) || !support(right))
+            damaged("disk " + std::to_string(disk) + " with supports " + std::to_string(left) + ", " +
+                    std::to_string(right) + ", expected disks 0.." + std::to_string(n - 1) +
+                    " and supports among them or -2, -3, -4 (floor, walls)");
+        const int arch = static_cast<int>(s.integer(1));
+        m[static_cast<int>(disk)] = {arch, static_cast<int>(left), static_cast<int>(right)};
+        ++sizes[arch];
+    }
+    int largest = 0;
+    for (const auto& [arch, size] : sizes) largest = std::max(largest, size);
+    Statement a(db, "SELECT arches, disks_in_arches, largest FROM analysis_arches WHERE tap = ?");
+    a.bind(1, tap);
+    const std::string counted = std::to_string(sizes.size()) + " arches of " + std::to_string(m.size()) +
+                                " disks in all, the largest of " + std::to_string(largest);
+    if (!a.step()) damaged(counted + ", but analysis_arches has no row of this tap");
+    if (a.integer(0) != static_cast<std::int64_t>(sizes.size()) || a.integer(1) != static_cast<std::int64_t>(m.size()) ||
+        a.integer(2) != largest)
+        damaged(counted + ", but analysis_arches counts " + a.text(0) + " arches of " + a.text(1) +
+                " disks, the largest of " + a.text(2));
+    return m;
 }
 
 void createAnalysisFile(const std::string& path, const std::string& runName, const std::string& resultsDigest) {
@@ -249,8 +304,9 @@ std::string analysedResultsDigest(const std::string& path) {
 
 std::vector<std::string> analysisTablesOf(const std::string& observable) {
     std::vector<std::string> names;
-    const auto it = tableSchemas().find(observable);
-    if (it != tableSchemas().end())
+    const auto schemas = tableSchemas();
+    const auto it = schemas.find(observable);
+    if (it != schemas.end())
         for (const auto& t : it->second) names.push_back(t.first);
     return names;
 }

@@ -14,6 +14,7 @@
 
 #include "Analysis.h"
 #include "AnalysisSettings.h"
+#include "ArchTracking.h"
 
 namespace tapsim {
 
@@ -41,6 +42,11 @@ std::vector<MobilityRow> mobilitySeries(const std::vector<std::pair<int, double>
 void writeAnalysisTables(const std::string& runPath, const AnalysisSettings& settings,
                          const std::vector<TapAnalysis>& taps, const std::vector<MobilityRow>& mobility,
                          int diskCount);
+
+// The arch members of one tap of a run of diskCount disks analysed for
+// arches (analysis_arch_members), checked against the tap's counts in
+// analysis_arches; InputError naming the file and tap if they are damaged.
+ArchMembers readArchMembers(const std::string& runPath, int tap, int diskCount);
 
 // Starts an analysis file of its own (analyse --out) at `path`, which must
 // not exist: table analysed_run (key/value) names the run it analyses, by

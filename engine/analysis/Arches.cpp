@@ -36,21 +36,28 @@ int findRoot(std::vector<int>& parent, int i) {
 }
 }  // namespace
 
-ArchAnalysis findArches(const std::vector<Vec2>& positions, double d, double width,
-                        const std::vector<NeighbourPair>& pairs, const ArchRule& rule) {
-    const int n = static_cast<int>(positions.size());
+ArchAnalysis findArches(const Packing& packing, const std::vector<NeighbourPair>& pairs, const ArchRule& rule) {
+    const int n = packing.size();
+    const Geometry& g = packing.geometry;
     const double maxNy = std::sin(std::atan(rule.friction));
-    const double gap = (rule.contactCutoff - 1) * d, r = 0.5 * d;
     std::vector<SideChoice> choice(n);
     for (int i = 0; i < n; ++i) {
-        const Vec2 p = positions[i];
+        const Vec2 p = packing.position[i];
+        const double r = packing.radius(i), gap = (rule.contactCutoff - 1) * (2 * r);
         if (p.y - r < gap) choice[i].offer(kFloor, {0, -1}, maxNy);
-        if (p.x - r < gap) choice[i].offer(kLeftWall, {-1, 0}, maxNy);
-        if (width - p.x - r < gap) choice[i].offer(kRightWall, {1, 0}, maxNy);
+        if (!g.periodic()) {
+            if (p.x - r < gap) choice[i].offer(kLeftWall, {-1, 0}, maxNy);
+            if (g.width - p.x - r < gap) choice[i].offer(kRightWall, {1, 0}, maxNy);
+        }
+        for (const Vec2 f : g.floorDisks) {
+            const Vec2 s = g.separation(f, p);
+            const double distance = norm(s);
+            if (distance < rule.contactCutoff * (r + g.floorRadius)) choice[i].offer(kFloor, (1.0 / distance) * s, maxNy);
+        }
     }
     for (const auto& pr : pairs) {
-        if (pr.distance >= rule.contactCutoff * d) continue;
-        const Vec2 u = (1.0 / pr.distance) * (positions[pr.j] - positions[pr.i]);
+        if (pr.distance >= rule.contactCutoff * (packing.radius(pr.i) + packing.radius(pr.j))) continue;
+        const Vec2 u = (1.0 / pr.distance) * pr.bond;
         choice[pr.i].offer(pr.j, u, maxNy);
         choice[pr.j].offer(pr.i, -u, maxNy);
     }

@@ -2,9 +2,14 @@
 // "Arches"; after Pugnaloni & Barker, Physica A 337, 428 (2004)).
 //
 // Support rule (ours; the study leaves it open). A contact of disk i is a
-// disk j with |p_j - p_i| < cutoff d, the floor if y_i - d/2 < (cutoff - 1) d,
-// or a side wall within the same gap. Let n be the unit vector from i's
-// centre to the contact point. A contact can carry part of i's weight only if
+// disk j with |p_j - p_i| < cutoff (r_i + r_j) (across the periodic seam by
+// the nearest image), the floor if y_i - r_i < (cutoff - 1) 2 r_i (the gap a
+// pair of disks like i is allowed), a side wall within the same gap (no side
+// wall between periodic sides), or a fixed disk f of a rough floor with
+// |p_f - p_i| < cutoff (r_i + r_f); such a disk is part of the floor and is
+// coded as the floor. For equal disks the cut-off is cutoff d and the gap
+// (cutoff - 1) d. Let n be the unit vector from i's centre to the contact
+// point (towards j's centre). A contact can carry part of i's weight only if
 // its elevation above the horizontal through i's centre is at most the
 // friction angle, n_y <= sin(atan mu): a contact above the equator pushes i
 // down and only friction (force within atan mu of the normal) can hold it up.
@@ -15,7 +20,8 @@
 // walls, then the lower disk index): the one that carries the load most
 // directly, so a disk leans on a neighbour only if nothing lower holds it.
 // A disk is supported when it has a support on both sides; a disk on the
-// floor is supported by the floor alone (left = right = floor).
+// floor is supported by the floor alone (left = right = floor), and so is a
+// disk in the hollow between two disks of a rough floor.
 //
 // Two supported disks are mutually stable when each is a support of the
 // other; arches are the connected groups of mutually stable disks, size >= 2.
@@ -24,13 +30,13 @@
 #include <vector>
 
 #include "Contacts.h"
-#include "Vec2.h"
+#include "Packing.h"
 
 namespace tapsim {
 
 // Support codes besides disk indices.
 inline constexpr int kNoSupport = -1;
-inline constexpr int kFloor = -2;
+inline constexpr int kFloor = -2;  // the plane floor, or a disk of a rough floor
 inline constexpr int kLeftWall = -3;
 inline constexpr int kRightWall = -4;
 
@@ -41,7 +47,7 @@ struct Supports {
 };
 
 struct ArchRule {
-    double contactCutoff = 1.02;  // centre distance below which disks touch, in d
+    double contactCutoff = 1.02;  // centre distance below which disks touch, in r_i + r_j
     double friction = 0.4;        // Coulomb mu: largest support elevation atan(mu)
 };
 
@@ -52,9 +58,7 @@ struct ArchAnalysis {
     int unsupported = 0;                     // disks without a support on both sides
 };
 
-// `pairs` must hold every pair closer than contactCutoff * d. Box: floor at
-// y = 0, walls at x = 0 and x = width (L).
-ArchAnalysis findArches(const std::vector<Vec2>& positions, double d, double width,
-                        const std::vector<NeighbourPair>& pairs, const ArchRule& rule);
+// `pairs` must hold every pair closer than contactCutoff (r_i + r_j).
+ArchAnalysis findArches(const Packing& packing, const std::vector<NeighbourPair>& pairs, const ArchRule& rule);
 
 }  // namespace tapsim

@@ -1,12 +1,13 @@
 # The analysis library: observables of static packings (bulk window and rho,
-# contacts, Delaunay free volumes, arches, six-fold order, mobility) and their tables in the
-# run file. CGAL is used in Delaunay.cpp only.
+# contacts, Delaunay free volumes, arches and their following, six-fold order,
+# mobility) and their tables in the run file. CGAL is used in Delaunay.cpp only.
 find_package(CGAL REQUIRED)
 
 add_library(tapsim_analysis STATIC
   Analysis.cpp
   AnalysisSettings.cpp
   AnalysisStore.cpp
+  ArchTracking.cpp
   Arches.cpp
   Contacts.cpp
   Delaunay.cpp

@@ -3,6 +3,8 @@
 #include <cmath>
 #include <numbers>
 
+#include "Delaunay.h"
+
 namespace tapsim {
 
 void FreeVolumeHistogram::add(double v) {
@@ -52,16 +54,30 @@ ExponentialTail exponentialTailOfBins(const std::vector<long long>& count, doubl
     return tailOf(n, excess, minCount);
 }
 
-std::vector<double> bulkFreeVolumes(const std::vector<Vec2>& positions, double d, const Rect& window,
-                                    const std::vector<std::array<int, 3>>& triangles) {
-    const double diskArea = std::numbers::pi * d * d / 4;
-    std::vector<double> v;
+BulkFreeVolumes bulkFreeVolumes(const Packing& packing, const Rect& window,
+                                const std::vector<std::array<int, 3>>& triangles) {
+    const auto& x = packing.position;
+    const Geometry& g = packing.geometry;
+    const double diskArea = std::numbers::pi * packing.d * packing.d / 4;
+    const bool equal = allOfNominalDiameter(packing);
+    BulkFreeVolumes out;
     for (const auto& [a, b, c] : triangles) {
-        if (!window.contains(positions[a]) || !window.contains(positions[b]) || !window.contains(positions[c]))
-            continue;
-        v.push_back(triangleArea(positions[a], positions[b], positions[c]) / diskArea - 0.5);
+        if (!window.contains(x[a]) || !window.contains(x[b]) || !window.contains(x[c])) continue;
+        const Vec2 ab = g.separation(x[b], x[a]), ac = g.separation(x[c], x[a]);
+        const double area = 0.5 * cross(ab, ac);
+        double covered = 0.5;  // the sectors, in v_d: their angles sum to pi
+        if (!equal) {
+            // theta at each corner as atan2(|cross|, dot) of its two edges: accurate at every angle
+            const auto angle = [](Vec2 u, Vec2 w) { return std::atan2(std::abs(cross(u, w)), dot(u, w)); };
+            const Vec2 bc = ac - ab;
+            const double ra = packing.radius(a), rb = packing.radius(b), rc = packing.radius(c);
+            covered = 0.5 * (angle(ab, ac) * ra * ra + angle(-ab, bc) * rb * rb + angle(-ac, -bc) * rc * rc) / diskArea;
+        }
+        const double v = area / diskArea - covered;
+        out.v.push_back(v);
+        out.area += (v + covered) * diskArea;
     }
-    return v;
+    return out;
 }
 
 }  // namespace tapsim

@@ -1,19 +1,25 @@
 // Delaunay free volumes (paper/model.md, "Delaunay free volume").
 //
-// The pore of a Delaunay triangle is the part of it that its three disks do
-// not cover. The three sectors of the disks at its corners have angles that
-// sum to pi, so they cover pi (d/2)^2 / 2 = v_d / 2, and in units of the disk
-// area v_d = pi d^2 / 4 the free volume is
-//     v = A_triangle / v_d - 1/2.
-// Hexagonal cells give sqrt(3)/pi - 1/2 = 0.0513, square cells (split into
-// two triangles) 2/pi - 1/2 = 0.1366. Bulk triangles have all three corners
-// in the bulk window, so none touches a wall, the floor or the free surface.
+// The pore of a triangle of the packing's triangulation (Delaunay.h) is the
+// part of it that its three disks do not cover: the triangle less the three
+// sectors of the disks at its corners, of angles theta_k and areas
+// theta_k r_k^2 / 2. In units of the nominal disk area v_d = pi d^2 / 4 the
+// free volume is
+//     v = (A_triangle - sum_k theta_k r_k^2 / 2) / v_d.
+// For disks all of diameter d the angles sum to pi, the sectors cover v_d / 2
+// and v = A_triangle / v_d - 1/2, computed so (the study's definition, to the
+// bit): hexagonal cells give sqrt(3)/pi - 1/2 = 0.0513, square cells (split
+// into two triangles) 2/pi - 1/2 = 0.1366. Bulk triangles have all three
+// corners in the bulk window, so none touches a wall, the floor or the free
+// surface; with periodic sides the corners are placed by the nearest image
+// from the first, so a triangle across the seam is whole.
 #pragma once
 
 #include <array>
 #include <optional>
 #include <vector>
 
+#include "Packing.h"
 #include "Vec2.h"
 #include "Window.h"
 
@@ -48,9 +54,15 @@ ExponentialTail exponentialTail(const std::vector<double>& values, double from, 
 // values at its centre, the bins below `from` are left out.
 ExponentialTail exponentialTailOfBins(const std::vector<long long>& count, double from, int minCount);
 
-// The free volumes v of the bulk triangles, in the order of `triangles`.
-std::vector<double> bulkFreeVolumes(const std::vector<Vec2>& positions, double d, const Rect& window,
-                                    const std::vector<std::array<int, 3>>& triangles);
+// The bulk triangles' free volumes v, in the order of `triangles`, and their
+// total area sum_k (v_k + c_k) v_d (L^2), c_k the sectors' share of v_d (1/2
+// for equal disks), added in the same order.
+struct BulkFreeVolumes {
+    std::vector<double> v;
+    double area = 0;
+};
+BulkFreeVolumes bulkFreeVolumes(const Packing& packing, const Rect& window,
+                                const std::vector<std::array<int, 3>>& triangles);
 
 // Area of a triangle, positive when counter-clockwise (L^2).
 inline double triangleArea(Vec2 a, Vec2 b, Vec2 c) { return 0.5 * cross(b - a, c - a); }

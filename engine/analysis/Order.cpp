@@ -4,14 +4,14 @@
 
 namespace tapsim {
 
-std::vector<std::complex<double>> sixfoldOrder(const std::vector<Vec2>& positions, double d,
-                                               const std::vector<NeighbourPair>& pairs, double cutoff) {
-    const std::size_t n = positions.size();
+std::vector<std::complex<double>> sixfoldOrder(const Packing& packing, const std::vector<NeighbourPair>& pairs,
+                                               double cutoff) {
+    const std::size_t n = packing.position.size();
     std::vector<std::complex<double>> sum(n, 0.0);
     std::vector<int> neighbours(n, 0);
     for (const auto& p : pairs) {
-        if (!(p.distance < cutoff * d)) continue;
-        const Vec2 b = positions[p.j] - positions[p.i];
+        if (!(p.distance < cutoff * (packing.radius(p.i) + packing.radius(p.j)))) continue;
+        const Vec2 b = p.bond;
         // exp(6 i theta) of the bond i -> j as the sixth power of its unit vector (no trigonometry,
         // only correctly rounded operations); the bond j -> i differs by pi, which 6 theta does not see.
         const std::complex<double> z = std::complex<double>(b.x, b.y) / std::sqrt(b.x * b.x + b.y * b.y);
@@ -26,13 +26,13 @@ std::vector<std::complex<double>> sixfoldOrder(const std::vector<Vec2>& position
     return sum;
 }
 
-OrderStatistics orderStatistics(const std::vector<Vec2>& positions, double d, const Rect& window,
-                                const std::vector<NeighbourPair>& pairs, const OrderRule& rule) {
-    const auto psi = sixfoldOrder(positions, d, pairs, rule.cutoff);
+OrderStatistics orderStatistics(const Packing& packing, const Rect& window, const std::vector<NeighbourPair>& pairs,
+                                const OrderRule& rule) {
+    const auto psi = sixfoldOrder(packing, pairs, rule.cutoff);
     std::array<std::complex<double>, 3> mean{};
     OrderStatistics out;
-    for (std::size_t k = 0; k < positions.size(); ++k) {
-        const Vec2 p = positions[k];
+    for (std::size_t k = 0; k < packing.position.size(); ++k) {
+        const Vec2 p = packing.position[k];
         int region = -1;
         if (p.y < window.yLo)
             region = 0;

@@ -48,28 +48,39 @@ double diskRectangleArea(Vec2 c, double r, const Rect& w) {
     return area;
 }
 
-double freeSurfaceHeight(const std::vector<Vec2>& positions, double d, double width, double columnWidth) {
+double freeSurfaceHeight(const Packing& packing, double columnWidth) {
+    const double width = packing.geometry.width;
     const int columns = std::max(1, static_cast<int>(std::floor(width / columnWidth)));
-    std::vector<double> top(columns, 0.0);
-    for (const Vec2& p : positions) {
+    std::vector<double> top(columns, packing.geometry.floorTop());
+    for (int i = 0; i < packing.size(); ++i) {
+        const Vec2 p = packing.position[i];
         const int k = std::clamp(static_cast<int>(p.x / width * columns), 0, columns - 1);
-        top[k] = std::max(top[k], p.y + 0.5 * d);
+        top[k] = std::max(top[k], p.y + packing.radius(i));
     }
     return *std::min_element(top.begin(), top.end());
 }
 
-BulkWindow bulkWindow(const std::vector<Vec2>& positions, double d, double width, const WindowRule& rule) {
+BulkWindow bulkWindow(const Packing& packing, const WindowRule& rule) {
+    const Geometry& g = packing.geometry;
+    const double d = packing.d;
     BulkWindow w;
-    w.surfaceHeight = freeSurfaceHeight(positions, d, width, rule.columnWidth * d);
-    w.rect = {rule.wallMargin * d, width - rule.wallMargin * d, rule.floorMargin * d,
-              w.surfaceHeight - rule.surfaceMargin * d};
+    w.surfaceHeight = freeSurfaceHeight(packing, rule.columnWidth * d);
+    const double wall = g.periodic() ? 0.0 : rule.wallMargin * d;
+    w.rect = {wall, g.width - wall, g.floorTop() + rule.floorMargin * d, w.surfaceHeight - rule.surfaceMargin * d};
     return w;
 }
 
-PackingFraction packingFraction(const std::vector<Vec2>& positions, double d, const Rect& window) {
+PackingFraction packingFraction(const Packing& packing, const Rect& window) {
+    const Geometry& g = packing.geometry;
     PackingFraction f;
-    for (const Vec2& p : positions) {
-        f.diskArea += diskRectangleArea(p, 0.5 * d, window);
+    for (int i = 0; i < packing.size(); ++i) {
+        const Vec2 p = packing.position[i];
+        const double r = packing.radius(i);
+        f.diskArea += diskRectangleArea(p, r, window);
+        if (g.periodic()) {  // the part across the seam, at the image on the other side
+            if (p.x - r < 0) f.diskArea += diskRectangleArea({p.x + g.width, p.y}, r, window);
+            if (p.x + r > g.width) f.diskArea += diskRectangleArea({p.x - g.width, p.y}, r, window);
+        }
         f.disksInWindow += window.contains(p) ? 1 : 0;
     }
     f.rho = f.diskArea / window.area();

@@ -1,15 +1,22 @@
 // The bulk window and the packing fraction inside it (paper/model.md, "Bulk
 // window and packing fraction").
 //
-// Geometry: floor at y = 0, side walls at x = 0 and x = width, open top;
-// lengths in L. The window is the rectangle
-//     [wallMargin d, width - wallMargin d] x [floorMargin d, h_s - surfaceMargin d]
-// where h_s is the free surface found from the packing (freeSurfaceHeight).
-// rho is the exact disk area inside the window over the window's area.
+// Geometry (Geometry.h): the floor's top at y_f (0 on a flat floor, the top of
+// a rough floor's disks), the sides at x = 0 and x = width, open top; lengths
+// in L, margins in the nominal diameter d. Between side walls the window is
+// the rectangle
+//     [wallMargin d, width - wallMargin d] x [y_f + floorMargin d, h_s - surfaceMargin d],
+// with periodic sides it spans the full period [0, width] (no wall, no
+// margin); h_s is the free surface found from the packing (freeSurfaceHeight).
+// rho is the exact area of the pile's disks (each of its own radius) inside
+// the window over the window's area; with periodic sides a disk across the
+// seam adds the part of it on the other side (its image one period away).
+// A rough floor's disks lie below y_f and never count.
 #pragma once
 
 #include <vector>
 
+#include "Packing.h"
 #include "Vec2.h"
 
 namespace tapsim {
@@ -31,12 +38,12 @@ double diskRectangleArea(Vec2 c, double r, const Rect& w);
 
 // The free surface h_s (L): the width is cut into equal columns no narrower
 // than columnWidth (L; one column if the box is narrower); the top of a column
-// is the highest disk top (y + d/2) among the centres in it, 0 for an empty
-// column; h_s is the lowest column top, so that the surface lies above h_s
-// everywhere across the box.
-double freeSurfaceHeight(const std::vector<Vec2>& positions, double d, double width, double columnWidth);
+// is the highest disk top (y_i + r_i) among the centres in it, the floor's top
+// y_f for an empty column; h_s is the lowest column top, so that the surface
+// lies above h_s everywhere across the box.
+double freeSurfaceHeight(const Packing& packing, double columnWidth);
 
-// Margins in units of d; columnWidth in units of d.
+// Margins in units of d; columnWidth in units of d; wallMargin only between side walls.
 struct WindowRule {
     double wallMargin = 3.0;
     double floorMargin = 3.0;
@@ -49,7 +56,7 @@ struct BulkWindow {
     double surfaceHeight = 0;  // h_s, L
 };
 
-BulkWindow bulkWindow(const std::vector<Vec2>& positions, double d, double width, const WindowRule& rule);
+BulkWindow bulkWindow(const Packing& packing, const WindowRule& rule);
 
 struct PackingFraction {
     double rho = 0;        // disk area in the window / window area
@@ -58,6 +65,6 @@ struct PackingFraction {
 };
 
 // Requires a non-empty window.
-PackingFraction packingFraction(const std::vector<Vec2>& positions, double d, const Rect& window);
+PackingFraction packingFraction(const Packing& packing, const Rect& window);
 
 }  // namespace tapsim

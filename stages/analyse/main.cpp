@@ -19,9 +19,11 @@ analysis_* (columns and units: data/README.md, "Observables (analyse)"):
   rho       packing fraction in the bulk window (exact disk areas), the
             window, the free surface, the disks in the window
   mobility  mu(t) = -(com_height(t+1) - com_height(t)) / d for every tap
-  contacts  <N_c> and N_c^(p), p = 0..6, of the bulk disks, per cutoff
+  contacts  <N_c> and N_c^(p), p = 0..6 (more in a size mixture), of the bulk
+            disks, per cutoff
   pores     Delaunay free volumes of the bulk triangles: histogram, v0_pore
   arches    supports, mutually stable disks, arches and their members
+  order     six-fold bond order psi6 below, beside and inside the window
 
 Position-based observables are computed at the taps whose positions the run
 keeps. Each invocation replaces exactly the tables of the observables it
@@ -89,7 +91,8 @@ int main(int argc, char** argv) {
             settings.observables = tapsim::parseObservableList(observables, "option --observables");
 
         const tapsim::Scene& scene = run.scene();
-        const tapsim::Box box{scene.d, scene.box.width, scene.grains.mu};
+        tapsim::Geometry geometry;
+        geometry.width = scene.box.width;
         std::vector<tapsim::TapAnalysis> taps;
         if (settings.needsPositions()) {
             const auto kept = run.keptTaps();
@@ -97,9 +100,11 @@ int main(int argc, char** argv) {
                 throw tapsim::InputError(runPath + ": keeps no positions (snapshots), which every observable but "
                                          "mobility needs; the scene's keep_positions decides which taps are kept");
             for (int tap : kept) {
-                const auto positions = run.snapshot(tap);
+                const tapsim::Packing packing{run.snapshot(tap), tapsim::equalBodies(scene.N, scene.d),
+                                              std::vector<int>(static_cast<std::size_t>(scene.N), 0), geometry,
+                                              scene.d};
                 try {
-                    taps.push_back({tap, tapsim::analysePacking(positions, box, settings)});
+                    taps.push_back({tap, tapsim::analysePacking(packing, settings, scene.grains.mu)});
                 } catch (const tapsim::InputError& e) {
                     throw tapsim::InputError(runPath + ": tap " + std::to_string(tap) + ": " + e.what());
                 }

@@ -5,14 +5,25 @@
 #include <cmath>
 #include <vector>
 
+#include "Packing.h"
 #include "Vec2.h"
 
 namespace tapsim::test {
+
+// Equal disks of diameter d at the given centres, between side walls at
+// x = 0 and x = width on a flat floor.
+inline Packing equalDisks(std::vector<Vec2> positions, double d, double width) {
+    const int n = static_cast<int>(positions.size());
+    Geometry box;
+    box.width = width;
+    return {std::move(positions), equalBodies(n, d), std::vector<int>(static_cast<std::size_t>(n), 0), box, d};
+}
 
 struct Lattice {
     std::vector<Vec2> positions;
     double d = 0, width = 0;
     double topCentre = 0;  // height of the highest row of centres
+    Packing packing() const { return equalDisks(positions, d, width); }
 };
 
 // Triangular (hexagonal) packing: `columns` disks per row, rows sqrt(3)/2 d

@@ -5,6 +5,7 @@
 
 #include <vector>
 
+#include "Packing.h"
 #include "Random.h"
 #include "Scene.h"
 #include "TapCycle.h"
@@ -21,15 +22,18 @@ inline const Scene& standardScene() {
     return scene;
 }
 
-inline const std::vector<Vec2>& settledPacking() {
-    static const std::vector<Vec2> positions = [] {
+inline const Packing& settledPacking() {
+    static const Packing packing = [] {
+        const Scene& scene = standardScene();
         DiskSet disks;
         const auto seed = runSeed(1, 0);
-        settleFromInsertion(disks, standardScene(), seed);
-        applyTap(disks, standardScene(), seed, 0);
-        return disks.position;
+        settleFromInsertion(disks, scene, seed);
+        applyTap(disks, scene, seed, 0);
+        Geometry box;
+        box.width = scene.box.width;
+        return Packing{disks.position, disks.body, std::vector<int>(disks.position.size(), 0), box, scene.d};
     }();
-    return positions;
+    return packing;
 }
 
 }  // namespace tapsim

@@ -31,7 +31,7 @@ double medianMs(const std::function<void()>& f, int repeats = 200) {
 int main() {
     const Scene& scene = standardScene();
     const auto& p = settledPacking();
-    const Box box{scene.d, scene.box.width, scene.grains.mu};
+    const double mu = scene.grains.mu;
     AnalysisSettings all = readAnalysisSettings(nlohmann::json::object(), "defaults");
     auto only = [&](const char* name) {
         AnalysisSettings s = all;
@@ -42,16 +42,16 @@ int main() {
     volatile double sink = 0;
     std::printf("analysis benchmark: one settled packing, N = %d, median CPU ms per packing\n", scene.N);
     std::printf("  rho (window, exact areas)      %7.3f ms\n",
-                medianMs([&] { sink = sink + analysePacking(p, box, rho).rho->rho; }));
+                medianMs([&] { sink = sink + analysePacking(p, rho, mu).rho->rho; }));
     std::printf("  contacts (3 cutoffs)           %7.3f ms\n",
-                medianMs([&] { sink = sink + analysePacking(p, box, contacts).contacts[0].meanCoordination; }));
+                medianMs([&] { sink = sink + analysePacking(p, contacts, mu).contacts[0].meanCoordination; }));
     std::printf("  Delaunay triangulation alone   %7.3f ms\n",
                 medianMs([&] { sink = sink + static_cast<double>(delaunayTriangles(p).size()); }));
     std::printf("  pores (triangulation, v, fit)  %7.3f ms\n",
-                medianMs([&] { sink = sink + analysePacking(p, box, pores).pores->bulkArea; }));
+                medianMs([&] { sink = sink + analysePacking(p, pores, mu).pores->bulkArea; }));
     std::printf("  arches                         %7.3f ms\n",
-                medianMs([&] { sink = sink + static_cast<double>(analysePacking(p, box, arches).arches->unsupported); }));
+                medianMs([&] { sink = sink + static_cast<double>(analysePacking(p, arches, mu).arches->unsupported); }));
     std::printf("  all observables                %7.3f ms   (goal: under 5 ms)\n",
-                medianMs([&] { sink = sink + analysePacking(p, box, all).rho->rho; }));
+                medianMs([&] { sink = sink + analysePacking(p, all, mu).rho->rho; }));
     return 0;
 }

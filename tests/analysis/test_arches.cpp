@@ -7,6 +7,7 @@
 
 #include "Arches.h"
 #include "Contacts.h"
+#include "Lattices.h"
 
 using namespace tapsim;
 
@@ -20,7 +21,8 @@ Vec2 touching(Vec2 p, double degrees) {
 }
 
 ArchAnalysis arches(const std::vector<Vec2>& p) {
-    return findArches(p, kD, kWidth, neighbourPairs(p, 1.02 * kD), {1.02, kMu});
+    const Packing packing = test::equalDisks(p, kD, kWidth);
+    return findArches(packing, neighbourPairs(packing, 1.02), {1.02, kMu});
 }
 }  // namespace
 

@@ -90,12 +90,12 @@ TEST_CASE("hexagonal packing: rho = pi/(2 sqrt 3) in every window of whole latti
     for (double ox = 0; ox < 1; ox += 0.13)
         for (double oy = 0; oy < 1; oy += 0.17) {
             const Rect w{(5 + ox) * d, (5 + ox + 20) * d, (4 + oy) * d, (4 + oy) * d + 8 * cellHeight};
-            const auto f = packingFraction(l.positions, d, w);
+            const auto f = packingFraction(l.packing(), w);
             CHECK(f.rho == doctest::Approx(kPi / (2 * std::sqrt(3.0))).epsilon(1e-12));
         }
 
     const AnalysisSettings settings = allObservables();
-    const PackingAnalysis a = analysePacking(l.positions, {d, l.width, 0.4}, settings);
+    const PackingAnalysis a = analysePacking(l.packing(), settings, 0.4);
     CHECK(a.window.surfaceHeight == doctest::Approx(l.topCentre + 0.5 * d).epsilon(1e-15));
     CHECK(a.window.rect.xLo == doctest::Approx(3 * d));
     CHECK(a.window.rect.yHi == doctest::Approx(l.topCentre + 0.5 * d - 4 * d));
@@ -105,8 +105,8 @@ TEST_CASE("hexagonal packing: rho = pi/(2 sqrt 3) in every window of whole latti
         CHECK(c.meanCoordination == 6.0);
         CHECK(c.fraction[6] == 1.0);
     }
-    const auto triangles = delaunayTriangles(l.positions);
-    const auto v = bulkFreeVolumes(l.positions, d, a.window.rect, triangles);
+    const auto triangles = delaunayTriangles(l.packing());
+    const auto v = bulkFreeVolumes(l.packing(), a.window.rect, triangles).v;
     REQUIRE(v.size() > 500);
     for (double x : v) REQUIRE(x == doctest::Approx(std::sqrt(3.0) / kPi - 0.5).epsilon(1e-10));
     const auto& p = a.pores.value();
@@ -144,7 +144,8 @@ TEST_CASE("six-fold order does not depend on the lattice's orientation; a lone d
         for (Vec2 p : l.positions)
             turned.push_back({std::cos(angle) * p.x - std::sin(angle) * p.y, std::sin(angle) * p.x + std::cos(angle) * p.y});
         turned.push_back({10.0, 10.0});  // far from all
-        const auto psi = sixfoldOrder(turned, d, neighbourPairs(turned, 1.2 * d), 1.2);
+        const Packing packing = test::equalDisks(turned, d, 100.0);
+        const auto psi = sixfoldOrder(packing, neighbourPairs(packing, 1.2), 1.2);
         for (std::size_t k = 0; k + 1 < turned.size(); ++k) {
             REQUIRE(std::abs(psi[k]) == doctest::Approx(1.0).epsilon(1e-12));
             // The phase turns by 6 angle: the same for every disk.
@@ -158,15 +159,15 @@ TEST_CASE("square packing (co-circular Delaunay): coordination 4, every bulk por
     const double d = 0.02;
     const Lattice l = test::squareLattice(40, 30, d);
     const AnalysisSettings settings = allObservables();
-    const PackingAnalysis a = analysePacking(l.positions, {d, l.width, 0.4}, settings);
+    const PackingAnalysis a = analysePacking(l.packing(), settings, 0.4);
     CHECK(a.window.surfaceHeight == doctest::Approx(l.topCentre + 0.5 * d).epsilon(1e-15));
     for (const auto& c : a.contacts) {
         CHECK(c.meanCoordination == 4.0);
         CHECK(c.fraction[4] == 1.0);
     }
     const Rect whole{5 * d, 25 * d, 4 * d, 24 * d};  // 20 x 20 cells
-    CHECK(packingFraction(l.positions, d, whole).rho == doctest::Approx(kPi / 4).epsilon(1e-12));
-    const auto v = bulkFreeVolumes(l.positions, d, a.window.rect, delaunayTriangles(l.positions));
+    CHECK(packingFraction(l.packing(), whole).rho == doctest::Approx(kPi / 4).epsilon(1e-12));
+    const auto v = bulkFreeVolumes(l.packing(), a.window.rect, delaunayTriangles(l.packing())).v;
     REQUIRE(v.size() > 500);
     for (double x : v) REQUIRE(x == doctest::Approx(2 / kPi - 0.5).epsilon(1e-10));
     CHECK(a.pores.value().histogram.count[27] == static_cast<int>(v.size()));  // 0.1366 in [0.135, 0.140)
@@ -189,11 +190,11 @@ TEST_CASE("neighbour pairs from the sweep equal the brute-force list") {
     const Lattice l = test::hexagonalLattice(12, 9, 0.05);
     std::vector<Vec2> p = l.positions;
     for (std::size_t i = 0; i < p.size(); ++i) p[i].y += 0.004 * std::sin(1.7 * static_cast<double>(i));  // break ties
-    const auto pairs = neighbourPairs(p, 1.3 * 0.05);
+    const auto pairs = neighbourPairs(test::equalDisks(p, 0.05, l.width), 1.3);
     std::vector<NeighbourPair> brute;
     for (int i = 0; i < static_cast<int>(p.size()); ++i)
         for (int j = i + 1; j < static_cast<int>(p.size()); ++j)
-            if (norm(p[j] - p[i]) < 1.3 * 0.05) brute.push_back({i, j, norm(p[j] - p[i])});
+            if (norm(p[j] - p[i]) < 1.3 * 0.05) brute.push_back({i, j, norm(p[j] - p[i]), p[j] - p[i]});
     REQUIRE(pairs.size() == brute.size());
     for (std::size_t k = 0; k < pairs.size(); ++k) {
         CHECK(pairs[k].i == brute[k].i);

@@ -58,9 +58,8 @@ struct Grid {
 }  // namespace
 
 TEST_CASE("real settled packing: connectivity fractions sum to 1 and average to <N_c>") {
-    const auto& p = settledPacking();
-    const auto a = analysePacking(p, {kScene.d, kScene.box.width, kScene.grains.mu},
-                                  readAnalysisSettings(nlohmann::json::object(), "defaults"));
+    const auto a = analysePacking(settledPacking(), readAnalysisSettings(nlohmann::json::object(), "defaults"),
+                                  kScene.grains.mu);
     std::printf("settled packing: rho = %.4f in [%.3f, %.3f] x [%.3f, %.3f] L, free surface %.2f d, %d disks\n",
                 a.rho->rho, a.window.rect.xLo, a.window.rect.xHi, a.window.rect.yLo, a.window.rect.yHi,
                 a.window.surfaceHeight / kScene.d, a.rho->disksInWindow);
@@ -83,9 +82,9 @@ TEST_CASE("real settled packing: connectivity fractions sum to 1 and average to 
 }
 
 TEST_CASE("real settled packing: the triangles tile the hull; bulk pores plus disk sectors fill the bulk triangles") {
-    const auto& p = settledPacking();
+    const auto& p = settledPacking().position;
     const double d = kScene.d;
-    const auto triangles = delaunayTriangles(p);
+    const auto triangles = delaunayTriangles(settledPacking());
     double all = 0;
     for (const auto& [i, j, k] : triangles) {
         const double t = triangleArea(p[i], p[j], p[k]);
@@ -94,8 +93,8 @@ TEST_CASE("real settled packing: the triangles tile the hull; bulk pores plus di
     }
     CHECK(all == doctest::Approx(convexHullArea(p)).epsilon(1e-12));
 
-    const auto a = analysePacking(p, {d, kScene.box.width, kScene.grains.mu},
-                                  readAnalysisSettings(nlohmann::json::object(), "defaults"));
+    const auto a = analysePacking(settledPacking(), readAnalysisSettings(nlohmann::json::object(), "defaults"),
+                                  kScene.grains.mu);
     const auto& pores = a.pores.value();
     // Independent count on a grid of spacing d/40: points inside some bulk
     // triangle (the triangulated bulk area), and those of them inside no disk
@@ -136,10 +135,10 @@ TEST_CASE("real settled packing: the triangles tile the hull; bulk pores plus di
 }
 
 TEST_CASE("real settled packing: rho agrees with the covered share of the window on a grid") {
-    const auto& p = settledPacking();
+    const auto& p = settledPacking().position;
     const double d = kScene.d;
-    const auto a = analysePacking(p, {d, kScene.box.width, kScene.grains.mu},
-                                  readAnalysisSettings(nlohmann::json::object(), "defaults"));
+    const auto a = analysePacking(settledPacking(), readAnalysisSettings(nlohmann::json::object(), "defaults"),
+                                  kScene.grains.mu);
     const Rect& w = a.window.rect;
     Grid g(kScene.box.width, a.window.surfaceHeight, d / 40);
     for (const Vec2 c : p)
@@ -158,9 +157,8 @@ TEST_CASE("real settled packing: rho agrees with the covered share of the window
 }
 
 TEST_CASE("real settled packing: every arch member is supported and mutually stable with another member") {
-    const auto& p = settledPacking();
-    const auto a = analysePacking(p, {kScene.d, kScene.box.width, kScene.grains.mu},
-                                  readAnalysisSettings(nlohmann::json::object(), "defaults"));
+    const auto a = analysePacking(settledPacking(), readAnalysisSettings(nlohmann::json::object(), "defaults"),
+                                  kScene.grains.mu);
     const auto& arches = a.arches.value();
     int members = 0;
     for (std::size_t k = 0; k < arches.arches.size(); ++k) {
@@ -183,7 +181,7 @@ TEST_CASE("real settled packing: every arch member is supported and mutually sta
 }
 
 TEST_CASE("mobility: a packing shifted down by a known amount, and Eq. 10 disk by disk") {
-    const auto& p = settledPacking();
+    const auto& p = settledPacking().position;
     const double d = kScene.d, shift = 0.037 * d;
     std::vector<Vec2> down = p;
     for (auto& q : down) q.y -= shift;

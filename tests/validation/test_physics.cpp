@@ -12,6 +12,7 @@
 
 #include "Grains.h"
 #include "Laws.h"
+#include "Packing.h"
 #include "Random.h"
 #include "Scene.h"
 #include "Settler.h"
@@ -138,6 +139,8 @@ TEST_CASE("a pile under 30 taps at 3 % compacts: rho rises by more than its erro
     s.grains = {0.9, 0.2, 0.5, 0.02};
     s.intensity = {{0, 0.03}};
     const int taps = 30, runs = 4;
+    Geometry box;
+    box.width = s.box.width;
     std::vector<DataPoint> points;
     std::vector<double> rise;  // per run: mean rho over taps 21-30 less rho(0)
     for (int run = 0; run < runs; ++run) {
@@ -147,9 +150,10 @@ TEST_CASE("a pile under 30 taps at 3 % compacts: rho rises by more than its erro
         double rho0 = 0, late = 0;
         for (int tap = 0; tap <= taps; ++tap) {
             REQUIRE(applyTap(disks, s, seed, tap).atRest);
-            const BulkWindow w = bulkWindow(disks.position, s.d, s.box.width, WindowRule{});
+            const Packing packing{disks.position, disks.body, std::vector<int>(disks.position.size(), 0), box, s.d};
+            const BulkWindow w = bulkWindow(packing, WindowRule{});
             REQUIRE(w.rect.yHi > w.rect.yLo);
-            const double rho = packingFraction(disks.position, s.d, w.rect).rho;
+            const double rho = packingFraction(packing, w.rect).rho;
             points.push_back({std::to_string(run), double(tap), rho, std::nullopt});
             if (tap == 0) rho0 = rho;
             if (tap > taps - 10) late += rho / 10;

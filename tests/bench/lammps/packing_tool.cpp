@@ -23,27 +23,31 @@
 
 #include <nlohmann/json.hpp>
 
+#include "Packing.h"
 #include "Window.h"
 
+using tapsim::Packing;
 using tapsim::Vec2;
 
 namespace {
 
-struct Packing {
-    std::vector<Vec2> positions;
-    double d = 0, width = 1;
-};
+// Equal disks of diameter d at the given centres, in a box of the given width
+// (side walls, flat floor).
+Packing equalDisks(std::vector<Vec2> positions, double d, double width) {
+    const int n = static_cast<int>(positions.size());
+    tapsim::Geometry box;
+    box.width = width;
+    return {std::move(positions), tapsim::equalBodies(n, d), std::vector<int>(static_cast<std::size_t>(n), 0), box, d};
+}
 
 Packing readJson(const std::string& path) {
     std::ifstream in(path);
     if (!in) throw std::runtime_error("cannot open " + path);
     const auto j = nlohmann::json::parse(in);
     if (j.at("format") != "tapsim-packing/1") throw std::runtime_error(path + ": not tapsim-packing/1");
-    Packing p;
-    p.d = j.at("d").get<double>();
-    p.width = j.at("box").at("right").get<double>();
-    for (const auto& xy : j.at("positions")) p.positions.push_back({xy.at(0).get<double>(), xy.at(1).get<double>()});
-    return p;
+    std::vector<Vec2> positions;
+    for (const auto& xy : j.at("positions")) positions.push_back({xy.at(0).get<double>(), xy.at(1).get<double>()});
+    return equalDisks(std::move(positions), j.at("d").get<double>(), j.at("box").at("right").get<double>());
 }
 
 // LAMMPS `write_dump ... custom FILE id x y`: header lines "ITEM: ...", then
@@ -62,17 +66,14 @@ Packing readDump(const std::string& path, double d, double width) {
         }
     }
     if (n <= 0) throw std::runtime_error(path + ": no atoms");
-    Packing p;
-    p.d = d;
-    p.width = width;
-    p.positions.assign(static_cast<std::size_t>(n), Vec2{});
+    std::vector<Vec2> positions(static_cast<std::size_t>(n));
     for (int k = 0; k < n; ++k) {
         long id;
         double x, y;
         if (!(in >> id >> x >> y) || id < 1 || id > n) throw std::runtime_error(path + ": bad atom line");
-        p.positions[static_cast<std::size_t>(id - 1)] = {x, y};
+        positions[static_cast<std::size_t>(id - 1)] = {x, y};
     }
-    return p;
+    return equalDisks(std::move(positions), d, width);
 }
 
 bool isJson(const std::string& path) {
@@ -87,21 +88,21 @@ int toData(const std::string& jsonPath, const std::string& outPath) {
     std::ofstream out(outPath);
     out.precision(17);
     out << "tapsim packing " << jsonPath << " (tests/bench/lammps/packing_tool to-data)\n\n"
-        << p.positions.size() << " atoms\n1 atom types\n\n"
-        << "0 " << p.width << " xlo xhi\n"
-        << "0 " << 1.5 * p.width << " ylo yhi\n"
+        << p.size() << " atoms\n1 atom types\n\n"
+        << "0 " << p.geometry.width << " xlo xhi\n"
+        << "0 " << 1.5 * p.geometry.width << " ylo yhi\n"
         << "-0.5 0.5 zlo zhi\n\nAtoms # sphere\n\n";
     // atom_style sphere: atom-ID atom-type diameter density x y z
-    for (std::size_t i = 0; i < p.positions.size(); ++i)
-        out << i + 1 << " 1 " << p.d << " 1 " << p.positions[i].x << ' ' << p.positions[i].y << " 0\n";
+    for (std::size_t i = 0; i < p.position.size(); ++i)
+        out << i + 1 << " 1 " << p.d << " 1 " << p.position[i].x << ' ' << p.position[i].y << " 0\n";
     return out ? 0 : 1;
 }
 
 int rho(const Packing& p) {
     const tapsim::WindowRule rule;  // the project's default window (as `analyse`)
-    const auto w = tapsim::bulkWindow(p.positions, p.d, p.width, rule);
+    const auto w = tapsim::bulkWindow(p, rule);
     if (w.rect.yHi <= w.rect.yLo) throw std::runtime_error("packing too shallow for the bulk window");
-    const auto pf = tapsim::packingFraction(p.positions, p.d, w.rect);
+    const auto pf = tapsim::packingFraction(p, w.rect);
     std::printf("%.6f %.5f %.5f %.5f %d\n", pf.rho, w.rect.yLo, w.rect.yHi, w.surfaceHeight, pf.disksInWindow);
     return 0;
 }
