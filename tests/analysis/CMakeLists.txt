@@ -1,7 +1,11 @@
 # Tests of the analysis library and the analyse stage: unit tests on exact
-# geometry; integration tests on a settled 1000-disk packing and on run files.
+# geometry (equal disks, mixtures, periodic sides, a rough floor) and on the
+# arch-following rule; integration tests on a settled 1000-disk packing and on
+# run files.
 tapsim_add_test(analysis_geometry test_geometry.cpp LIBS tapsim_analysis LABELS unit)
 tapsim_add_test(analysis_arches test_arches.cpp LIBS tapsim_analysis LABELS unit)
+tapsim_add_test(analysis_mixtures test_mixtures.cpp LIBS tapsim_analysis LABELS unit)
+tapsim_add_test(analysis_archtracking test_archtracking.cpp LIBS tapsim_analysis LABELS unit)
 
 # Benchmark (not a test): every observable of one settled 1000-disk packing.
 add_executable(analysis_bench analysis_bench.cpp)
