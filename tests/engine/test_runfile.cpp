@@ -21,6 +21,7 @@ using namespace tapsim;
 
 namespace {
 const std::string kGolden = TAPSIM_TEST_DATA "/golden_scene.json";
+const std::string kMixture = TAPSIM_TEST_DATA "/golden_mixture.json";
 
 // A fresh path in the system's temporary folder (tests never write into the tree).
 std::string scratch(const std::string& name) {
@@ -33,21 +34,21 @@ std::string scratch(const std::string& name) {
 
 // settle (taps -1, 0) then taps 1..until, in one process.
 std::string makeRun(const std::string& path, int until, int runIndex = 0,
-                    const std::string& model = kModelVersion) {
-    const SceneFile scene = readScene(kGolden, model);
+                    const std::string& model = kModelVersion, const std::string& sceneFile = kGolden) {
+    const SceneFile scene = readScene(sceneFile, model);
     const auto seed = runSeed(scene.seed, static_cast<std::uint64_t>(runIndex));
     auto file = RunFile::create(path, scene, runIndex, seed);
     DiskSet disks;
-    for (int t = -1; t <= until; ++t) file.appendTap(runTap(disks, scene, seed, t), disks.position);
+    for (int t = -1; t <= until; ++t) file.appendTap(runTap(disks, scene, seed, t), disks);
     file.publish();
     return file.resultsDigest();
 }
 
 void extendRun(const std::string& path, int until) {
     RunFile file(path);
-    DiskSet disks(file.statePositions(), file.scene().d);
+    DiskSet disks = file.stateDisks();
     for (int t = file.lastTap() + 1; t <= until; ++t)
-        file.appendTap(runTap(disks, file.scene(), file.seed(), t), disks.position);
+        file.appendTap(runTap(disks, file.scene(), file.seed(), t), disks);
 }
 
 }  // namespace
@@ -57,6 +58,33 @@ TEST_CASE("the golden scene's results digest is pinned (a change of physics need
     std::printf("golden digest %s (model %s)\n", digest.c_str(), kModelVersion);
     CHECK(std::string(kModelVersion) == "tapsim-model-4");
     CHECK(digest == "b4a092d4ce965e598646d360b2da6ac13cc998cb6bf767f7440630890577cf38");
+}
+
+TEST_CASE("a mixture between periodic sides on a rough floor: its own golden digest, its bodies kept, resumed exactly") {
+    const std::string path = scratch("mixture");
+    const std::string digest = makeRun(path, 4, 0, kModelVersion, kMixture);
+    std::printf("golden mixture digest %s\n", digest.c_str());
+    CHECK(digest == makeRun(scratch("mixture-again"), 4, 0, kModelVersion, kMixture));
+    CHECK(digest == "1e8dc4d411cb54649d3bb2ff616bb979884309d213d780b0712c0c20d7821832");
+    RunFile f(path);
+    const Packing p = f.packing(f.snapshot(4));
+    CHECK(p.size() == 40);
+    CHECK(p.geometry.periodic());
+    CHECK(p.geometry.floorDisks.size() == 7);  // round(0.2 / 0.0267) = 7
+    int large = 0;
+    for (int i = 0; i < p.size(); ++i) {
+        CHECK(p.radius(i) == 0.5 * f.scene().sizes.species[p.species[i]].d);
+        large += p.species[i];
+    }
+    CHECK(large == 20);
+    const std::string resumed = scratch("mixture-resumed");
+    makeRun(resumed, 1, 0, kModelVersion, kMixture);
+    extendRun(resumed, 4);
+    CHECK(RunFile(resumed).resultsDigest() == digest);
+    // the bodies are part of the results: a changed radius changes the digest
+    Database db(resumed, Database::Mode::ReadWrite);
+    db.exec("UPDATE bodies SET mass = mass * 2 WHERE disk = 3");
+    CHECK(RunFile(resumed).resultsDigest() != digest);
 }
 
 TEST_CASE("run files of past model versions are read as they were made, and refused for simulation") {
@@ -77,7 +105,7 @@ TEST_CASE("run files of past model versions are read as they were made, and refu
         CHECK(f.lastTap() == 4);
         CHECK(f.resultsDigest() == p.digest);
         CHECK_FALSE(f.stoppingPaths().empty());
-        DiskSet disks(f.statePositions(), f.scene().d);
+        DiskSet disks = f.stateDisks();
         std::string message;
         try {
             runTap(disks, f.scene(), f.seed(), 5);
@@ -157,4 +185,56 @@ TEST_CASE("scene validation names the key, the expected range and the value") {
           std::string::npos);
     CHECK(with("\"N\": 40", "\"N\": 4000").find("N: N disks of diameter d fill") != std::string::npos);
     CHECK(sceneError("{ not json").find("s.json: not valid JSON") != std::string::npos);
+}
+
+TEST_CASE("the system's keys: species, box.sides, box.floor, protocol; refused for past models, checked") {
+    const std::string mixture = readWholeFile(kMixture), equal = readWholeFile(kGolden);
+    CHECK(sceneError(mixture).empty());
+    auto edit = [](std::string s, const std::string& from, const std::string& to) {
+        const auto at = s.find(from);
+        REQUIRE(at != std::string::npos);
+        return sceneError(s.replace(at, from.size(), to));
+    };
+    auto says = [](const std::string& error, const std::string& what) {
+        CAPTURE(error);
+        CAPTURE(what);
+        CHECK(error.find(what) != std::string::npos);
+    };
+    const std::string species = "[{\"d\": 0.0149, \"fraction\": 0.5}, {\"d\": 0.02086, \"fraction\": 0.5}]";
+    says(edit(mixture, "\"N\": 40,", "\"N\": 40, \"model\": \"tapsim-model-3\","),
+         "species: is a key of tapsim-model-4, not of tapsim-model-3");
+    says(edit(equal, "\"N\": 40,", "\"N\": 40, \"model\": \"tapsim-model-2\", \"protocol\": \"dilation_kick\","),
+         "protocol: is a key of tapsim-model-4, not of tapsim-model-2");
+    CHECK(edit(equal, "\"N\": 40,", "\"N\": 40, \"model\": \"tapsim-model-3\",").empty());  // without them: read
+    says(edit(equal, "\"width\": 0.2,", "\"width\": 0.2, \"sides\": \"periodic\", \"x\": 0,"), "box.x: unknown key");
+    says(edit(equal, "\"d\": 0.01784,", "\"d\": 0.01784, \"species\": " + species + ","),
+         "d: goes with equal disks; the species give the diameters");
+    says(edit(mixture, "\"fraction\": 0.5}]", "\"fraction\": 0.4}]"), "species: the fractions sum to 0.9; they must sum to 1");
+    says(edit(mixture, "{\"d\": 0.02086, \"fraction\": 0.5}", "{\"d\": 0.0149, \"fraction\": 0.5}"),
+         "species[1]: diameter 0.0149 given twice");
+    says(edit(mixture, species, "[{\"d\": 0.0149, \"fraction\": 1}]"), "species: expected two or more");
+    says(edit(mixture, species, "{\"distribution\": \"lognormal\", \"d\": 0.0178, \"dispersity\": 0.05}"),
+         "species.distribution: expected one of");
+    says(edit(mixture, species, "{\"distribution\": \"uniform\", \"d\": 0.0178, \"dispersity\": 0.5}"),
+         "species.dispersity: expected a number in [0.0001, 0.3], got 0.5");
+    CHECK(edit(mixture, species, "{\"distribution\": \"gaussian\", \"d\": 0.0178, \"dispersity\": 0.05}").empty());
+    says(edit(mixture, "\"sides\": \"periodic\"", "\"sides\": \"open\""), "box.sides: expected one of");
+    says(edit(mixture, "\"width\": 0.2,", "\"width\": 0.06,"), "box.width: periodic sides need a width of at least 4");
+    says(edit(mixture, "\"floor_spacing\": 0.0267", "\"floor_spacing\": 0.01"),
+         "box.floor_spacing: expected a number in [0.0178, 0.2], got 0.01");
+    says(edit(mixture, "\"floor_d\": 0.0178,\n          \"floor_spacing\": 0.0267", "\"floor_d\": 0.019, \"floor_spacing\": 0.019"),
+         "box.floor_spacing: round(width / floor_spacing) = 11 disks of floor_d 0.019 do not fit the width 0.2");
+    says(edit(mixture, "\"floor\": \"rough\", ", ""), "box.floor_d: applies to \"floor\": \"rough\" only");
+    says(edit(mixture, ", \"floor_d\": 0.0178", ""), "box.floor_d: missing");
+    says(edit(equal, "\"N\": 40,", "\"N\": 40, \"protocol\": \"shear\","), "protocol: expected one of");
+}
+
+TEST_CASE("keys written at their default name the same runs as keys left out") {
+    const SceneFile bare = parseScene(readWholeFile(kGolden), "bare.json");
+    std::string s = readWholeFile(kGolden);
+    s.replace(s.find("\"width\": 0.2,"), 13, "\"width\": 0.2, \"sides\": \"walls\", \"floor\": \"flat\",");
+    s.replace(s.find("\"N\": 40,"), 8, "\"N\": 40, \"protocol\": \"dilation_kick\",");
+    const SceneFile written = parseScene(s, "written.json");
+    CHECK(canonicalSimulation(written) == canonicalSimulation(bare));
+    CHECK(canonicalSimulation(parseScene(readWholeFile(kMixture), "m.json")) != canonicalSimulation(bare));
 }
