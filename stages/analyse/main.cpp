@@ -91,8 +91,6 @@ int main(int argc, char** argv) {
             settings.observables = tapsim::parseObservableList(observables, "option --observables");
 
         const tapsim::Scene& scene = run.scene();
-        tapsim::Geometry geometry;
-        geometry.width = scene.box.width;
         std::vector<tapsim::TapAnalysis> taps;
         if (settings.needsPositions()) {
             const auto kept = run.keptTaps();
@@ -100,9 +98,7 @@ int main(int argc, char** argv) {
                 throw tapsim::InputError(runPath + ": keeps no positions (snapshots), which every observable but "
                                          "mobility needs; the scene's keep_positions decides which taps are kept");
             for (int tap : kept) {
-                const tapsim::Packing packing{run.snapshot(tap), tapsim::equalBodies(scene.N, scene.d),
-                                              std::vector<int>(static_cast<std::size_t>(scene.N), 0), geometry,
-                                              scene.d};
+                const tapsim::Packing packing = run.packing(run.snapshot(tap));
                 try {
                     taps.push_back({tap, tapsim::analysePacking(packing, settings, scene.grains.mu)});
                 } catch (const tapsim::InputError& e) {

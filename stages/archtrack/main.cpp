@@ -11,7 +11,6 @@
 #include "AtomicFile.h"
 #include "Cli.h"
 #include "Errors.h"
-#include "Packing.h"
 #include "RunFile.h"
 
 namespace {
@@ -68,15 +67,13 @@ int main(int argc, char** argv) {
         if (std::find(tables.begin(), tables.end(), "analysis_arch_members") == tables.end())
             throw tapsim::InputError(path + ": no table analysis_arch_members (analyse it with arches)");
         const tapsim::Scene& scene = file.scene();
-        tapsim::Geometry geometry;
-        geometry.width = scene.box.width;
         std::vector<tapsim::Packing> packings;
         std::vector<tapsim::ArchMembers> members;
         for (const int tap : taps) {
-            packings.push_back({file.snapshot(tap), tapsim::equalBodies(scene.N, scene.d),
-                                              std::vector<int>(static_cast<std::size_t>(scene.N), 0), geometry, scene.d});
+            packings.push_back(file.packing(file.snapshot(tap)));
             members.push_back(tapsim::readArchMembers(path, tap, packings.back().size()));
         }
+        const tapsim::Geometry& geometry = packings[0].geometry;
         const auto followed = tapsim::followArch(members);
         if (followed[0].empty()) throw tapsim::InputError(path + ": no arch at tap " + std::to_string(taps[0]));
         // Periodic sides: a disk is drawn at its image nearest to `near`; between walls where it is.

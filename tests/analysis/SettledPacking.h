@@ -8,6 +8,7 @@
 #include "Packing.h"
 #include "Random.h"
 #include "Scene.h"
+#include "System.h"
 #include "TapCycle.h"
 #include "Vec2.h"
 
@@ -29,9 +30,7 @@ inline const Packing& settledPacking() {
         const auto seed = runSeed(1, 0);
         settleFromInsertion(disks, scene, seed);
         applyTap(disks, scene, seed, 0);
-        Geometry box;
-        box.width = scene.box.width;
-        return Packing{disks.position, disks.body, std::vector<int>(disks.position.size(), 0), box, scene.d};
+        return Packing{disks.position, disks.body, disks.species, geometryOf(scene), scene.d};
     }();
     return packing;
 }

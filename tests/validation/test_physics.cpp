@@ -139,8 +139,6 @@ TEST_CASE("a pile under 30 taps at 3 % compacts: rho rises by more than its erro
     s.grains = {0.9, 0.2, 0.5, 0.02};
     s.intensity = {{0, 0.03}};
     const int taps = 30, runs = 4;
-    Geometry box;
-    box.width = s.box.width;
     std::vector<DataPoint> points;
     std::vector<double> rise;  // per run: mean rho over taps 21-30 less rho(0)
     for (int run = 0; run < runs; ++run) {
@@ -150,7 +148,7 @@ TEST_CASE("a pile under 30 taps at 3 % compacts: rho rises by more than its erro
         double rho0 = 0, late = 0;
         for (int tap = 0; tap <= taps; ++tap) {
             REQUIRE(applyTap(disks, s, seed, tap).atRest);
-            const Packing packing{disks.position, disks.body, std::vector<int>(disks.position.size(), 0), box, s.d};
+            const Packing packing{disks.position, disks.body, disks.species, geometryOf(s), s.d};
             const BulkWindow w = bulkWindow(packing, WindowRule{});
             REQUIRE(w.rect.yHi > w.rect.yLo);
             const double rho = packingFraction(packing, w.rect).rho;
