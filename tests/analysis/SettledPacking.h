@@ -5,8 +5,10 @@
 
 #include <vector>
 
+#include "Packing.h"
 #include "Random.h"
 #include "Scene.h"
+#include "System.h"
 #include "TapCycle.h"
 #include "Vec2.h"
 
@@ -21,15 +23,16 @@ inline const Scene& standardScene() {
     return scene;
 }
 
-inline const std::vector<Vec2>& settledPacking() {
-    static const std::vector<Vec2> positions = [] {
+inline const Packing& settledPacking() {
+    static const Packing packing = [] {
+        const Scene& scene = standardScene();
         DiskSet disks;
         const auto seed = runSeed(1, 0);
-        settleFromInsertion(disks, standardScene(), seed);
-        applyTap(disks, standardScene(), seed, 0);
-        return disks.position;
+        settleFromInsertion(disks, scene, seed);
+        applyTap(disks, scene, seed, 0);
+        return Packing{disks.position, disks.body, disks.species, geometryOf(scene), scene.d};
     }();
-    return positions;
+    return packing;
 }
 
 }  // namespace tapsim
