@@ -22,6 +22,10 @@ struct Packing {
     std::vector<int> species;    // each disk's species, an index into the scene's (0 for equal disks)
     Geometry geometry;
     double d = 0;                // nominal diameter, L
+    // The smallest and largest radius the scene's sizes can give (L), the
+    // same for every packing of a scene (a continuous distribution's runs
+    // draw other extremes); 0: those of these disks.
+    double rMin = 0, rMax = 0;
 
     int size() const { return static_cast<int>(position.size()); }
     double radius(int i) const { return body[static_cast<std::size_t>(i)].radius; }

@@ -85,6 +85,16 @@ double largestDiameter(const Scene& scene) {
     return scene.d;
 }
 
+double smallestDiameter(const Scene& scene) {
+    const Sizes& s = scene.sizes;
+    if (s.kind == SizeKind::Species) {
+        double m = s.species.front().d;
+        for (const SpeciesSpec& k : s.species) m = std::min(m, k.d);
+        return m;
+    }
+    return 2.0 * scene.d - largestDiameter(scene);  // equal disks, and the continuous ones, symmetric about d
+}
+
 DrawnSizes drawSizes(const Scene& scene, std::uint64_t seed) {
     const Sizes& s = scene.sizes;
     const auto n = static_cast<std::size_t>(scene.N);

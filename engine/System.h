@@ -31,8 +31,9 @@ Body bodyOf(const Scene& scene, double diameter);
 // continuous ones.
 double meanSquareDiameter(const Scene& scene);
 
-// The largest diameter the scene's distribution can give, L.
+// The largest and the smallest diameter the scene's distribution can give, L.
 double largestDiameter(const Scene& scene);
+double smallestDiameter(const Scene& scene);
 
 // The diameters and species of the N disks of one run, in insertion order,
 // from the run's Sizes stream: for species, round(fraction N) of each

@@ -11,11 +11,11 @@ names = "'equal disks, walls, flat floor' 'mixture 1 : 1.4' 'periodic sides' 'ro
 x0 = 0; x1 = 1  # the box (its width is 1 L in every scene of data/system)
 packing(k, title) = sprintf("set title '%s'; set size ratio -1; set xrange [x0:x1]; set yrange [0:*]; \
   set xlabel 'x (L)'; set ylabel 'y (L)'; unset key; \
-  plot data index %d using 1:2:3:($4 < 0 ? 2 : $4 == 0 ? 0 : 1) with circles lc palette fs solid 1 border rgb '#555555' lw 0.3 notitle", \
+  plot data index %d using 1:2:3:($4 < 0 ? 2 : $4 == 0 ? 0 : 1) with circles lc palette fs solid 1 border rgb '#555555' notitle", \
   title, k)
 plotting = "set multiplot layout 2,2; \
   set title '(a) {/Symbol r}(t), grains A, {/Symbol x} = 3 %'; set xlabel 't (taps)'; set ylabel '{/Symbol r}(t)'; \
-  set key bottom right; set autoscale; \
+  set key top left; set autoscale; \
   plot for [i=0:3] data index i using 1:($2-$3):($2+$3) with filledcurves fs transparent solid 0.2 ls i+1 notitle, \
        for [i=0:3] data index i using 1:2 with lines ls i+1 title word(names, i+1); \
   set palette defined (0 '#c8d8f0', 1 '#6a51a3', 2 '#888888'); set cbrange [0:2]; unset colorbox; \

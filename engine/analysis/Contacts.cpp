@@ -44,11 +44,14 @@ std::vector<NeighbourPair> neighbourPairs(const Packing& packing, double reach) 
 }
 
 int contactBound(const Packing& packing) {
-    if (packing.size() == 0) return 6;
-    double rMin = packing.radius(0), rMax = rMin;
-    for (int i = 1; i < packing.size(); ++i) {
-        rMin = std::min(rMin, packing.radius(i));
-        rMax = std::max(rMax, packing.radius(i));
+    double rMin = packing.rMin, rMax = packing.rMax;
+    if (rMin == 0) {
+        if (packing.size() == 0) return 6;
+        rMin = rMax = packing.radius(0);
+        for (int i = 1; i < packing.size(); ++i) {
+            rMin = std::min(rMin, packing.radius(i));
+            rMax = std::max(rMax, packing.radius(i));
+        }
     }
     return static_cast<int>(std::floor(std::numbers::pi / std::asin(rMin / (kMaxContactCutoff * (rMax + rMin)))));
 }

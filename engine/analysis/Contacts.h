@@ -15,7 +15,8 @@
 // a disk of radius R closer than d_c (R + r) that do not overlap each other
 // lie side by side around it, each seen under a half-angle of at least
 // asin(r / (d_c (R + r))); with the largest and smallest radii of the packing
-// and the largest cutoff that gives
+// (the bounds of the scene's size distribution, Packing::rMin and rMax, so that
+// every run of a scene has the same columns) and the largest cutoff that gives
 //     p_max = floor(pi / asin(r_min / (1.15 (r_max + r_min)))),
 // 6 for equal disks (seven need d_c >= 1 / (2 sin(pi/7)) = 1.152), 8 for a
 // disk of diameter 1.4 d among disks of diameter d (7 at d_c = 1).

@@ -151,6 +151,7 @@ std::vector<Vec2> checkedPacking(const std::string& blob, const Scene& scene, co
     };
     if (p.size() != static_cast<std::size_t>(scene.N))
         fail(std::to_string(p.size()) + " disks stored, the scene has N = " + std::to_string(scene.N));
+    if (bodies.size() != p.size()) fail("its table bodies does not hold the N = " + std::to_string(scene.N) + " disks");
     auto text = [](auto... values) {
         std::ostringstream s;
         s.precision(17);
@@ -306,6 +307,7 @@ RunFile RunFile::create(const std::string& path, const SceneFile& scene, int run
         };
         for (const auto& [k, v] : rows) s.insert(std::string(k), v);
         f.exec("COMMIT");
+        f.readBodies();
     } catch (...) {
         f.db_.reset();
         std::remove(tmp.c_str());
@@ -447,7 +449,8 @@ Frames RunFile::frames() const {
 }
 
 Packing RunFile::packing(std::vector<Vec2> positions) const {
-    return Packing{std::move(positions), bodies_, species_, geometryOf(scene_), scene_.d};
+    return Packing{std::move(positions), bodies_, species_, geometryOf(scene_), scene_.d,
+                   0.5 * smallestDiameter(scene_), 0.5 * largestDiameter(scene_)};
 }
 
 void RunFile::readBodies() {

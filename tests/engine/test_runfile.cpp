@@ -15,6 +15,7 @@
 #include "RunFile.h"
 #include "SceneFile.h"
 #include "SceneError.h"
+#include "Sha256.h"
 #include "Sqlite.h"
 
 using namespace tapsim;
@@ -85,6 +86,37 @@ TEST_CASE("a mixture between periodic sides on a rough floor: its own golden dig
     Database db(resumed, Database::Mode::ReadWrite);
     db.exec("UPDATE bodies SET mass = mass * 2 WHERE disk = 3");
     CHECK(RunFile(resumed).resultsDigest() != digest);
+}
+
+TEST_CASE("frames of a tap: positions at fixed spans of time from the kick to rest; they change nothing of the run") {
+    std::string text = readWholeFile(kGolden);
+    text.replace(text.find("\"taps\": 4,"), 10, "\"taps\": 4, \"frames\": {\"tap\": 2, \"every\": 0.02},");
+    const SceneFile framed = parseScene(text, "framed.json"), plain = readScene(kGolden);
+    const auto seed = runSeed(plain.seed, 0);
+    auto run = [&](const SceneFile& scene, const std::string& name) {
+        auto file = RunFile::create(scratch(name), scene, 0, seed);
+        DiskSet disks;
+        for (int t = -1; t <= 4; ++t) file.appendTap(runTap(disks, scene, seed, t), disks);
+        file.publish();
+        return file;
+    };
+    const RunFile a = run(framed, "framed"), b = run(plain, "plain");
+    Database da(a.path(), Database::Mode::ReadOnly), db(b.path(), Database::Mode::ReadOnly);
+    for (const char* sql : {"SELECT * FROM taps ORDER BY tap", "SELECT * FROM state", "SELECT * FROM snapshots ORDER BY tap"}) {
+        Statement x(da.get(), sql, a.path()), y(db.get(), sql, b.path());
+        Sha256 hx, hy;
+        hashRows(hx, x.get());
+        hashRows(hy, y.get());
+        CHECK(hx.hexDigest() == hy.hexDigest());
+    }
+    const Frames f = a.frames();
+    REQUIRE(f.time.size() > 10);
+    CHECK(b.frames().time.empty());
+    for (std::size_t k = 0; k + 1 < f.time.size(); ++k) CHECK(f.time[k] == static_cast<double>(k) * 0.02);
+    CHECK(f.time.back() >= f.time[f.time.size() - 2]);
+    // the last frame: the packing at rest; the first: the dilated, kicked pile
+    CHECK(encodePositions(f.positions.back()) == encodePositions(a.snapshot(2)));
+    CHECK(encodePositions(f.positions.front()) != encodePositions(f.positions.back()));
 }
 
 TEST_CASE("run files of past model versions are read as they were made, and refused for simulation") {
