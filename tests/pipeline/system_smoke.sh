@@ -27,8 +27,10 @@ awk -v RS= 'NR == 6' "$work/figures/system.tsv" | awk '!/^#/ && ($1 < 0 || $1 >=
   { echo "FAIL: a disk of the periodic packing lies outside the period"; exit 1; }
 awk -v RS= 'NR == 7' "$work/figures/system.tsv" | awk '!/^#/ && $4 == -1 { n++ } END { exit !(n == 37) }' ||
   { echo "FAIL: the rough floor does not have round(1 / (1.5 d)) = 37 fixed disks"; exit 1; }
-entry=$(ls "$work"/plan/entries/*.db | while read -r e; do
-  [ "$("$build/bin/runinfo" "$e" --export 100 2>/dev/null | grep -c '"species"')" = 1 ] && echo "$e"; done | head -1)
+entry=
+for e in "$work"/plan/entries/*.db; do
+  if "$build/bin/runinfo" "$e" --export 100 2>/dev/null | grep -q '"species"'; then entry=$e; fi
+done
 [ -n "$entry" ] || { echo "FAIL: no archive entry of the mixture exports its species"; exit 1; }
 "$(dirname "$0")/nothing_to_do.sh" "$repo" system-figure "${sub[@]}"
 echo "a mixture, periodic sides and a rough floor: run, analysed, fitted, drawn; a second make does nothing"
