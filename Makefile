@@ -70,7 +70,9 @@ all: build
 # marks a finished build, so the binaries are up to date by it: `make -n`
 # lists only real work.
 CONFIGURE    := cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release
-BUILD_INPUTS := CMakeLists.txt $(shell find engine fit stages tests -type f \( -name '*.cpp' -o -name '*.h' -o -name CMakeLists.txt \))
+# (VERSION files: the fit's and the budget's, compiled in)
+BUILD_INPUTS := CMakeLists.txt $(shell find engine fit stages tests -type f \( -name '*.cpp' -o -name '*.h' -o -name CMakeLists.txt \
+                  -o -name VERSION \))
 STAGE_BINS   := $(patsubst stages/%/main.cpp,$(BIN)/%,$(wildcard stages/*/main.cpp))
 .PHONY: FORCE
 $(BUILD)/built: $(BUILD_INPUTS) $(if $(filter-out $(wildcard $(STAGE_BINS)),$(STAGE_BINS)),FORCE)
@@ -277,7 +279,8 @@ system:
 # stages/budget/VERSION), which BUDGET_RECOMPUTE=code makes again.
 BUDGET_SCALE ?= paper
 .PHONY: budget budget-status
-budget budget-status:
+# (built first: the budget's fragment asks budget what its store holds)
+budget budget-status: build
 	@$(MAKE) --no-print-directory $(if $(filter budget,$@),budget-page,budget-stored) SCALE=$(BUDGET_SCALE) SCENES_DIR=data/budget \
 	   PLAN_DIR=$(BUILD)/plan/budget-$(BUDGET_SCALE) ARCHIVE_DIR=$(ARCHIVE_DIR_$(BUDGET_SCALE)) MODEL= \
 	   FIG_OUT=figures/budget-$(BUDGET_SCALE) FIG_WORK=$(BUILD)/figures/budget-$(BUDGET_SCALE)

@@ -20,67 +20,58 @@ BUDGET_BOOTSTRAP_paper := 50
 BUDGET_BOOTSTRAP ?= $(BUDGET_BOOTSTRAP_$(SCALE))
 BUDGET_PAGE := paper/budget-$(SCALE).md
 
-# The store. Each result (a shift, a mean, the creep's series) is a committed
-# file whose first lines are "# key K" and "# code C". K is the SHA-256 (16
-# hex digits) of the command that made it (its files named without the
-# build's folders) and of what each input was collected from (collect's
-# options and the entries' names, which name the runs' scene, seed, model
-# version and analysis: stages/plan); C names the versions of the code that
-# computed its numbers when it was made: the fit version (fit/VERSION) and
-# the budget's own (stages/budget/VERSION: bumped when the pairing or the
-# bootstrap of stages/budget changes a number) for a result made of fits,
-# the budget's alone for a mean or the creep. A stored result whose key is
-# the one this plan gives is up to date whether or not its inputs are here;
-# any other is made again (budget-force), its runs simulated if they are
-# missing. A change that moves no number (a message, a check of bad input, a
-# comment) recomputes nothing; `make budget-status` lists the results made
-# by other versions ("older code"), the page counts them,
+# The store (stages/budget/Store.h, budget --help: store). Each result (a
+# shift, a mean, the creep's series) is a committed file whose first lines
+# are "# key K" and "# code C": K hashes the result's identity, the command
+# that made it (its files named without the build's folders) and what each
+# input was collected from (collect's options and the entries' names, which
+# name the runs' scene, seed, model version and analysis: stages/plan); C
+# names the versions of the code that computed its numbers (the fit version,
+# fit/VERSION, and the budget's own, stages/budget/VERSION: bumped when the
+# pairing or the bootstrap of stages/budget changes a number, for a result
+# made of fits; the budget's alone for a mean or the creep). A stored result
+# whose key is the one this plan gives is up to date whether or not its
+# inputs are here; any other is made again (budget-force), its runs simulated
+# if they are missing. A change that moves no number (a message, a check of
+# bad input, a comment) recomputes nothing; `make budget-status` lists the
+# results made by other versions ("older code"), the page counts them,
 # BUDGET_RECOMPUTE=code makes them again, and the test pipeline_budget_store
 # recomputes one with the current code and compares it, byte for byte, with
 # the stored one.
 BUDGET_STORE := $(FIG_OUT)/shifts
 BUDGET_VERSION := $(strip $(file <stages/budget/VERSION))
-BUDGET_CODE_FITS := $(strip $(file <fit/VERSION))/$(BUDGET_VERSION)
-# code_of(stored file): the versions that compute it
-code_of = $(if $(filter %.mean.tsv %/creep.tsv,$(1)),$(BUDGET_VERSION),$(BUDGET_CODE_FITS))
-hash := \#
-budget_key = $(shell printf '%s' '$(subst ','\'',$(call unfoldered,$(1)))' | sha256sum | cut -c1-16)
-# (the build's folders left out: another BUILD or FIG_WORK gives the same keys)
-unfoldered = $(subst $(BUDGET)/,,$(subst $(BIN)/,,$(subst $(ARCHIVE_WORK)/,,$(subst $(ARCHIVE_UNPACKED)/,,$(1)))))
-stored_key = $(word 3,$(file <$(1)))
-stored_code = $(word 6,$(file <$(1)))
-is_stored = $(filter $(KEY_$(1)),$(call stored_key,$(1)))
-is_current = $(and $(call is_stored,$(1)),$(filter $(call code_of,$(1)),$(call stored_code,$(1))))
-up_to_date = $(if $(filter code,$(BUDGET_RECOMPUTE)),$(call is_current,$(1)),$(call is_stored,$(1)))
-# store_rule(file, inputs, identity): the first line of a stored result's
-# rule (inputs and order-only prerequisites follow); identity is the command
-# and what the inputs that are not readings were made from
+# The store's plan, written whole on every reading of this file (a temporary
+# of this make's own, renamed once the plan is complete, below): the build's
+# folders the keys leave out (another BUILD or FIG_WORK gives the same keys),
+# then per result "result FILE fits|budget IDENTITY".
+BUDGET_PLAN := $(BUDGET)/store-plan.txt
+$(shell mkdir -p $(BUDGET))
+$(file >$(BUDGET_PLAN).$(tmp))
+plan_line = $(file >>$(BUDGET_PLAN).$(tmp),$(1))
+$(foreach f,$(ARCHIVE_UNPACKED)/ $(ARCHIVE_WORK)/ $(BIN)/ $(BUDGET)/,$(call plan_line,folder $(f)))
+# store_rule(file, inputs, identity, made by): the first line of a stored
+# result's rule (order-only prerequisites follow; its inputs are added at the
+# end of this file if it is to compute); identity is the command and what the
+# inputs that are not readings were made from; made by: fits or budget.
 readings_id = $(foreach f,$(1),$(READING_$(f)))
-store_rule = $(eval KEY_$(1) := $(call budget_key,$(3) $(call readings_id,$(2))))$(eval \
-  STORED += $(1))$(1): $(if $(call up_to_date,$(1)),,$(2) budget-force)
-# store_write(result): the recipe's last step, the result under its key and code
-store_write = { echo '$(hash) key $(KEY_$@)'; echo '$(hash) code $(call code_of,$@)'; cat $(1); } > $@.tmp && mv $@.tmp $@
+store_rule = $(call plan_line,result $(1) $(4) $(3) $(call readings_id,$(2)))$(eval STORED += $(1))$(eval \
+  STORE_INPUTS_$(1) := $(2))$(1):
+# store_write(work file): the recipe's last step, the result stored under its key and code
+store_write = $(BUDGET_TOOL) store put $(BUDGET_PLAN) $(1) $@
 # the stored file and the work file of a named result
 store = $(BUDGET_STORE)/$(1).tsv
 work = $(BUDGET)/shift/$(1).tsv
-# stored_shift(name, inputs, command, message): the rule of the stored
-# result <name> (a shift or a mean), which command writes to its work file
+# stored_shift(name, inputs, command, message, made by): the rule of the
+# stored result <name> (a shift or a mean), which command writes to its work file
 define stored_shift
-$(call store_rule,$(call store,$(1)),$(2),$(3)) | $(BUDGET_TOOL)
+$(call store_rule,$(call store,$(1)),$(2),$(3),$(5)) | $(BUDGET_TOOL)
 	@echo "budget   $(4)"
 	@mkdir -p $(BUDGET)/shift $(BUDGET_STORE)
 	@$(3) && $$(call store_write,$(call work,$(1)))
 endef
 .PHONY: budget-force budget-stored
-# (older: the stored results made by other code than the current)
-BUDGET_OLDER = $(foreach f,$(STORED),$(if $(call is_stored,$(f)),$(if $(call is_current,$(f)),,$(f))))
 budget-stored:
-	@printf '%s\n' $(foreach f,$(STORED),'$(if $(call up_to_date,$(f)),$(if $(call \
-	  is_current,$(f)),stored    ,older code),to compute) $(f)') $(foreach \
-	  f,$(filter-out $(STORED),$(wildcard $(BUDGET_STORE)/*.tsv)),'no rule    $(f) (a choice no longer measured: git rm it)')
-	@echo "budget-status: $(words $(foreach f,$(STORED),$(call is_stored,$(f)))) of $(words $(STORED)) results stored \
-	  (under the key this plan gives), $(words $(BUDGET_OLDER)) of them made by older versions of the fits or of \
-	  budget (make budget BUDGET_RECOMPUTE=code makes them again); make budget computes the others" | tr -s ' '
+	@$(BUDGET_TOOL) store status $(BUDGET_PLAN) --store $(BUDGET_STORE) $(if $(filter code,$(BUDGET_RECOMPUTE)),--recompute code)
 
 # The choices, by kind: data/budget/<choice>.json for the window and the
 # simulation (no '.' in their names: a scene is <scene>.<choice>); the fit
@@ -199,7 +190,7 @@ level_options = $(if $(filter rho0-free,$(1)), --variant-rho-0 free)$(if $(filte
 shift_command = $(BUDGET_TOOL) shift --model mittag-leffler $(budget_options) --out $(call work,$(1).$(2)) \
   $(call budget_readings,$(1),$(2)) $(if $(filter uniform,$(2)),--variant-weights uniform)
 budget_shift = $(call stored_shift,$(1).$(2),$(call budget_inputs,$(1),$(2)),$(call shift_command,$(1),$(2)),$(1): $(or \
-  $(BUDGET_LABEL_$(2)),fit ends at $(2:end%=%) % of the taps))
+  $(BUDGET_LABEL_$(2)),fit ends at $(2:end%=%) % of the taps),fits)
 $(foreach p,$(BUDGET_PAIRS) $(BUDGET_END_PAIRS),$(eval $(call budget_shift,$(basename $(p)),$(subst .,,$(suffix $(p))))))
 
 # k of Eq. 13 (Fig. 3's scenes): through the Mittag-Leffler tau and alpha of
@@ -221,7 +212,7 @@ budget_mus = $(if $(filter $(2),$(BUDGET_SIMULATION)),$(BUDGET)/$(1).first$(call
 k_command = $(BUDGET_TOOL) mobility $(budget_options) --out $(call work,$(1).$(2).k) $(call budget_readings,$(1),$(2)) \
   --base-mu $(word 1,$(call budget_mus,$(1),$(2))) --variant-mu $(word 2,$(call budget_mus,$(1),$(2)))
 budget_k = $(call stored_shift,$(1).$(2).k,$(call budget_inputs,$(1),$(2)) $(call budget_mus,$(1),$(2)),$(call \
-  k_command,$(1),$(2)),$(1)$(comma) k: $(BUDGET_LABEL_$(2)))
+  k_command,$(1),$(2)),$(1)$(comma) k: $(BUDGET_LABEL_$(2)),fits)
 $(foreach p,$(BUDGET_K_PAIRS),$(eval $(call budget_k,$(basename $(p)),$(subst .,,$(suffix $(p))))))
 
 # The other figures' analysis choices, each read as a steady-state mean (over
@@ -271,7 +262,7 @@ mean_command = $(BUDGET_TOOL) mean --name '$(2)' --y $(2) --bootstrap $(BUDGET_B
   $(foreach r,base variant,--$(r)-from $(firstword $(subst :, ,$(STEADY_$(call var,$(1).base)))) \
   --$(r)-to $(lastword $(subst :, ,$(STEADY_$(call var,$(1).base))))) --out $(call work,$(1).$(2).$(3).mean)
 budget_mean = $(call stored_shift,$(1).$(2).$(3).mean,$(4) $(5),$(call mean_command,$(1),$(2),$(3),$(4),$(5)),$(1)$(comma) \
-  $(BUDGET_MEAN_$(2)): $(BUDGET_LABEL_$(3)))
+  $(BUDGET_MEAN_$(2)): $(BUDGET_LABEL_$(3)),budget)
 # the (scene, y, choice, base, variant) of every mean, as scene|y|choice|base|variant words
 BUDGET_MEANS := $(foreach s,$(BUDGET_CONTACTS),$(foreach y,mean_coordination n6,$(foreach c,$(BUDGET_CUTOFFS),\
     $(s)|$(y)|dc$(c)|$(BUDGET)/$(s).dc1.04.tsv|$(BUDGET)/$(s).dc$(c).tsv))) \
@@ -308,7 +299,7 @@ power_command = $(BUDGET_TOOL) power $(budget_options) --out $(call work,power-$
   $(if $(filter from%,$(2)),--variant-from $(2:from%=%)) $(if $(filter covariance,$(2)),--variant-weights covariance)$(call level_options,$(2)) \
   $(foreach s,$(BUDGET_POWER_$(1)),--scene $(XI_PERCENT_$(call var,$(s).base)):$(call power_readings,$(s),$(2)))
 budget_power = $(call stored_shift,power-$(1).$(2),$(sort $(foreach s,$(BUDGET_POWER_$(1)),$(subst :, ,$(call \
-  power_readings,$(s),$(2))))),$(call power_command,$(1),$(2)),grains $(1)$(comma) the power law: $(BUDGET_LABEL_$(2)))
+  power_readings,$(s),$(2))))),$(call power_command,$(1),$(2)),grains $(1)$(comma) the power law: $(BUDGET_LABEL_$(2)),fits)
 BUDGET_POWER_PAIRS := $(foreach g,$(BUDGET_GRAINS),$(foreach c,$(call power_choices,$(g)),$(if $(call power_planned,$(g),$(c)),power-$(g).$(c))))
 $(foreach p,$(BUDGET_POWER_PAIRS),$(eval $(call budget_power,$(subst power-,,$(basename $(p))),$(subst .,,$(suffix $(p))))))
 
@@ -373,6 +364,7 @@ $(FIG_OUT)/budget.tsv: $(BUDGET_SHIFTS) $(BUDGET_OWN) figures/budget-rows.awk
 # the fits or the budget (its code, not the current one) is marked so:
 # measured as the difference of two readings fitted alike, it carries over
 # approximately. alpha's range ends at 1, the law's bound (Eq. 6).
+BUDGET_CODE_FITS := $(strip $(file <fit/VERSION))/$(BUDGET_VERSION)
 $(FIG_OUT)/budget-holds.tsv: $(FIG_OUT)/budget.tsv
 	@awk -F'\t' -v OFS='\t' -v fits='$(BUDGET_CODE_FITS)' -v mine='$(BUDGET_VERSION)' \
 	  'NR == 1 { print "number", "value", "its own error", "value under the choices (from, to)", \
@@ -414,7 +406,7 @@ creep_series = $(COLLECT) --table analysis_rho --x tap --y rho --mean --out $(BU
 CREEP_RUNS = $(foreach s,$(CREEP_SCENES),$(call runs_of,$(s).creep))
 creep_command = $(foreach s,$(CREEP_SCENES),$(call creep_series,$(s),$(call runs_of,$(s).creep)) && ) true
 define creep_rule
-$(call store_rule,$(FIG_OUT)/creep.tsv,$(CREEP_RUNS),$(creep_command) $(CREEP_SERIES)) | $(FIGURE_TOOLS)
+$(call store_rule,$(FIG_OUT)/creep.tsv,$(CREEP_RUNS),$(creep_command) $(CREEP_SERIES),budget) | $(FIGURE_TOOLS) $(BUDGET_TOOL)
 	@echo "budget   the slow creep: order and contacts of $(CREEP_SCENES)"
 	@mkdir -p $(BUDGET) $(FIG_OUT)
 	@$(creep_command)
@@ -454,3 +446,19 @@ $(BUDGET_PAGE): $(FIG_OUT)/budget.tsv $(FIG_OUT)/budget-holds.tsv $(FIG_OUT)/bud
 .PHONY: budget-page
 budget-page: $(BUDGET_PAGE)
 	@echo "budget: $(words $(BUDGET_SHIFTS)) shifts of SCALE=$(SCALE): $(BUDGET_PAGE), $(FIG_OUT)/budget.png"
+
+# Where each planned result stands, once the plan is complete (budget store
+# list): one not stored under the key the plan gives (or, with
+# BUDGET_RECOMPUTE=code, made by older code) is made again, its inputs first.
+# (Without a plan yet, this reading of the Makefile is only the one before
+# the plan is made: make reads it again then.)
+$(shell mv -f $(BUDGET_PLAN).$(tmp) $(BUDGET_PLAN))
+ifneq ($(wildcard $(PLAN)),)
+ifeq ($(wildcard $(BUDGET_TOOL)),)
+$(error figures/budget.mk: $(BUDGET_TOOL) is not built, so what the store holds is not known: make build, then this goal again)
+endif
+BUDGET_TO_COMPUTE := $(shell $(BUDGET_TOOL) store list $(BUDGET_PLAN) --state compute $(if $(filter \
+  code,$(BUDGET_RECOMPUTE)),--recompute code))
+BUDGET_OLDER := $(shell $(BUDGET_TOOL) store list $(BUDGET_PLAN) --state older)
+$(foreach f,$(BUDGET_TO_COMPUTE),$(eval $(f): $(STORE_INPUTS_$(f)) budget-force))
+endif

@@ -19,7 +19,16 @@ target_link_libraries(plan PRIVATE tapsim_runs tapsim_analysis tapsim_fit)  # ch
 target_link_libraries(collect PRIVATE tapsim_cli tapsim_store tapsim_analysis SQLite::SQLite3)  # tapsim_analysis: the v0_pore estimator (collect tail)
 target_link_libraries(archtrack PRIVATE tapsim_cli tapsim_store)
 target_link_libraries(report PRIVATE tapsim_runs tapsim_fit)  # reads run files and fit results
-target_link_libraries(budget PRIVATE tapsim_cli tapsim_fit)  # fits both readings of the paired bootstrap
+target_link_libraries(budget PRIVATE tapsim_cli tapsim_fit tapsim_budget)  # fits both readings of the paired bootstrap
+# tapsim_budget: the budget's store of results (budget/Store.h). The budget's
+# version (budget/VERSION: bumped when the pairing or the bootstrap changes a
+# number) and the fit's name the code of every stored result.
+add_library(tapsim_budget STATIC budget/Store.cpp)
+target_include_directories(tapsim_budget PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/budget)
+target_link_libraries(tapsim_budget PUBLIC tapsim_io tapsim_fit)
+file(STRINGS ${CMAKE_CURRENT_SOURCE_DIR}/budget/VERSION tapsim_budget_version LIMIT_COUNT 1)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/budget/VERSION)
+target_compile_definitions(tapsim_budget PRIVATE TAPSIM_BUDGET_VERSION="${tapsim_budget_version}")
 # claims: the study's claims judged on the results (tapsim_claims: the rules and their inputs)
 add_library(tapsim_claims STATIC claims/Claims.cpp claims/ClaimFiles.cpp)
 target_include_directories(tapsim_claims PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/claims)

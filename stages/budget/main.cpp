@@ -5,6 +5,7 @@
 #include <cmath>
 #include <functional>
 #include <fstream>
+#include <iostream>
 #include <iomanip>
 #include <map>
 #include <memory>
@@ -20,6 +21,7 @@
 #include "Errors.h"
 #include "Drift.h"
 #include "Laws.h"
+#include "Store.h"
 
 namespace {
 const char* kAbout = R"(Each reading is a TSV of per-run points (collect, without --mean: columns
@@ -47,6 +49,13 @@ remains.
             errors of the base readings' tau (as Fig. 2 is; --variant-weights
             covariance weights the variant by the covariance errors of its
             fits to all runs instead); each scene's runs are drawn on their own
+
+  store     the store of results (figures/budget.mk; stages/budget/Store.h):
+            `store list PLAN --state current|older|compute` the planned
+            results in that state, one a line (what Make reads);
+            `store status PLAN --store DIR` what is stored, for a reader;
+            `store put PLAN WORK.tsv RESULT` stores a result under its key
+            and code (--recompute code: an older result is to compute)
 
 --variant-to-plateau ends the variant's fit at its plateau, the end of its
 fast rise (fit/Drift.h: plateauOf of its runs) instead of --variant-to
@@ -546,7 +555,46 @@ int main(int argc, char** argv) {
         powering->add_option("--variant-weights", weights, "bootstrap (default) or covariance")->type_name("KIND");
         common(powering);
         levels(powering);
+        auto* store = app.add_subcommand("store", "the store of results: list, status, put (figures/budget.mk)");
+        store->require_subcommand(1);
+        std::string planFile, storeDir, work, result, state, recompute;
+        const auto planOptions = [&](CLI::App* c) {
+            c->add_option("PLAN", planFile, "the store's plan (figures/budget.mk writes it)")->required();
+            c->add_option("--recompute", recompute, "code: a result made by older code is to compute")
+                ->check(CLI::IsMember({"", "code"}))
+                ->type_name("WHAT");
+        };
+        auto* listing = store->add_subcommand("list", "the planned results in one state, one a line");
+        planOptions(listing);
+        listing->add_option("--state", state, "current, older or compute")
+            ->check(CLI::IsMember({"current", "older", "compute"}))
+            ->required();
+        auto* status = store->add_subcommand("status", "what is stored, and what is not");
+        planOptions(status);
+        status->add_option("--store", storeDir, "the store's folder (its files that no result is planned for are listed)")
+            ->type_name("DIR")
+            ->required();
+        auto* putting = store->add_subcommand("put", "store a result as its command wrote it, under its key and code");
+        putting->add_option("PLAN", planFile, "the store's plan")->required();
+        putting->add_option("WORK", work, "the result as its command wrote it")->required();
+        putting->add_option("RESULT", result, "the stored file (a result the plan holds)")->required();
         tapsim::parseOptions(app, argc, argv);
+        if (store->parsed()) {
+            namespace b = tapsim::budget;
+            const auto plan = b::readStorePlan(planFile);
+            if (putting->parsed()) {
+                tapsim::checkOutput("RESULT", result, {work, planFile});
+                b::storeResult(b::plannedResult(plan, result, planFile), plan.folders, work);
+            } else if (listing->parsed()) {
+                std::cout << b::resultsIn(plan, state == "current" ? b::StoredState::current
+                                                : state == "older" ? b::StoredState::older
+                                                                   : b::StoredState::toCompute,
+                                          recompute == "code");
+            } else {
+                std::cout << b::storeStatus(plan, storeDir, recompute == "code");
+            }
+            return 0;
+        }
         if (baseTo < baseFrom) throw tapsim::InputError("options --base-from and --base-to: an empty range of X");
         if (variantTo < variantFrom)
             throw tapsim::InputError("options --variant-from and --variant-to: an empty range of X");
