@@ -30,6 +30,7 @@ add_subdirectory(fit)
 add_subdirectory(analysis)
 add_subdirectory(validation)
 add_subdirectory(claims)
+add_subdirectory(budget)
 
 # Benchmarks print figures; they are not tests (`make bench` runs them).
 add_executable(engine_bench bench/engine_bench.cpp)
@@ -64,6 +65,13 @@ set_tests_properties(pipeline_paper_figures PROPERTIES SKIP_RETURN_CODE 77 LABEL
 add_test(NAME pipeline_budget_store
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/pipeline/budget_store_test.sh ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR})
 set_tests_properties(pipeline_budget_store PROPERTIES SKIP_RETURN_CODE 77 LABELS pipeline)
+# Every stored budget result keeps its key: the key budget computes from the
+# plan's identity of each equals the one its file carries (and the shell's
+# SHA-256 of the same text), and `make -n budget-shifts` lists no work
+# (tests/pipeline/budget_keys_test.sh; skipped without an archive).
+add_test(NAME pipeline_budget_keys
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/pipeline/budget_keys_test.sh ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR})
+set_tests_properties(pipeline_budget_keys PROPERTIES SKIP_RETURN_CODE 77 LABELS pipeline)
 # The pipeline through a one-node Slurm cluster of its own (tests/pipeline/slurm_test.sh);
 # skipped, with the reason, where Slurm and munge are not installed (`make
 # test` installs Debian's) or the test does not run as root.
