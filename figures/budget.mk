@@ -91,28 +91,6 @@ BUDGET_NUMBERS = $(or $(BUDGET_NUMBERS_$(1)),rho_inf tau alpha)
 BUDGET_POWER_A := $(foreach x,0.1 0.5 0.7 1 2 3 5,A-xi$(x))
 BUDGET_POWER_B := $(foreach x,0.1 0.5 1 2 3 5,B-xi$(x))
 
-BUDGET_LABEL_surface2 := surface margin 2 d (4 d)
-BUDGET_LABEL_surface6 := surface margin 6 d (4 d)
-BUDGET_LABEL_surface8 := surface margin 8 d (4 d)
-BUDGET_LABEL_walls1 := wall margins 1 d (3 d)
-BUDGET_LABEL_walls6 := wall margins 6 d (3 d)
-BUDGET_LABEL_floor1 := floor margin 1 d (3 d)
-BUDGET_LABEL_floor6 := floor margin 6 d (3 d)
-BUDGET_LABEL_tau-fixed := tau_tr fixed 1e-3 (running mean)
-BUDGET_LABEL_net-tighter := safety net span 1e-7 (1e-6)
-BUDGET_LABEL_Etr-x10 := E_tr x 10
-BUDGET_LABEL_Etr-tenth := E_tr / 10
-BUDGET_LABEL_kick-gaussian := Gaussian kick (uniform)
-BUDGET_LABEL_fill-dilute := first packing at fraction 0.36 (0.5)
-BUDGET_LABEL_N500 := N = 500 (1000)
-BUDGET_LABEL_N2000 := N = 2000 (1000)
-BUDGET_LABEL_from10 := fit from tap 10 (5)
-BUDGET_LABEL_from15 := fit from tap 15 (5)
-BUDGET_LABEL_plateau := fit ends at the plateau, the end of the fast rise (last tap)
-BUDGET_LABEL_uniform := fit weights equal (standard errors)
-BUDGET_LABEL_rho0-free := rho_0 fitted (the mean at t = 0)
-BUDGET_LABEL_rhoinf-steady := rho_inf the last-fifth mean (fitted)
-BUDGET_LABEL_covariance := covariance weights (bootstrap)
 BUDGET_KIND_window := analysis
 BUDGET_KIND_simulation := simulation
 BUDGET_KIND_fit := fit
@@ -189,8 +167,8 @@ level_options = $(if $(filter rho0-free,$(1)), --variant-rho-0 free)$(if $(filte
 # shift(scene, choice): the shift of scene's numbers by the choice
 shift_command = $(BUDGET_TOOL) shift --model mittag-leffler $(budget_options) --out $(call work,$(1).$(2)) \
   $(call budget_readings,$(1),$(2)) $(if $(filter uniform,$(2)),--variant-weights uniform)
-budget_shift = $(call stored_shift,$(1).$(2),$(call budget_inputs,$(1),$(2)),$(call shift_command,$(1),$(2)),$(1): $(or \
-  $(BUDGET_LABEL_$(2)),fit ends at $(2:end%=%) % of the taps),fits)
+budget_shift = $(call stored_shift,$(1).$(2),$(call budget_inputs,$(1),$(2)),$(call shift_command,$(1),$(2)),$(1): \
+  $(2),fits)
 $(foreach p,$(BUDGET_PAIRS) $(BUDGET_END_PAIRS),$(eval $(call budget_shift,$(basename $(p)),$(subst .,,$(suffix $(p))))))
 
 # k of Eq. 13 (Fig. 3's scenes): through the Mittag-Leffler tau and alpha of
@@ -212,7 +190,7 @@ budget_mus = $(if $(filter $(2),$(BUDGET_SIMULATION)),$(BUDGET)/$(1).first$(call
 k_command = $(BUDGET_TOOL) mobility $(budget_options) --out $(call work,$(1).$(2).k) $(call budget_readings,$(1),$(2)) \
   --base-mu $(word 1,$(call budget_mus,$(1),$(2))) --variant-mu $(word 2,$(call budget_mus,$(1),$(2)))
 budget_k = $(call stored_shift,$(1).$(2).k,$(call budget_inputs,$(1),$(2)) $(call budget_mus,$(1),$(2)),$(call \
-  k_command,$(1),$(2)),$(1)$(comma) k: $(BUDGET_LABEL_$(2)),fits)
+  k_command,$(1),$(2)),$(1)$(comma) k: $(2),fits)
 $(foreach p,$(BUDGET_K_PAIRS),$(eval $(call budget_k,$(basename $(p)),$(subst .,,$(suffix $(p))))))
 
 # The other figures' analysis choices, each read as a steady-state mean (over
@@ -230,10 +208,6 @@ BUDGET_SIZES := N500 N2000
 BUDGET_CUTOFFS := 1.02 1.06
 BUDGET_ARCHES ?= A-xi0.1
 BUDGET_ARCH_RULES := arches-tight arches-loose
-BUDGET_LABEL_dc1.02 := contact cut-off 1.02 d (1.04 d)
-BUDGET_LABEL_dc1.06 := contact cut-off 1.06 d (1.04 d)
-BUDGET_LABEL_arches-tight := arch contact cut-off 1.01 d (1.02 d)
-BUDGET_LABEL_arches-loose := arch contact cut-off 1.04 d (1.02 d)
 BUDGET_MEAN_mean_coordination := <N_c>
 BUDGET_MEAN_n6 := N_c^(6)
 BUDGET_MEAN_share := share of disks in arches
@@ -262,7 +236,7 @@ mean_command = $(BUDGET_TOOL) mean --name '$(2)' --y $(2) --bootstrap $(BUDGET_B
   $(foreach r,base variant,--$(r)-from $(firstword $(subst :, ,$(STEADY_$(call var,$(1).base)))) \
   --$(r)-to $(lastword $(subst :, ,$(STEADY_$(call var,$(1).base))))) --out $(call work,$(1).$(2).$(3).mean)
 budget_mean = $(call stored_shift,$(1).$(2).$(3).mean,$(4) $(5),$(call mean_command,$(1),$(2),$(3),$(4),$(5)),$(1)$(comma) \
-  $(BUDGET_MEAN_$(2)): $(BUDGET_LABEL_$(3)),budget)
+  $(BUDGET_MEAN_$(2)): $(3),budget)
 # the (scene, y, choice, base, variant) of every mean, as scene|y|choice|base|variant words
 BUDGET_MEANS := $(foreach s,$(BUDGET_CONTACTS),$(foreach y,mean_coordination n6,$(foreach c,$(BUDGET_CUTOFFS),\
     $(s)|$(y)|dc$(c)|$(BUDGET)/$(s).dc1.04.tsv|$(BUDGET)/$(s).dc$(c).tsv))) \
@@ -299,7 +273,7 @@ power_command = $(BUDGET_TOOL) power $(budget_options) --out $(call work,power-$
   $(if $(filter from%,$(2)),--variant-from $(2:from%=%)) $(if $(filter covariance,$(2)),--variant-weights covariance)$(call level_options,$(2)) \
   $(foreach s,$(BUDGET_POWER_$(1)),--scene $(XI_PERCENT_$(call var,$(s).base)):$(call power_readings,$(s),$(2)))
 budget_power = $(call stored_shift,power-$(1).$(2),$(sort $(foreach s,$(BUDGET_POWER_$(1)),$(subst :, ,$(call \
-  power_readings,$(s),$(2))))),$(call power_command,$(1),$(2)),grains $(1)$(comma) the power law: $(BUDGET_LABEL_$(2)),fits)
+  power_readings,$(s),$(2))))),$(call power_command,$(1),$(2)),grains $(1)$(comma) the power law: $(2),fits)
 BUDGET_POWER_PAIRS := $(foreach g,$(BUDGET_GRAINS),$(foreach c,$(call power_choices,$(g)),$(if $(call power_planned,$(g),$(c)),power-$(g).$(c))))
 $(foreach p,$(BUDGET_POWER_PAIRS),$(eval $(call budget_power,$(subst power-,,$(basename $(p))),$(subst .,,$(suffix $(p))))))
 
@@ -307,7 +281,6 @@ $(foreach p,$(BUDGET_POWER_PAIRS),$(eval $(call budget_power,$(subst power-,,$(b
 # base fitted against itself (the pseudo-choice `own`: a shift of exactly 0,
 # whose base_error is the standard deviation of the number over the same
 # replicas that give the shifts' errors). A shift matters when it exceeds it.
-BUDGET_LABEL_own := its own bootstrap error (base against itself)
 BUDGET_OWN := $(foreach s,$(BUDGET_SCENES),$(call store,$(s).own)) \
   $(foreach g,$(BUDGET_GRAINS),$(call store,power-$(g).own)) \
   $(foreach s,$(BUDGET_K_SCENES),$(call store,$(s).own.k)) \
@@ -330,57 +303,40 @@ budget-shifts: $(foreach p,$(BUDGET_PAIRS) $(BUDGET_POWER_PAIRS) $(BUDGET_END_PA
 xi_label = $(if $(filter A-% B-%,$(1)),$(firstword $(subst -, ,$(1))) $(XI_PERCENT_$(call var,$(1).base)) %)
 BUDGET_SHIFTS := $(foreach p,$(BUDGET_PAIRS) $(BUDGET_POWER_PAIRS),$(call store,$(p))) \
   $(foreach p,$(BUDGET_K_PAIRS),$(call store,$(p).k)) $(foreach m,$(BUDGET_MEANS),$(call mean_shift,$(m)))
-# budget_rows(number, choice, kind, quantity, shift file, own file): the row of
-# the table for that quantity of that shift file (figures/budget-rows.awk)
-budget_rows = awk -F'\t' -v OFS='\t' -v n='$(1)' -v c='$(BUDGET_LABEL_$(2))' -v k='$(3)' -v q='$(4)' \
-  -f figures/budget-rows.awk $(6) $(5) &&
+# budget_row(number, choice, kind, quantity, shift file, own file): the row of
+# the table for that quantity of that shift file (budget --help: table; the
+# choice's label is its file's, data/budget/<choice>.json, or budget's own)
+budget_row = --row '$(1)|$(strip $(2))|$(strip $(3))|$(strip $(4))|$(strip $(5))|$(strip $(6))'
 choice_of = $(subst .,,$(suffix $(1)))
-$(FIG_OUT)/budget.tsv: $(BUDGET_SHIFTS) $(BUDGET_OWN) figures/budget-rows.awk
+$(FIG_OUT)/budget.tsv: $(BUDGET_SHIFTS) $(BUDGET_OWN) $(wildcard $(SCENES_DIR)/*.json) $(BUDGET_TOOL)
 	@echo "budget   the table: $(words $(BUDGET_SHIFTS)) shifts, $(FIG_OUT)/budget.tsv"
 	@mkdir -p $(FIG_OUT)
-	@{ printf 'number\tchoice (default)\tkind\tbase\tvariant\tshift\tshift_error\treplicas\town_error\tvalue\tcode\n'; \
+	@$(BUDGET_TOOL) table --choices $(SCENES_DIR) --out $@ \
 	   $(foreach s,$(BUDGET_SCENES),$(foreach q,$(call BUDGET_NUMBERS,$(s)),$(foreach p,$(filter $(s).%,$(BUDGET_PAIRS)),\
-	     $(call budget_rows,$(q) ($(call xi_label,$(s))),$(call choice_of,$(p)),$(call kind_of,$(call choice_of,$(p))),$(q),\
+	     $(call budget_row,$(q) ($(call xi_label,$(s))),$(call choice_of,$(p)),$(call kind_of,$(call choice_of,$(p))),$(q),\
 	       $(call store,$(p)),$(call store,$(s).own))))) \
 	   $(foreach g,$(BUDGET_GRAINS),$(foreach q,K gamma,$(foreach p,$(filter power-$(g).%,$(BUDGET_POWER_PAIRS)),\
-	     $(call budget_rows,$(q) (grains $(g)),$(call choice_of,$(p)),$(call kind_of,$(call choice_of,$(p))),$(q),\
+	     $(call budget_row,$(q) (grains $(g)),$(call choice_of,$(p)),$(call kind_of,$(call choice_of,$(p))),$(q),\
 	       $(call store,$(p)),$(call store,power-$(g).own))))) \
 	   $(foreach s,$(BUDGET_K_SCENES),$(foreach p,$(filter $(s).%,$(BUDGET_K_PAIRS)),\
-	     $(call budget_rows,k ($(call xi_label,$(s))),$(call choice_of,$(p)),$(call kind_of,$(call choice_of,$(p))),k,\
+	     $(call budget_row,k ($(call xi_label,$(s))),$(call choice_of,$(p)),$(call kind_of,$(call choice_of,$(p))),k,\
 	       $(call store,$(p).k),$(call store,$(s).own.k)))) \
-	   $(foreach m,$(BUDGET_MEANS),$(call budget_rows,$(BUDGET_MEAN_$(call mean_field,$(m),2)) ($(call xi_label,$(call \
+	   $(foreach m,$(BUDGET_MEANS),$(call budget_row,$(BUDGET_MEAN_$(call mean_field,$(m),2)) ($(call xi_label,$(call \
 	     mean_field,$(m),1)), steady state),$(call mean_field,$(m),3),$(if $(filter $(call mean_field,$(m),3),\
 	     $(BUDGET_SIMULATION)),simulation,analysis),$(call mean_field,$(m),2),$(call \
-	     mean_shift,$(m)),$(call store,$(call mean_field,$(m),1).$(call mean_field,$(m),2).own.mean))) \
-	   true; } > $@.tmp && mv $@.tmp $@
+	     mean_shift,$(m)),$(call store,$(call mean_field,$(m),1).$(call mean_field,$(m),2).own.mean)))
 
-# What holds: per number, its value and own error, the range of its value
-# under the choices, the choices that move it
-# by more than its own error and by more than twice the shift's error, those
-# whose shift exceeds its own error but not twice the shift's error (not
-# resolved: more runs would tell), and whether it holds under every choice.
-# The range adds each shift to the value of all the base's runs by the
-# current code (the own reading's base); a shift made by older versions of
-# the fits or the budget (its code, not the current one) is marked so:
-# measured as the difference of two readings fitted alike, it carries over
-# approximately. alpha's range ends at 1, the law's bound (Eq. 6).
-BUDGET_CODE_FITS := $(strip $(file <fit/VERSION))/$(BUDGET_VERSION)
-$(FIG_OUT)/budget-holds.tsv: $(FIG_OUT)/budget.tsv
-	@awk -F'\t' -v OFS='\t' -v fits='$(BUDGET_CODE_FITS)' -v mine='$(BUDGET_VERSION)' \
-	  'NR == 1 { print "number", "value", "its own error", "value under the choices (from, to)", \
-	     "moved beyond its own error by", "not resolved (shift above its own error, below twice the shift error)", \
-	     "holds under every choice"; next } \
-	  !($$1 in seen) { seen[$$1] = ++n; name[n] = $$1; own[n] = $$9; lo[n] = hi[n] = 0; value[n] = $$10 } \
-	  { k = seen[$$1]; if ($$11 != fits && $$11 != mine) $$2 = $$2 " [older code]" } \
-	  $$6 != "NaN" { if ($$6 + 0 < lo[k]) lo[k] = $$6 + 0; if ($$6 + 0 > hi[k]) hi[k] = $$6 + 0 } \
-	  { s = $$6 < 0 ? -$$6 : $$6; \
-	    if ($$6 == "NaN") un[k] = un[k] (un[k] == "" ? "" : "; ") $$2 " (no fit)"; \
-	    else if (s > own[k] && s > 2 * $$7) mv[k] = mv[k] (mv[k] == "" ? "" : "; ") $$2 ": " $$6; \
-	    else if (s > own[k]) un[k] = un[k] (un[k] == "" ? "" : "; ") $$2 ": " $$6 " +- " $$7 } \
-	  END { for (k = 1; k <= n; k++) { \
-	    if (name[k] ~ /^alpha/ && value[k] + hi[k] > 1) hi[k] = 1 - value[k]; print name[k], value[k], own[k], \
-	    sprintf("%.4g .. %.4g", value[k] + lo[k], value[k] + hi[k]), mv[k] == "" ? "-" : mv[k], \
-	    un[k] == "" ? "-" : un[k], mv[k] != "" ? "no" : un[k] != "" ? "not resolved" : "yes" } }' $< > $@.tmp && mv $@.tmp $@
+# What holds (budget --help: holds): per number, its value and own error, the
+# range of its value under the choices, the choices that move it by more than
+# its own error and by more than twice the shift's error, those whose shift
+# exceeds its own error but not twice the shift's error (not resolved: more
+# runs would tell), and whether it holds under every choice. The range adds
+# each shift to the value of all the base's runs by the current code (the own
+# reading's base); a shift made by older versions of the fits or the budget
+# (its code, not the current one) is marked so: measured as the difference of
+# two readings fitted alike, it carries over approximately.
+$(FIG_OUT)/budget-holds.tsv: $(FIG_OUT)/budget.tsv $(BUDGET_TOOL)
+	@$(BUDGET_TOOL) holds $< --out $@
 
 # Where the fit ends: rho_inf, tau and alpha of the fits ending at 20 .. 80 %
 # of the taps, beside the fit to the last tap (base).

@@ -20,10 +20,10 @@ target_link_libraries(collect PRIVATE tapsim_cli tapsim_store tapsim_analysis SQ
 target_link_libraries(archtrack PRIVATE tapsim_cli tapsim_store)
 target_link_libraries(report PRIVATE tapsim_runs tapsim_fit)  # reads run files and fit results
 target_link_libraries(budget PRIVATE tapsim_cli tapsim_fit tapsim_budget)  # fits both readings of the paired bootstrap
-# tapsim_budget: the budget's store of results (budget/Store.h). The budget's
+# tapsim_budget: the budget's store of results (budget/Store.h) and its tables (budget/Tables.h). The budget's
 # version (budget/VERSION: bumped when the pairing or the bootstrap changes a
 # number) and the fit's name the code of every stored result.
-add_library(tapsim_budget STATIC budget/Store.cpp)
+add_library(tapsim_budget STATIC budget/Store.cpp budget/Tables.cpp)
 target_include_directories(tapsim_budget PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/budget)
 target_link_libraries(tapsim_budget PUBLIC tapsim_io tapsim_fit)
 file(STRINGS ${CMAKE_CURRENT_SOURCE_DIR}/budget/VERSION tapsim_budget_version LIMIT_COUNT 1)

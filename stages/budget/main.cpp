@@ -22,6 +22,7 @@
 #include "Drift.h"
 #include "Laws.h"
 #include "Store.h"
+#include "Tables.h"
 
 namespace {
 const char* kAbout = R"(Each reading is a TSV of per-run points (collect, without --mean: columns
@@ -56,6 +57,10 @@ remains.
             `store status PLAN --store DIR` what is stored, for a reader;
             `store put PLAN WORK.tsv RESULT` stores a result under its key
             and code (--recompute code: an older result is to compute)
+  table     the table of shifts from stored results (--row
+            NUMBER|CHOICE|KIND|QUANTITY|SHIFT.tsv|OWN.tsv; each choice's
+            label from --choices DIR/<choice>.json or budget's options)
+  holds     what holds of each number under the choices, from that table
 
 --variant-to-plateau ends the variant's fit at its plateau, the end of its
 fast rise (fit/Drift.h: plateauOf of its runs) instead of --variant-to
@@ -578,7 +583,34 @@ int main(int argc, char** argv) {
         putting->add_option("PLAN", planFile, "the store's plan")->required();
         putting->add_option("WORK", work, "the result as its command wrote it")->required();
         putting->add_option("RESULT", result, "the stored file (a result the plan holds)")->required();
+        std::string choicesDir, table;
+        std::vector<std::string> rowArgs;
+        auto* tabling = app.add_subcommand("table", "the table of shifts, from the stored results");
+        tabling->add_option("--row", rowArgs, "a row: the number, choice, kind, quantity, shift and own reading")
+            ->type_name("NUMBER|CHOICE|KIND|QUANTITY|SHIFT.tsv|OWN.tsv")
+            ->required();
+        tabling->add_option("--choices", choicesDir, "the choices' files (their labels)")->type_name("DIR")->required();
+        tabling->add_option("--out", out, "the table to write")->type_name("OUT.tsv")->required();
+        auto* holding = app.add_subcommand("holds", "what holds of each number under the choices");
+        holding->add_option("TABLE", table, "the table of shifts (budget table)")->required();
+        holding->add_option("--out", out, "the table to write")->type_name("OUT.tsv")->required();
         tapsim::parseOptions(app, argc, argv);
+        if (tabling->parsed()) {
+            std::vector<tapsim::budget::TableRow> rows;
+            std::vector<std::string> inputs;
+            for (const auto& a : rowArgs) {
+                rows.push_back(tapsim::budget::parseTableRow(a, "option --row"));
+                inputs.insert(inputs.end(), {rows.back().shiftFile, rows.back().ownFile});
+            }
+            tapsim::checkOutput("--out", out, inputs);
+            tapsim::writeFileAtomically(out, tapsim::budget::shiftTable(rows, choicesDir));
+            return 0;
+        }
+        if (holding->parsed()) {
+            tapsim::checkOutput("--out", out, {table});
+            tapsim::writeFileAtomically(out, tapsim::budget::holdsTable(tapsim::readWholeFile(table), table));
+            return 0;
+        }
         if (store->parsed()) {
             namespace b = tapsim::budget;
             const auto plan = b::readStorePlan(planFile);

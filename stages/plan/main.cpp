@@ -33,7 +33,8 @@ namespace {
 const char* kAbout = R"(Reads every DIR/*.json scene file (one holding "extends": "PATH" is the
 scene file PATH, relative to its folder, with the rest of it applied as a
 JSON merge patch; one holding "variant_of": [PATH, ...] is that patch
-applied to each of those, one scene each, named <their name>.<its name>),
+applied to each of those, one scene each, named <their name>.<its name>; its
+"label", what the choice is for the budget's tables, is no part of them),
 applies each of its "scales" patches (smoke, quick and
 paper, each required) and checks every result as a scene, writes the one
 for SCALE to OUT_DIR/<name>.json and writes
@@ -163,6 +164,9 @@ std::vector<NamedScene> readSceneFile(const std::filesystem::path& f) {
     std::vector<NamedScene> out;
     auto patch = j;
     patch.erase("variant_of");
+    // (a budget choice's "label" says what it is, for the budget's tables
+    // (budget --help: table); it is no part of the scenes)
+    patch.erase("label");
     for (auto e = list.begin(); e != list.end(); ++e) {
         if (std::find(list.begin(), e, *e) != e)
             throw tapsim::InputError(f.string() + ": variant_of: " + e->dump() + " is given twice");
