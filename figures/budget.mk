@@ -20,67 +20,58 @@ BUDGET_BOOTSTRAP_paper := 50
 BUDGET_BOOTSTRAP ?= $(BUDGET_BOOTSTRAP_$(SCALE))
 BUDGET_PAGE := paper/budget-$(SCALE).md
 
-# The store. Each result (a shift, a mean, the creep's series) is a committed
-# file whose first lines are "# key K" and "# code C". K is the SHA-256 (16
-# hex digits) of the command that made it (its files named without the
-# build's folders) and of what each input was collected from (collect's
-# options and the entries' names, which name the runs' scene, seed, model
-# version and analysis: stages/plan); C names the versions of the code that
-# computed its numbers when it was made: the fit version (fit/VERSION) and
-# the budget's own (stages/budget/VERSION: bumped when the pairing or the
-# bootstrap of stages/budget changes a number) for a result made of fits,
-# the budget's alone for a mean or the creep. A stored result whose key is
-# the one this plan gives is up to date whether or not its inputs are here;
-# any other is made again (budget-force), its runs simulated if they are
-# missing. A change that moves no number (a message, a check of bad input, a
-# comment) recomputes nothing; `make budget-status` lists the results made
-# by other versions ("older code"), the page counts them,
+# The store (stages/budget/Store.h, budget --help: store). Each result (a
+# shift, a mean, the creep's series) is a committed file whose first lines
+# are "# key K" and "# code C": K hashes the result's identity, the command
+# that made it (its files named without the build's folders) and what each
+# input was collected from (collect's options and the entries' names, which
+# name the runs' scene, seed, model version and analysis: stages/plan); C
+# names the versions of the code that computed its numbers (the fit version,
+# fit/VERSION, and the budget's own, stages/budget/VERSION: bumped when the
+# pairing or the bootstrap of stages/budget changes a number, for a result
+# made of fits; the budget's alone for a mean or the creep). A stored result
+# whose key is the one this plan gives is up to date whether or not its
+# inputs are here; any other is made again (budget-force), its runs simulated
+# if they are missing. A change that moves no number (a message, a check of
+# bad input, a comment) recomputes nothing; `make budget-status` lists the
+# results made by other versions ("older code"), the page counts them,
 # BUDGET_RECOMPUTE=code makes them again, and the test pipeline_budget_store
 # recomputes one with the current code and compares it, byte for byte, with
 # the stored one.
 BUDGET_STORE := $(FIG_OUT)/shifts
 BUDGET_VERSION := $(strip $(file <stages/budget/VERSION))
-BUDGET_CODE_FITS := $(strip $(file <fit/VERSION))/$(BUDGET_VERSION)
-# code_of(stored file): the versions that compute it
-code_of = $(if $(filter %.mean.tsv %/creep.tsv,$(1)),$(BUDGET_VERSION),$(BUDGET_CODE_FITS))
-hash := \#
-budget_key = $(shell printf '%s' '$(subst ','\'',$(call unfoldered,$(1)))' | sha256sum | cut -c1-16)
-# (the build's folders left out: another BUILD or FIG_WORK gives the same keys)
-unfoldered = $(subst $(BUDGET)/,,$(subst $(BIN)/,,$(subst $(ARCHIVE_WORK)/,,$(subst $(ARCHIVE_UNPACKED)/,,$(1)))))
-stored_key = $(word 3,$(file <$(1)))
-stored_code = $(word 6,$(file <$(1)))
-is_stored = $(filter $(KEY_$(1)),$(call stored_key,$(1)))
-is_current = $(and $(call is_stored,$(1)),$(filter $(call code_of,$(1)),$(call stored_code,$(1))))
-up_to_date = $(if $(filter code,$(BUDGET_RECOMPUTE)),$(call is_current,$(1)),$(call is_stored,$(1)))
-# store_rule(file, inputs, identity): the first line of a stored result's
-# rule (inputs and order-only prerequisites follow); identity is the command
-# and what the inputs that are not readings were made from
+# The store's plan, written whole on every reading of this file (a temporary
+# of this make's own, renamed once the plan is complete, below): the build's
+# folders the keys leave out (another BUILD or FIG_WORK gives the same keys),
+# then per result "result FILE fits|budget IDENTITY".
+BUDGET_PLAN := $(BUDGET)/store-plan.txt
+$(shell mkdir -p $(BUDGET))
+$(file >$(BUDGET_PLAN).$(tmp))
+plan_line = $(file >>$(BUDGET_PLAN).$(tmp),$(1))
+$(foreach f,$(ARCHIVE_UNPACKED)/ $(ARCHIVE_WORK)/ $(BIN)/ $(BUDGET)/,$(call plan_line,folder $(f)))
+# store_rule(file, inputs, identity, made by): the first line of a stored
+# result's rule (order-only prerequisites follow; its inputs are added at the
+# end of this file if it is to compute); identity is the command and what the
+# inputs that are not readings were made from; made by: fits or budget.
 readings_id = $(foreach f,$(1),$(READING_$(f)))
-store_rule = $(eval KEY_$(1) := $(call budget_key,$(3) $(call readings_id,$(2))))$(eval \
-  STORED += $(1))$(1): $(if $(call up_to_date,$(1)),,$(2) budget-force)
-# store_write(result): the recipe's last step, the result under its key and code
-store_write = { echo '$(hash) key $(KEY_$@)'; echo '$(hash) code $(call code_of,$@)'; cat $(1); } > $@.tmp && mv $@.tmp $@
+store_rule = $(call plan_line,result $(1) $(4) $(3) $(call readings_id,$(2)))$(eval STORED += $(1))$(eval \
+  STORE_INPUTS_$(1) := $(2))$(1):
+# store_write(work file): the recipe's last step, the result stored under its key and code
+store_write = $(BUDGET_TOOL) store put $(BUDGET_PLAN) $(1) $@
 # the stored file and the work file of a named result
 store = $(BUDGET_STORE)/$(1).tsv
 work = $(BUDGET)/shift/$(1).tsv
-# stored_shift(name, inputs, command, message): the rule of the stored
-# result <name> (a shift or a mean), which command writes to its work file
+# stored_shift(name, inputs, command, message, made by): the rule of the
+# stored result <name> (a shift or a mean), which command writes to its work file
 define stored_shift
-$(call store_rule,$(call store,$(1)),$(2),$(3)) | $(BUDGET_TOOL)
+$(call store_rule,$(call store,$(1)),$(2),$(3),$(5)) | $(BUDGET_TOOL)
 	@echo "budget   $(4)"
 	@mkdir -p $(BUDGET)/shift $(BUDGET_STORE)
 	@$(3) && $$(call store_write,$(call work,$(1)))
 endef
 .PHONY: budget-force budget-stored
-# (older: the stored results made by other code than the current)
-BUDGET_OLDER = $(foreach f,$(STORED),$(if $(call is_stored,$(f)),$(if $(call is_current,$(f)),,$(f))))
 budget-stored:
-	@printf '%s\n' $(foreach f,$(STORED),'$(if $(call up_to_date,$(f)),$(if $(call \
-	  is_current,$(f)),stored    ,older code),to compute) $(f)') $(foreach \
-	  f,$(filter-out $(STORED),$(wildcard $(BUDGET_STORE)/*.tsv)),'no rule    $(f) (a choice no longer measured: git rm it)')
-	@echo "budget-status: $(words $(foreach f,$(STORED),$(call is_stored,$(f)))) of $(words $(STORED)) results stored \
-	  (under the key this plan gives), $(words $(BUDGET_OLDER)) of them made by older versions of the fits or of \
-	  budget (make budget BUDGET_RECOMPUTE=code makes them again); make budget computes the others" | tr -s ' '
+	@$(BUDGET_TOOL) store status $(BUDGET_PLAN) --store $(BUDGET_STORE) $(if $(filter code,$(BUDGET_RECOMPUTE)),--recompute code)
 
 # The choices, by kind: data/budget/<choice>.json for the window and the
 # simulation (no '.' in their names: a scene is <scene>.<choice>); the fit
@@ -100,28 +91,6 @@ BUDGET_NUMBERS = $(or $(BUDGET_NUMBERS_$(1)),rho_inf tau alpha)
 BUDGET_POWER_A := $(foreach x,0.1 0.5 0.7 1 2 3 5,A-xi$(x))
 BUDGET_POWER_B := $(foreach x,0.1 0.5 1 2 3 5,B-xi$(x))
 
-BUDGET_LABEL_surface2 := surface margin 2 d (4 d)
-BUDGET_LABEL_surface6 := surface margin 6 d (4 d)
-BUDGET_LABEL_surface8 := surface margin 8 d (4 d)
-BUDGET_LABEL_walls1 := wall margins 1 d (3 d)
-BUDGET_LABEL_walls6 := wall margins 6 d (3 d)
-BUDGET_LABEL_floor1 := floor margin 1 d (3 d)
-BUDGET_LABEL_floor6 := floor margin 6 d (3 d)
-BUDGET_LABEL_tau-fixed := tau_tr fixed 1e-3 (running mean)
-BUDGET_LABEL_net-tighter := safety net span 1e-7 (1e-6)
-BUDGET_LABEL_Etr-x10 := E_tr x 10
-BUDGET_LABEL_Etr-tenth := E_tr / 10
-BUDGET_LABEL_kick-gaussian := Gaussian kick (uniform)
-BUDGET_LABEL_fill-dilute := first packing at fraction 0.36 (0.5)
-BUDGET_LABEL_N500 := N = 500 (1000)
-BUDGET_LABEL_N2000 := N = 2000 (1000)
-BUDGET_LABEL_from10 := fit from tap 10 (5)
-BUDGET_LABEL_from15 := fit from tap 15 (5)
-BUDGET_LABEL_plateau := fit ends at the plateau, the end of the fast rise (last tap)
-BUDGET_LABEL_uniform := fit weights equal (standard errors)
-BUDGET_LABEL_rho0-free := rho_0 fitted (the mean at t = 0)
-BUDGET_LABEL_rhoinf-steady := rho_inf the last-fifth mean (fitted)
-BUDGET_LABEL_covariance := covariance weights (bootstrap)
 BUDGET_KIND_window := analysis
 BUDGET_KIND_simulation := simulation
 BUDGET_KIND_fit := fit
@@ -198,8 +167,8 @@ level_options = $(if $(filter rho0-free,$(1)), --variant-rho-0 free)$(if $(filte
 # shift(scene, choice): the shift of scene's numbers by the choice
 shift_command = $(BUDGET_TOOL) shift --model mittag-leffler $(budget_options) --out $(call work,$(1).$(2)) \
   $(call budget_readings,$(1),$(2)) $(if $(filter uniform,$(2)),--variant-weights uniform)
-budget_shift = $(call stored_shift,$(1).$(2),$(call budget_inputs,$(1),$(2)),$(call shift_command,$(1),$(2)),$(1): $(or \
-  $(BUDGET_LABEL_$(2)),fit ends at $(2:end%=%) % of the taps))
+budget_shift = $(call stored_shift,$(1).$(2),$(call budget_inputs,$(1),$(2)),$(call shift_command,$(1),$(2)),$(1): \
+  $(2),fits)
 $(foreach p,$(BUDGET_PAIRS) $(BUDGET_END_PAIRS),$(eval $(call budget_shift,$(basename $(p)),$(subst .,,$(suffix $(p))))))
 
 # k of Eq. 13 (Fig. 3's scenes): through the Mittag-Leffler tau and alpha of
@@ -221,7 +190,7 @@ budget_mus = $(if $(filter $(2),$(BUDGET_SIMULATION)),$(BUDGET)/$(1).first$(call
 k_command = $(BUDGET_TOOL) mobility $(budget_options) --out $(call work,$(1).$(2).k) $(call budget_readings,$(1),$(2)) \
   --base-mu $(word 1,$(call budget_mus,$(1),$(2))) --variant-mu $(word 2,$(call budget_mus,$(1),$(2)))
 budget_k = $(call stored_shift,$(1).$(2).k,$(call budget_inputs,$(1),$(2)) $(call budget_mus,$(1),$(2)),$(call \
-  k_command,$(1),$(2)),$(1)$(comma) k: $(BUDGET_LABEL_$(2)))
+  k_command,$(1),$(2)),$(1)$(comma) k: $(2),fits)
 $(foreach p,$(BUDGET_K_PAIRS),$(eval $(call budget_k,$(basename $(p)),$(subst .,,$(suffix $(p))))))
 
 # The other figures' analysis choices, each read as a steady-state mean (over
@@ -239,10 +208,6 @@ BUDGET_SIZES := N500 N2000
 BUDGET_CUTOFFS := 1.02 1.06
 BUDGET_ARCHES ?= A-xi0.1
 BUDGET_ARCH_RULES := arches-tight arches-loose
-BUDGET_LABEL_dc1.02 := contact cut-off 1.02 d (1.04 d)
-BUDGET_LABEL_dc1.06 := contact cut-off 1.06 d (1.04 d)
-BUDGET_LABEL_arches-tight := arch contact cut-off 1.01 d (1.02 d)
-BUDGET_LABEL_arches-loose := arch contact cut-off 1.04 d (1.02 d)
 BUDGET_MEAN_mean_coordination := <N_c>
 BUDGET_MEAN_n6 := N_c^(6)
 BUDGET_MEAN_share := share of disks in arches
@@ -271,7 +236,7 @@ mean_command = $(BUDGET_TOOL) mean --name '$(2)' --y $(2) --bootstrap $(BUDGET_B
   $(foreach r,base variant,--$(r)-from $(firstword $(subst :, ,$(STEADY_$(call var,$(1).base)))) \
   --$(r)-to $(lastword $(subst :, ,$(STEADY_$(call var,$(1).base))))) --out $(call work,$(1).$(2).$(3).mean)
 budget_mean = $(call stored_shift,$(1).$(2).$(3).mean,$(4) $(5),$(call mean_command,$(1),$(2),$(3),$(4),$(5)),$(1)$(comma) \
-  $(BUDGET_MEAN_$(2)): $(BUDGET_LABEL_$(3)))
+  $(BUDGET_MEAN_$(2)): $(3),budget)
 # the (scene, y, choice, base, variant) of every mean, as scene|y|choice|base|variant words
 BUDGET_MEANS := $(foreach s,$(BUDGET_CONTACTS),$(foreach y,mean_coordination n6,$(foreach c,$(BUDGET_CUTOFFS),\
     $(s)|$(y)|dc$(c)|$(BUDGET)/$(s).dc1.04.tsv|$(BUDGET)/$(s).dc$(c).tsv))) \
@@ -308,7 +273,7 @@ power_command = $(BUDGET_TOOL) power $(budget_options) --out $(call work,power-$
   $(if $(filter from%,$(2)),--variant-from $(2:from%=%)) $(if $(filter covariance,$(2)),--variant-weights covariance)$(call level_options,$(2)) \
   $(foreach s,$(BUDGET_POWER_$(1)),--scene $(XI_PERCENT_$(call var,$(s).base)):$(call power_readings,$(s),$(2)))
 budget_power = $(call stored_shift,power-$(1).$(2),$(sort $(foreach s,$(BUDGET_POWER_$(1)),$(subst :, ,$(call \
-  power_readings,$(s),$(2))))),$(call power_command,$(1),$(2)),grains $(1)$(comma) the power law: $(BUDGET_LABEL_$(2)))
+  power_readings,$(s),$(2))))),$(call power_command,$(1),$(2)),grains $(1)$(comma) the power law: $(2),fits)
 BUDGET_POWER_PAIRS := $(foreach g,$(BUDGET_GRAINS),$(foreach c,$(call power_choices,$(g)),$(if $(call power_planned,$(g),$(c)),power-$(g).$(c))))
 $(foreach p,$(BUDGET_POWER_PAIRS),$(eval $(call budget_power,$(subst power-,,$(basename $(p))),$(subst .,,$(suffix $(p))))))
 
@@ -316,7 +281,6 @@ $(foreach p,$(BUDGET_POWER_PAIRS),$(eval $(call budget_power,$(subst power-,,$(b
 # base fitted against itself (the pseudo-choice `own`: a shift of exactly 0,
 # whose base_error is the standard deviation of the number over the same
 # replicas that give the shifts' errors). A shift matters when it exceeds it.
-BUDGET_LABEL_own := its own bootstrap error (base against itself)
 BUDGET_OWN := $(foreach s,$(BUDGET_SCENES),$(call store,$(s).own)) \
   $(foreach g,$(BUDGET_GRAINS),$(call store,power-$(g).own)) \
   $(foreach s,$(BUDGET_K_SCENES),$(call store,$(s).own.k)) \
@@ -339,56 +303,40 @@ budget-shifts: $(foreach p,$(BUDGET_PAIRS) $(BUDGET_POWER_PAIRS) $(BUDGET_END_PA
 xi_label = $(if $(filter A-% B-%,$(1)),$(firstword $(subst -, ,$(1))) $(XI_PERCENT_$(call var,$(1).base)) %)
 BUDGET_SHIFTS := $(foreach p,$(BUDGET_PAIRS) $(BUDGET_POWER_PAIRS),$(call store,$(p))) \
   $(foreach p,$(BUDGET_K_PAIRS),$(call store,$(p).k)) $(foreach m,$(BUDGET_MEANS),$(call mean_shift,$(m)))
-# budget_rows(number, choice, kind, quantity, shift file, own file): the row of
-# the table for that quantity of that shift file (figures/budget-rows.awk)
-budget_rows = awk -F'\t' -v OFS='\t' -v n='$(1)' -v c='$(BUDGET_LABEL_$(2))' -v k='$(3)' -v q='$(4)' \
-  -f figures/budget-rows.awk $(6) $(5) &&
+# budget_row(number, choice, kind, quantity, shift file, own file): the row of
+# the table for that quantity of that shift file (budget --help: table; the
+# choice's label is its file's, data/budget/<choice>.json, or budget's own)
+budget_row = --row '$(1)|$(strip $(2))|$(strip $(3))|$(strip $(4))|$(strip $(5))|$(strip $(6))'
 choice_of = $(subst .,,$(suffix $(1)))
-$(FIG_OUT)/budget.tsv: $(BUDGET_SHIFTS) $(BUDGET_OWN) figures/budget-rows.awk
+$(FIG_OUT)/budget.tsv: $(BUDGET_SHIFTS) $(BUDGET_OWN) $(wildcard $(SCENES_DIR)/*.json) $(BUDGET_TOOL)
 	@echo "budget   the table: $(words $(BUDGET_SHIFTS)) shifts, $(FIG_OUT)/budget.tsv"
 	@mkdir -p $(FIG_OUT)
-	@{ printf 'number\tchoice (default)\tkind\tbase\tvariant\tshift\tshift_error\treplicas\town_error\tvalue\tcode\n'; \
+	@$(BUDGET_TOOL) table --choices $(SCENES_DIR) --out $@ \
 	   $(foreach s,$(BUDGET_SCENES),$(foreach q,$(call BUDGET_NUMBERS,$(s)),$(foreach p,$(filter $(s).%,$(BUDGET_PAIRS)),\
-	     $(call budget_rows,$(q) ($(call xi_label,$(s))),$(call choice_of,$(p)),$(call kind_of,$(call choice_of,$(p))),$(q),\
+	     $(call budget_row,$(q) ($(call xi_label,$(s))),$(call choice_of,$(p)),$(call kind_of,$(call choice_of,$(p))),$(q),\
 	       $(call store,$(p)),$(call store,$(s).own))))) \
 	   $(foreach g,$(BUDGET_GRAINS),$(foreach q,K gamma,$(foreach p,$(filter power-$(g).%,$(BUDGET_POWER_PAIRS)),\
-	     $(call budget_rows,$(q) (grains $(g)),$(call choice_of,$(p)),$(call kind_of,$(call choice_of,$(p))),$(q),\
+	     $(call budget_row,$(q) (grains $(g)),$(call choice_of,$(p)),$(call kind_of,$(call choice_of,$(p))),$(q),\
 	       $(call store,$(p)),$(call store,power-$(g).own))))) \
 	   $(foreach s,$(BUDGET_K_SCENES),$(foreach p,$(filter $(s).%,$(BUDGET_K_PAIRS)),\
-	     $(call budget_rows,k ($(call xi_label,$(s))),$(call choice_of,$(p)),$(call kind_of,$(call choice_of,$(p))),k,\
+	     $(call budget_row,k ($(call xi_label,$(s))),$(call choice_of,$(p)),$(call kind_of,$(call choice_of,$(p))),k,\
 	       $(call store,$(p).k),$(call store,$(s).own.k)))) \
-	   $(foreach m,$(BUDGET_MEANS),$(call budget_rows,$(BUDGET_MEAN_$(call mean_field,$(m),2)) ($(call xi_label,$(call \
+	   $(foreach m,$(BUDGET_MEANS),$(call budget_row,$(BUDGET_MEAN_$(call mean_field,$(m),2)) ($(call xi_label,$(call \
 	     mean_field,$(m),1)), steady state),$(call mean_field,$(m),3),$(if $(filter $(call mean_field,$(m),3),\
 	     $(BUDGET_SIMULATION)),simulation,analysis),$(call mean_field,$(m),2),$(call \
-	     mean_shift,$(m)),$(call store,$(call mean_field,$(m),1).$(call mean_field,$(m),2).own.mean))) \
-	   true; } > $@.tmp && mv $@.tmp $@
+	     mean_shift,$(m)),$(call store,$(call mean_field,$(m),1).$(call mean_field,$(m),2).own.mean)))
 
-# What holds: per number, its value and own error, the range of its value
-# under the choices, the choices that move it
-# by more than its own error and by more than twice the shift's error, those
-# whose shift exceeds its own error but not twice the shift's error (not
-# resolved: more runs would tell), and whether it holds under every choice.
-# The range adds each shift to the value of all the base's runs by the
-# current code (the own reading's base); a shift made by older versions of
-# the fits or the budget (its code, not the current one) is marked so:
-# measured as the difference of two readings fitted alike, it carries over
-# approximately. alpha's range ends at 1, the law's bound (Eq. 6).
-$(FIG_OUT)/budget-holds.tsv: $(FIG_OUT)/budget.tsv
-	@awk -F'\t' -v OFS='\t' -v fits='$(BUDGET_CODE_FITS)' -v mine='$(BUDGET_VERSION)' \
-	  'NR == 1 { print "number", "value", "its own error", "value under the choices (from, to)", \
-	     "moved beyond its own error by", "not resolved (shift above its own error, below twice the shift error)", \
-	     "holds under every choice"; next } \
-	  !($$1 in seen) { seen[$$1] = ++n; name[n] = $$1; own[n] = $$9; lo[n] = hi[n] = 0; value[n] = $$10 } \
-	  { k = seen[$$1]; if ($$11 != fits && $$11 != mine) $$2 = $$2 " [older code]" } \
-	  $$6 != "NaN" { if ($$6 + 0 < lo[k]) lo[k] = $$6 + 0; if ($$6 + 0 > hi[k]) hi[k] = $$6 + 0 } \
-	  { s = $$6 < 0 ? -$$6 : $$6; \
-	    if ($$6 == "NaN") un[k] = un[k] (un[k] == "" ? "" : "; ") $$2 " (no fit)"; \
-	    else if (s > own[k] && s > 2 * $$7) mv[k] = mv[k] (mv[k] == "" ? "" : "; ") $$2 ": " $$6; \
-	    else if (s > own[k]) un[k] = un[k] (un[k] == "" ? "" : "; ") $$2 ": " $$6 " +- " $$7 } \
-	  END { for (k = 1; k <= n; k++) { \
-	    if (name[k] ~ /^alpha/ && value[k] + hi[k] > 1) hi[k] = 1 - value[k]; print name[k], value[k], own[k], \
-	    sprintf("%.4g .. %.4g", value[k] + lo[k], value[k] + hi[k]), mv[k] == "" ? "-" : mv[k], \
-	    un[k] == "" ? "-" : un[k], mv[k] != "" ? "no" : un[k] != "" ? "not resolved" : "yes" } }' $< > $@.tmp && mv $@.tmp $@
+# What holds (budget --help: holds): per number, its value and own error, the
+# range of its value under the choices, the choices that move it by more than
+# its own error and by more than twice the shift's error, those whose shift
+# exceeds its own error but not twice the shift's error (not resolved: more
+# runs would tell), and whether it holds under every choice. The range adds
+# each shift to the value of all the base's runs by the current code (the own
+# reading's base); a shift made by older versions of the fits or the budget
+# (its code, not the current one) is marked so: measured as the difference of
+# two readings fitted alike, it carries over approximately.
+$(FIG_OUT)/budget-holds.tsv: $(FIG_OUT)/budget.tsv $(BUDGET_TOOL)
+	@$(BUDGET_TOOL) holds $< --out $@
 
 # Where the fit ends: rho_inf, tau and alpha of the fits ending at 20 .. 80 %
 # of the taps, beside the fit to the last tap (base).
@@ -414,7 +362,7 @@ creep_series = $(COLLECT) --table analysis_rho --x tap --y rho --mean --out $(BU
 CREEP_RUNS = $(foreach s,$(CREEP_SCENES),$(call runs_of,$(s).creep))
 creep_command = $(foreach s,$(CREEP_SCENES),$(call creep_series,$(s),$(call runs_of,$(s).creep)) && ) true
 define creep_rule
-$(call store_rule,$(FIG_OUT)/creep.tsv,$(CREEP_RUNS),$(creep_command) $(CREEP_SERIES)) | $(FIGURE_TOOLS)
+$(call store_rule,$(FIG_OUT)/creep.tsv,$(CREEP_RUNS),$(creep_command) $(CREEP_SERIES),budget) | $(FIGURE_TOOLS) $(BUDGET_TOOL)
 	@echo "budget   the slow creep: order and contacts of $(CREEP_SCENES)"
 	@mkdir -p $(BUDGET) $(FIG_OUT)
 	@$(creep_command)
@@ -454,3 +402,19 @@ $(BUDGET_PAGE): $(FIG_OUT)/budget.tsv $(FIG_OUT)/budget-holds.tsv $(FIG_OUT)/bud
 .PHONY: budget-page
 budget-page: $(BUDGET_PAGE)
 	@echo "budget: $(words $(BUDGET_SHIFTS)) shifts of SCALE=$(SCALE): $(BUDGET_PAGE), $(FIG_OUT)/budget.png"
+
+# Where each planned result stands, once the plan is complete (budget store
+# list): one not stored under the key the plan gives (or, with
+# BUDGET_RECOMPUTE=code, made by older code) is made again, its inputs first.
+# (Without a plan yet, this reading of the Makefile is only the one before
+# the plan is made: make reads it again then.)
+$(shell mv -f $(BUDGET_PLAN).$(tmp) $(BUDGET_PLAN))
+ifneq ($(wildcard $(PLAN)),)
+ifeq ($(wildcard $(BUDGET_TOOL)),)
+$(error figures/budget.mk: $(BUDGET_TOOL) is not built, so what the store holds is not known: make build, then this goal again)
+endif
+BUDGET_TO_COMPUTE := $(shell $(BUDGET_TOOL) store list $(BUDGET_PLAN) --state compute $(if $(filter \
+  code,$(BUDGET_RECOMPUTE)),--recompute code))
+BUDGET_OLDER := $(shell $(BUDGET_TOOL) store list $(BUDGET_PLAN) --state older)
+$(foreach f,$(BUDGET_TO_COMPUTE),$(eval $(f): $(STORE_INPUTS_$(f)) budget-force))
+endif
