@@ -22,3 +22,13 @@ $(FIG_OUT)/system.png: $(call series,$(SYSTEM_SCENES)) $(call analysed,$(SYSTEM_
 	@$(call blocks,$(FIG_OUT)/system.tsv,$(foreach s,$(SYSTEM_SCENES),$(SERIES)/$(s).mean.tsv) \
 	   $(foreach s,$(SYSTEM_DRAWN),$(FIG_WORK)/system/$(s).tsv))
 	@gnuplot -e "data='$(FIG_OUT)/system.tsv'; out='$(FIG_OUT)/system'" figures/system.gp
+
+# One tap of the mixture filmed (A-xi3-bidisperse-tap: the scene's key
+# "frames"), as an animated GIF.
+SYSTEM_FILMED := A-xi3-bidisperse-tap
+system-figure: $(FIG_OUT)/tap.gif
+$(FIG_OUT)/tap.gif: $(call analysed,$(SYSTEM_FILMED)) figures/tap.gp $(BIN)/runinfo
+	@$(call announce,tap,one tap of the mixture filmed from the kick to rest)
+	@mkdir -p $(FIG_OUT) $(FIG_WORK)/system
+	@$(BIN)/runinfo $(firstword $(call runs_of,$(SYSTEM_FILMED))) --frames --out $(FIG_WORK)/system/tap.tsv
+	@gnuplot -e "data='$(FIG_WORK)/system/tap.tsv'; out='$(FIG_OUT)/tap'; what='a 1 : 1.4 mixture, tap 10 at 3 %'" figures/tap.gp

@@ -119,6 +119,7 @@ const Archived kArchived[] = {
     {"analysis_order", "*", Rows::All},
     {"snapshots", "*", Rows::PositionTaps},
     {"bodies", "*", Rows::All},  // a mixture's (run format 2)
+    {"frames", "*", Rows::All},  // a scene's frames of one tap (key "frames")
 };
 
 // A tap list (of taps -1 .. lastTap) as an SQL condition on column `tap`

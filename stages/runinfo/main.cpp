@@ -82,6 +82,27 @@ std::string packingTsv(const tapsim::RunFile& file, int tap) {
         s << exact(f.x) << '\t' << exact(f.y) << '\t' << exact(p.geometry.floorRadius) << "\t-1\n";
     return s.str();
 }
+// The frames of the scene's frames tap as gnuplot index blocks, one a frame,
+// each headed "# frame K at t = T" and holding packingTsv's rows with the
+// frame's time t as a fifth column (the last frame: the pile at rest).
+std::string framesTsv(const tapsim::RunFile& file) {
+    const tapsim::Frames f = file.frames();
+    if (f.time.empty())
+        throw tapsim::InputError(file.path() + ": holds no frames (the scene's key \"frames\" asks for them)");
+    std::ostringstream s;
+    for (std::size_t k = 0; k < f.time.size(); ++k) {
+        const tapsim::Packing p = file.packing(f.positions[k]);
+        s << (k ? "\n\n" : "") << "# frame " << k << " at t = " << exact(f.time[k]) << " sqrt(L/g) of tap "
+          << file.scene().framesTap << ": x y radius species (L) t (sqrt(L/g))\n";
+        const std::string t = exact(f.time[k]);
+        for (int i = 0; i < p.size(); ++i)
+            s << exact(p.position[i].x) << '\t' << exact(p.position[i].y) << '\t' << exact(p.radius(i)) << '\t'
+              << p.species[i] << '\t' << t << '\n';
+        for (const auto& d : p.geometry.floorDisks)
+            s << exact(d.x) << '\t' << exact(d.y) << '\t' << exact(p.geometry.floorRadius) << "\t-1\t" << t << '\n';
+    }
+    return s.str();
+}
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -104,18 +125,29 @@ int main(int argc, char** argv) {
                                                    "(format \"tapsim-packing/1\", see data/README.md) to\n"
                                                    "standard output or to --out FILE (written then renamed)")
                                     ->type_name("TAP");
-        bool tsv = false;
+        bool tsv = false, frames = false;
+        app.add_flag("--frames", frames, "write the frames of the scene's frames tap (key \"frames\":\n"
+                                         "the disks every span of simulated time, from the kick to rest)\n"
+                                         "as gnuplot blocks of rows \"x y radius species t\", to --out FILE");
         app.add_flag("--tsv", tsv, "with --export: rows \"x y radius species\" for gnuplot instead\n"
                                    "of JSON (the rough floor's fixed disks last, species -1)");
-        const auto* outOption = app.add_option("--out", out, "with --export: the file to write")->type_name("FILE");
+        const auto* outOption = app.add_option("--out", out, "with --export or --frames: the file to write")->type_name("FILE");
         tapsim::parseOptions(app, argc, argv);
         const bool exports = exporting->count() > 0;
         if (int(digest) + int(name) + int(exports) > 1)
             throw tapsim::InputError("options --digest, --name and --export: one at a time");
-        if (outOption->count() > 0 && !exports) throw tapsim::InputError("option --out: only with --export TAP");
         if (tsv && !exports) throw tapsim::InputError("option --tsv: only with --export TAP");
+        if (frames && (digest || name || exports))
+            throw tapsim::InputError("option --frames: not with --digest, --name or --export");
+        if (frames && outOption->count() == 0) throw tapsim::InputError("option --frames: needs --out FILE");
+        if (outOption->count() > 0 && !exports && !frames)
+            throw tapsim::InputError("option --out: only with --export TAP or --frames");
         if (outOption->count() > 0) tapsim::checkOutput("--out", out, {path});
         tapsim::RunFile file(path);
+        if (frames) {
+            tapsim::writeFileAtomically(out, framesTsv(file));
+            return 0;
+        }
         if (!file.archiveRecord().empty() && !exports)
             throw tapsim::InputError(path + ": is an archive entry (a run reduced to what the figures keep), not a "
                                      "run file; `archive scene` gives its scene, --export TAP the positions it keeps");

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # `make system` at the smoke scale from nothing, in a scratch folder: a
 # mixture, periodic sides and a rough floor each go through settle, tap,
-# analyse, archive pack, fit and the figure; the mixture's entry keeps its
+# analyse, archive pack, fit and the figure, and one tap of the mixture is
+# filmed (its frames through the archive entry into an animated GIF); the mixture's entry keeps its
 # bodies, the drawn packings hold what the scenes say (two species; a row of
 # fixed disks; x within the period); a second make does nothing.
 set -euo pipefail
@@ -17,6 +18,10 @@ echo "the system figure from nothing in $(( $(date +%s) - start )) s"
 for ext in png pdf tsv; do
   [ -s "$work/figures/system.$ext" ] || { echo "FAIL: system.$ext missing or empty"; exit 1; }
 done
+[ "$(head -c 6 "$work/figures/tap.gif" 2>/dev/null)" = GIF89a ] || { echo "FAIL: tap.gif missing or not a GIF"; exit 1; }
+frames=$(grep -c '^# frame' "$work/work/system/tap.tsv")
+[ "$frames" -gt 10 ] || { echo "FAIL: the filmed tap has $frames frames"; exit 1; }
+echo "one tap filmed: $frames frames"
 for s in A-xi3-bidisperse A-xi3-periodic A-xi3-rough; do
   [ -s "$work/work/series/$s.ml.json" ] || { echo "FAIL: no Mittag-Leffler fit of $s"; exit 1; }
 done
