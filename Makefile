@@ -256,13 +256,16 @@ convergence core-check:
 # `make system`: the scenes of data/system (figures/system.mk): grains A at
 # 3 % as the study's equal disks between walls on a flat floor, beside a size
 # mixture, periodic sides and a rough floor; runs, analyses, fits and
-# figures/system-$(SYSTEM_SCALE)/system.png. Smoke scale (100 taps, one run
-# each, the scale of data/scenes: a few minutes) unless SYSTEM_SCALE says otherwise.
+# figures/system-$(SYSTEM_SCALE)/system.png and tap.gif (one tap of the
+# mixture filmed). Smoke scale (100 taps, one run each, the scale of
+# data/scenes: about a minute) unless SYSTEM_SCALE says otherwise; the paper
+# scale reads the study's system from the archive and simulates 8 runs of
+# 500 taps of each other (about 20 CPU minutes).
 SYSTEM_SCALE ?= smoke
 .PHONY: system
 system:
 	@$(MAKE) --no-print-directory system-figure SCALE=$(SYSTEM_SCALE) SCENES_DIR=data/system \
-	   PLAN_DIR=$(BUILD)/plan/system-$(SYSTEM_SCALE) ARCHIVE_DIR= MODEL= \
+	   PLAN_DIR=$(BUILD)/plan/system-$(SYSTEM_SCALE) ARCHIVE_DIR=$(ARCHIVE_DIR_$(SYSTEM_SCALE)) MODEL= \
 	   FIG_OUT=figures/system-$(SYSTEM_SCALE) FIG_WORK=$(BUILD)/figures/system-$(SYSTEM_SCALE)
 
 # ---- the uncertainty budget ---------------------------------------------------
