@@ -10,33 +10,12 @@
 #include <cstdio>
 #include <string>
 
+#include "SmallScenes.h"
 #include "TapCycle.h"
 
 using namespace tapsim;
 
 namespace {
-
-const Numerics kChecked{.checkEveryEvent = true};
-
-Scene standardScene(int n) {
-    Scene s;
-    s.grains = {0.6, 0.4, 0.5, 0.02};
-    s.N = n;
-    s.d = 0.01784;
-    s.box.width = 1.0;
-    s.fillHeight = 0.5;
-    s.intensity = {{0, 0.03}};
-    s.stopping.eventBudget = 3'000'000;
-    return s;
-}
-
-// A smaller box with the standard disk density, for brute-force checks.
-Scene smallScene(int n) {
-    Scene s = standardScene(n);
-    s.box.width = 0.25;
-    s.fillHeight = 0.125 * n / 62.0;
-    return s;
-}
 
 // Largest overlap (in d) of a static packing, and whether all is finite and inside.
 double worstOverlap(const DiskSet& ds, const Scene& s) {

@@ -10,6 +10,7 @@
 #include <cmath>
 #include <numeric>
 
+#include "SmallScenes.h"
 #include "System.h"
 #include "TapCycle.h"
 
@@ -17,17 +18,10 @@ using namespace tapsim;
 
 namespace {
 
-const Numerics kChecked{.checkEveryEvent = true};
-
+// smallScene with a taller insertion box: 41 % of it filled, room for a rough floor and wider disks.
 Scene baseScene(int n) {
-    Scene s;
-    s.grains = {0.6, 0.4, 0.5, 0.02};
-    s.N = n;
-    s.d = 0.01784;
-    s.box.width = 0.25;
-    s.fillHeight = 0.15 * n / 62.0;  // 41 % of the insertion box filled
-    s.intensity = {{0, 0.03}};
-    s.stopping.eventBudget = 3'000'000;
+    Scene s = smallScene(n);
+    s.fillHeight *= 1.2;
     return s;
 }
 
