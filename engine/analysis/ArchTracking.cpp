@@ -1,5 +1,7 @@
 #include "ArchTracking.h"
 
+#include <algorithm>
+
 namespace tapsim {
 
 namespace {
@@ -38,6 +40,27 @@ std::vector<std::set<int>> followArch(const std::vector<ArchMembers>& snapshots)
         if (arch >= 0) followed[k] = archDisks(snapshots[k], arch);
     }
     return followed;
+}
+
+ArchPersistence archPersistence(const ArchMembers& before, const ArchMembers& after) {
+    std::map<int, std::set<int>> a, b;  // arch -> disks
+    for (const auto& [disk, m] : before) a[m.arch].insert(disk);
+    for (const auto& [disk, m] : after) b[m.arch].insert(disk);
+    ArchPersistence p;
+    for (const auto& [arch, disks] : a) {
+        std::map<int, int> shared;  // arch of `after` -> disks shared with this one
+        for (int disk : disks)
+            if (const auto it = after.find(disk); it != after.end()) ++shared[it->second.arch];
+        double best = 0;
+        for (const auto& [other, n] : shared) {
+            const double j = static_cast<double>(n) / static_cast<double>(disks.size() + b[other].size() - n);
+            best = std::max(best, j);
+        }
+        ++p.arches;
+        p.survived += best >= 0.5 ? 1 : 0;
+        p.overlapSum += best;
+    }
+    return p;
 }
 
 std::vector<std::pair<int, int>> mutuallyStablePairs(const ArchMembers& members, const std::set<int>& disks) {

@@ -33,6 +33,20 @@ std::set<int> archDisks(const ArchMembers& members, int arch);
 // always so at the first if it has no arch).
 std::vector<std::set<int>> followArch(const std::vector<ArchMembers>& snapshots);
 
+// How the arches of one snapshot live on in the next (the study's C10: at low
+// intensity an arch lasts many taps, at high intensity arches form and
+// vanish): each arch a of `before` is matched to the arch b of `after` of
+// largest overlap J = |a ^ b| / |a u b| (Jaccard; 0 if none shares a disk).
+// It survives when J >= 1/2: more than half of the disks of the two together
+// are the same arch again. The share of arches that survive one tap, s, gives
+// a mean lifetime of 1 / (1 - s) taps if each tap ends an arch independently.
+struct ArchPersistence {
+    int arches = 0;          // arches of `before`
+    int survived = 0;        // of them, with J >= 1/2
+    double overlapSum = 0;   // sum over them of J
+};
+ArchPersistence archPersistence(const ArchMembers& before, const ArchMembers& after);
+
 // The mutually stable pairs (i < j, each a support of the other) among the
 // given members, in order.
 std::vector<std::pair<int, int>> mutuallyStablePairs(const ArchMembers& members, const std::set<int>& disks);

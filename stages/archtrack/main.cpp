@@ -25,6 +25,12 @@ FILE.tsv holds, per tap k, four gnuplot index blocks (units L):
   4k+1  segments joining mutually stable disks of every arch: x y dx dy
   4k+2  the followed arch's segments at the previous snapshot (NaN at T1)
   4k+3  ... at the next snapshot (NaN at the last)
+With --persistence, for RUN.db ... (each analysed for arches at the taps
+T1, T2, ...): how the arches of each tap live on at the next one (the rule:
+ArchTracking.h, archPersistence), one row per run and pair of taps:
+  run  tap  xi_percent  arches  survived  overlap_sum
+(the intensity of tap T_k+1, the arches at T_k, those matched at T_k+1 with
+a Jaccard overlap >= 1/2, and the sum of their best overlaps).
 )";
 
 const char* kExit = "Exit status: 0 done; 2 bad input (tap not kept or not analysed for arches).\n";
@@ -41,21 +47,44 @@ void segments(std::ostringstream& out, const tapsim::ArchMembers& of, const std:
     }
     if (pairs.empty()) out << "NaN\tNaN\tNaN\tNaN\n";  // keeps the block, so gnuplot's index counts it
 }
+// The persistence rows of the runs at the taps (kAbout).
+std::string persistenceTsv(const std::vector<std::string>& paths, const std::vector<int>& taps) {
+    std::ostringstream tsv;
+    tsv.precision(10);
+    tsv << "run\ttap\txi_percent\tarches\tsurvived\toverlap_sum\n";
+    for (const auto& path : paths) {
+        const tapsim::RunFile file(path);
+        std::vector<tapsim::ArchMembers> members;
+        for (const int tap : taps) members.push_back(tapsim::readArchMembers(path, tap, file.scene().N));
+        for (std::size_t k = 0; k + 1 < taps.size(); ++k) {
+            const auto p = tapsim::archPersistence(members[k], members[k + 1]);
+            tsv << file.runIndex() << "\t" << taps[k] << "\t" << 100 * file.scene().xiAt(taps[k + 1]) << "\t"
+                << p.arches << "\t" << p.survived << "\t" << p.overlapSum << "\n";
+        }
+    }
+    return tsv.str();
+}
 }  // namespace
 
 int main(int argc, char** argv) {
     return tapsim::runMain("archtrack", [&] {
         CLI::App app{kAbout, "archtrack"};
         app.footer(kExit);
-        std::string tapList, out, path;
+        std::string tapList, out;
+        std::vector<std::string> paths;
+        bool persistence = false;
         app.add_option("--taps", tapList, "the kept snapshots to follow the arch through, in order")
             ->type_name("T1,T2,...")
             ->required();
         app.add_option("--out", out, "the TSV file to write")->type_name("FILE.tsv")->required();
-        app.add_option("RUN.db", path, "the analysed run file")->type_name("")->required();
+        app.add_flag("--persistence", persistence, "how the arches live on from tap to tap, over RUN.db ... (above)");
+        app.add_option("RUN.db", paths, "the analysed run file (with --persistence: one or more)")
+            ->type_name("")
+            ->required();
         tapsim::parseOptions(app, argc, argv);
-        tapsim::checkOutput("--out", out, {path});
-        const tapsim::RunFile file(path);
+        tapsim::checkOutput("--out", out, paths);
+        if (!persistence && paths.size() > 1)
+            throw tapsim::InputError("archtrack: one run file follows an arch; several only with --persistence");
         std::vector<int> taps;
         for (const auto& t : tapsim::splitList(tapList, "option --taps")) {
             taps.push_back(static_cast<int>(tapsim::parseInteger(t, "option --taps", -1, 1 << 30)));
@@ -63,6 +92,12 @@ int main(int argc, char** argv) {
                 throw tapsim::InputError("option --taps: expected increasing taps, got " + std::to_string(taps.back()) +
                                          " after " + std::to_string(taps[taps.size() - 2]));
         }
+        if (persistence) {
+            tapsim::writeFileAtomically(out, persistenceTsv(paths, taps));
+            return 0;
+        }
+        const std::string& path = paths.front();
+        const tapsim::RunFile file(path);
         const auto tables = file.analysisTables();
         if (std::find(tables.begin(), tables.end(), "analysis_arch_members") == tables.end())
             throw tapsim::InputError(path + ": no table analysis_arch_members (analyse it with arches)");

@@ -46,3 +46,25 @@ TEST_CASE("mutually stable pairs: each a support of the other, among the given d
     CHECK(mutuallyStablePairs(m, {1, 3}).empty());
     CHECK(archDisks(m, 0) == std::set<int>{1, 2, 3});
 }
+
+TEST_CASE("persistence: each arch matched to the arch of largest overlap after the tap, surviving at J >= 1/2") {
+    const ArchMembers before = snapshot({{1, 2, 3, 4}, {10, 11}, {20, 21, 22}, {30, 31}});
+    const ArchMembers after = snapshot({{1, 2, 3, 4},     // the first unchanged: J = 1
+                                        {10, 12},         // the second: J = 1/3
+                                        {20, 21, 23, 24}, // the third: J = 2/5
+                                        {30, 31, 32}});   // the fourth grown by one: J = 2/3
+    const ArchPersistence p = archPersistence(before, after);
+    CHECK(p.arches == 4);
+    CHECK(p.survived == 2);
+    CHECK(p.overlapSum == doctest::Approx(1.0 + 1.0 / 3 + 0.4 + 2.0 / 3).epsilon(1e-15));
+    // nothing after: every arch gone; nothing before: no arch to count
+    const ArchPersistence gone = archPersistence(before, snapshot({}));
+    CHECK(gone.arches == 4);
+    CHECK(gone.survived == 0);
+    CHECK(gone.overlapSum == 0.0);
+    CHECK(archPersistence(snapshot({}), after).arches == 0);
+    // an arch split in two halves: its best match holds half of it, J = 1/2, which survives
+    const ArchPersistence split = archPersistence(snapshot({{1, 2, 3, 4}}), snapshot({{1, 2}, {3, 4}}));
+    CHECK(split.survived == 1);
+    CHECK(split.overlapSum == doctest::Approx(0.5).epsilon(1e-15));
+}
