@@ -146,12 +146,15 @@ tmp := $(shell echo $$PPID).tmp
 
 # (the budget's own goals, which `make budget` and `make budget-status` call)
 BUDGET_GOALS := budget-page budget-shifts budget-stored
-ifneq ($(filter runs analyses fig% figures clean-figures report archive archive-entries archive-index archive-fits archive-scenes verify-% check-table system-figure $(BUDGET_GOALS),$(MAKECMDGOALS)),)
+ifneq ($(filter runs analyses fig% figures clean-figures report archive archive-entries archive-index archive-fits archive-scenes verify-% check-table system-figure arches-tables $(BUDGET_GOALS),$(MAKECMDGOALS)),)
 include $(PLAN)
 include figures/figures.mk
 include figures/stopping.mk
 ifneq ($(filter system-figure,$(MAKECMDGOALS)),)
 include figures/system.mk
+endif
+ifneq ($(filter arches-tables,$(MAKECMDGOALS)),)
+include figures/arches.mk
 endif
 ifneq ($(filter $(BUDGET_GOALS),$(MAKECMDGOALS)),)
 include figures/budget.mk
@@ -267,6 +270,20 @@ system:
 	@$(MAKE) --no-print-directory system-figure SCALE=$(SYSTEM_SCALE) SCENES_DIR=data/system \
 	   PLAN_DIR=$(BUILD)/plan/system-$(SYSTEM_SCALE) ARCHIVE_DIR=$(ARCHIVE_DIR_$(SYSTEM_SCALE)) MODEL= \
 	   FIG_OUT=figures/system-$(SYSTEM_SCALE) FIG_WORK=$(BUILD)/figures/system-$(SYSTEM_SCALE)
+
+# ---- how long an arch lives ---------------------------------------------------
+# `make arches`: the scenes of data/arches (figures/arches.mk): grains A at
+# 0.1, 0.5, 1 and 3 %, analysed for arches at every tap; how the arches of
+# each tap of the second half live on at the next, for the claims table's
+# C10. The paper scale (the default: 8 runs of 100 taps each, about 5 CPU
+# minutes) writes figures/arches-paper/ (committed: the report's claims read
+# it; the runs are not archived, `make arches` makes them again).
+ARCHES_SCALE ?= paper
+.PHONY: arches
+arches:
+	@$(MAKE) --no-print-directory arches-tables SCALE=$(ARCHES_SCALE) SCENES_DIR=data/arches \
+	   PLAN_DIR=$(BUILD)/plan/arches-$(ARCHES_SCALE) ARCHIVE_DIR= MODEL= \
+	   FIG_OUT=figures/arches-$(ARCHES_SCALE) FIG_WORK=$(BUILD)/figures/arches-$(ARCHES_SCALE)
 
 # ---- the uncertainty budget ---------------------------------------------------
 # `make budget`: the scenes of data/budget (paper/pipeline.md, "The uncertainty budget"):

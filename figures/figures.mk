@@ -343,13 +343,18 @@ REPORT_SCENES := $(sort $(FIG1_SCENES) $(FIG2_SCENES) $(FIG3_SCENES))
 # d_c = 1.02 d of the constant runs of Fig. 9(b), where A2 is, for C14.
 CLAIMS := $(FIG_WORK)/claims
 CLAIMS_BUDGET = $(if $(REPORT_BUDGET),$(wildcard figures/budget-$(SCALE)/budget.tsv))
-$(CLAIMS)/claims.tsv: $(FIGURES) $(FIG_OUT)/stopping.tsv $(call series,$(REPORT_SCENES)) $(CLAIMS_BUDGET) $(FIGURE_TOOLS) $(BIN)/claims
+# how long an arch lives at each intensity (`make arches`, committed in
+# figures/arches-$(SCALE), made under the current model), for C10, where that scale has it
+CLAIMS_ARCHES = $(if $(filter $(CURRENT_MODEL),$(or $(MODEL),$(CURRENT_MODEL))),$(wildcard figures/arches-$(SCALE)/*.persistence.tsv))
+$(CLAIMS)/claims.tsv: $(FIGURES) $(FIG_OUT)/stopping.tsv $(call series,$(REPORT_SCENES)) $(CLAIMS_BUDGET) $(CLAIMS_ARCHES) \
+                      $(FIGURE_TOOLS) $(BIN)/claims
 	@echo "claims   the study's claims C1-C18 against these results"
 	@mkdir -p $(CLAIMS)
 	@$(COLLECT) --table analysis_contacts --x tap --y n1,n2,n3,n4,n5,n6 --where cutoff=1.02 --mean \
 	   --out $(CLAIMS)/A2-connectivity.tsv $(call runs_of,A-xi3)
 	@$(BIN)/claims --out $@ --steady $(CLAIMS)/steady.tsv --fits $(SERIES) --power $(FIG_WORK)/fig2 --figures $(FIG_OUT) \
 	   --a2 $(CLAIMS)/A2-connectivity.tsv $(if $(CLAIMS_BUDGET),--budget $(CLAIMS_BUDGET)) \
+	   $(foreach f,$(CLAIMS_ARCHES),--arches $(f)) \
 	   $(foreach s,$(REPORT_SCENES),--scene $(s):$(XI_PERCENT_$(call var,$(s))):$(DISKS_$(call var,$(s)))) \
 	   $(foreach s,$(FIG3_SCENES),$(if $(wildcard $(SERIES)/$(s).mu.json),--mobility $(s)))
 # extra_from(fit.json, scenes): report's --extra argument, the fit and the scenes it is fitted from

@@ -1,5 +1,7 @@
 #include "ClaimFiles.h"
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <fstream>
 #include <map>
@@ -9,6 +11,7 @@
 #include "DataInput.h"
 #include "Errors.h"
 #include "FitJson.h"
+#include "JsonReader.h"
 #include "Laws.h"
 #include "Statistics.h"
 
@@ -183,6 +186,29 @@ Block readTable(const std::string& path) {
     return std::move(it->second);
 }
 
+// Per run, the share of the arches that survived a tap and their mean
+// overlap, pooled over its taps; then their means over runs.
+ArchLives archLives(const std::string& file) {
+    const Block b = readTable(file);
+    const auto &run = b.column("run"), &arches = b.column("arches"), &survived = b.column("survived"),
+               &overlap = b.column("overlap_sum"), &xi = b.column("xi_percent");
+    if (xi.empty()) throw InputError(file + ": no rows");
+    for (double x : xi)
+        if (x != xi.front()) throw InputError(file + ": column xi_percent: more than one intensity (" + formatNumber(x) + ")");
+    std::map<double, std::array<double, 3>> byRun;  // run -> arches, survived, overlap
+    for (std::size_t i = 0; i < run.size(); ++i) {
+        auto& r = byRun[run[i]];
+        r[0] += arches[i];
+        r[1] += survived[i];
+        r[2] += overlap[i];
+    }
+    std::vector<double> share, mean;
+    for (const auto& [r, sums] : byRun)
+        if (sums[0] > 0) share.push_back(sums[1] / sums[0]), mean.push_back(sums[2] / sums[0]);
+    if (share.empty()) throw InputError(file + ": no arch at any of its taps");
+    return {xi.front(), static_cast<int>(share.size()), meanWithError(share), meanWithError(mean)};
+}
+
 ClaimInputs readClaimInputs(const ClaimFiles& files) {
     ClaimInputs in;
     for (const auto& s : files.scenes) in.scenes.push_back(sceneResult(files, s));
@@ -211,6 +237,8 @@ ClaimInputs readClaimInputs(const ClaimFiles& files) {
     const auto& scene = stopping.text("scene");
     for (std::size_t i = 0; i < scene.size(); ++i)
         in.stopping.push_back({scene[i], stopping.column("stopped outright per tap")[i]});
+    for (const auto& file : files.arches) in.arches.push_back(archLives(file));
+    std::sort(in.arches.begin(), in.arches.end(), [](const ArchLives& x, const ArchLives& y) { return x.xi < y.xi; });
     if (!files.budget.empty()) {
         const Block b = readTable(files.budget);
         const auto &number = b.text("number"), &choice = b.text("choice (default)"), &kind = b.text("kind");

@@ -23,6 +23,7 @@ struct ClaimFiles {
     };
     std::vector<Scene> scenes;
     std::vector<std::string> mobility;  // scenes with an Eq. 13 fit
+    std::vector<std::string> arches;  // the arches' persistence at one intensity each (archtrack --persistence)
 };
 
 ClaimInputs readClaimInputs(const ClaimFiles& files);

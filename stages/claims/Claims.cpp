@@ -465,12 +465,26 @@ Claim c9(const ClaimInputs& in) {
     return c;
 }
 
-Claim c10() {
+Claim c10(const ClaimInputs& in) {
     Claim c{"C10", "arches form by themselves; at low intensity an arch lasts many taps, at high intensity they come and go",
-            "arch lifetimes against the intensity", {}, ""};
-    c.whyUntested = "the pipeline has no measure of an arch's lifetime yet (Fig. 6 follows one arch through four "
-                    "snapshots), and the archive holds arches of grains A at 0.1 % only: other intensities need runs "
-                    "analysed for arches, whose positions the archive does not keep (they must be simulated again)";
+            "make arches (data/arches: grains A, 8 runs of 100 taps at each intensity, arches of taps 50-100): the share s "
+            "of arches that survive a tap (matched after it with a Jaccard overlap >= 1/2; mean lifetime 1 / (1 - s) "
+            "taps) and their mean best overlap J, lowest against highest intensity",
+            {}, ""};
+    if (in.arches.size() < 2) {
+        c.whyUntested = "no arch persistence at two intensities or more (make arches measures it, data/arches)";
+        return c;
+    }
+    const ArchLives &low = in.arches.front(), &high = in.arches.back();
+    std::string all;
+    for (const ArchLives& a : in.arches)
+        all += (all.empty() ? "" : "; ") + text(a.xi) + " %: s = " + text(a.survived) + " (lifetime " +
+               text(1.0 / (1.0 - a.survived.value), 3) + " taps), J = " + text(a.overlap);
+    c.parts.push_back({"an arch outlives a tap more often at " + text(low.xi) + " % than at " + text(high.xi) +
+                           " % (" + all + ")",
+                       above(low.survived, high.survived), {}, {}});
+    c.parts.push_back({"and changes less over one: J at " + text(low.xi) + " % above J at " + text(high.xi) + " %",
+                       above(low.overlap, high.overlap), {}, {}});
     return c;
 }
 
@@ -758,7 +772,7 @@ Claim c18(const ClaimInputs& in) {
 std::vector<ClaimRow> evaluateClaims(const ClaimInputs& in) {
     const Values ours = budgetNames(in);
     const std::vector<Claim> claims = {c1(in),       c2(in),       c3(in, ours), c4(in, ours), c5(in, ours), c6(in, ours),
-                                       c7(in),       c8(in),       c9(in),       c10(),        c11(in),      c12(in),
+                                       c7(in),       c8(in),       c9(in),       c10(in),        c11(in),      c12(in),
                                        c13(in),      c14(in),      c15(in),      c16(in),      c17(in),      c18(in)};
     std::vector<ClaimRow> rows;
     for (const auto& c : claims) rows.push_back(rowOf(in, ours, c));

@@ -81,6 +81,15 @@ struct BudgetShift {
     double shift = 0, shiftError = 0, ownError = 0;
 };
 
+// How arches live on from tap to tap at one intensity (ArchTracking.h,
+// archPersistence; `make arches`): per run the share of arches that survive
+// a tap and their mean best overlap, and the means over runs.
+struct ArchLives {
+    double xi = 0;  // percent
+    int runs = 0;
+    Estimate survived, overlap;
+};
+
 struct ClaimInputs {
     std::vector<SceneResult> scenes;
     std::map<std::string, PowerResult> power;  // by grains
@@ -95,6 +104,7 @@ struct ClaimInputs {
     };
     std::vector<Stopping> stopping;
     std::vector<BudgetShift> budget;
+    std::vector<ArchLives> arches;  // by increasing xi; empty: not measured
 };
 
 struct ClaimRow {

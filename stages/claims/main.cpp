@@ -64,6 +64,9 @@ int main(int argc, char** argv) {
             ->type_name("NAME:XI:N")
             ->required();
         app.add_option("--mobility", files.mobility, "a scene with an Eq. 13 fit")->type_name("NAME");
+        app.add_option("--arches", files.arches, "the arches' persistence at one intensity\n"
+                                                 "(archtrack --persistence; C10: without two, not tested)")
+            ->type_name("FILE.tsv");
         tapsim::parseOptions(app, argc, argv);
         for (const auto& a : sceneArgs) {
             const auto c1 = a.find(':'), c2 = a.rfind(':');

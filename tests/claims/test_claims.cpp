@@ -155,3 +155,20 @@ TEST_CASE("claims: a figure's data file reads as its named blocks; a ragged row 
     CHECK_THROWS_WITH_AS(readBlocks(path, "fig5"), doctest::Contains("claims_blocks_test.tsv, line 3"), InputError);
     std::remove(path.c_str());
 }
+
+TEST_CASE("claims: C10 from the arches' persistence, lowest against highest intensity") {
+    ClaimInputs in = studyLike();
+    CHECK(row(evaluateClaims(in), "C10").verdict.rfind("not tested: ", 0) == 0);
+    // an arch at 0.1 % survives 90 % of taps (lifetime 10 taps), at 3 % a third (1.5 taps)
+    in.arches = {{0.1, 8, {0.9, 0.02}, {0.85, 0.02}}, {1, 8, {0.6, 0.03}, {0.6, 0.03}}, {3, 8, {1.0 / 3, 0.03}, {0.4, 0.03}}};
+    const ClaimRow held = row(evaluateClaims(in), "C10");
+    CHECK(held.verdict == "holds");
+    CHECK(held.numbers.find("0.1 %: s = 0.9") != std::string::npos);
+    CHECK(held.numbers.find("(lifetime 10 taps)") != std::string::npos);
+    // the same persistence everywhere, within the errors: does not hold
+    in.arches = {{0.1, 8, {0.5, 0.05}, {0.5, 0.05}}, {3, 8, {0.45, 0.05}, {0.48, 0.05}}};
+    CHECK(row(evaluateClaims(in), "C10").verdict == "does not hold");
+    // one intensity only: untested
+    in.arches.resize(1);
+    CHECK(row(evaluateClaims(in), "C10").verdict.rfind("not tested: ", 0) == 0);
+}
