@@ -67,10 +67,12 @@ $(SERIES)/$(1).ml.json: $(call analysed,$(1)) $(FIGURE_TOOLS)
 	@$(call rho_series,$(1),$(SERIES)/$(1))
 endef
 
-FIGURES := $(foreach n,1 2 3 4 5 6 7 8 9 10 11,$(FIG_OUT)/fig$(n).png)
+# The study's figures, by number (the report embeds those it finds).
+FIGURE_NUMBERS := 1 2 3 4 5 6 7 8 9 10 11
+FIGURES := $(foreach n,$(FIGURE_NUMBERS),$(FIG_OUT)/fig$(n).png)
 REPORT ?= paper/$(SCALE).md
-.PHONY: $(foreach n,1 2 3 4 5 6 7 8 9 10 11,fig$(n)) clean-figures
-$(foreach n,1 2 3 4 5 6 7 8 9 10 11,$(eval fig$(n): $(FIG_OUT)/fig$(n).png))
+.PHONY: $(foreach n,$(FIGURE_NUMBERS),fig$(n)) clean-figures
+$(foreach n,$(FIGURE_NUMBERS),$(eval fig$(n): $(FIG_OUT)/fig$(n).png))
 
 figures: $(FIGURES) $(REPORT)
 	@echo "figures: $(words $(FIGURES)) figures of SCALE=$(SCALE) in $(FIG_OUT), report $(REPORT)"
