@@ -10,3 +10,8 @@ set terminal pdfcairo size (wide ? 10 : 6)in,(4.2 * tall)in font 'DejaVu Sans,9'
 set output out.'.pdf'
 eval plotting
 set output
+# cairo writes the time of drawing as the PDF's /CreationDate, the one byte
+# range in which two drawings of the same data differ: it becomes the epoch,
+# the same length (the PDF's byte offsets stay right), so a redraw gives
+# the same file.
+system(sprintf("sed -i -E 's#/CreationDate \\(D:[0-9]{14}Z\\)#/CreationDate (D:19700101000000Z)#' '%s.pdf'", out))
