@@ -237,3 +237,35 @@ TEST_CASE("a rough floor: one disk comes to rest in a notch of the fixed row, wh
         checkInNotch(ds);
     }
 }
+
+TEST_CASE("the kick of a mixture: each disk the energy of its own mass, zero total momentum") {
+    Scene s = mixtureScene(1000);
+    s.box.width = 1.0;
+    s.fillHeight = 1.0;
+    RandomStream insertion(5, StreamPurpose::Insertion, 0), kick(5, StreamPurpose::Kick, 1);
+    DiskSet ds = randomInsertion(s, 5, insertion);
+    const double mean = centreOfMassHeight(ds.position);
+    randomKick(ds, 0.03, mean, KickDistribution::Uniform, kick);
+    Vec2 momentum{};
+    double energy[2] = {0, 0}, rotation[2] = {0, 0};
+    int count[2] = {0, 0};
+    for (int i = 0; i < ds.size(); ++i) {
+        const Body& b = ds.body[i];
+        momentum += b.mass * ds.velocity[i];
+        energy[ds.species[i]] += 0.5 * b.mass * norm2(ds.velocity[i]);
+        rotation[ds.species[i]] += 0.5 * b.inertia * ds.spin[i] * ds.spin[i];
+        ++count[ds.species[i]];
+    }
+    CHECK(std::fabs(momentum.x) < 1e-12);
+    CHECK(std::fabs(momentum.y) < 1e-12);
+    // each component uniform in [-2 v_T, 2 v_T], variance 4 v_T^2 / 3, v_T^2 = 2 <dEp> / m and
+    // <dEp> = m g xi <y> of the disk's own mass: <E> = (4/3) m v_T^2 = (8/3) m g xi <y>, and the
+    // spin's half of it ((2/3) I w_T^2, w_T^2 = 2 <dEp> / I)
+    for (int k = 0; k < 2; ++k) {
+        const double expected = 8.0 / 3.0 * bodyOf(s, s.sizes.species[k].d).mass * 0.03 * mean;
+        CAPTURE(k);
+        // about 500 disks of each: their mean energy has a relative spread of about 3 %
+        CHECK(energy[k] / count[k] == doctest::Approx(expected).epsilon(0.1));
+        CHECK(rotation[k] / count[k] == doctest::Approx(0.5 * expected).epsilon(0.1));
+    }
+}
