@@ -1,8 +1,10 @@
 # Persistence and configuration, the general part: the InputError every layer
 # throws (Errors.h), files written whole (AtomicFile), validated JSON
-# (JsonReader), SQLite (Sqlite), SHA-256 (Sha256, nettle's). Nothing of the physics.
+# (JsonReader), comma-separated lists (ItemList), SQLite (Sqlite), SHA-256
+# (Sha256, nettle's). Nothing of the physics.
 add_library(tapsim_io STATIC
   AtomicFile.cpp
+  ItemList.cpp
   JsonReader.cpp
   Sha256.cpp
   Sqlite.cpp

@@ -1,7 +1,6 @@
 // archive: the compact, citable form of analysed runs (data/archive).
 #include <algorithm>
 #include <cmath>
-#include <charconv>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -16,8 +15,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "AnalysisSettings.h"
-#include "AnalysisStore.h"
+#include "ArchiveEntry.h"
 #include "AtomicFile.h"
 #include "Cli.h"
 #include "Errors.h"
@@ -26,7 +24,6 @@
 #include "RunFile.h"
 #include "SceneFile.h"
 #include "Sha256.h"
-#include "Sqlite.h"
 
 #include "Checksums.h"
 #include "Metadata.h"
@@ -87,449 +84,25 @@ a difference, check a problem; 2 bad input (the message names the file, key
 or option).
 )";
 
-constexpr const char* kArchiveFormat = "tapsim-archive/1";
-
-// Which rows of a table an entry keeps.
-enum class Rows { All, HistogramTaps, PositionTaps };
-
-// The archived tables and columns: the one definition of the dataset's
-// schema (data/archive/README.md). "*" keeps every column; `ifPresent` are
-// kept where the run has them (the stopping paths of model-3 run files).
-// Tables a run does not have (observables its scene does not ask for) are
-// skipped.
-struct Archived {
-    const char* table;
-    const char* columns;
-    Rows rows;
-    const char* ifPresent = "";
-};
-const Archived kArchived[] = {
-    {"taps", "tap, xi, events, zeno_slowdowns, detachments, stopped_outright, max_overlap", Rows::All,
-     "stopped_by_energy, net_slowdowns, net_stopped, detached_disks, slowed_disks, net_slowed_disks, "
-     "study_run_collisions, net_run_collisions"},
-    {"timings", "*", Rows::All},
-    {"analysis_settings", "*", Rows::All},
-    {"analysis_rho", "tap, rho, disks_in_window, packing_height", Rows::All},
-    {"analysis_mobility", "*", Rows::All},
-    {"analysis_contacts", "tap, cutoff, bulk_disks, mean_coordination, n0, n1, n2, n3, n4, n5, n6", Rows::All},
-    {"analysis_pores", "tap, bulk_triangles, tail_count", Rows::All},
-    {"analysis_pore_histogram", "*", Rows::HistogramTaps},
-    {"analysis_arches", "*", Rows::All},
-    {"analysis_arch_members", "*", Rows::PositionTaps},
-    {"analysis_order", "*", Rows::All},
-    {"snapshots", "*", Rows::PositionTaps},
-    {"bodies", "*", Rows::All},  // a mixture's (run format 2)
-};
-
-// A tap list (of taps -1 .. lastTap) as an SQL condition on column `tap`
-// (only integers go in).
-std::string tapCondition(const std::string& list, const std::string& where, long lastTap) {
-    if (list.empty()) return "0";
-    std::string sql;
-    for (const auto& item : tapsim::splitList(list, where)) {
-        std::vector<long> v;
-        std::stringstream parts(item);
-        for (std::string p; std::getline(parts, p, ':');) {
-            long x = 0;
-            const auto [end, ec] = std::from_chars(p.data(), p.data() + p.size(), x);
-            if (ec != std::errc() || end != p.data() + p.size() || p.empty() || x < -1)
-                throw tapsim::InputError(where + ": expected taps T, A:B or A:B:S (integers >= -1), got \"" +
-                                         item + "\"");
-            v.push_back(x);
-        }
-        if (v.size() > 3 || (v.size() == 3 && v[2] < 1) || (v.size() >= 2 && v[1] < v[0]))
-            throw tapsim::InputError(where + ": expected taps T, A:B or A:B:S with A <= B and S >= 1, got \"" +
-                                     item + "\"");
-        if (v.front() > lastTap || v[v.size() > 1 ? 1 : 0] > lastTap)
-            throw tapsim::InputError(where + ": \"" + item + "\" names taps the run does not hold (its taps: -1 to " +
-                                     std::to_string(lastTap) + ")");
-        const std::string a = std::to_string(v[0]);
-        std::string c = v.size() == 1 ? "tap = " + a : "tap BETWEEN " + a + " AND " + std::to_string(v[1]);
-        if (v.size() == 3) c += " AND (tap - " + a + ") % " + std::to_string(v[2]) + " = 0";
-        sql += (sql.empty() ? "(" : " OR (") + c + ")";
-    }
-    return sql;
-}
-
-struct Column {
-    std::string name, type;
-    bool notNull = false;
-    int pk = 0;  // position in the primary key, 0 if not in it
-};
-
-std::vector<Column> tableColumns(tapsim::Database& db, const std::string& schema, const std::string& table) {
-    std::vector<Column> cols;
-    tapsim::Statement s(db, "PRAGMA " + schema + ".table_info(" + table + ")");
-    while (s.step()) cols.push_back({s.text(1), s.text(2), s.integer(3) != 0, static_cast<int>(s.integer(5))});
-    return cols;
-}
-
-bool hasTable(tapsim::Database& db, const std::string& schema, const std::string& table) {
-    tapsim::Statement s(db, "SELECT 1 FROM " + schema + ".sqlite_master WHERE type = 'table' AND name = ?");
-    s.bind(1, table);
-    return s.step();
-}
-
-// The first tap of `condition` (tapCondition's, on taps -1 .. lastTap) at
-// which `table` of `db` holds no row, if any (a table it lacks holds none).
-std::optional<long> firstTapWithout(tapsim::Database& db, const std::string& table, const std::string& condition,
-                                    long lastTap) {
-    const std::string held = hasTable(db, "main", table) ? " AND tap NOT IN (SELECT tap FROM main." + table + ")" : "";
-    tapsim::Statement s(db, "WITH RECURSIVE t(tap) AS (SELECT -1 UNION ALL SELECT tap + 1 FROM t WHERE tap < " +
-                                std::to_string(lastTap) + ") SELECT tap FROM t WHERE (" + condition + ")" + held +
-                                " ORDER BY tap LIMIT 1");
-    if (!s.step()) return std::nullopt;
-    return s.integer(0);
-}
-
-// The archived columns of a table as they are in `schema`.
-std::vector<Column> archivedColumns(tapsim::Database& db, const std::string& schema, const Archived& a) {
-    const auto all = tableColumns(db, schema, a.table);
-    if (std::string(a.columns) == "*") return all;
-    std::vector<Column> cols;
-    std::stringstream in(a.columns);
-    for (std::string name; std::getline(in, name, ',');) {
-        name.erase(0, name.find_first_not_of(' '));
-        auto it = std::find_if(all.begin(), all.end(), [&](const Column& c) { return c.name == name; });
-        if (it == all.end())
-            throw tapsim::InputError(db.path() + ": table " + a.table + " has no column " + name +
-                                     " (a run file of an older format?)");
-        cols.push_back(*it);
-    }
-    std::stringstream optional(a.ifPresent);
-    for (std::string name; std::getline(optional, name, ',');) {
-        name.erase(0, name.find_first_not_of(' '));
-        auto it = std::find_if(all.begin(), all.end(), [&](const Column& c) { return c.name == name; });
-        if (it != all.end()) cols.push_back(*it);
-    }
-    return cols;
-}
-
-std::string columnList(const std::vector<Column>& cols) {
-    std::string s;
-    for (const auto& c : cols) s += (s.empty() ? "" : ", ") + c.name;
-    return s;
-}
-
-// Primary-key columns among `cols`, in key order.
-std::string keyList(const std::vector<Column>& cols) {
-    std::vector<const Column*> key;
-    for (const auto& c : cols)
-        if (c.pk > 0) key.push_back(&c);
-    std::sort(key.begin(), key.end(), [](const Column* a, const Column* b) { return a->pk < b->pk; });
-    std::string s;
-    for (const auto* c : key) s += (s.empty() ? "" : ", ") + c->name;
-    return s;
-}
-
-std::string createStatement(const std::string& table, const std::vector<Column>& cols) {
-    std::string sql = "CREATE TABLE main." + table + " (";
-    for (const auto& c : cols) sql += c.name + " " + c.type + (c.notNull ? " NOT NULL" : "") + ", ";
-    const std::string key = keyList(cols);
-    const bool rowid = key.find(',') == std::string::npos &&
-                       std::find_if(cols.begin(), cols.end(), [&](const Column& c) {
-                           return c.name == key && c.type == "INTEGER";
-                       }) != cols.end();
-    return sql + "PRIMARY KEY (" + key + "))" + (rowid ? "" : " WITHOUT ROWID");
-}
-
-// The SELECT of the archived rows of `a` from `schema`, in key order.
-std::string selectRows(const Archived& a, const std::vector<Column>& cols, const std::string& schema,
-                       const std::string& histogramTaps, const std::string& positionTaps, const std::string& extra) {
-    std::string where = a.rows == Rows::HistogramTaps ? histogramTaps
-                        : a.rows == Rows::PositionTaps ? positionTaps
-                                                       : "1";
-    if (!extra.empty()) where = "(" + where + ") AND " + extra;
-    return "SELECT " + columnList(cols) + " FROM " + schema + "." + a.table + " WHERE " + where + " ORDER BY " +
-           keyList(cols);
-}
-
-bool hasTapColumn(const std::vector<Column>& cols) {
-    return std::any_of(cols.begin(), cols.end(), [](const Column& c) { return c.name == "tap"; });
-}
-
-bool isAnalysisTable(const std::string& table) { return table.rfind("analysis_", 0) == 0; }
-
-// Where a run's analysis tables are: its analysis file (option --analysis,
-// refused if it names another run), or the run file itself.
-std::string analysisOf(const std::string& runPath, const std::string& analysisOption,
-                       const std::string& resultsDigest) {
-    if (analysisOption.empty()) return runPath;
-    if (tapsim::analysedResultsDigest(analysisOption) != resultsDigest)
-        throw tapsim::InputError("option --analysis: " + analysisOption + " is the analysis of another run than " +
-                                 runPath + " (its analysed_run.results_digest differs); analyse this run again "
-                                 "(make analyses)");
-    return analysisOption;
-}
-
-// Analysis tables are archived only for the observables the scene asks for
-// (a run file may hold tables of an earlier analysis).
-bool asked(const std::string& table, const std::vector<std::string>& observables) {
-    if (!isAnalysisTable(table) || table == "analysis_settings") return true;
-    for (const auto& o : observables) {
-        const auto tables = tapsim::analysisTablesOf(o);
-        if (std::find(tables.begin(), tables.end(), table) != tables.end()) return true;
-    }
-    return false;
-}
-
-std::string observableCondition(const std::vector<std::string>& observables) {
-    std::string sql = "observable IN (";
-    for (std::size_t k = 0; k < observables.size(); ++k) sql += (k ? ", '" : "'") + observables[k] + "'";
-    return sql + ")";
-}
-
-double totalCpuSeconds(tapsim::Database& db, const std::string& schema) {
-    tapsim::Statement s(db, "SELECT total(cpu_seconds) FROM " + schema + ".timings");
-    s.step();
-    return s.number(0);
-}
-
-int pack(const std::string& runPath, const std::string& analysisOption, const std::string& scenePath,
-         const std::string& out, const std::string& histogramList, const std::string& positionList) {
-    const tapsim::RunFile run(runPath);
-    if (!run.archiveRecord().empty()) throw tapsim::InputError(runPath + ": is an archive entry already");
-    const std::string histogramTaps = tapCondition(histogramList, "option --histogram-taps", run.lastTap());
-    const std::string positionTaps = tapCondition(positionList, "option --position-taps", run.lastTap());
-    const tapsim::SceneFile scene = tapsim::readScene(scenePath);
-    if (tapsim::canonicalSimulation(scene) != tapsim::canonicalSimulation(run.scene()) ||
-        scene.model != run.scene().model)
-        throw tapsim::InputError("option --scene: " + scenePath + " is not the scene of " + runPath);
-    if (run.lastTap() != scene.taps)
-        throw tapsim::InputError(runPath + ": holds taps up to " + std::to_string(run.lastTap()) + " of " +
-                                 std::to_string(scene.taps) + "; finish it with `tap` first");
-    const auto settings = tapsim::readAnalysisSettings(scene.analysis, scenePath);
-    const std::string resultsDigest = run.resultsDigest();
-    const std::string analysisPath = analysisOf(runPath, analysisOption, resultsDigest);
-    {
-        tapsim::Database db(analysisPath, tapsim::Database::Mode::ReadOnly);
-        for (const auto& o : settings.observables) {
-            const bool has = hasTable(db, "main", "analysis_settings");
-            std::optional<tapsim::Statement> s;
-            if (has) {
-                s.emplace(db, "SELECT settings FROM analysis_settings WHERE observable = ?");
-                s->bind(1, o);
-            }
-            if (!has || !s->step() || s->text(0) != settings.settingsOf(o))
-                throw tapsim::InputError(analysisPath + ": observable " + o + " is not analysed with the settings of " +
-                                         scenePath + "; run `analyse` (make analyses) first");
-        }
-        // The record names only taps the entry holds: histograms the analysis
-        // has (of pores the scene asks for), positions the run keeps.
-        const bool pores = asked("analysis_pore_histogram", settings.observables);
-        if (const auto t = firstTapWithout(db, pores ? "analysis_pore_histogram" : "", histogramTaps, run.lastTap()))
-            throw tapsim::InputError("option --histogram-taps: tap " + std::to_string(*t) + ": " + analysisPath +
-                                     " holds no pore histogram there" + (pores ? "" : " (its scene does not ask for pores)"));
-        tapsim::Database runDb(runPath, tapsim::Database::Mode::ReadOnly);
-        if (const auto t = firstTapWithout(runDb, "snapshots", positionTaps, run.lastTap()))
-            throw tapsim::InputError("option --position-taps: tap " + std::to_string(*t) + ": the run keeps no positions "
-                                     "there (" + runPath + ": its scene's keep_positions)");
-    }
-
-    nlohmann::json record = {{"format", kArchiveFormat},
-                             {"scene_name", std::filesystem::path(scenePath).stem().string()},
-                             {"source", std::filesystem::path(runPath).filename().string()},
-                             {"last_tap", run.lastTap()},
-                             {"results_digest", resultsDigest},
-                             {"analysis_digest", tapsim::analysisDigest(analysisPath, settings.observables)},
-                             {"analysis", scene.analysis},
-                             {"histogram_taps", histogramList},
-                             {"position_taps", positionList}};
-
-    tapsim::writeThroughTemporary(out, [&](const std::string& tmp) {
-        tapsim::Database db(tmp, tapsim::Database::Mode::Create);
-        tapsim::Statement attach(db, "ATTACH DATABASE ? AS src");
-        attach.bind(1, runPath);
-        attach.step();
-        // the analysis tables' schema: the run's own, or the analysis file's
-        const std::string ana = analysisOption.empty() ? "src" : "ana";
-        if (!analysisOption.empty()) {
-            tapsim::Statement attachAnalysis(db, "ATTACH DATABASE ? AS ana");
-            attachAnalysis.bind(1, analysisPath);
-            attachAnalysis.step();
-        }
-        record["cpu_seconds"] = totalCpuSeconds(db, "src");
-        db.exec("BEGIN");
-        db.exec("CREATE TABLE main.run (key TEXT PRIMARY KEY, value TEXT NOT NULL) WITHOUT ROWID");
-        db.exec("INSERT INTO main.run SELECT key, value FROM src.run ORDER BY key");
-        tapsim::Statement r(db, "INSERT INTO main.run VALUES ('archive', ?)");
-        r.bind(1, tapsim::canonicalJson(record));
-        r.step();
-        for (const auto& a : kArchived) {
-            const std::string from = isAnalysisTable(a.table) ? ana : "src";
-            if (!hasTable(db, from, a.table) || !asked(a.table, settings.observables)) continue;
-            const auto cols = archivedColumns(db, from, a);
-            db.exec(createStatement(a.table, cols));
-            const bool settingsTable = std::string(a.table) == "analysis_settings";
-            db.exec("INSERT INTO main." + std::string(a.table) + " " +
-                    selectRows(a, cols, from, histogramTaps, positionTaps,
-                               settingsTable ? observableCondition(settings.observables) : ""));
-        }
-        db.exec("COMMIT");
-        db.exec("DETACH DATABASE src");
-        if (!analysisOption.empty()) db.exec("DETACH DATABASE ana");
-    });
+int pack(const tapsim::PackRequest& request) {
+    tapsim::packEntry(request);
     return 0;
-}
-
-// What is wrong with the analysis tables of an entry (empty if nothing):
-// every table of the observables its record asks for is there, the per-tap
-// tables hold every analysed tap 0..lastTap (analysis_mobility, whose mu(t)
-// pairs t with t + 1, up to lastTap - 1) and the pore histograms every tap of
-// histogram_taps, each tap with as many rows as the others (a row per
-// cut-off, bin or region), no table a row at a tap it does not keep, and the
-// arch members of each tap the disks_in_arches of analysis_arches.
-std::string analysisGap(tapsim::Database& db, const nlohmann::json& record, long lastTap) {
-    const auto observables = tapsim::readAnalysisSettings(record.at("analysis"), "its record").observables;
-    const std::string histogramTaps = tapCondition(record.at("histogram_taps"), "histogram_taps", lastTap);
-    const std::string positionTaps = tapCondition(record.at("position_taps"), "position_taps", lastTap);
-    for (const auto& a : kArchived) {
-        const std::string table = a.table;
-        if (!isAnalysisTable(table) || table == "analysis_settings" || !asked(table, observables)) continue;
-        if (!hasTable(db, "main", table)) return "lacks table " + table + " of the observables it was analysed for";
-        const long last = table == "analysis_mobility" ? lastTap - 1 : lastTap;
-        const std::string kept = "tap >= 0 AND tap <= " + std::to_string(last) + " AND (" +
-                                 (a.rows == Rows::All ? "1" : a.rows == Rows::HistogramTaps ? histogramTaps : positionTaps) + ")";
-        tapsim::Statement outside(db, "SELECT tap FROM " + table + " WHERE NOT (" + kept + ") LIMIT 1");
-        if (outside.step())
-            return "its table " + table + " holds a row at tap " + std::to_string(outside.integer(0)) +
-                   ", which the entry does not keep";
-        if (a.rows == Rows::PositionTaps) {
-            tapsim::Statement members(db, "SELECT a.tap FROM analysis_arches a WHERE (" + positionTaps +
-                                              ") AND a.disks_in_arches <> (SELECT count(*) FROM analysis_arch_members m "
-                                              "WHERE m.tap = a.tap) LIMIT 1");
-            if (members.step())
-                return "its table analysis_arch_members does not hold the disks_in_arches of analysis_arches at tap " +
-                       std::to_string(members.integer(0));
-            continue;
-        }
-        if (const auto t = firstTapWithout(db, table, kept, last))
-            return "its table " + table + " holds no row at tap " + std::to_string(*t) + " (it keeps " +
-                   (a.rows == Rows::All ? "every analysed tap 0.." + std::to_string(last) : "the taps of histogram_taps") +
-                   ")";
-        tapsim::Statement perTap(db, "SELECT min(n), max(n) FROM (SELECT count(*) AS n FROM " + table + " GROUP BY tap)");
-        if (perTap.step() && perTap.integer(0) != perTap.integer(1))
-            return "its table " + table + " holds " + std::to_string(perTap.integer(0)) + " rows at one tap and " +
-                   std::to_string(perTap.integer(1)) + " at another";
-    }
-    return "";
-}
-
-// The record of an archive entry (as `pack` writes it), every key checked.
-nlohmann::json recordOf(const std::string& entryPath) {
-    const tapsim::RunFile entry(entryPath);
-    if (entry.archiveRecord().empty())
-        throw tapsim::InputError(entryPath + ": is a run file, not an archive entry (run key \"archive\" missing)");
-    const std::string where = entryPath + ": run key \"archive\"";
-    const auto record = tapsim::parseJson(entry.archiveRecord(), where);
-    const auto refuse = [&](const std::string& key, const char* expected) {
-        throw tapsim::InputError(where + ": key " + key + ": expected " + expected +
-                                 ": the entry is damaged; restore it from the archive (git checkout)");
-    };
-    if (!record.is_object()) refuse("(the record)", "an object");
-    for (const char* key : {"scene_name", "source", "results_digest", "analysis_digest", "histogram_taps", "position_taps"})
-        if (!record.contains(key) || !record[key].is_string()) refuse(key, "a text");
-    if (!record.contains("last_tap") || !record["last_tap"].is_number_integer() ||
-        record["last_tap"].get<long long>() < 0 || record["last_tap"].get<long long>() > (1 << 30))
-        refuse("last_tap", "the last tap (an integer, 0 or more)");
-    if (!record.contains("cpu_seconds") || !record["cpu_seconds"].is_number()) refuse("cpu_seconds", "a number");
-    if (!record.contains("analysis") || !record["analysis"].is_object()) refuse("analysis", "the analysis settings (an object)");
-    return record;
 }
 
 int scene(const std::string& entryPath, const std::string& out) {
-    const auto record = recordOf(entryPath);
-    const tapsim::RunFile entry(entryPath);
-    nlohmann::json s = entry.scene().simulation;
-    s["analysis"] = record.at("analysis");
-    s["model"] = entry.scene().model;
-    // The number of runs does not determine a run, and the entry does not
-    // record it; the run re-simulated must be one of them.
-    s["runs"] = entry.runIndex() + 1;
-    tapsim::writeFileAtomically(out, s.dump(2) + "\n");
+    tapsim::writeFileAtomically(out, tapsim::entrySceneToResimulate(entryPath).dump(2) + "\n");
     return 0;
 }
 
-// SHA-256 of the archived rows of each table (timings excepted: they are
-// not results) with tap <= lastTap, by table, the first the run table
-// without the record. The analysis tables are read from `analysisSchema` (a
-// run's analysis file, or the run itself), the others from `schema`; the
-// tables are those `reference` holds.
-std::vector<std::pair<std::string, std::string>> rowsDigests(tapsim::Database& db, const std::string& schema,
-                                                             const std::string& analysisSchema,
-                                                             const std::string& reference, const nlohmann::json& record,
-                                                             int lastTap) {
-    // (the entry's own lists, checked against its run when it was packed)
-    const long entryLastTap = record.at("last_tap");
-    const std::string histogramTaps = tapCondition(record.at("histogram_taps"), "histogram_taps", entryLastTap);
-    const std::string positionTaps = tapCondition(record.at("position_taps"), "position_taps", entryLastTap);
-    std::vector<std::pair<std::string, std::string>> digests;
-    const auto digest = [&](const std::string& table, const std::string& sql) {
-        tapsim::Sha256 h;
-        tapsim::Statement s(db, sql);
-        tapsim::hashRows(h, s.get());
-        digests.emplace_back(table, h.hexDigest());
-    };
-    digest("run", "SELECT key, value FROM " + schema + ".run WHERE key <> 'archive' ORDER BY key");
-    for (const auto& a : kArchived) {
-        if (std::string(a.table) == "timings" || !hasTable(db, reference, a.table)) continue;
-        const auto cols = archivedColumns(db, reference, a);
-        const bool analysisTable = isAnalysisTable(a.table);
-        // Up to the run's last tap, and for tables that end before it (mobility
-        // at t needs t + 1) up to the last row the run has.
-        const std::string upTo = hasTapColumn(cols) ? "tap <= " + std::to_string(lastTap) + " AND tap <= (SELECT max(tap) FROM " +
-                                                          (analysisTable ? "ana." : "run.") + a.table + ")"
-                                                    : "";
-        digest(a.table, selectRows(a, cols, analysisTable ? analysisSchema : schema, histogramTaps, positionTaps, upTo));
-    }
-    return digests;
-}
-
 int compare(const std::string& entryPath, const std::string& runPath, const std::string& analysisOption) {
-    const auto record = recordOf(entryPath);
-    const tapsim::RunFile run(runPath);
-    if (!run.archiveRecord().empty()) throw tapsim::InputError(runPath + ": is an archive entry, not a run");
-    const int lastTap = run.lastTap();
-    if (lastTap > record.at("last_tap").get<int>())
-        throw tapsim::InputError(runPath + ": has more taps than " + entryPath);
-
-    tapsim::Database db(entryPath, tapsim::Database::Mode::ReadOnly);
-    tapsim::Statement attach(db, "ATTACH DATABASE ? AS run");
-    attach.bind(1, runPath);
-    attach.step();
-    // the run's analysis: its analysis file, or its own tables
-    const std::string analysisPath = analysisOf(runPath, analysisOption, run.resultsDigest());
-    tapsim::Statement attachAnalysis(db, "ATTACH DATABASE ? AS ana");
-    attachAnalysis.bind(1, analysisPath);
-    attachAnalysis.step();
-    for (const auto& a : kArchived) {
-        const bool analysisTable = isAnalysisTable(a.table);
-        if (hasTable(db, "main", a.table) && !hasTable(db, analysisTable ? "ana" : "run", a.table))
-            throw tapsim::InputError((analysisTable ? analysisPath : runPath) + ": has no table " + a.table +
-                                     " (analyse the run with the entry's scene)");
-    }
-    const auto archived = rowsDigests(db, "main", "main", "main", record, lastTap),
-               rerun = rowsDigests(db, "run", "ana", "main", record, lastTap);
-    std::string tables, differ;
-    const auto add = [](std::string& list, const std::string& table) { list += (list.empty() ? "" : ", ") + table; };
-    for (std::size_t k = 0; k < archived.size(); ++k) {
-        if (archived[k].first != "run") add(tables, archived[k].first);  // (the run table: the run's keys)
-        if (archived[k].second != rerun[k].second) add(differ, archived[k].first);
-    }
-    std::cout << entryPath << " vs " << runPath << " (taps -1.." << lastTap << "; " << tables << "): "
-              << (differ.empty() ? "every archived value identical" : "archived values DIFFER (in " + differ + ")");
-    bool equal = differ.empty();
-    if (lastTap == record.at("last_tap").get<int>()) {
-        const bool results = run.resultsDigest() == record.at("results_digest").get<std::string>();
-        const auto observables = tapsim::readAnalysisSettings(record.at("analysis"), entryPath).observables;
-        const bool analysis =
-            tapsim::analysisDigest(analysisPath, observables) == record.at("analysis_digest").get<std::string>();
-        std::cout << "; results digest " << (results ? "identical" : "DIFFERS") << "; analysis digest "
-                  << (analysis ? "identical" : "DIFFERS");
-        equal = equal && results && analysis;
-    }
+    const auto c = tapsim::compareWithEntry(entryPath, runPath, analysisOption);
+    std::cout << entryPath << " vs " << runPath << " (taps -1.." << c.lastTap << "; " << c.tables << "): "
+              << (c.differ.empty() ? "every archived value identical" : "archived values DIFFER (in " + c.differ + ")");
+    if (c.fullLength)
+        std::cout << "; results digest " << (c.resultsIdentical ? "identical" : "DIFFERS") << "; analysis digest "
+                  << (c.analysisIdentical ? "identical" : "DIFFERS");
     std::cout << "\n";
-    return equal ? 0 : 1;
+    return c.identical() ? 0 : 1;
 }
 
 // `archive check DIR`: what can be checked of an archive without
@@ -609,7 +182,7 @@ public:
     // an entry named by the hash of what determines it, every entry is one of
     // them, and each entry's content (model version, scene, run index,
     // analysis settings) hashes to its name and holds every tap of its scene
-    // (taps and analysis tables, analysisGap).
+    // (taps and analysis tables, tapsim::entryGap).
     void entriesAgainstScenes() {
         std::map<std::string, std::pair<std::string, int>> expected;  // entry -> scene, run index
         std::map<std::string, tapsim::SceneFile> scenes;
@@ -733,22 +306,16 @@ private:
         try {
             decompress(dir_ / id, tmp);
             const tapsim::RunFile run(tmp.string());
-            const auto record = recordOf(tmp.string());
+            const auto record = tapsim::entryRecord(tmp.string());
             const std::string name = tapsim::runName(run.scene(), run.runIndex());
-            tapsim::Database db(tmp.string(), tapsim::Database::Mode::ReadOnly);
-            tapsim::Statement taps(db, "SELECT count(*), min(tap), max(tap) FROM taps");
-            taps.step();
             if (name + "." + tapsim::analysisName(name, record.at("analysis")) + ".db.xz" != entry)
                 why = "its content (model version " + run.modelVersion() + ", run index " +
                       std::to_string(run.runIndex()) + ", its scene and analysis settings) hashes to another name";
             else if (record.at("scene_name") != sceneName || run.runIndex() != index)
                 why = "holds run " + std::to_string(run.runIndex()) + " of scene " + record.at("scene_name").dump() +
                       ", expected run " + std::to_string(index) + " of " + sceneName;
-            else if (taps.integer(1) != -1 || taps.integer(2) != scene.taps || taps.integer(0) != scene.taps + 2 ||
-                     record.at("last_tap") != scene.taps)
-                why = "does not hold every tap -1.." + std::to_string(scene.taps) + " of its scene";
             else
-                why = analysisGap(db, record, scene.taps);
+                why = tapsim::entryGap(tmp.string(), record, scene.taps);
         } catch (const std::exception& e) {
             why = std::string("cannot be read as an entry: ") + e.what();
         }
@@ -896,7 +463,7 @@ int metadata(const std::string& outDir, const std::string& commit, const std::st
     tapsim::checkDistinctFiles(paths, "the entries");
     std::vector<tapsim::EntrySummary> entries;
     for (const auto& path : paths) {
-        const auto record = recordOf(path);
+        const auto record = tapsim::entryRecord(path);
         const tapsim::RunFile entry(path);
         tapsim::EntrySummary e;
         e.name = std::filesystem::path(path).filename().string() + ".xz";
@@ -977,7 +544,7 @@ int main(int argc, char** argv) {
                 tapsim::checkGiven("--analysis", analysis, "the run's analysis file");
         if (packing->parsed()) {
             tapsim::checkOutput("--out", out, {run, analysis, sceneFile});
-            return pack(run, analysis, sceneFile, out, histogramTaps, positionTaps);
+            return pack({run, analysis, sceneFile, out, histogramTaps, positionTaps});
         }
         if (scening->parsed()) {
             tapsim::checkOutput("--out", out, {entry});

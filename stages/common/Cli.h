@@ -13,6 +13,8 @@
 
 #include <CLI/CLI.hpp>
 
+#include "ItemList.h"  // splitList, for options that are lists
+
 namespace tapsim {
 
 // Parses the command line into the options of `app` (and of its
@@ -51,10 +53,6 @@ CLI::Option* addInteger(CLI::App& app, const std::string& name, Integer& value, 
 
 // The scales every scene file gives a patch for, smallest first.
 inline const std::vector<std::string> kScales = {"smoke", "quick", "paper"};
-
-// The items of a comma-separated list (option or key `what`): InputError for
-// an empty item ("a,,b", "a,", "") or an item given twice.
-std::vector<std::string> splitList(const std::string& text, const std::string& what);
 
 // Whether two paths name one file (the same path, or one file by two paths).
 bool sameFile(const std::string& a, const std::string& b);
