@@ -13,7 +13,7 @@ add_library(tapsim_fit STATIC
   Statistics.cpp
 )
 target_include_directories(tapsim_fit PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(tapsim_fit PUBLIC GSL::gsl tapsim_io PRIVATE SQLite::SQLite3)
+target_link_libraries(tapsim_fit PUBLIC GSL::gsl tapsim_io)
 # The fit version (fit/VERSION, also read by the budget's Make fragment) names
 # cached fits and stored budget results: bumped when a fit's numbers can
 # change (tests/fit/golden_fit guards it), so that an edit that changes none

@@ -3,14 +3,12 @@
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
-#include <memory>
 #include <set>
 #include <sstream>
 
-#include <sqlite3.h>
-
 #include "AtomicFile.h"
 #include "Errors.h"
+#include "TableReader.h"
 
 namespace tapsim {
 
@@ -127,57 +125,43 @@ std::vector<DataPoint> readTsvPoints(const std::string& path, const ColumnChoice
 
 std::vector<DataPoint> readSqlitePoints(const std::string& path, const std::string& table,
                                         const ColumnChoice& columns) {
-    sqlite3* raw = nullptr;
-    if (sqlite3_open_v2(path.c_str(), &raw, SQLITE_OPEN_READONLY, nullptr) != SQLITE_OK) {
-        const std::string why = raw ? sqlite3_errmsg(raw) : "out of memory";
-        sqlite3_close(raw);
-        throw InputError(path + ": cannot open as SQLite: " + why);
-    }
-    std::unique_ptr<sqlite3, decltype(&sqlite3_close)> db(raw, sqlite3_close);
-    auto quote = [](const std::string& name) {
-        std::string q = "\"";
-        for (char ch : name) q += ch == '"' ? std::string("\"\"") : std::string(1, ch);
-        return q + "\"";
-    };
-    std::string sql = "SELECT " + quote(columns.x) + ", " + quote(columns.y);
-    if (columns.run) sql += ", " + quote(*columns.run);
-    if (columns.sigma) sql += ", " + quote(*columns.sigma);
-    sql += " FROM " + quote(table);
-    sqlite3_stmt* rawStmt = nullptr;
-    if (sqlite3_prepare_v2(db.get(), sql.c_str(), -1, &rawStmt, nullptr) != SQLITE_OK)
-        throw InputError(path + ": table " + table + ": " + sqlite3_errmsg(db.get()) +
-                         " (check --table and the column options)");
-    std::unique_ptr<sqlite3_stmt, decltype(&sqlite3_finalize)> stmt(rawStmt, sqlite3_finalize);
+    TableSelection selection{table, {columns.x, columns.y}, std::nullopt, std::nullopt};
+    if (columns.run) selection.columns.push_back(*columns.run);
+    if (columns.sigma) selection.columns.push_back(*columns.sigma);
     std::vector<DataPoint> points;
-    int row = 0, rc;
-    auto number = [&](int col, const std::string& name) {
+    int row = 0;
+    const auto number = [&](const Cell& c, const std::string& name) {
         const std::string at = path + ": table " + table + ", row " + std::to_string(row) + ", column " + name;
-        const int type = sqlite3_column_type(stmt.get(), col);
-        if (type != SQLITE_INTEGER && type != SQLITE_FLOAT)
-            throw InputError(at + ": expected a number, got " + (type == SQLITE_NULL ? "NULL" : "text"));
-        const double v = sqlite3_column_double(stmt.get(), col);
-        if (!std::isfinite(v)) throw InputError(at + ": expected a finite number");
-        return v;
+        if (!c.isNumber())
+            throw InputError(at + ": expected a number, got " + (c.type == Cell::Type::Null ? "NULL" : "text"));
+        if (!std::isfinite(c.number)) throw InputError(at + ": expected a finite number");
+        return c.number;
     };
-    while ((rc = sqlite3_step(stmt.get())) == SQLITE_ROW) {
+    const auto point = [&](const std::vector<Cell>& cells) {
         ++row;
         DataPoint p;
-        p.x = number(0, columns.x);
-        p.y = number(1, columns.y);
-        int next = 2;
-        if (columns.run) {
-            const unsigned char* t = sqlite3_column_text(stmt.get(), next++);
-            p.run = t ? reinterpret_cast<const char*>(t) : "";
-        }
+        p.x = number(cells[0], columns.x);
+        p.y = number(cells[1], columns.y);
+        std::size_t next = 2;
+        if (columns.run) p.run = cells[next++].text;
         if (columns.sigma) {
-            p.sigma = number(next, *columns.sigma);
+            p.sigma = number(cells[next], *columns.sigma);
             if (!(*p.sigma > 0.0))
                 throw InputError(path + ": table " + table + ", row " + std::to_string(row) + ", column " +
                                  *columns.sigma + ": sigma must be > 0");
         }
         points.push_back(p);
+    };
+    try {
+        forEachSelectedRow(path, selection, point);
+    } catch (const TableReadError& e) {
+        switch (e.stage()) {
+            case TableReadError::Stage::Open: throw InputError(path + ": cannot open as SQLite: " + e.what());
+            case TableReadError::Stage::Prepare:
+                throw InputError(path + ": table " + table + ": " + e.what() + " (check --table and the column options)");
+            case TableReadError::Stage::Step: throw InputError(path + ": table " + table + ": " + e.what());
+        }
     }
-    if (rc != SQLITE_DONE) throw InputError(path + ": table " + table + ": " + sqlite3_errmsg(db.get()));
     if (points.empty()) throw InputError(path + ": table " + table + " has no rows");
     checkOnePointPerRunAndX(points, columns, path);
     return points;

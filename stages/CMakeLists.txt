@@ -16,7 +16,7 @@ target_link_libraries(settle PRIVATE tapsim_runs)
 target_link_libraries(tap PRIVATE tapsim_runs)
 target_link_libraries(runinfo PRIVATE tapsim_runs)
 target_link_libraries(plan PRIVATE tapsim_runs tapsim_analysis tapsim_fit)  # checks the scenes' analysis settings; the steady state (fit/Drift.h)
-target_link_libraries(collect PRIVATE tapsim_cli tapsim_store tapsim_analysis SQLite::SQLite3)  # tapsim_analysis: the v0_pore estimator (collect tail)
+target_link_libraries(collect PRIVATE tapsim_cli tapsim_store tapsim_analysis tapsim_fit)  # tapsim_analysis: the pore histograms and the v0_pore estimator (collect tail); tapsim_fit: the mean and its error
 target_link_libraries(archtrack PRIVATE tapsim_cli tapsim_store tapsim_analysis)  # the arch-following rule (ArchTracking.h)
 target_link_libraries(report PRIVATE tapsim_runs tapsim_fit)  # reads run files and fit results
 target_link_libraries(budget PRIVATE tapsim_cli tapsim_fit tapsim_budget)  # fits both readings of the paired bootstrap

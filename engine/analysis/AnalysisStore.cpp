@@ -4,6 +4,7 @@
 #include <bit>
 #include <cmath>
 #include <cstdint>
+#include <functional>
 #include <map>
 #include <optional>
 #include <stdexcept>
@@ -11,11 +12,13 @@
 #include <sqlite3.h>
 
 #include "Errors.h"
+#include "FreeVolumes.h"
 #include "JsonReader.h"
 #include "Mobility.h"
 #include "Scene.h"
 #include "Sha256.h"
 #include "Sqlite.h"
+#include "TableReader.h"
 
 namespace tapsim {
 
@@ -198,6 +201,64 @@ std::vector<std::pair<int, double>> readComHeights(const std::string& runPath, d
         rows.emplace_back(tap, s.number(1));
     }
     return rows;
+}
+
+std::vector<std::pair<int, double>> readRhoSeries(const std::string& runPath) {
+    Database db(runPath, Database::Mode::ReadOnly);
+    Statement s(db, "SELECT tap, rho FROM analysis_rho ORDER BY tap");
+    std::vector<std::pair<int, double>> rows;
+    while (s.step()) rows.emplace_back(static_cast<int>(s.integer(0)), s.number(1));
+    if (rows.empty()) throw InputError(runPath + ": no rho(t) (table analysis_rho is empty): run analyse on it");
+    return rows;
+}
+
+namespace {
+// A query of a run's pores, its failures told with the question whether
+// `analyse` computed them.
+void forEachPoreRow(const std::string& runPath, const std::string& sql,
+                    const std::function<void(const std::vector<Cell>&)>& row) {
+    try {
+        forEachRow(runPath, sql, {}, row);
+    } catch (const TableReadError& e) {
+        throw InputError(readFailure(runPath, e, "has `analyse` computed the pores of this run?"));
+    }
+}
+
+// `range` as an SQL condition on column tap (only integers go in).
+std::string tapsOf(const TapRange& range) {
+    const std::string first = std::to_string(range.first);
+    return " WHERE tap >= " + first + " AND tap <= " + std::to_string(range.last) +
+           (range.step ? " AND (tap - " + first + ") % " + std::to_string(range.step) + " = 0" : "");
+}
+}  // namespace
+
+std::string readPoreSettings(const std::string& runPath) {
+    std::string settings;
+    forEachPoreRow(runPath, "SELECT settings FROM analysis_settings WHERE observable = 'pores'",
+                   [&](const std::vector<Cell>& cells) { settings = cells[0].text; });
+    return settings;
+}
+
+std::set<double> tapIntensities(const std::string& runPath, const TapRange& range) {
+    std::set<double> xis;
+    forEachPoreRow(runPath, "SELECT DISTINCT xi FROM taps" + tapsOf(range),
+                   [&](const std::vector<Cell>& cells) { xis.insert(cells[0].number); });
+    return xis;
+}
+
+std::map<long long, std::vector<long long>> readPoreHistograms(const std::string& runPath, const TapRange& range) {
+    std::map<long long, std::vector<long long>> counts;
+    forEachPoreRow(runPath, "SELECT tap, bin, count FROM analysis_pore_histogram" + tapsOf(range),
+                   [&](const std::vector<Cell>& cells) {
+                       const auto tap = static_cast<long long>(cells[0].number), bin = static_cast<long long>(cells[1].number);
+                       if (bin < 0 || bin >= kFreeVolumeBins)
+                           throw InputError(runPath + ": analysis_pore_histogram, tap " + std::to_string(tap) + ": bin " +
+                                            std::to_string(bin) + " outside 0.." + std::to_string(kFreeVolumeBins - 1));
+                       auto& bins = counts[tap];
+                       bins.resize(kFreeVolumeBins, 0);
+                       bins[static_cast<std::size_t>(bin)] += static_cast<long long>(cells[2].number);
+                   });
+    return counts;
 }
 
 std::vector<MobilityRow> mobilitySeries(const std::vector<std::pair<int, double>>& comHeights, double d) {

@@ -8,6 +8,8 @@
 // tables, and a failed write leaves the file as it was.
 #pragma once
 
+#include <map>
+#include <set>
 #include <string>
 #include <utility>
 #include <vector>
@@ -36,6 +38,30 @@ std::vector<std::pair<int, double>> readComHeights(const std::string& runPath, d
 
 // mu(t) for every t whose next tap t + 1 is in comHeights.
 std::vector<MobilityRow> mobilitySeries(const std::vector<std::pair<int, double>>& comHeights, double d);
+
+// rho(t) of a run (analysis_rho), as (tap, rho) in tap order; InputError if
+// it holds none.
+std::vector<std::pair<int, double>> readRhoSeries(const std::string& runPath);
+
+// The taps first, first + step, ... up to last (step 0: every tap from first
+// to last).
+struct TapRange {
+    long long first = 0, last = 0, step = 0;
+};
+
+// The pore settings a run was analysed with (its analysis_settings row of
+// observable "pores", as stored), "" if none. These readers of the pores
+// throw InputError asking whether `analyse` computed them when a table is
+// missing or damaged.
+std::string readPoreSettings(const std::string& runPath);
+
+// The intensities xi the taps of `range` ran at (taps table).
+std::set<double> tapIntensities(const std::string& runPath, const TapRange& range);
+
+// The pore histograms (analysis_pore_histogram) of the taps of `range` the
+// run holds: per tap, the count of each bin 0 .. kFreeVolumeBins - 1;
+// InputError for a bin outside them.
+std::map<long long, std::vector<long long>> readPoreHistograms(const std::string& runPath, const TapRange& range);
 
 // Writes the tables of settings.observables: `taps` for the position-based
 // ones, `mobility` for "mobility". diskCount is N (share of disks in arches).

@@ -15,15 +15,17 @@
 #include <vector>
 
 #include <nlohmann/json.hpp>
-#include <sqlite3.h>
 
 #include "AnalysisSettings.h"
+#include "AnalysisStore.h"
 #include "AtomicFile.h"
 #include "Cli.h"
 #include "Errors.h"
 #include "FreeVolumes.h"
 #include "JsonReader.h"
 #include "RunFile.h"
+#include "Statistics.h"
+#include "TableReader.h"
 
 namespace {
 const char* kAbout = R"(Reads table T of every run file and writes FILE.tsv (written whole, then
@@ -31,7 +33,9 @@ renamed), a header line naming the columns, then one line per row:
 
   without --mean   run  X  Y1 Y2 ...     (run = the run file's run index)
   with --mean      X  Y1 Y1_sem ...  rows (mean over the rows that have X,
-                                           standard error of that mean)
+                                           standard error of that mean:
+                                           NaN for one row, which has no
+                                           spread; fit/Statistics.h)
 
 Subcommands (each with its own --help), given first: `collect tail` (the
 pooled v0_pore of P(v)) and `collect states` (the states A1 and A2).
@@ -72,7 +76,9 @@ bool isIdentifier(const std::string& s) {
     return true;
 }
 
+// A number as the tables write it: 12 significant digits, NaN (not measured) as "NaN".
 std::string number(double x) {
+    if (std::isnan(x)) return "NaN";
     std::ostringstream s;
     s.precision(12);
     s << x;
@@ -146,34 +152,55 @@ int runStates(int argc, char** argv) {
     return 0;
 }
 
-// A read-only query of one run file: `bind` sets its parameters, each row is
-// handed to `row`; an SQL error names the file and `hint` (what may be missing).
-void query(const std::string& path, const std::string& sql, const std::string& hint,
-           const std::function<void(sqlite3_stmt*)>& row, const std::function<void(sqlite3_stmt*)>& bind = {}) {
-    sqlite3* db = nullptr;
-    sqlite3_open_v2(path.c_str(), &db, SQLITE_OPEN_READONLY, nullptr);
-    sqlite3_stmt* st = nullptr;
-    if (sqlite3_prepare_v2(db, sql.c_str(), -1, &st, nullptr) != SQLITE_OK) {
-        const std::string msg = sqlite3_errmsg(db);
-        sqlite3_close(db);
-        throw tapsim::InputError(path + ": " + msg + " (" + hint + ")");
+// The runs' pore settings, the same for each: `settings` holds those of the
+// runs before `path` (as stored), `pores` them read.
+void checkPoreSettings(const std::string& path, const std::string& firstRun, std::optional<std::string>& settings,
+                       tapsim::AnalysisSettings& pores) {
+    const std::string own = tapsim::readPoreSettings(path);
+    if (own.empty()) throw tapsim::InputError(path + ": no pores in analysis_settings (analyse it with the pores observable)");
+    if (settings && *settings != own)
+        throw tapsim::InputError(path + ": analysed with the pore settings " + own + ", " + firstRun + " with " +
+                                 *settings + ": pool runs of one analysis only");
+    if (!settings) {  // (the same text for every run)
+        const std::string where = path + ": analysis_settings, observable pores";
+        const auto parsed = tapsim::parseJson(own, where);
+        if (!parsed.is_object() || !parsed.contains("pores"))
+            throw tapsim::InputError(where + ": expected the pore settings {\"pores\": {...}}, got " + own +
+                                     ": the file is damaged; analyse the run again");
+        pores = tapsim::readAnalysisSettings(parsed, where);
     }
-    struct Close {  // also when `row` throws
-        sqlite3* db;
-        sqlite3_stmt* st;
-        ~Close() {
-            sqlite3_finalize(st);
-            sqlite3_close(db);
-        }
-    } close{db, st};
-    if (bind) bind(st);
-    int rc;
-    while ((rc = sqlite3_step(st)) == SQLITE_ROW) row(st);
-    if (rc != SQLITE_DONE)  // a damaged file: not a shorter table
-        throw tapsim::InputError(path + ": " + sqlite3_errmsg(db) + " while reading it (" + hint + ")");
+    settings = own;
 }
 
-const char* kPoresHint = "has `analyse` computed the pores of this run?";
+// The pore histograms of the runs pooled per group (the tap with a step,
+// else one group 0) with their pore settings, and the intensities of the
+// taps without a step. InputError for a run without a histogram at a tap
+// of the range.
+struct PooledPores {
+    std::map<long long, std::vector<long long>> bins;
+    tapsim::AnalysisSettings settings;
+    std::set<double> xis;
+};
+PooledPores pooledPores(const std::vector<std::string>& runs, const tapsim::TapRange& range) {
+    PooledPores pooled;
+    std::optional<std::string> settings;
+    for (const auto& path : runs) {
+        const tapsim::RunFile file(path);  // checks that it is a run file
+        checkPoreSettings(path, runs.front(), settings, pooled.settings);
+        if (!range.step) pooled.xis.merge(tapsim::tapIntensities(path, range));
+        const auto histograms = tapsim::readPoreHistograms(path, range);
+        for (const auto& [tap, counts] : histograms) {
+            auto& b = pooled.bins[range.step ? tap : 0];
+            b.resize(tapsim::kFreeVolumeBins, 0);
+            for (std::size_t k = 0; k < counts.size(); ++k) b[k] += counts[k];
+        }
+        for (long long t = range.first; t <= range.last; t += range.step ? range.step : 1)
+            if (!histograms.count(t))
+                throw tapsim::InputError(path + ": no pore histogram at tap " + std::to_string(t) +
+                                         " (not kept or not analysed: data/README.md, analysis_pore_histogram)");
+    }
+    return pooled;
+}
 
 int runTail(int argc, char** argv) {
     CLI::App app{kTailAbout, "collect tail"};
@@ -194,59 +221,16 @@ int runTail(int argc, char** argv) {
     if (colon == std::string::npos) throw tapsim::InputError("option --taps: expected A:B, got \"" + taps + "\"");
     const auto first = tapsim::parseInteger(taps.substr(0, colon), "option --taps", -1, 1LL << 40);
     const auto last = tapsim::parseInteger(taps.substr(colon + 1), "option --taps", first, 1LL << 40);
-
-    // per group (the tap with --every, else one): the pooled bin counts
-    std::map<long long, std::vector<long long>> bins;
-    std::optional<std::string> settings;  // the runs' pore settings, canonical JSON
-    tapsim::AnalysisSettings pores;        // those settings, read
-    std::set<double> xis;
-    for (const auto& path : runs) {
-        const tapsim::RunFile file(path);  // checks that it is a run file
-        std::string own;
-        query(path, "SELECT settings FROM analysis_settings WHERE observable = 'pores'", kPoresHint,
-              [&](sqlite3_stmt* st) { own = reinterpret_cast<const char*>(sqlite3_column_text(st, 0)); });
-        if (own.empty()) throw tapsim::InputError(path + ": no pores in analysis_settings (analyse it with the pores observable)");
-        if (settings && *settings != own)
-            throw tapsim::InputError(path + ": analysed with the pore settings " + own + ", " + runs.front() +
-                                     " with " + *settings + ": pool runs of one analysis only");
-        if (!settings) {  // (the same text for every run)
-            const std::string where = path + ": analysis_settings, observable pores";
-            const auto parsed = tapsim::parseJson(own, where);
-            if (!parsed.is_object() || !parsed.contains("pores"))
-                throw tapsim::InputError(where + ": expected the pore settings {\"pores\": {...}}, got " + own +
-                                         ": the file is damaged; analyse the run again");
-            pores = tapsim::readAnalysisSettings(parsed, where);
-        }
-        settings = own;
-        const std::string range = " WHERE tap >= " + std::to_string(first) + " AND tap <= " + std::to_string(last) +
-                                  (step ? " AND (tap - " + std::to_string(first) + ") % " + std::to_string(step) + " = 0" : "");
-        if (!step)
-            query(path, "SELECT DISTINCT xi FROM taps" + range, kPoresHint, [&](sqlite3_stmt* st) { xis.insert(sqlite3_column_double(st, 0)); });
-        std::set<long long> seen;
-        query(path, "SELECT tap, bin, count FROM analysis_pore_histogram" + range, kPoresHint, [&](sqlite3_stmt* st) {
-            const long long tap = sqlite3_column_int64(st, 0), bin = sqlite3_column_int64(st, 1);
-            if (bin < 0 || bin >= tapsim::kFreeVolumeBins)
-                throw tapsim::InputError(path + ": analysis_pore_histogram, tap " + std::to_string(tap) + ": bin " +
-                                         std::to_string(bin) + " outside 0.." + std::to_string(tapsim::kFreeVolumeBins - 1));
-            seen.insert(tap);
-            auto& b = bins[step ? tap : 0];
-            b.resize(tapsim::kFreeVolumeBins, 0);
-            b[static_cast<std::size_t>(bin)] += sqlite3_column_int64(st, 2);
-        });
-        for (long long t = first; t <= last; t += step ? step : 1)
-            if (!seen.count(t))
-                throw tapsim::InputError(path + ": no pore histogram at tap " + std::to_string(t) +
-                                         " (not kept or not analysed: data/README.md, analysis_pore_histogram)");
-    }
-    if (!step && xis.size() != 1)
-        throw tapsim::InputError("taps " + taps + " ran at " + std::to_string(xis.size()) +
+    const auto pooled = pooledPores(runs, {first, last, step});
+    if (!step && pooled.xis.size() != 1)
+        throw tapsim::InputError("taps " + taps + " ran at " + std::to_string(pooled.xis.size()) +
                                  " intensities: pool them per tap (--every) or narrow --taps");
     std::ostringstream tsv;
     tsv << (step ? "tap" : "xi") << "\tv0_pore (v_d)\tv0_pore_error (v_d)\ttail triangles\n";
     char line[128];
-    for (const auto& [key, count] : bins) {
-        const auto t = tapsim::exponentialTailOfBins(count, pores.tailFrom, pores.tailMinCount);
-        tsv << (step ? std::to_string(key) : number(*xis.begin()));
+    for (const auto& [key, count] : pooled.bins) {
+        const auto t = tapsim::exponentialTailOfBins(count, pooled.settings.tailFrom, pooled.settings.tailMinCount);
+        tsv << (step ? std::to_string(key) : number(*pooled.xis.begin()));
         if (t.v0)
             std::snprintf(line, sizeof line, "\t%.6g\t%.3g\t%d\n", *t.v0, *t.error, t.count);
         else
@@ -256,6 +240,181 @@ int runTail(int argc, char** argv) {
     tapsim::writeFileAtomically(out, tsv.str());
     return 0;
 }
+
+// What collect reads of each run, from its options: the selection (X first,
+// then the Ys) and the range of X kept.
+struct Selection {
+    tapsim::TableSelection rows;
+    double xMin = -1e300, xMax = 1e300;
+    bool whereRange = false;  // COL=A:B: a run may hold several rows at one x
+};
+
+struct CollectOptions {
+    std::string table, x, yList, out;
+    std::optional<std::string> where;
+    double xMin = -1e300, xMax = 1e300;
+    bool mean = false;
+    std::vector<std::string> runs;
+};
+
+// The filter of --where COL=V, COL=A:B or COL=WORD, checked.
+tapsim::RowFilter filterOf(const std::string& where) {
+    const auto eq = where.find('=');
+    tapsim::RowFilter f;
+    f.column = where.substr(0, eq);
+    if (eq == std::string::npos || !isIdentifier(f.column))
+        throw tapsim::InputError("option --where: expected COLUMN=NUMBER, got \"" + where + "\"");
+    const std::string value = where.substr(eq + 1);
+    const std::string what = "option --where " + where;
+    if (!value.empty() && std::isalpha(static_cast<unsigned char>(value[0]))) {
+        if (!isIdentifier(value))
+            throw tapsim::InputError(what + ": expected a number, A:B or a name (letters, digits, _)");
+        char* end = nullptr;  // (a word strtod reads whole, nan or inf: a number, which must be finite)
+        if (std::strtod(value.c_str(), &end); *end == '\0') tapsim::parseNumber(value, what, -1e300, 1e300);
+        f.word = value;
+        return f;
+    }
+    const auto colon = value.find(':');
+    f.lo = tapsim::parseNumber(value.substr(0, colon), what, -1e300, 1e300);
+    f.hi = colon != std::string::npos ? tapsim::parseNumber(value.substr(colon + 1), what, -1e300, 1e300) : f.lo;
+    if (f.hi < f.lo) throw tapsim::InputError(what + ": expected LOW:HIGH with LOW <= HIGH");
+    return f;
+}
+
+// The selection of the options, checked (also the files: distinct, and the
+// output none of them).
+Selection selectionOf(const CollectOptions& o) {
+    const auto ys = tapsim::splitList(o.yList, "option --y");
+    tapsim::checkDistinctFiles(o.runs, "the run files");
+    tapsim::checkOutput("--out", o.out, o.runs);
+    if (o.xMax < o.xMin) throw tapsim::InputError("options --x-min and --x-max: an empty range");
+    if (ys.empty()) throw tapsim::InputError("option --y: expected one or more column names");
+    for (const auto& name : std::vector<std::string>{o.table, o.x})
+        if (!isIdentifier(name)) throw tapsim::InputError("\"" + name + "\" is not a table or column name");
+    for (const auto& y : ys) {
+        if (!isIdentifier(y)) throw tapsim::InputError("option --y: \"" + y + "\" is not a column name");
+        if (y == o.x) throw tapsim::InputError("option --y: " + y + " is the abscissa (--x) too");
+    }
+    Selection s;
+    s.rows.table = o.table;
+    s.rows.columns = {o.x};
+    s.rows.columns.insert(s.rows.columns.end(), ys.begin(), ys.end());
+    if (o.where) {
+        s.rows.filter = filterOf(*o.where);
+        s.whereRange = !s.rows.filter->word && o.where->find(':') != std::string::npos;
+    }
+    s.rows.orderBy = o.x;
+    s.xMin = o.xMin;
+    s.xMax = o.xMax;
+    return s;
+}
+
+// A cell of a run's table as a number: InputError naming the file, table and
+// column for a text, a blob or a value that is not finite.
+double numberOf(const tapsim::Cell& c, const std::string& path, const std::string& table, const std::string& name) {
+    if (c.type == tapsim::Cell::Type::Text || c.type == tapsim::Cell::Type::Blob)
+        throw tapsim::InputError(path + ": table " + table + ", column " + name + ": expected a number, got " +
+                                 (c.type == tapsim::Cell::Type::Text ? "the text \"" + c.text + "\"" : std::string("a blob")));
+    if (!std::isfinite(c.number))
+        throw tapsim::InputError(path + ": table " + table + ", column " + name + ": " + number(c.number) +
+                                 " is not a finite number");
+    return c.number;
+}
+
+// Hands `keep` the X and the Ys of every row of one run in the selection's
+// range without a NULL Y; InputError for a run with no row in range, or
+// none without a NULL, and for an X held twice (unless --where gives a range).
+void collectRun(const std::string& path, const Selection& s, const std::string& where,
+                const std::function<void(double, const std::vector<double>&)>& keep) {
+    const std::string& table = s.rows.table;
+    const auto& names = s.rows.columns;
+    int matched = 0, complete = 0;  // rows in range; those without a NULL value
+    std::set<double> xsSeen;        // this run's x values (each once, unless --where gives a range)
+    const auto row = [&](const std::vector<tapsim::Cell>& cells) {
+        if (cells[0].type == tapsim::Cell::Type::Null) return;
+        const double xv = numberOf(cells[0], path, table, names[0]);
+        if (xv < s.xMin || xv > s.xMax) return;
+        if (!xsSeen.insert(xv).second && !s.whereRange)
+            throw tapsim::InputError(path + ": table " + table + " holds " + names[0] + " = " + number(xv) +
+                                     " in more than one row (rows that differ in another column, e.g. the "
+                                     "cutoff of analysis_contacts): keep one of them with --where COL=V");
+        ++matched;
+        std::vector<double> v;
+        bool null = false;
+        for (std::size_t k = 1; k < cells.size(); ++k) {
+            null = null || cells[k].type == tapsim::Cell::Type::Null;
+            v.push_back(null ? 0.0 : numberOf(cells[k], path, table, names[k]));
+        }
+        if (null) return;  // e.g. v0_pore where too few pores
+        ++complete;
+        keep(xv, v);
+    };
+    try {
+        tapsim::forEachSelectedRow(path, s.rows, row);
+    } catch (const tapsim::TableReadError& e) {
+        throw tapsim::InputError(tapsim::readFailure(path, e, "has `analyse` made table " + table + "?"));
+    }
+    const bool word = s.rows.filter && s.rows.filter->word;
+    if (matched == 0)
+        throw tapsim::InputError(path + ": table " + table + " has no rows in the range asked for" +
+                                 (word ? " (--where " + where + " matches text; for a column of numbers give a number)" : ""));
+    if (complete == 0) {
+        std::string ys;
+        for (std::size_t k = 1; k < names.size(); ++k) ys += (k > 1 ? "," : "") + names[k];
+        throw tapsim::InputError(path + ": table " + table + ": every one of its " + std::to_string(matched) +
+                                 " rows in the range asked for has a NULL in " + ys +
+                                 " (not computed there: see data/README.md)");
+    }
+}
+
+// The mean table: per X, each Y's mean over the rows that have that X and
+// its standard error (fit/Statistics.h: NaN for one row), then the rows.
+std::string meanTable(const std::vector<std::string>& columns,
+                      const std::map<double, std::vector<std::vector<double>>>& byX) {
+    std::ostringstream tsv;
+    tsv << columns[0];
+    for (std::size_t k = 1; k < columns.size(); ++k) tsv << "\t" << columns[k] << "\t" << columns[k] << "_sem";
+    tsv << "\trows\n";
+    for (const auto& [xv, samples] : byX) {
+        tsv << number(xv);
+        for (std::size_t k = 0; k + 1 < columns.size(); ++k) {
+            std::vector<double> sample;
+            for (const auto& v : samples) sample.push_back(v[k]);
+            const auto e = tapsim::meanWithError(sample);
+            tsv << "\t" << number(e.value) << "\t" << number(e.error);
+        }
+        tsv << "\t" << samples.size() << "\n";
+    }
+    return tsv.str();
+}
+
+// The table of the runs (per run, or with --mean the mean over runs);
+// InputError for two files of one run index.
+std::string collectTable(const CollectOptions& o, const Selection& s) {
+    std::ostringstream tsv;
+    std::map<double, std::vector<std::vector<double>>> byX;  // per x: the values of each y over the runs
+    if (!o.mean) {
+        for (std::size_t k = 0; k < s.rows.columns.size(); ++k) tsv << (k ? "\t" : "run\t") << s.rows.columns[k];
+        tsv << "\n";
+    }
+    std::map<int, std::string> runIndices;  // each run once: the output names runs by their index
+    for (const auto& path : o.runs) {
+        const tapsim::RunFile file(path);  // checks that it is a run file
+        if (const auto [it, fresh] = runIndices.emplace(file.runIndex(), path); !fresh)
+            throw tapsim::InputError(path + " and " + it->second + ": both are run " + std::to_string(file.runIndex()) +
+                                     " (the same run, or runs of two scenes): collect the runs of one scene, each once");
+        collectRun(path, s, o.where.value_or(""), [&](double xv, const std::vector<double>& v) {
+            if (o.mean) {
+                byX[xv].push_back(v);
+                return;
+            }
+            tsv << file.runIndex() << "\t" << number(xv);
+            for (double y : v) tsv << "\t" << number(y);
+            tsv << "\n";
+        });
+    }
+    return o.mean ? meanTable(s.rows.columns, byX) : tsv.str();
+}
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -264,13 +423,11 @@ int main(int argc, char** argv) {
         if (argc > 1 && std::string(argv[1]) == "states") return runStates(argc, argv);
         CLI::App app{kAbout, "collect"};
         app.footer(kExit);
-        std::string table, x, yList, whereText, out;
-        double xMin = -1e300, xMax = 1e300;
-        bool mean = false;
-        std::vector<std::string> runs;
-        app.add_option("--table", table, "e.g. analysis_rho, analysis_contacts, taps")->type_name("T")->required();
-        app.add_option("--x", x, "the abscissa column (e.g. tap)")->type_name("COL")->required();
-        app.add_option("--y", yList, "comma-separated ordinate columns")->type_name("COL[,COL...]")->required();
+        CollectOptions o;
+        std::string whereText;
+        app.add_option("--table", o.table, "e.g. analysis_rho, analysis_contacts, taps")->type_name("T")->required();
+        app.add_option("--x", o.x, "the abscissa column (e.g. tap)")->type_name("COL")->required();
+        app.add_option("--y", o.yList, "comma-separated ordinate columns")->type_name("COL[,COL...]")->required();
         const auto* whereOption = app.add_option("--where", whereText,
                                                  "keep the rows whose COL equals the number V (e.g. cutoff=1.04),\n"
                                                  "or, as COL=A:B, whose COL lies in [A, B] (e.g. tap=80:100:\n"
@@ -278,153 +435,15 @@ int main(int argc, char** argv) {
                                                  "or, as COL=WORD (a name: letters first), equals that text\n"
                                                  "(e.g. region=bulk)")
                                       ->type_name("COL=V|COL=A:B|COL=WORD");
-        tapsim::addNumber(app, "--x-min", xMin, -1e300, 1e300, "keep X >= this");
-        tapsim::addNumber(app, "--x-max", xMax, -1e300, 1e300, "keep X <= this");
-        app.add_flag("--mean", mean, "the mean over runs with its standard error (above)");
-        app.add_option("--out", out, "the TSV file to write")->type_name("FILE.tsv")->required();
-        app.add_option("RUN.db", runs, "the run files")->type_name("")->required();
+        tapsim::addNumber(app, "--x-min", o.xMin, -1e300, 1e300, "keep X >= this");
+        tapsim::addNumber(app, "--x-max", o.xMax, -1e300, 1e300, "keep X <= this");
+        app.add_flag("--mean", o.mean, "the mean over runs with its standard error (above)");
+        app.add_option("--out", o.out, "the TSV file to write")->type_name("FILE.tsv")->required();
+        app.add_option("RUN.db", o.runs, "the run files")->type_name("")->required();
         tapsim::parseOptions(app, argc, argv);
-        const std::optional<std::string> where = whereOption->count() ? std::optional<std::string>(whereText) : std::nullopt;
-        const auto ys = tapsim::splitList(yList, "option --y");
-        tapsim::checkDistinctFiles(runs, "the run files");
-        tapsim::checkOutput("--out", out, runs);
-        if (xMax < xMin) throw tapsim::InputError("options --x-min and --x-max: an empty range");
-        if (ys.empty()) throw tapsim::InputError("option --y: expected one or more column names");
-        std::string sql = "SELECT " + x;
-        for (const auto& y : ys) sql += ", " + y;
-        sql += " FROM " + table;
-        double whereLo = 0, whereHi = 0;
-        bool whereRange = false;  // COL=A:B: a run may hold several rows at one x
-        std::string whereWord;  // COL=WORD: a text value
-        for (const auto& name : std::vector<std::string>{table, x})
-            if (!isIdentifier(name)) throw tapsim::InputError("\"" + name + "\" is not a table or column name");
-        for (const auto& y : ys) {
-            if (!isIdentifier(y)) throw tapsim::InputError("option --y: \"" + y + "\" is not a column name");
-            if (y == x) throw tapsim::InputError("option --y: " + y + " is the abscissa (--x) too");
-        }
-        if (where) {
-            const auto eq = where->find('=');
-            const std::string col = where->substr(0, eq);
-            if (eq == std::string::npos || !isIdentifier(col))
-                throw tapsim::InputError("option --where: expected COLUMN=NUMBER, got \"" + *where + "\"");
-            const std::string value = where->substr(eq + 1);
-            const std::string what = "option --where " + *where;
-            if (!value.empty() && std::isalpha(static_cast<unsigned char>(value[0]))) {
-                if (!isIdentifier(value))
-                    throw tapsim::InputError(what + ": expected a number, A:B or a name (letters, digits, _)");
-                char* end = nullptr;  // (a word strtod reads whole, nan or inf: a number, which must be finite)
-                if (std::strtod(value.c_str(), &end); *end == '\0') tapsim::parseNumber(value, what, -1e300, 1e300);
-                whereWord = value;
-                sql += " WHERE " + col + " = ?1";
-            }
-        }
-        if (where && whereWord.empty()) {
-            const auto eq = where->find('=');
-            const std::string col = where->substr(0, eq);
-            const std::string value = where->substr(eq + 1);
-            const auto colon = value.find(':');
-            const std::string what = "option --where " + *where;
-            whereLo = tapsim::parseNumber(value.substr(0, colon), what, -1e300, 1e300);
-            whereRange = colon != std::string::npos;
-            whereHi = whereRange ? tapsim::parseNumber(value.substr(colon + 1), what, -1e300, 1e300) : whereLo;
-            if (whereHi < whereLo)
-                throw tapsim::InputError(what + ": expected LOW:HIGH with LOW <= HIGH");
-            sql += " WHERE " + col + " >= ?1 - 1e-9 AND " + col + " <= ?2 + 1e-9";
-        }
-        sql += " ORDER BY " + x;
-
-        std::ostringstream tsv;
-        // per x: the values of each y over the runs
-        std::map<double, std::vector<std::vector<double>>> byX;
-        if (!mean) {
-            tsv << "run\t" << x;
-            for (const auto& y : ys) tsv << "\t" << y;
-            tsv << "\n";
-        }
-        std::map<int, std::string> runIndices;  // each run once: the output names runs by their index
-        for (const auto& path : runs) {
-            const tapsim::RunFile file(path);  // checks that it is a run file
-            if (const auto [it, fresh] = runIndices.emplace(file.runIndex(), path); !fresh)
-                throw tapsim::InputError(path + " and " + it->second + ": both are run " + std::to_string(file.runIndex()) +
-                                         " (the same run, or runs of two scenes): collect the runs of one scene, each once");
-            int matched = 0, complete = 0;  // rows in range; those without a NULL value
-            std::set<double> xsSeen;  // this run's x values (each once, unless --where gives a range)
-            auto value = [&](sqlite3_stmt* st, int column, const std::string& name) {
-                const int type = sqlite3_column_type(st, column);
-                if (type == SQLITE_TEXT || type == SQLITE_BLOB)
-                    throw tapsim::InputError(path + ": table " + table + ", column " + name + ": expected a number, got " +
-                                             (type == SQLITE_TEXT ? "the text \"" +
-                                                  std::string(reinterpret_cast<const char*>(sqlite3_column_text(st, column))) + "\""
-                                                                  : std::string("a blob")));
-                const double v = sqlite3_column_double(st, column);
-                if (!std::isfinite(v))
-                    throw tapsim::InputError(path + ": table " + table + ", column " + name + ": " + number(v) +
-                                             " is not a finite number");
-                return v;
-            };
-            auto row = [&](sqlite3_stmt* st) {
-                if (sqlite3_column_type(st, 0) == SQLITE_NULL) return;
-                const double xv = value(st, 0, x);
-                if (xv < xMin || xv > xMax) return;
-                if (!xsSeen.insert(xv).second && !whereRange)
-                    throw tapsim::InputError(path + ": table " + table + " holds " + x + " = " + number(xv) +
-                                             " in more than one row (rows that differ in another column, e.g. the "
-                                             "cutoff of analysis_contacts): keep one of them with --where COL=V");
-                ++matched;
-                std::vector<double> v;
-                bool null = false;
-                for (std::size_t k = 0; k < ys.size(); ++k) {
-                    const int column = static_cast<int>(k) + 1;
-                    null = null || sqlite3_column_type(st, column) == SQLITE_NULL;
-                    v.push_back(null ? 0.0 : value(st, column, ys[k]));
-                }
-                if (null) return;  // e.g. v0_pore where too few pores
-                ++complete;
-                if (mean) {
-                    byX[xv].push_back(v);
-                } else {
-                    tsv << file.runIndex() << "\t" << number(xv);
-                    for (double y : v) tsv << "\t" << number(y);
-                    tsv << "\n";
-                }
-            };
-            query(path, sql, "has `analyse` made table " + table + "?", row, [&](sqlite3_stmt* st) {
-                if (!where) return;
-                if (!whereWord.empty()) {
-                    sqlite3_bind_text(st, 1, whereWord.c_str(), -1, SQLITE_TRANSIENT);
-                    return;
-                }
-                sqlite3_bind_double(st, 1, whereLo);
-                sqlite3_bind_double(st, 2, whereHi);
-            });
-            if (matched == 0)
-                throw tapsim::InputError(path + ": table " + table + " has no rows in the range asked for" +
-                                         (whereWord.empty() ? "" : " (--where " + *where + " matches text; for a "
-                                                                    "column of numbers give a number)"));
-            if (complete == 0)
-                throw tapsim::InputError(path + ": table " + table + ": every one of its " + std::to_string(matched) +
-                                         " rows in the range asked for has a NULL in " + yList +
-                                         " (not computed there: see data/README.md)");
-        }
-        if (mean) {
-            tsv << x;
-            for (const auto& y : ys) tsv << "\t" << y << "\t" << y << "_sem";
-            tsv << "\trows\n";
-            for (const auto& [xv, samples] : byX) {
-                tsv << number(xv);
-                const double n = static_cast<double>(samples.size());
-                for (std::size_t k = 0; k < ys.size(); ++k) {
-                    double s = 0, s2 = 0;
-                    for (const auto& v : samples) s += v[k];
-                    const double m = s / n;
-                    for (const auto& v : samples) s2 += (v[k] - m) * (v[k] - m);
-                    const double sem = samples.size() > 1 ? std::sqrt(s2 / (n - 1) / n) : 0.0;
-                    tsv << "\t" << number(m) << "\t" << number(sem);
-                }
-                tsv << "\t" << samples.size() << "\n";
-            }
-        }
-        tapsim::writeFileAtomically(out, tsv.str());
+        if (whereOption->count()) o.where = whereText;
+        const Selection selection = selectionOf(o);
+        tapsim::writeFileAtomically(o.out, collectTable(o, selection));
         return 0;
     });
 }
