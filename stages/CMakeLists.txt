@@ -4,7 +4,7 @@
 # archive's SHA256SUMS (common/Checksums).
 add_library(tapsim_cli STATIC common/Cli.cpp)
 target_include_directories(tapsim_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/common)
-target_link_libraries(tapsim_cli PUBLIC tapsim_io CLI11::CLI11)
+target_link_libraries(tapsim_cli PUBLIC tapsim_io CLI11::CLI11 PRIVATE tapsim_store)  # (checkOutput: is it a run file?)
 add_library(tapsim_runs STATIC common/RunDriver.cpp common/RunName.cpp common/Checksums.cpp)
 target_link_libraries(tapsim_runs PUBLIC tapsim_cli tapsim_store)
 
@@ -18,7 +18,11 @@ target_link_libraries(runinfo PRIVATE tapsim_runs)
 target_link_libraries(plan PRIVATE tapsim_runs tapsim_analysis tapsim_fit)  # checks the scenes' analysis settings; the steady state (fit/Drift.h)
 target_link_libraries(collect PRIVATE tapsim_cli tapsim_store tapsim_analysis tapsim_fit)  # tapsim_analysis: the pore histograms and the v0_pore estimator (collect tail); tapsim_fit: the mean and its error
 target_link_libraries(archtrack PRIVATE tapsim_cli tapsim_store tapsim_analysis)  # the arch-following rule (ArchTracking.h)
-target_link_libraries(report PRIVATE tapsim_runs tapsim_fit)  # reads run files and fit results
+target_link_libraries(report PRIVATE tapsim_cli tapsim_report)
+# tapsim_report: the report's page (report/Report.h), from the run files, their rho(t) and the fit results.
+add_library(tapsim_report STATIC report/Report.cpp)
+target_include_directories(tapsim_report PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/report)
+target_link_libraries(tapsim_report PUBLIC tapsim_runs tapsim_analysis tapsim_fit)
 target_link_libraries(budget PRIVATE tapsim_cli tapsim_fit tapsim_budget)  # fits both readings of the paired bootstrap
 # tapsim_budget: the budget's store of results (budget/Store.h) and its tables (budget/Tables.h). The budget's
 # version (budget/VERSION: bumped when the pairing or the bootstrap changes a

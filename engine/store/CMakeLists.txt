@@ -1,7 +1,9 @@
 # Persistence and configuration of runs: scene files (SceneFile, the physics'
-# Scene with its JSON) and run files (RunFile, SQLite).
+# Scene with its JSON) and run files (RunFile, SQLite; RunTables: what a
+# file is, its timings).
 add_library(tapsim_store STATIC
   RunFile.cpp
+  RunTables.cpp
   SceneFile.cpp
 )
 target_include_directories(tapsim_store PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -13,7 +13,7 @@
 #include <unistd.h>
 
 #include "Errors.h"
-#include "Sqlite.h"
+#include "RunTables.h"
 
 namespace tapsim {
 
@@ -25,25 +25,6 @@ void refuseFlagValues(CLI::App& app) {
     for (CLI::Option* o : app.get_options([](CLI::Option* o) { return o->get_expected_max() == 0; }))
         o->disable_flag_override();
     for (CLI::App* sub : app.get_subcommands([](CLI::App*) { return true; })) refuseFlagValues(*sub);
-}
-
-// True if `path` is an SQLite file with the tables of a run file (run and
-// state): a simulation, which cannot be made again cheaply. An archive entry
-// (no state) and a damaged or foreign file are none.
-bool isRunFile(const std::string& path) {
-    char header[16] = {};
-    std::FILE* f = std::fopen(path.c_str(), "rb");
-    if (!f) return false;
-    const auto got = std::fread(header, 1, sizeof header, f);
-    std::fclose(f);
-    if (got != sizeof header || std::string(header, sizeof header) != std::string("SQLite format 3", 16)) return false;
-    try {
-        Database db(path, Database::Mode::ReadOnly);
-        Statement s(db, "SELECT count(*) FROM sqlite_master WHERE type = 'table' AND name IN ('run', 'state')");
-        return s.step() && s.integer(0) == 2;
-    } catch (const std::exception&) {
-        return false;
-    }
 }
 }  // namespace
 
