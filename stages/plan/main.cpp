@@ -225,198 +225,240 @@ std::string steadyTaps(int taps) {
     const auto w = tapsim::steadyState(taps);
     return std::to_string(w.first) + ":" + std::to_string(w.last);
 }
+
+// The scenes of the scene files in `scenes` (in name order), their names
+// checked: safe for Make and the shell, one Make variable name each.
+std::vector<NamedScene> namedScenesIn(const std::filesystem::path& scenes) {
+    if (!std::filesystem::is_directory(scenes))
+        throw tapsim::InputError("option --scenes: " + scenes.string() + " is not a folder");
+    std::vector<std::filesystem::path> files;
+    for (const auto& e : std::filesystem::directory_iterator(scenes))
+        if (e.path().extension() == ".json") files.push_back(e.path());
+    std::sort(files.begin(), files.end());
+    if (files.empty()) throw tapsim::InputError(scenes.string() + ": holds no scene files (*.json)");
+    std::vector<NamedScene> named;
+    for (const auto& f : files)
+        for (auto& n : readSceneFile(f)) named.push_back(std::move(n));
+    std::map<std::string, std::string> vars;  // Make variable part -> scene file
+    for (const auto& n : named) {
+        if (!isSafe(n.name, false))
+            throw tapsim::InputError(n.where + ": the name \"" + n.name + "\" holds a character Make or the "
+                                     "shell would read; scene names are letters, digits and . _ - (starting "
+                                     "with a letter or digit): rename the file");
+        const auto [it, fresh] = vars.emplace(makeName(n.name), n.where);
+        if (!fresh)
+            throw tapsim::InputError(n.where + ": its Make variable name " + makeName(n.name) + " is that of " +
+                                     it->second + " (. and - become _): rename one of them");
+    }
+    return named;
+}
+
+// InputError unless --out-dir can be a folder and lies outside the archive.
+void checkOutDir(const std::filesystem::path& outDir, const std::filesystem::path& archiveDir) {
+    if (std::filesystem::exists(outDir) && !std::filesystem::is_directory(outDir))
+        throw tapsim::InputError("option --out-dir: " + outDir.string() + " is a file, not a folder");
+    if (archiveDir.empty()) return;
+    if (!std::filesystem::is_directory(archiveDir))
+        throw tapsim::InputError("option --archive-dir: " + archiveDir.string() + " is not a folder");
+    // plan writes nothing into the archive, whose files are committed (its scenes/ holds files
+    // of the names plan writes).
+    const auto archive = std::filesystem::weakly_canonical(archiveDir), out = std::filesystem::weakly_canonical(outDir);
+    if (std::mismatch(archive.begin(), archive.end(), out.begin(), out.end()).first == archive.end())
+        throw tapsim::InputError("option --out-dir: " + outDir.string() + " is in the archive " + archiveDir.string() +
+                                 " (option --archive-dir), whose files plan does not write; give another folder "
+                                 "(build/plan)");
+}
+
+// A scene at the scale planned, and the scale's scene file.
+struct Planned {
+    std::string name;
+    std::filesystem::path file;
+    tapsim::SceneFile scene;
+    int smokeTaps;  // the taps of the smoke scale: how far `make verify` re-simulates a sample
+    std::string text;  // the scene file's text
+};
+
+// What plan is asked for.
+struct PlanOptions {
+    std::string scale, model = tapsim::kModelVersion;
+    std::filesystem::path scenes, outDir, runsDir, archiveDir;
+};
+
+// A scene at the scale of `o`; every scale's scene is checked, not only the
+// one planned.
+Planned planScene(const NamedScene& n, const PlanOptions& o, const std::vector<NamedScene>& named) {
+    const auto& scales = tapsim::kScales;
+    const auto& where = n.where;
+    const auto& j = n.scene;
+    if (!j.is_object() || !j.contains("scales") || !j["scales"].is_object())
+        throw tapsim::InputError(where + ": scales: missing (every scene file gives a patch per scale: "
+                                 "\"scales\": {\"smoke\": {...}, \"quick\": {...}, \"paper\": {...}})");
+    for (const auto& [name, patch] : j["scales"].items())
+        if (std::find(scales.begin(), scales.end(), name) == scales.end())
+            throw tapsim::InputError(where + ": scales." + name + ": unknown scale (expected smoke, quick and paper)");
+    auto base = j;
+    base.erase("scales");
+    Planned p{n.name, o.outDir / (n.name + ".json"), {}, 0, ""};
+    int smokeTaps = 0;
+    for (const auto& s : scales) {
+        const std::string at = where + " (scale " + s + ")";
+        if (!j["scales"].contains(s) || !j["scales"][s].is_object())
+            throw tapsim::InputError(where + ": scales." + s +
+                                     ": missing (every scene file gives a patch per scale, an object)");
+        auto scaled = base;
+        scaled.merge_patch(j["scales"][s]);
+        if (!scaled.contains("model")) scaled["model"] = o.model;
+        const std::string t = scaled.dump(2) + "\n";
+        tapsim::SceneFile sc = tapsim::parseScene(t, at);
+        tapsim::readAnalysisSettings(sc.analysis, at);  // refuse bad settings now, not mid-way
+        if (s == "smoke") smokeTaps = sc.taps;
+        if (s == o.scale) {
+            p.text = t;
+            p.scene = std::move(sc);
+        }
+    }
+    for (const auto& other : named)
+        for (const auto& r : other.read)
+            if (tapsim::sameFile(p.file.string(), r.string()))
+                throw tapsim::InputError("option --out-dir: " + o.outDir.string() + " would receive " +
+                                         p.file.string() + ", which is the scene file " + r.string() +
+                                         " that plan reads; give another folder (build/plan)");
+    p.smokeTaps = std::min(p.scene.taps, smokeTaps);
+    return p;
+}
+
+// The lists of plan.mk that gather every scene's, as the scenes are written.
+struct PlanTotals {
+    int total = 0;  // runs, numbered k/total in the progress lines
+    int k = 0, archived = 0;
+    std::string allScenes, allRuns, allAnalyses, allEntries, sample, all;
+    std::set<std::string> runRules;                 // run files whose rule is written (scenes may share runs)
+    std::map<std::string, std::string> analysedBy;  // analysis file -> the scene that plans it
+};
+
+// A scene's variables of plan.mk.
+void writeSceneVariables(std::ostream& mk, const Planned& p) {
+    const auto& scene = p.scene;
+    const std::string var = makeName(p.name);
+    mk << "# " << p.name << "\n" << "SCENE_" << var << " := " << p.file.string()
+       << "\nTAPS_" << var << " := " << scene.taps << "\nDISKS_" << var << " := " << scene.N
+       << "\nSTEADY_" << var << " := " << steadyTaps(scene.taps)
+       << "\nXI_PERCENT_" << var << " :="
+       << (scene.intensity.size() == 1 ? " " + shortest(100 * scene.intensity[0].xi) : "")
+       << "\nSWITCH_" << var << " :="
+       << (scene.intensity.size() > 1 ? " " + std::to_string(scene.intensity[1].fromTap - 1) : "")
+       << "\nMODEL_" << var << " := " << scene.model << "\nOBSERVABLES_" << var << " :=";
+    for (const auto& obs : tapsim::readAnalysisSettings(scene.analysis, p.file.string()).observables) mk << " " << obs;
+    mk << "\n";
+}
+
+// Run r of a scene: the rules of its run file (once for scenes that share
+// it), its analysis and its entry, and of its archived entry if there is
+// one; its input of the figures into `inputs`, its entry into `entries`.
+void writeRunRules(std::ostream& mk, std::ostream& rules, std::ostream& inputs, std::ostream& entries,
+                   const Planned& p, int r, const PlanOptions& o, const std::map<std::string, std::string>& sums,
+                   PlanTotals& t) {
+    const auto& scene = p.scene;
+    const std::string hash = tapsim::runName(scene, r), entry = hash + "." + tapsim::analysisName(hash, scene.analysis);
+    const std::string run = (o.runsDir / (hash + ".db")).string();
+    const std::string analysis = (o.runsDir / (entry + ".db")).string();
+    if (const auto [it, fresh] = t.analysedBy.emplace(analysis, p.name); !fresh && it->second != p.name)
+        throw tapsim::InputError("scenes " + it->second + " and " + p.name + " are one scene (the same "
+                                 "simulation and analysis, so the same run and analysis files): remove one of them");
+    const std::string work = "$(ARCHIVE_WORK)/" + entry + ".db";
+    const std::string label = "[" + std::to_string(++t.k) + "/" + std::to_string(t.total) + "] " + p.name + " run " +
+                              std::to_string(r + 1) + "/" + std::to_string(scene.runs);
+    const std::string tools = "$(call simulation_tools," + scene.model + ")", sceneFile = p.file.string();
+    if (t.runRules.insert(run).second) {
+        rules << run << ": | " << tools << "\n\t$(call simulate," << sceneFile << "," << r << ",$@," << label << ","
+              << scene.model << ")\n";
+        t.allRuns += " \\\n  " + run;
+    }
+    rules << analysis << ": | " << run << " $(ANALYSIS_TOOLS)\n\t$(call analyse_run," << sceneFile << "," << run
+          << ",$@," << label << ")\n"
+          << work << ": | " << analysis << " $(ARCHIVE_TOOLS)\n\t$(call pack_run," << sceneFile << "," << run << ","
+          << analysis << ",$@," << makeName(p.name) << "," << r << "," << label << ")\n";
+    t.allAnalyses += " \\\n  " + analysis;
+    entries << " \\\n  " << work;
+    const std::string xz = (o.archiveDir / "runs" / (entry + ".db.xz")).string();
+    if (o.archiveDir.empty() || !std::filesystem::exists(xz)) {
+        inputs << " \\\n  " << work;
+        return;
+    }
+    checkEntry(xz, o.archiveDir, sums);
+    ++t.archived;
+    const std::string unpacked = "$(ARCHIVE_UNPACKED)/" + entry + ".db";
+    inputs << " \\\n  " << unpacked;
+    rules << unpacked << ": " << xz << "\n\t$(call unpack,$<,$@)\n"
+          << "verify-" << hash << ": " << xz << " | " << tools << " $(ANALYSIS_TOOLS) $(ARCHIVE_TOOLS)"
+          << "\n\t$(call verify_run," << xz << "," << r << ",$(VERIFY_TAPS_" << hash << ")," << label << ","
+          << scene.model << ")\n";
+    t.all += " verify-" + hash;
+    mk << "VERIFY_TAPS_" << hash << " = $(if $(filter all,$(VERIFY)),"
+       << scene.taps << "," << p.smokeTaps << ")\n";
+    if (r == 0) t.sample += " verify-" + hash;
+}
+
+// plan.mk: each scene's variables and rules, then the lists of all.
+std::string planFragment(const std::vector<Planned>& planned, const PlanOptions& o, PlanTotals& t) {
+    std::ostringstream mk;
+    mk << "# Generated by plan from " << o.scenes.string() << " for SCALE = " << o.scale << " (model " << o.model
+       << " unless a scene names another). Do not edit.\n\n";
+    const auto sums = o.archiveDir.empty() ? std::map<std::string, std::string>{} : checksums(o.archiveDir);
+    for (const auto& p : planned) {
+        const std::string var = makeName(p.name);
+        writeSceneVariables(mk, p);
+        std::ostringstream inputs, entries, rules;
+        for (int r = 0; r < p.scene.runs; ++r) writeRunRules(mk, rules, inputs, entries, p, r, o, sums, t);
+        mk << "RUNS_" << var << " :=" << inputs.str() << "\nENTRIES_" << var << " :=" << entries.str() << "\n"
+           << rules.str() << "\n";
+        t.allScenes += " " + p.name;
+        t.allEntries += " $(ENTRIES_" + var + ")";
+    }
+    mk << "FREE_VOLUME_BIN_WIDTH := " << tapsim::kFreeVolumeBinWidth << "\n";  // engine/analysis/FreeVolumes.h
+    mk << "PLANNED_SCENES :=" << t.allScenes << "\nPLANNED_RUNS :=" << t.allRuns << "\nPLANNED_ANALYSES :="
+       << t.allAnalyses << "\nPLANNED_ENTRIES :=" << t.allEntries << "\nARCHIVED_RUNS := " << t.archived
+       << "\nVERIFY_SAMPLE :=" << t.sample << "\nVERIFY_ALL :=" << t.all << "\n.PHONY:" << t.all << "\n";
+    return mk.str();
+}
 }  // namespace
 
 int main(int argc, char** argv) {
     return tapsim::runMain("plan", [&] {
         CLI::App app{kAbout, "plan"};
         app.footer(kExit);
-        std::string scale, model = tapsim::kModelVersion;
-        std::filesystem::path scenes, outDir, runsDir, archiveDir;
-        app.add_option("--scale", scale, "smoke, quick or paper")->type_name("NAME")->required();
-        addFolder(app, "--scenes", scenes, "folder of scene files (data/scenes)")->required();
-        addFolder(app, "--out-dir", outDir, "where the scale's scenes and plan.mk go")->required();
-        addFolder(app, "--runs-dir", runsDir, "where run files live (data/runs)")->required();
-        addFolder(app, "--archive-dir", archiveDir, "the archive of this scale (data/archive for paper)");
-        app.add_option("--model", model,
+        PlanOptions o;
+        app.add_option("--scale", o.scale, "smoke, quick or paper")->type_name("NAME")->required();
+        addFolder(app, "--scenes", o.scenes, "folder of scene files (data/scenes)")->required();
+        addFolder(app, "--out-dir", o.outDir, "where the scale's scenes and plan.mk go")->required();
+        addFolder(app, "--runs-dir", o.runsDir, "where run files live (data/runs)")->required();
+        addFolder(app, "--archive-dir", o.archiveDir, "the archive of this scale (data/archive for paper)");
+        app.add_option("--model", o.model,
                        "the model version of the scenes that do not name one\n"
                        "with their key \"model\" (default: the engine's current\n"
                        "one); written into each scale's scene file")
             ->type_name("VERSION");
         tapsim::parseOptions(app, argc, argv);
-        tapsim::checkModelOption(model);
-        const auto& scales = tapsim::kScales;
-        if (std::find(scales.begin(), scales.end(), scale) == scales.end())
-            throw tapsim::InputError("option --scale: expected smoke, quick or paper, got \"" + scale + "\"");
-        if (!std::filesystem::is_directory(scenes))
-            throw tapsim::InputError("option --scenes: " + scenes.string() + " is not a folder");
-        std::vector<std::filesystem::path> files;
-        for (const auto& e : std::filesystem::directory_iterator(scenes))
-            if (e.path().extension() == ".json") files.push_back(e.path());
-        std::sort(files.begin(), files.end());
-        if (files.empty()) throw tapsim::InputError(scenes.string() + ": holds no scene files (*.json)");
-        std::vector<NamedScene> named;
-        for (const auto& f : files)
-            for (auto& n : readSceneFile(f)) named.push_back(std::move(n));
-        std::map<std::string, std::string> vars;  // Make variable part -> scene file
-        for (const auto& n : named) {
-            if (!isSafe(n.name, false))
-                throw tapsim::InputError(n.where + ": the name \"" + n.name + "\" holds a character Make or the "
-                                         "shell would read; scene names are letters, digits and . _ - (starting "
-                                         "with a letter or digit): rename the file");
-            const auto [it, fresh] = vars.emplace(makeName(n.name), n.where);
-            if (!fresh)
-                throw tapsim::InputError(n.where + ": its Make variable name " + makeName(n.name) + " is that of " +
-                                         it->second + " (. and - become _): rename one of them");
-        }
-        if (std::filesystem::exists(outDir) && !std::filesystem::is_directory(outDir))
-            throw tapsim::InputError("option --out-dir: " + outDir.string() + " is a file, not a folder");
-        if (!archiveDir.empty()) {
-            if (!std::filesystem::is_directory(archiveDir))
-                throw tapsim::InputError("option --archive-dir: " + archiveDir.string() + " is not a folder");
-            // plan writes nothing into the archive, whose files are committed (its scenes/ holds files
-            // of the names plan writes).
-            const auto archive = std::filesystem::weakly_canonical(archiveDir),
-                       out = std::filesystem::weakly_canonical(outDir);
-            if (std::mismatch(archive.begin(), archive.end(), out.begin(), out.end()).first == archive.end())
-                throw tapsim::InputError("option --out-dir: " + outDir.string() + " is in the archive " +
-                                         archiveDir.string() + " (option --archive-dir), whose files plan does "
-                                         "not write; give another folder (build/plan)");
-        }
+        tapsim::checkModelOption(o.model);
+        if (std::find(tapsim::kScales.begin(), tapsim::kScales.end(), o.scale) == tapsim::kScales.end())
+            throw tapsim::InputError("option --scale: expected smoke, quick or paper, got \"" + o.scale + "\"");
+        const auto named = namedScenesIn(o.scenes);
+        checkOutDir(o.outDir, o.archiveDir);
         // What plan writes, once every scene is checked: the scale's scene
         // files whose text changed, then plan.mk.
         std::vector<std::pair<std::string, std::string>> writes;
-
-        std::ostringstream mk;
-        mk << "# Generated by plan from " << scenes.string() << " for SCALE = " << scale
-           << " (model " << model << " unless a scene names another). Do not edit.\n\n";
-        struct Planned {
-            std::string name;
-            std::filesystem::path file;
-            tapsim::SceneFile scene;
-            int smokeTaps;  // the taps of the smoke scale: how far `make verify` re-simulates a sample
-        };
         std::vector<Planned> planned;
-        int total = 0;
-        for (const auto& [sceneName, where, j, readFrom] : named) {
-            if (!j.is_object() || !j.contains("scales") || !j["scales"].is_object())
-                throw tapsim::InputError(where + ": scales: missing (every scene file gives a patch per scale: "
-                                         "\"scales\": {\"smoke\": {...}, \"quick\": {...}, \"paper\": {...}})");
-            for (const auto& [name, patch] : j["scales"].items())
-                if (std::find(scales.begin(), scales.end(), name) == scales.end())
-                    throw tapsim::InputError(where + ": scales." + name +
-                                             ": unknown scale (expected smoke, quick and paper)");
-            const auto base = [&] {
-                auto b = j;
-                b.erase("scales");
-                return b;
-            }();
-            // Every scale's scene is checked, not only the one planned.
-            std::string text;
-            int smokeTaps = 0;
-            tapsim::SceneFile atScale;
-            for (const auto& s : scales) {
-                const std::string at = where + " (scale " + s + ")";
-                if (!j["scales"].contains(s) || !j["scales"][s].is_object())
-                    throw tapsim::InputError(where + ": scales." + s +
-                                             ": missing (every scene file gives a patch per scale, an object)");
-                auto scaled = base;
-                scaled.merge_patch(j["scales"][s]);
-                if (!scaled.contains("model")) scaled["model"] = model;
-                const std::string t = scaled.dump(2) + "\n";
-                tapsim::SceneFile sc = tapsim::parseScene(t, at);
-                tapsim::readAnalysisSettings(sc.analysis, at);  // refuse bad settings now, not mid-way
-                if (s == "smoke") smokeTaps = sc.taps;
-                if (s == scale) {
-                    text = t;
-                    atScale = std::move(sc);
-                }
-            }
-            Planned p{sceneName, outDir / (sceneName + ".json"), std::move(atScale), 0};
-            for (const auto& n : named)
-                for (const auto& r : n.read)
-                    if (tapsim::sameFile(p.file.string(), r.string()))
-                        throw tapsim::InputError("option --out-dir: " + outDir.string() + " would receive " +
-                                                 p.file.string() + ", which is the scene file " + r.string() +
-                                                 " that plan reads; give another folder (build/plan)");
-            p.smokeTaps = std::min(p.scene.taps, smokeTaps);
-            if (!std::filesystem::exists(p.file) || tapsim::readWholeFile(p.file.string()) != text)
-                writes.emplace_back(p.file.string(), text);
-            total += p.scene.runs;
+        PlanTotals totals;
+        for (const auto& n : named) {
+            auto p = planScene(n, o, named);
+            if (!std::filesystem::exists(p.file) || tapsim::readWholeFile(p.file.string()) != p.text)
+                writes.emplace_back(p.file.string(), p.text);
+            totals.total += p.scene.runs;
             planned.push_back(std::move(p));
         }
-        const auto sums = archiveDir.empty() ? std::map<std::string, std::string>{} : checksums(archiveDir);
-        std::string allScenes, allRuns, allAnalyses, allEntries, sample, all;
-        std::set<std::string> runRules;  // run files whose rule is written (scenes may share runs)
-        std::map<std::string, std::string> analysedBy;  // analysis file -> the scene that plans it
-        int k = 0, archived = 0;  // runs are numbered k/total in the progress lines
-        for (const auto& [name, sceneFile, scene, smokeTaps] : planned) {
-            const std::string var = makeName(name);
-            mk << "# " << name << "\n" << "SCENE_" << var << " := " << sceneFile.string()
-               << "\nTAPS_" << var << " := " << scene.taps << "\nDISKS_" << var << " := " << scene.N
-               << "\nSTEADY_" << var << " := " << steadyTaps(scene.taps)
-               << "\nXI_PERCENT_" << var << " :="
-               << (scene.intensity.size() == 1 ? " " + shortest(100 * scene.intensity[0].xi) : "")
-               << "\nSWITCH_" << var << " :="
-               << (scene.intensity.size() > 1 ? " " + std::to_string(scene.intensity[1].fromTap - 1) : "")
-               << "\nMODEL_" << var << " := " << scene.model << "\nOBSERVABLES_" << var << " :=";
-            for (const auto& o : tapsim::readAnalysisSettings(scene.analysis, sceneFile.string()).observables) mk << " " << o;
-            mk << "\n";
-            std::ostringstream inputs, entries, rules;
-            for (int r = 0; r < scene.runs; ++r) {
-                const std::string hash = tapsim::runName(scene, r),
-                                  entry = hash + "." + tapsim::analysisName(hash, scene.analysis);
-                const std::string run = (runsDir / (hash + ".db")).string();
-                const std::string analysis = (runsDir / (entry + ".db")).string();
-                if (const auto [it, fresh] = analysedBy.emplace(analysis, name); !fresh && it->second != name)
-                    throw tapsim::InputError("scenes " + it->second + " and " + name + " are one scene (the same "
-                                             "simulation and analysis, so the same run and analysis files): "
-                                             "remove one of them");
-                const std::string work = "$(ARCHIVE_WORK)/" + entry + ".db";
-                const std::string label = "[" + std::to_string(++k) + "/" + std::to_string(total) + "] " + name +
-                                          " run " + std::to_string(r + 1) + "/" + std::to_string(scene.runs);
-                const std::string tools = "$(call simulation_tools," + scene.model + ")";
-                if (runRules.insert(run).second) {
-                    rules << run << ": | " << tools << "\n\t$(call simulate," << sceneFile.string() << "," << r
-                          << ",$@," << label << "," << scene.model << ")\n";
-                    allRuns += " \\\n  " + run;
-                }
-                rules << analysis << ": | " << run << " $(ANALYSIS_TOOLS)\n\t$(call analyse_run,"
-                      << sceneFile.string() << "," << run << ",$@," << label << ")\n"
-                      << work << ": | " << analysis << " $(ARCHIVE_TOOLS)\n\t$(call pack_run," << sceneFile.string()
-                      << "," << run << "," << analysis << ",$@," << var << "," << r << "," << label << ")\n";
-                allAnalyses += " \\\n  " + analysis;
-                entries << " \\\n  " << work;
-                const std::string xz = (archiveDir / "runs" / (entry + ".db.xz")).string();
-                if (archiveDir.empty() || !std::filesystem::exists(xz)) {
-                    inputs << " \\\n  " << work;
-                    continue;
-                }
-                checkEntry(xz, archiveDir, sums);
-                ++archived;
-                const std::string unpacked = "$(ARCHIVE_UNPACKED)/" + entry + ".db";
-                inputs << " \\\n  " << unpacked;
-                rules << unpacked << ": " << xz << "\n\t$(call unpack,$<,$@)\n"
-                      << "verify-" << hash << ": " << xz << " | " << tools << " $(ANALYSIS_TOOLS) $(ARCHIVE_TOOLS)"
-                      << "\n\t$(call verify_run," << xz << "," << r << ",$(VERIFY_TAPS_" << hash << ")," << label
-                      << "," << scene.model << ")\n";
-                all += " verify-" + hash;
-                mk << "VERIFY_TAPS_" << hash << " = $(if $(filter all,$(VERIFY)),"
-                   << scene.taps << "," << smokeTaps << ")\n";
-                if (r == 0) sample += " verify-" + hash;
-            }
-            mk << "RUNS_" << var << " :=" << inputs.str()
-               << "\nENTRIES_" << var << " :=" << entries.str() << "\n" << rules.str() << "\n";
-            allScenes += " " + name;
-            allEntries += " $(ENTRIES_" + var + ")";
-        }
-        mk << "FREE_VOLUME_BIN_WIDTH := " << tapsim::kFreeVolumeBinWidth << "\n";  // engine/analysis/FreeVolumes.h
-        mk << "PLANNED_SCENES :=" << allScenes << "\nPLANNED_RUNS :=" << allRuns << "\nPLANNED_ANALYSES :="
-           << allAnalyses << "\nPLANNED_ENTRIES :=" << allEntries << "\nARCHIVED_RUNS := " << archived
-           << "\nVERIFY_SAMPLE :=" << sample << "\nVERIFY_ALL :=" << all << "\n.PHONY:" << all << "\n";
-        writes.emplace_back((outDir / "plan.mk").string(), mk.str());
-        if (std::error_code ec; !std::filesystem::create_directories(outDir, ec) && ec)
-            throw tapsim::InputError("option --out-dir: cannot create the folder " + outDir.string() + ": " +
+        writes.emplace_back((o.outDir / "plan.mk").string(), planFragment(planned, o, totals));
+        if (std::error_code ec; !std::filesystem::create_directories(o.outDir, ec) && ec)
+            throw tapsim::InputError("option --out-dir: cannot create the folder " + o.outDir.string() + ": " +
                                      ec.message());
         tapsim::writeFilesAtomically(writes);
         return 0;
