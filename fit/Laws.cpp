@@ -40,18 +40,15 @@ Curve meanCurve(const std::vector<DataPoint>& points) {
     bool sigmaColumn = !points.empty() && points.front().sigma.has_value();
     bool semUsable = severalRuns;
     for (const auto& [x, group] : byX) {
-        double sum = 0.0;
-        for (const auto* p : group) sum += p->y;
-        const double mean = sum / static_cast<double>(group.size());
+        std::vector<double> ys;
+        for (const auto* p : group) ys.push_back(p->y);
+        const Estimate mean = meanWithError(ys);
         c.x.push_back(x);
-        c.y.push_back(mean);
+        c.y.push_back(mean.value);
         if (severalRuns) {
-            double ss = 0.0;
-            for (const auto* p : group) ss += (p->y - mean) * (p->y - mean);
-            const double n = static_cast<double>(group.size());
-            const double sem = group.size() >= 2 ? std::sqrt(ss / (n - 1.0) / n) : 0.0;
-            if (!(sem > 0.0)) semUsable = false;
-            c.sigma.push_back(sem);
+            // (an x of one run has no error, NaN: the fit is then unweighted)
+            if (!(mean.error > 0.0)) semUsable = false;
+            c.sigma.push_back(mean.error);
         } else if (sigmaColumn) {
             c.sigma.push_back(group.size() == 1 ? *group.front()->sigma : 0.0);
             if (group.size() != 1 || !(*group.front()->sigma > 0.0)) sigmaColumn = false;
@@ -708,12 +705,7 @@ FitReport fitLaw(const std::string& model, const std::vector<DataPoint>& allPoin
         for (auto& p : report.parameters) {
             const auto it = samples.find(p.name);
             if ((p.fixed && !p.measured) || it == samples.end() || it->second.size() < 2) continue;
-            double mean = 0.0;
-            for (double v : it->second) mean += v;
-            mean /= static_cast<double>(it->second.size());
-            double ss = 0.0;
-            for (double v : it->second) ss += (v - mean) * (v - mean);
-            p.bootstrapError = std::sqrt(ss / static_cast<double>(it->second.size() - 1));
+            p.bootstrapError = standardDeviation(it->second);
         }
         if (report.bootstrapConverged < report.bootstrapReplicas / 2)
             report.notes.push_back("only " + std::to_string(report.bootstrapConverged) + " of " +

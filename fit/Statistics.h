@@ -1,6 +1,8 @@
 // The mean of a sample and its standard error, one convention everywhere:
 // the error is the sample standard deviation over sqrt(n), NaN for a sample
-// of one (which says nothing of its spread), and the mean NaN for none.
+// of one (which says nothing of its spread), and the mean NaN for none. The
+// sample standard deviation itself (a bootstrap error, the spread of fits)
+// is NaN for fewer than two values likewise.
 #pragma once
 
 #include <limits>
@@ -14,5 +16,8 @@ struct Estimate {
 };
 
 Estimate meanWithError(const std::vector<double>& sample);
+
+// sqrt(sum (x - mean)^2 / (n - 1)); NaN for fewer than two values.
+double standardDeviation(const std::vector<double>& sample);
 
 }  // namespace tapsim

@@ -21,6 +21,7 @@
 #include "Errors.h"
 #include "Drift.h"
 #include "Laws.h"
+#include "Statistics.h"
 #include "Store.h"
 #include "Tables.h"
 
@@ -276,16 +277,6 @@ void writeRows(const std::string& out, const std::map<std::string, Row>& rows, c
     tapsim::writeFileAtomically(out, tsv.str());
 }
 
-// The sample standard deviation; NaN for fewer than 2 values.
-double standardDeviation(const std::vector<double>& v) {
-    if (v.size() < 2) return NAN;
-    double mean = 0, ss = 0;
-    for (double x : v) mean += x;
-    mean /= static_cast<double>(v.size());
-    for (double x : v) ss += (x - mean) * (x - mean);
-    return std::sqrt(ss / static_cast<double>(v.size() - 1));
-}
-
 // The shifts' errors: the standard deviation over replicas of each number's
 // variant - base, counting the replicas where both are finite; and the base's
 // own, over the replicas where it is finite.
@@ -298,8 +289,8 @@ void addErrors(std::map<std::string, Row>& rows, const std::vector<Numbers>& rep
             if (std::isfinite(b) && std::isfinite(v)) d.push_back(v - b);
         }
         row.replicas = static_cast<int>(d.size());
-        row.error = standardDeviation(d);
-        row.baseError = standardDeviation(base);
+        row.error = tapsim::standardDeviation(d);
+        row.baseError = tapsim::standardDeviation(base);
     }
 }
 
@@ -444,7 +435,7 @@ int power(const std::vector<Scene>& scenes, bool covarianceWeights, int replicas
         std::vector<double> v;
         for (const auto& t : sampled)
             if (std::isfinite(t.first[k])) v.push_back(t.first[k]);
-        sigma[k] = standardDeviation(v);
+        sigma[k] = tapsim::standardDeviation(v);
     }
     // the variant's weights: the same, or the covariance errors of its fits to all runs
     std::vector<double> variantSigma = sigma;
