@@ -25,6 +25,16 @@ Scene baseScene(int n) {
     return s;
 }
 
+// A rough floor of fixed disks of diameter floorD, spacing apart, with the
+// insertion box raised by the floor's height.
+Scene onRoughFloor(Scene s, double floorD, double spacing) {
+    s.box.roughFloor = true;
+    s.box.floorD = floorD;
+    s.box.floorSpacing = spacing;
+    s.fillHeight += floorD;
+    return s;
+}
+
 // The O'Hern mixture: half the disks 1.4 times the diameter of the others.
 Scene mixtureScene(int n) {
     Scene s = baseScene(n);
@@ -155,23 +165,15 @@ TEST_CASE("a mixture, a periodic box and a rough floor settle and tap with every
         CHECK(contactsAcrossTheSeam(ds, geometryOf(s)) > 0);
     }
     SUBCASE("rough floor") {
-        Scene s = baseScene(50);
-        s.box.roughFloor = true;
-        s.box.floorD = 1.3 * s.d;
-        s.box.floorSpacing = 1.7 * s.d;
-        s.fillHeight += s.box.floorD;
+        const Scene base = baseScene(50);
         DiskSet ds;
-        settleAndTap(s, 13, ds);
+        settleAndTap(onRoughFloor(base, 1.3 * base.d, 1.7 * base.d), 13, ds);
     }
     SUBCASE("a polydisperse mixture between periodic sides on a rough floor") {
-        Scene s = baseScene(50);
+        Scene s = onRoughFloor(baseScene(50), 0.01784, 1.5 * 0.01784);
         s.sizes.kind = SizeKind::Gaussian;
         s.sizes.dispersity = 0.1;
         s.box.sides = Sides::Periodic;
-        s.box.roughFloor = true;
-        s.box.floorD = s.d;
-        s.box.floorSpacing = 1.5 * s.d;
-        s.fillHeight += s.box.floorD;
         DiskSet ds;
         settleAndTap(s, 14, ds);
     }
