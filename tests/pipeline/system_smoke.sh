@@ -34,7 +34,10 @@ awk -v RS= 'NR == 7' "$work/figures/system.tsv" | awk '!/^#/ && $4 == -1 { n++ }
   { echo "FAIL: the rough floor does not have round(1 / (1.5 d)) = 37 fixed disks"; exit 1; }
 entry=
 for e in "$work"/plan/entries/*.db; do
-  if "$build/bin/runinfo" "$e" --export 100 2>/dev/null | grep -q '"species"'; then entry=$e; fi
+  # (the export whole to a file first: grep -q would stop reading early, and
+  # runinfo's SIGPIPE fail the pipe)
+  "$build/bin/runinfo" "$e" --export 100 --out "$work/export.json" 2>/dev/null || continue
+  if grep -q '"species"' "$work/export.json"; then entry=$e; fi
 done
 [ -n "$entry" ] || { echo "FAIL: no archive entry of the mixture exports its species"; exit 1; }
 "$(dirname "$0")/nothing_to_do.sh" "$repo" system-figure "${sub[@]}"
