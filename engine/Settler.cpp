@@ -426,7 +426,7 @@ private:
         a.lastPartner = partner;
         const Body& b = body_[i];
         // per unit mass: the rule asks how fast a disk still moves, whatever its size
-        const double eTrans = 0.5 * b.mass * norm2(f.v) / b.mass, eRot = 0.5 * b.inertia * f.w * f.w / b.mass;
+        const double eTrans = 0.5 * norm2(f.v), eRot = 0.5 * b.inertia * f.w * f.w / b.mass;
         switch (book_.afterCollision(i, now_, partner, partnerImmovable, eTrans, eRot)) {
             case StopAction::Continue: return;
             case StopAction::StopByEnergy: ++stats_.stoppedByEnergy; stop(i); return;
