@@ -142,9 +142,8 @@ std::vector<Vec2> decodePositions(const std::string& blob, const std::string& wh
 }
 
 std::vector<Vec2> checkedPacking(const std::string& blob, const Scene& scene, const std::vector<Body>& bodies,
-                                 const std::string& where) {
+                                 const Geometry& box, const std::string& where) {
     const std::vector<Vec2> p = decodePositions(blob, where);
-    const Geometry box = geometryOf(scene);
     const double d = scene.d, width = box.width, tol = kPackingTolerance * d;
     auto fail = [&](const std::string& what) {
         throw InputError(where + ": " + what + ": the file is damaged; re-create it with settle");
@@ -224,6 +223,7 @@ RunFile::RunFile(const std::string& path, const std::string& openPath, bool crea
         throw InputError(path + ": made by model version \"" + model + "\", which this program does not know "
                          "(engine/ModelVersion.h lists " + kModelVersion + " and the past ones): re-create the run with settle");
     scene_ = parseScene(metaValue("scene"), path + " (its stored scene)", model);
+    geometry_ = geometryOf(scene_);
     runIndex_ = static_cast<int>(storedInteger("run_index", kMaxRuns - 1));
     seed_ = storedInteger("seed", UINT64_MAX);
     if (seed_ != runSeed(scene_.seed, static_cast<std::uint64_t>(runIndex_)))
@@ -288,6 +288,7 @@ RunFile RunFile::create(const std::string& path, const SceneFile& scene, int run
     std::remove((tmp + "-journal").c_str());
     RunFile f(path, tmp, true);
     f.scene_ = scene;
+    f.geometry_ = geometryOf(scene);
     f.runIndex_ = runIndex;
     f.seed_ = seed;
     const bool mixture = scene.sizes.kind != SizeKind::Equal;
@@ -429,7 +430,7 @@ DiskSet RunFile::stateDisks() const {
     if (tap == -2) throw InputError(path_ + ": holds no complete tap");
     Statement s(db_->get(), "SELECT positions FROM state WHERE id = 0", path_);
     s.step();
-    return DiskSet(checkedPacking(s.text(0), scene_, bodies_, path_ + ": state (tap " + std::to_string(tap) + ")"),
+    return DiskSet(checkedPacking(s.text(0), scene_, bodies_, geometry_, path_ + ": state (tap " + std::to_string(tap) + ")"),
                    bodies_, species_);
 }
 
@@ -443,13 +444,13 @@ Frames RunFile::frames() const {
             throw InputError(path_ + ": table frames: frame " + s.text(0) + " out of order: the file is damaged; "
                              "re-create it with settle");
         f.time.push_back(s.number(1));
-        f.positions.push_back(checkedPacking(s.text(2), scene_, bodies_, path_ + ": frame " + s.text(0)));
+        f.positions.push_back(checkedPacking(s.text(2), scene_, bodies_, geometry_, path_ + ": frame " + s.text(0)));
     }
     return f;
 }
 
 Packing RunFile::packing(std::vector<Vec2> positions) const {
-    return Packing{std::move(positions), bodies_, species_, geometryOf(scene_), scene_.d,
+    return Packing{std::move(positions), bodies_, species_, geometry_, scene_.d,
                    0.5 * smallestDiameter(scene_), 0.5 * largestDiameter(scene_)};
 }
 
@@ -510,7 +511,7 @@ std::vector<Vec2> RunFile::snapshot(int tap) const {
     if (!s.step())
         throw InputError(path_ + ": no positions kept at tap " + std::to_string(tap) +
                          " (the scene's keep_positions decides which taps are kept)");
-    return checkedPacking(s.text(0), scene_, bodies_, path_ + ": snapshot of tap " + std::to_string(tap));
+    return checkedPacking(s.text(0), scene_, bodies_, geometry_, path_ + ": snapshot of tap " + std::to_string(tap));
 }
 
 std::vector<std::pair<std::string, double>> RunFile::stoppingPaths() const {

@@ -132,15 +132,16 @@ private:
     std::string archive_;
     std::vector<Body> bodies_;  // read when the file is opened (format 2) or the scene's equal ones
     std::vector<int> species_;
+    Geometry geometry_;  // the scene's box (geometryOf), made once
 };
 
-// Decodes a stored packing of `scene` with these bodies and checks it: N
+// Decodes a stored packing of `scene` with these bodies in its box and checks it: N
 // disks, finite, inside the box (x in [0, width) between periodic sides), no
 // overlap with each other (across the seam too) or with a rough floor's
 // disks beyond kPackingTolerance d. InputError naming `where`, the disk and
 // what is wrong otherwise.
 std::vector<Vec2> checkedPacking(const std::string& blob, const Scene& scene, const std::vector<Body>& bodies,
-                                 const std::string& where);
+                                 const Geometry& box, const std::string& where);
 
 // Little-endian encoding of positions, as stored.
 std::string encodePositions(const std::vector<Vec2>& positions);
